@@ -1,0 +1,374 @@
+"""Typed configuration: the scenario dataclasses and their one strict loader.
+
+Modelled on Drake's hardware_sim ``Scenario``: plain dataclasses with a
+comment on every field, nesting Drake's own ``MultibodyPlantConfig``.  The
+loader is strict (unknown keys, wrong types and out-of-range values are
+errors naming the file, the dotted key and the value) because a silently
+ignored typo in a GA profile wastes hours of compute.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import types
+import typing
+from pathlib import Path
+from typing import Any
+
+import yaml
+from pydrake.multibody.plant import MultibodyPlantConfig
+
+from bsdrake.errors import ConfigError
+
+PACKAGE_ROOT = Path(__file__).resolve().parent.parent
+MODELS_DIR = PACKAGE_ROOT / "models"
+DEFAULT_CONFIG_PATH = MODELS_DIR / "default.yaml"
+
+
+@dataclasses.dataclass
+class RobotConfig:
+    """Geometry, inertia and actuation of the brittle-star robot (DESIGN D1)."""
+
+    # Number of legs, evenly spaced; leg i points along azimuth 360/legs * i.
+    legs: int = 5
+    # Servo modules per leg, in series from the body outwards.
+    modules_per_leg: int = 6
+    # Circumradius of the pentagonal body plate [m].
+    body_circumradius: float = 0.10
+    # Thickness of the body plate and height of every module [m].
+    body_thickness: float = 0.03
+    # Body mass [kg].
+    body_mass: float = 1.0
+    # Length of one module along the leg [m] (6 x 0.09 = the paper's 54 cm leg).
+    module_length: float = 0.09
+    # Width of one module across the leg [m].
+    module_width: float = 0.04
+    # Mass of one module [kg].
+    module_mass: float = 0.15
+    # Radius of the ground-contact spheres under the body and modules [m].
+    contact_sphere_radius: float = 0.01
+    # Ground-contact spheres under each module, spread along its length
+    # (one is enough: the vertical-axis joints carry the leg's weight
+    # between modules, and each extra sphere costs ~30% of the step time).
+    spheres_per_module: int = 1
+    # Thickness of the left/right touch-sensor pads on each module [m].
+    touch_pad_thickness: float = 0.004
+    # Hard joint limit beyond the commanded range [rad], so that a command
+    # of exactly +-angle_max never presses the servo into its stop.
+    joint_limit_margin: float = 0.05
+    # Servo effort limit [N m].  DESIGN D1's 1.0 stalls every base servo:
+    # Coulomb friction on a 0.9 kg, 54 cm leg at mu 0.8 needs ~1.9 N m
+    # about its base (measured: base joints stop 0.3-0.8 rad short).
+    effort_limit: float = 3.0
+    # Reflected rotor inertia of the geared servo [kg m^2].  Real RC servos
+    # have a large one; without it the light outer modules chatter at 5 ms
+    # and results change by centimetres with the time step (measured).
+    servo_reflected_inertia: float = 1e-3
+    # Proportional gain of the plant's implicit PD servo [N m / rad].
+    servo_kp: float = 100.0
+    # Derivative gain of the plant's implicit PD servo [N m s / rad].
+    servo_kd: float = 1.0
+    # Maximum servo speed [rad/s]; an assumption (about 0.2 s per 60 deg),
+    # the paper does not give the Futaba S5301's speed.
+    servo_speed: float = 5.2
+    # Coulomb friction coefficient of every contact (static = dynamic).
+    friction: float = 0.8
+
+
+@dataclasses.dataclass
+class StateSpaceConfig:
+    """The discrete state space of one module (paper section 3.1)."""
+
+    # Number of discrete levels a module can be commanded to (4 bits).
+    levels: int = 16
+    # Half-range of the commanded angle [rad]: levels span [-max, +max].
+    angle_max: float = math.pi / 3
+    # Angle of the predetermined initial posture HOME [rad].
+    home_angle: float = 0.0
+
+
+@dataclasses.dataclass
+class ControllerConfig:
+    """Timing and tolerances of the module state machines and the sequencer (D2)."""
+
+    # Period of the state machines' decision updates [s] (an RC servo frame).
+    servo_frame_period: float = 0.02
+    # A module is SETTLED when |q - target| is below this [rad] (about a
+    # third of a level step; static friction leaves a few hundredths) ...
+    settle_angle_tolerance: float = 0.05
+    # ... and |v| is below this [rad/s].
+    settle_speed_tolerance: float = 0.1
+    # A robot state that has not settled after this long is abandoned and
+    # recorded as a fault of the evaluation [s].
+    step_timeout: float = 0.7
+    # After the final HOME the body is at rest when its planar speed is
+    # below this [m/s] ...
+    rest_linear_speed: float = 0.002
+    # ... and its yaw rate below this [rad/s] ...
+    rest_angular_speed: float = 0.02
+    # ... for this long [s].
+    rest_duration: float = 0.06
+    # Give up waiting for rest after this long (a fault) [s].
+    rest_timeout: float = 1.0
+    # How the module state machines are grouped into LeafSystems:
+    # "module" (30 systems), "leg" (one per leg) or "robot" (one).
+    module_grouping: str = "leg"
+
+
+@dataclasses.dataclass
+class FitnessConfig:
+    """The fitness of eq. (4) and its failure value (D4)."""
+
+    # Distance from the start to the target [mm] (the paper's 2 cm).
+    target_distance_mm: float = 20.0
+    # Minimum number of robot states in a chromosome (N_min).
+    n_min: int = 1
+    # Maximum number of robot states in a chromosome (N_max).
+    n_max: int = 6
+    # Fitness given to an evaluation whose simulation failed (large, finite).
+    failure_fitness: float = 1000.0
+
+
+@dataclasses.dataclass
+class DemoConfig:
+    """What `bsdrake run` evaluates before the GA exists: one chromosome."""
+
+    # Robot states as 30-hex-digit strings (one digit per module).
+    chromosome: list[str] = dataclasses.field(
+        default_factory=lambda: ["f00000777777777777777777777777"]
+    )
+    # Directions to evaluate it for [deg].
+    directions_deg: list[float] = dataclasses.field(
+        default_factory=lambda: [0.0, 45.0, 90.0, 135.0, 180.0, 225.0, 270.0, 315.0]
+    )
+
+
+def _default_plant_config() -> MultibodyPlantConfig:
+    return MultibodyPlantConfig(
+        time_step=0.005,
+        discrete_contact_approximation="lagged",
+        contact_model="point",
+        use_sampled_output_ports=False,
+    )
+
+
+@dataclasses.dataclass
+class Scenario:
+    """Everything one simulation of the robot needs."""
+
+    # The robot's geometry, inertia and servos.
+    robot: RobotConfig = dataclasses.field(default_factory=RobotConfig)
+    # The module's discrete state space.
+    states: StateSpaceConfig = dataclasses.field(default_factory=StateSpaceConfig)
+    # Drake's plant settings: discrete, lagged contact, 5 ms by default.
+    plant: MultibodyPlantConfig = dataclasses.field(default_factory=_default_plant_config)
+    # State machines and sequencer timing.
+    controller: ControllerConfig = dataclasses.field(default_factory=ControllerConfig)
+    # Fitness definition.
+    fitness: FitnessConfig = dataclasses.field(default_factory=FitnessConfig)
+    # The demo chromosome of the main job.
+    demo: DemoConfig = dataclasses.field(default_factory=DemoConfig)
+
+    @property
+    def module_count(self) -> int:
+        return self.robot.legs * self.robot.modules_per_leg
+
+
+# ----------------------------------------------------------------------------
+# The strict loader.
+
+
+def _fields(schema: Any) -> dict[str, Any]:
+    """Field name -> type for a dataclass or a pydrake serializable struct."""
+    if dataclasses.is_dataclass(schema):
+        hints = typing.get_type_hints(schema)
+        return {f.name: hints[f.name] for f in dataclasses.fields(schema)}
+    if hasattr(schema, "__fields__"):
+        return {f.name: f.type for f in schema.__fields__}
+    raise TypeError(f"{schema} is not a config struct")
+
+
+def _is_struct(kind: Any) -> bool:
+    return isinstance(kind, type) and (
+        dataclasses.is_dataclass(kind) or hasattr(kind, "__fields__")
+    )
+
+
+def _convert(kind: Any, value: Any, key: str, source: str) -> Any:
+    """Convert a parsed YAML value to `kind`, or raise ConfigError naming it."""
+
+    def bad(expected: str) -> ConfigError:
+        return ConfigError(source, key, value, f"expected {expected}")
+
+    origin = typing.get_origin(kind)
+    if _is_struct(kind):
+        if not isinstance(value, dict):
+            raise bad("a mapping")
+        return _build(kind, value, key, source, kind())
+    if origin in (list, tuple):
+        if not isinstance(value, list):
+            raise bad("a list")
+        (item_kind,) = typing.get_args(kind)[:1]
+        return [_convert(item_kind, v, f"{key}[{i}]", source) for i, v in enumerate(value)]
+    if origin in (typing.Union, types.UnionType):
+        options = typing.get_args(kind)
+        if value is None and type(None) in options:
+            return None
+        (inner,) = [o for o in options if o is not type(None)]
+        return _convert(inner, value, key, source)
+    if kind is bool:
+        if not isinstance(value, bool):
+            raise bad("true or false")
+        return value
+    if kind is int:
+        if isinstance(value, bool) or not isinstance(value, int):
+            raise bad("an integer")
+        return value
+    if kind is float:
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise bad("a number")
+        if not math.isfinite(value):
+            raise bad("a finite number")
+        return float(value)
+    if kind is str:
+        if not isinstance(value, str):
+            raise bad("a string")
+        return value
+    raise TypeError(f"unsupported config type {kind!r} at {key}")
+
+
+def _build(schema: Any, data: dict, prefix: str, source: str, base: Any) -> Any:
+    """Overlay `data` onto a copy of `base`, field by field."""
+    fields = _fields(schema)
+    for name, value in data.items():
+        key = f"{prefix}.{name}" if prefix else str(name)
+        if name not in fields:
+            raise ConfigError(source, key, value, f"unknown key (known: {', '.join(fields)})")
+        current = getattr(base, name)
+        kind = fields[name]
+        if _is_struct(kind) and isinstance(value, dict):
+            setattr(base, name, _build(kind, value, key, source, current))
+        else:
+            setattr(base, name, _convert(kind, value, key, source))
+    return base
+
+
+def read_yaml_mapping(path: Path) -> dict:
+    """Parse a YAML file that must hold a mapping; errors name the file."""
+    try:
+        text = Path(path).read_text()
+    except OSError as e:
+        raise ConfigError(str(path), "", None, f"cannot read file ({e.strerror})") from None
+    try:
+        data = yaml.safe_load(text)
+    except yaml.YAMLError as e:
+        mark = getattr(e, "problem_mark", None)
+        where = f" at line {mark.line + 1}" if mark else ""
+        raise ConfigError(str(path), "", None, f"not valid YAML{where}") from None
+    if data is None:
+        return {}
+    if not isinstance(data, dict):
+        raise ConfigError(str(path), "", None, "expected a mapping at the top level")
+    return data
+
+
+def load_struct(schema: type, data: dict, source: str, base: Any | None = None) -> Any:
+    """Build a config struct of type `schema` from parsed YAML `data`."""
+    return _build(schema, data, "", source, base if base is not None else schema())
+
+
+def check(condition: bool, source: str, key: str, value: Any, requirement: str) -> None:
+    """Raise ConfigError unless `condition`; the message states `requirement`."""
+    if not condition:
+        raise ConfigError(source, key, value, requirement)
+
+
+def validate_scenario(s: Scenario, source: str) -> None:
+    """Range checks that types alone cannot express."""
+    r = s.robot
+    positive = {
+        "robot.body_circumradius": r.body_circumradius,
+        "robot.body_thickness": r.body_thickness,
+        "robot.body_mass": r.body_mass,
+        "robot.module_length": r.module_length,
+        "robot.module_width": r.module_width,
+        "robot.module_mass": r.module_mass,
+        "robot.contact_sphere_radius": r.contact_sphere_radius,
+        "robot.touch_pad_thickness": r.touch_pad_thickness,
+        "robot.effort_limit": r.effort_limit,
+        "robot.servo_kp": r.servo_kp,
+        "robot.servo_speed": r.servo_speed,
+        "plant.time_step": s.plant.time_step,
+        "controller.servo_frame_period": s.controller.servo_frame_period,
+        "controller.settle_angle_tolerance": s.controller.settle_angle_tolerance,
+        "controller.settle_speed_tolerance": s.controller.settle_speed_tolerance,
+        "controller.step_timeout": s.controller.step_timeout,
+        "controller.rest_linear_speed": s.controller.rest_linear_speed,
+        "controller.rest_angular_speed": s.controller.rest_angular_speed,
+        "controller.rest_timeout": s.controller.rest_timeout,
+        "fitness.target_distance_mm": s.fitness.target_distance_mm,
+        "fitness.failure_fitness": s.fitness.failure_fitness,
+    }
+    for key, value in positive.items():
+        check(value > 0, source, key, value, "must be > 0")
+    check(r.legs >= 1, source, "robot.legs", r.legs, "must be >= 1")
+    check(r.modules_per_leg >= 1, source, "robot.modules_per_leg", r.modules_per_leg, "must be >= 1")
+    check(r.spheres_per_module >= 1, source, "robot.spheres_per_module", r.spheres_per_module,
+          "must be >= 1")
+    check(r.servo_reflected_inertia >= 0, source, "robot.servo_reflected_inertia",
+          r.servo_reflected_inertia, "must be >= 0")
+    check(r.servo_kd >= 0, source, "robot.servo_kd", r.servo_kd, "must be >= 0")
+    check(r.friction >= 0, source, "robot.friction", r.friction, "must be >= 0")
+    check(r.joint_limit_margin >= 0, source, "robot.joint_limit_margin", r.joint_limit_margin,
+          "must be >= 0")
+    check(2 * r.contact_sphere_radius <= r.body_thickness, source,
+          "robot.contact_sphere_radius", r.contact_sphere_radius,
+          "must be at most half of robot.body_thickness")
+    st = s.states
+    check(2 <= st.levels <= 16, source, "states.levels", st.levels,
+          "must be in 2..16 (one hex digit per module)")
+    check(0 < st.angle_max < math.pi, source, "states.angle_max", st.angle_max,
+          "must be in (0, pi)")
+    check(abs(st.home_angle) <= st.angle_max, source, "states.home_angle", st.home_angle,
+          "must lie within [-angle_max, angle_max]")
+    check(s.plant.discrete_contact_approximation in ("lagged", "sap", "similar", "tamsi"),
+          source, "plant.discrete_contact_approximation",
+          s.plant.discrete_contact_approximation, "must be lagged, similar, sap or tamsi")
+    check(s.plant.contact_model in ("point", "hydroelastic_with_fallback", "hydroelastic"),
+          source, "plant.contact_model", s.plant.contact_model,
+          "must be point, hydroelastic or hydroelastic_with_fallback")
+    c = s.controller
+    check(c.module_grouping in ("module", "leg", "robot"), source, "controller.module_grouping",
+          c.module_grouping, "must be module, leg or robot")
+    check(c.rest_duration >= 0, source, "controller.rest_duration", c.rest_duration, "must be >= 0")
+    check(c.servo_frame_period >= s.plant.time_step, source, "controller.servo_frame_period",
+          c.servo_frame_period, "must be at least plant.time_step")
+    f = s.fitness
+    check(f.n_min >= 1, source, "fitness.n_min", f.n_min, "must be >= 1")
+    check(f.n_max >= f.n_min, source, "fitness.n_max", f.n_max,
+          f"must be >= fitness.n_min ({f.n_min})")
+
+
+def load_scenario(path: Path | str | None = None, overrides: dict | None = None) -> Scenario:
+    """Load a scenario YAML (default: models/default.yaml) and validate it.
+
+    Keys absent from the file keep the dataclass defaults; `overrides`, a
+    nested mapping, is applied on top (used by tests and benchmarks).
+    """
+    path = Path(path) if path is not None else DEFAULT_CONFIG_PATH
+    source = str(path)
+    scenario = load_struct(Scenario, read_yaml_mapping(path), source)
+    if overrides:
+        scenario = load_struct(Scenario, overrides, "<overrides>", base=scenario)
+    validate_scenario(scenario, source)
+    return scenario
+
+
+def scenario_to_dict(scenario: Any) -> Any:
+    """The resolved config as plain data, for writing into a run folder."""
+    if _is_struct(type(scenario)):
+        return {name: scenario_to_dict(getattr(scenario, name)) for name in _fields(type(scenario))}
+    if isinstance(scenario, list):
+        return [scenario_to_dict(v) for v in scenario]
+    return scenario

@@ -1,0 +1,201 @@
+"""The one fitness evaluator: build the diagram once, reset, simulate, score.
+
+Every fitness, trajectory and table in bsdrake comes from here: Drake's
+Simulator on the real MultibodyPlant with contact.  The diagram is built
+once per evaluator (per worker process) and reset between evaluations,
+because rebuilding costs time and Python LeafSystems leak when diagrams are
+rebuilt in a loop (Drake issues 23161, 23930).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from collections.abc import Sequence
+
+import numpy as np
+from pydrake.math import RigidTransform
+from pydrake.systems.analysis import Simulator
+from pydrake.systems.framework import Context
+
+from bsdrake import fsm
+from bsdrake.config import Scenario
+from bsdrake.diagram import Obstacle, RobotDiagram, build_robot_diagram
+from bsdrake.encoding import chromosome_to_hex
+from bsdrake.fitness import fitness_terms
+
+# How long the robot is left to settle under gravity before the first run.
+PREROLL_SECONDS = 0.5
+
+
+@dataclasses.dataclass
+class EvaluationRecord:
+    """One evaluation's full result (D4); nothing is silently dropped."""
+
+    direction_deg: float
+    chromosome: list[str]
+    n_states: int
+    fitness: float
+    d_path_mm: float
+    d_target_mm: float
+    n_excess: int
+    dx_mm: float
+    dy_mm: float
+    yaw_deg: float
+    transitions: int
+    sim_time_s: float
+    faults: list[str]
+    failed: bool
+
+    def to_json(self) -> dict:
+        return dataclasses.asdict(self)
+
+    @classmethod
+    def from_json(cls, data: dict) -> EvaluationRecord:
+        return cls(**data)
+
+
+@dataclasses.dataclass
+class Trajectory:
+    """The logged run: time and body pose at every plant step."""
+
+    t: np.ndarray  # (n,)
+    xy: np.ndarray  # (n, 2) [m]
+    yaw: np.ndarray  # (n,) [rad]
+    joint_q: np.ndarray  # (n, modules) [rad]
+
+
+def yaw_of_quaternion(wxyz: np.ndarray) -> np.ndarray:
+    w, x, y, z = np.asarray(wxyz, dtype=float).T
+    return np.arctan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
+
+
+class Evaluator:
+    """Simulates chromosomes on one reusable diagram.
+
+    The robot starts every evaluation from the same state: at rest on the
+    ground at the origin, heading 0, all modules HOME (found once by letting
+    the robot settle for PREROLL_SECONDS, then moving it back to the origin).
+    """
+
+    def __init__(self, scenario: Scenario, obstacles: Sequence[Obstacle] = ()):
+        self.scenario = scenario
+        self.robot: RobotDiagram = build_robot_diagram(scenario, obstacles)
+        self.simulator = Simulator(self.robot.diagram)
+        self.context = self.simulator.get_mutable_context()
+        self._initial = self._settled_initial_context()
+
+    @property
+    def module_count(self) -> int:
+        return self.scenario.module_count
+
+    def _settled_initial_context(self) -> Context:
+        r, diagram, plant = self.robot, self.robot.diagram, self.robot.plant
+        context = self.context
+        diagram.SetDefaultContext(context)
+        plant_context = plant.GetMyMutableContextFromRoot(context)
+        q = plant.GetPositions(plant_context)
+        q[r.joint_q_indices] = r.home_angles
+        plant.SetPositions(plant_context, q)
+        body = plant.GetBodyByName("body")
+        plant.SetFreeBodyPose(plant_context, body,
+                              RigidTransform([0.0, 0.0, self.scenario.robot.body_thickness / 2]))
+        from bsdrake.systems.servo_references import set_reference
+
+        set_reference(r.servo_references, context, r.home_angles)
+        self.simulator.Initialize()
+        self.simulator.AdvanceTo(PREROLL_SECONDS)
+        pose = plant.EvalBodyPoseInWorld(plant_context, body)
+        plant.SetFreeBodyPose(plant_context, body,
+                              RigidTransform([0.0, 0.0, pose.translation()[2]]))
+        initial = context.Clone()
+        initial.SetTime(0.0)
+        return initial
+
+    def reset(self) -> None:
+        """Put the diagram back in the initial state (time 0, HOME, at rest)."""
+        self.context.SetTimeStateAndParametersFrom(self._initial)
+        if self.robot.state_logger is not None:
+            self.robot.state_logger.FindMutableLog(self.context).Clear()
+
+    def max_duration(self, n_states: int) -> float:
+        c = self.scenario.controller
+        timing = fsm.SequencerTiming(c.step_timeout, c.rest_duration, c.rest_timeout)
+        return fsm.worst_case_duration(n_states + 1, timing, c.servo_frame_period)
+
+    def run_program(self, chromosome: Sequence[fsm.RobotState]) -> list[str]:
+        """Reset and play `chromosome`; returns the faults (solver failures too)."""
+        self.reset()
+        self.robot.sequencer.load_program(
+            self.robot.sequencer.GetMyMutableContextFromRoot(self.context), chromosome
+        )
+        self.simulator.Initialize()
+        try:
+            self.simulator.AdvanceTo(self.max_duration(len(chromosome)))
+        except RuntimeError as e:
+            return [f"solver_failure: {str(e).splitlines()[0][:200]}"]
+        machine = self.robot.sequencer.machine(
+            self.robot.sequencer.GetMyContextFromRoot(self.context)
+        )
+        faults = list(machine.faults)
+        if machine.phase is not fsm.SequencerPhase.DONE:
+            faults.append("not_done")
+        return faults
+
+    def trajectory(self) -> Trajectory:
+        """The last run's logged trajectory."""
+        log = self.robot.state_logger.FindLog(self.context)
+        data = log.data()
+        start = self.robot.body_q_start
+        joint_q = data[self.robot.joint_q_indices, :].T
+        return Trajectory(
+            t=log.sample_times().copy(),
+            xy=data[start + 4 : start + 6, :].T.copy(),
+            yaw=yaw_of_quaternion(data[start : start + 4, :].T),
+            joint_q=joint_q.copy(),
+        )
+
+    def sequencer_state(self) -> fsm.SequencerState:
+        return self.robot.sequencer.machine(self.robot.sequencer.GetMyContextFromRoot(self.context))
+
+    def module_states(self) -> list[fsm.ModuleState]:
+        states: list[fsm.ModuleState] = []
+        for system in self.robot.module_machines:
+            states += system.machines(system.GetMyContextFromRoot(self.context))
+        return states
+
+    def evaluate(self, chromosome: Sequence[fsm.RobotState], direction_deg: float) -> EvaluationRecord:
+        """Simulate one chromosome for one direction and score it (eq. 4)."""
+        f = self.scenario.fitness
+        faults = self.run_program(chromosome)
+        failed = any(x.startswith("solver_failure") for x in faults)
+        machine = self.sequencer_state()
+        common = dict(
+            direction_deg=float(direction_deg),
+            chromosome=chromosome_to_hex(chromosome),
+            n_states=len(chromosome),
+            n_excess=len(chromosome) - f.n_min,
+            transitions=int(machine.transitions),
+            sim_time_s=float(self.context.get_time()),
+            faults=faults,
+            failed=failed,
+        )
+        trajectory = self.trajectory()
+        if failed or len(trajectory.t) == 0 or not np.all(np.isfinite(trajectory.xy)):
+            nan = float("nan")
+            return EvaluationRecord(
+                fitness=float(f.failure_fitness), d_path_mm=nan, d_target_mm=nan,
+                dx_mm=nan, dy_mm=nan, yaw_deg=nan, **{**common, "failed": True},
+            )
+        terms = fitness_terms(trajectory.xy, direction_deg, f.target_distance_mm,
+                              len(chromosome), f.n_min)
+        return EvaluationRecord(
+            fitness=terms.fitness,
+            d_path_mm=terms.d_path_mm,
+            d_target_mm=terms.d_target_mm,
+            dx_mm=float(trajectory.xy[-1, 0] * 1000.0),
+            dy_mm=float(trajectory.xy[-1, 1] * 1000.0),
+            yaw_deg=float(math.degrees(trajectory.yaw[-1] - trajectory.yaw[0])),
+            **{k: v for k, v in common.items() if k != "n_excess"},
+            n_excess=terms.n_excess,
+        )

@@ -1,0 +1,47 @@
+"""The fitness of paper eq. (4)-(7) from a logged trajectory (DESIGN D4), pure.
+
+Distances are in millimetres, as in the paper's Table 2.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+
+
+@dataclasses.dataclass(frozen=True)
+class FitnessTerms:
+    d_path_mm: float
+    d_target_mm: float
+    n_excess: int
+    fitness: float
+
+
+def cross_track_mm(xy_m: np.ndarray, direction_deg: float) -> np.ndarray:
+    """|l sin(phi - theta)|: distance of each point from the line through the
+    start (the origin) in direction theta, in mm."""
+    theta = math.radians(direction_deg)
+    normal = np.array([-math.sin(theta), math.cos(theta)])
+    return np.abs(np.asarray(xy_m) @ normal) * 1000.0
+
+
+def target_point_m(direction_deg: float, distance_mm: float) -> np.ndarray:
+    theta = math.radians(direction_deg)
+    return np.array([math.cos(theta), math.sin(theta)]) * distance_mm / 1000.0
+
+
+def fitness_terms(
+    xy_m: np.ndarray, direction_deg: float, distance_mm: float, n_states: int, n_min: int
+) -> FitnessTerms:
+    """F = D_path + D_target + N for a centre trajectory starting at the origin.
+
+    `xy_m` is (samples, 2), the body centre every plant step; its last row
+    is the final position, taken after the robot has come to rest.
+    """
+    xy_m = np.asarray(xy_m, dtype=float)
+    d_path = float(cross_track_mm(xy_m, direction_deg).max())
+    d_target = float(np.linalg.norm(xy_m[-1] - target_point_m(direction_deg, distance_mm)) * 1000.0)
+    n_excess = int(n_states - n_min)
+    return FitnessTerms(d_path, d_target, n_excess, d_path + d_target + n_excess)

@@ -1,0 +1,48 @@
+# bsdrake default scenario: the paper's robot (DESIGN D1-D4).
+# Every key is optional; an unknown key or out-of-range value is an error.
+robot:
+  legs: 5
+  modules_per_leg: 6
+  body_circumradius: 0.10     # m
+  body_thickness: 0.03        # m
+  body_mass: 1.0              # kg
+  module_length: 0.09         # m (6 x 0.09 = the paper's 54 cm leg)
+  module_width: 0.04          # m
+  module_mass: 0.15           # kg
+  contact_sphere_radius: 0.01 # m
+  spheres_per_module: 1
+  touch_pad_thickness: 0.004  # m
+  joint_limit_margin: 0.05    # rad beyond +-angle_max
+  effort_limit: 3.0           # N m (DESIGN says 1.0; that stalls every base servo, see README)
+  servo_reflected_inertia: 0.001  # kg m^2
+  servo_kp: 100.0             # N m / rad
+  servo_kd: 1.0               # N m s / rad
+  servo_speed: 5.2            # rad/s (assumed: ~0.2 s per 60 deg)
+  friction: 0.8
+states:
+  levels: 16
+  angle_max: 1.0471975511965976   # pi/3
+  home_angle: 0.0
+plant:
+  time_step: 0.005
+  discrete_contact_approximation: lagged
+  contact_model: point
+  use_sampled_output_ports: false
+controller:
+  servo_frame_period: 0.02
+  settle_angle_tolerance: 0.05
+  settle_speed_tolerance: 0.1
+  step_timeout: 0.7
+  rest_linear_speed: 0.002
+  rest_angular_speed: 0.02
+  rest_duration: 0.06
+  rest_timeout: 1.0
+  module_grouping: leg
+fitness:
+  target_distance_mm: 20.0
+  n_min: 1
+  n_max: 6
+  failure_fitness: 1000.0
+demo:
+  chromosome: ["f00000777777777777777777777777"]
+  directions_deg: [0, 45, 90, 135, 180, 225, 270, 315]
