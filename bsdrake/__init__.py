@@ -1,0 +1,1 @@
+"""bsdrake: emergent locomotion of a modular brittle-star robot on Drake."""

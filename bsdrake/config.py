@@ -113,7 +113,7 @@ class ControllerConfig:
     rest_timeout: float = 1.0
     # How the module state machines are grouped into LeafSystems:
     # "module" (30 systems), "leg" (one per leg) or "robot" (one).
-    module_grouping: str = "leg"
+    module_grouping: str = "robot"
 
 
 @dataclasses.dataclass

@@ -16,7 +16,7 @@ import math
 from collections.abc import Sequence
 
 import numpy as np
-from pydrake.geometry import Box, HalfSpace, SceneGraph
+from pydrake.geometry import Box, SceneGraph
 from pydrake.math import RigidTransform, RotationMatrix
 from pydrake.multibody.parsing import Parser
 from pydrake.multibody.plant import AddMultibodyPlant, CoulombFriction, MultibodyPlant
@@ -38,6 +38,8 @@ from bsdrake.systems.servo_references import make_servo_references
 from bsdrake.systems.touch_sensors import TouchSensors
 
 TOUCH_SIDES = ("left", "right")
+GROUND_SIZE = 20.0  # m
+GROUND_THICKNESS = 1.0  # m
 
 
 @dataclasses.dataclass(frozen=True)
@@ -62,6 +64,9 @@ class RobotDiagram:
     servo_references: Diagram
     touch_sensors: TouchSensors
     state_logger: VectorLogSink | None
+    # Per-frame logs of the machines (mode, target, command, sequencer status)
+    # when built with log_trace, for checking traces against bsdrake.fsm.
+    trace_loggers: dict[str, VectorLogSink]
     # Indices into the plant's [q; v] of module joints, in module order.
     joint_q_indices: np.ndarray
     joint_v_indices: np.ndarray
@@ -80,9 +85,13 @@ def module_order(scenario: Scenario) -> list[tuple[int, int]]:
 def _add_ground_and_obstacles(plant: MultibodyPlant, mu: float, obstacles: Sequence[Obstacle]):
     friction = CoulombFriction(mu, mu)
     world = plant.world_body()
-    plant.RegisterCollisionGeometry(world, RigidTransform(), HalfSpace(), "ground", friction)
-    plant.RegisterVisualGeometry(world, RigidTransform([0, 0, -0.005]), Box(4, 4, 0.01),
-                                 "ground_visual", np.array([0.75, 0.75, 0.7, 1.0]))
+    # The ground is a large box with its top face at z = 0 (a HalfSpace
+    # works too, but makes Drake warn about deformable contact at start-up).
+    ground = RigidTransform([0, 0, -GROUND_THICKNESS / 2])
+    ground_box = Box(GROUND_SIZE, GROUND_SIZE, GROUND_THICKNESS)
+    plant.RegisterCollisionGeometry(world, ground, ground_box, "ground", friction)
+    plant.RegisterVisualGeometry(world, ground, ground_box, "ground_visual",
+                                 np.array([0.75, 0.75, 0.7, 1.0]))
     for o in obstacles:
         pose = RigidTransform(RotationMatrix.MakeZRotation(math.radians(o.yaw_deg)), o.xyz)
         plant.RegisterCollisionGeometry(world, pose, Box(*o.size), o.name, friction)
@@ -139,19 +148,30 @@ def _build_machines(name: str, members: list, make_machine, created: list):
     return diagram, sum(sizes)
 
 
+def add_robot_plant(
+    builder: DiagramBuilder, scenario: Scenario, obstacles: Sequence[Obstacle] = (),
+    sdf_text: str | None = None,
+) -> tuple[MultibodyPlant, SceneGraph]:
+    """Add the finalized robot plant (from SDF), ground and obstacles to `builder`."""
+    plant, scene_graph = AddMultibodyPlant(scenario.plant, builder)
+    Parser(plant).AddModelsFromString(sdf_text or robot_sdf(scenario.robot, scenario.states), "sdf")
+    _add_ground_and_obstacles(plant, scenario.robot.friction, obstacles)
+    plant.Finalize()
+    return plant, scene_graph
+
+
 def build_robot_diagram(
     scenario: Scenario,
     obstacles: Sequence[Obstacle] = (),
     log_state: bool = True,
+    log_trace: bool = False,
+    log_setpoints: bool = False,
     sdf_text: str | None = None,
 ) -> RobotDiagram:
     """Build the robot's Diagram for a scenario (once per worker; reset per run)."""
     r, st, c = scenario.robot, scenario.states, scenario.controller
     builder = DiagramBuilder()
-    plant, scene_graph = AddMultibodyPlant(scenario.plant, builder)
-    Parser(plant).AddModelsFromString(sdf_text or robot_sdf(r, st), "sdf")
-    _add_ground_and_obstacles(plant, r.friction, obstacles)
-    plant.Finalize()
+    plant, scene_graph = add_robot_plant(builder, scenario, obstacles, sdf_text)
     instance = plant.GetModelInstanceByName(MODEL_NAME)
 
     order = module_order(scenario)
@@ -171,7 +191,7 @@ def build_robot_diagram(
 
     timing = fsm.SequencerTiming(c.step_timeout, c.rest_duration, c.rest_timeout)
     sequencer = builder.AddNamedSystem("sequencer", Sequencer(
-        count, state_size, body_v, c.servo_frame_period, timing,
+        count, scenario.fitness.n_max, state_size, body_v, c.servo_frame_period, timing,
         c.rest_linear_speed, c.rest_angular_speed,
     ))
 
@@ -210,11 +230,23 @@ def build_robot_diagram(
     if log_state:
         logger = LogVectorOutput(plant.get_state_output_port(), builder, scenario.plant.time_step)
         logger.set_name("state_logger")
+    trace_loggers = {}
+    if log_trace:
+        for name, port in (("mode", machines.GetOutputPort("mode")),
+                           ("target", machines.GetOutputPort("target")),
+                           ("command", sequencer.GetOutputPort("command")),
+                           ("sequencer_status", sequencer.GetOutputPort("status"))):
+            trace_loggers[name] = LogVectorOutput(port, builder, c.servo_frame_period)
+            trace_loggers[name].set_name(f"{name}_trace")
+    if log_setpoints:  # the machines' servo set points at every plant step (benchmarks)
+        trace_loggers["servo_setpoint"] = LogVectorOutput(
+            machines.GetOutputPort("servo_setpoint"), builder, scenario.plant.time_step)
+        trace_loggers["servo_setpoint"].set_name("servo_setpoint_trace")
     diagram = builder.Build()
     diagram.set_name("brittle_star_robot")
     return RobotDiagram(
         diagram=diagram, plant=plant, scene_graph=scene_graph, sequencer=sequencer,
         module_machines=created, servo_references=servo, touch_sensors=touch,
-        state_logger=logger, joint_q_indices=joint_q, joint_v_indices=joint_v,
+        state_logger=logger, trace_loggers=trace_loggers, joint_q_indices=joint_q, joint_v_indices=joint_v,
         body_q_start=body.floating_positions_start(), body_v_indices=body_v, home_angles=home,
     )

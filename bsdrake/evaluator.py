@@ -23,6 +23,7 @@ from bsdrake.config import Scenario
 from bsdrake.diagram import Obstacle, RobotDiagram, build_robot_diagram
 from bsdrake.encoding import chromosome_to_hex
 from bsdrake.fitness import fitness_terms
+from bsdrake.systems.servo_references import set_reference
 
 # How long the robot is left to settle under gravity before the first run.
 PREROLL_SECONDS = 0.5
@@ -78,9 +79,16 @@ class Evaluator:
     the robot settle for PREROLL_SECONDS, then moving it back to the origin).
     """
 
-    def __init__(self, scenario: Scenario, obstacles: Sequence[Obstacle] = ()):
+    def __init__(
+        self,
+        scenario: Scenario,
+        obstacles: Sequence[Obstacle] = (),
+        log_trace: bool = False,
+        log_setpoints: bool = False,
+    ):
         self.scenario = scenario
-        self.robot: RobotDiagram = build_robot_diagram(scenario, obstacles)
+        self.robot: RobotDiagram = build_robot_diagram(
+            scenario, obstacles, log_trace=log_trace, log_setpoints=log_setpoints)
         self.simulator = Simulator(self.robot.diagram)
         self.context = self.simulator.get_mutable_context()
         self._initial = self._settled_initial_context()
@@ -100,8 +108,6 @@ class Evaluator:
         body = plant.GetBodyByName("body")
         plant.SetFreeBodyPose(plant_context, body,
                               RigidTransform([0.0, 0.0, self.scenario.robot.body_thickness / 2]))
-        from bsdrake.systems.servo_references import set_reference
-
         set_reference(r.servo_references, context, r.home_angles)
         self.simulator.Initialize()
         self.simulator.AdvanceTo(PREROLL_SECONDS)
@@ -112,24 +118,35 @@ class Evaluator:
         initial.SetTime(0.0)
         return initial
 
+    def initial_plant_state(self) -> np.ndarray:
+        """The plant's [q; v] every evaluation starts from."""
+        plant = self.robot.plant
+        return plant.GetPositionsAndVelocities(plant.GetMyContextFromRoot(self._initial)).copy()
+
     def reset(self) -> None:
         """Put the diagram back in the initial state (time 0, HOME, at rest)."""
         self.context.SetTimeStateAndParametersFrom(self._initial)
-        if self.robot.state_logger is not None:
-            self.robot.state_logger.FindMutableLog(self.context).Clear()
+        loggers = [self.robot.state_logger, *self.robot.trace_loggers.values()]
+        for logger in loggers:
+            if logger is not None:
+                logger.FindMutableLog(self.context).Clear()
 
     def max_duration(self, n_states: int) -> float:
         c = self.scenario.controller
         timing = fsm.SequencerTiming(c.step_timeout, c.rest_duration, c.rest_timeout)
         return fsm.worst_case_duration(n_states + 1, timing, c.servo_frame_period)
 
-    def run_program(self, chromosome: Sequence[fsm.RobotState]) -> list[str]:
-        """Reset and play `chromosome`; returns the faults (solver failures too)."""
+    def start_program(self, chromosome: Sequence[fsm.RobotState]) -> None:
+        """Reset and load `chromosome` into the sequencer, ready to simulate."""
         self.reset()
         self.robot.sequencer.load_program(
             self.robot.sequencer.GetMyMutableContextFromRoot(self.context), chromosome
         )
         self.simulator.Initialize()
+
+    def run_program(self, chromosome: Sequence[fsm.RobotState]) -> list[str]:
+        """Reset and play `chromosome`; returns the faults (solver failures too)."""
+        self.start_program(chromosome)
         try:
             self.simulator.AdvanceTo(self.max_duration(len(chromosome)))
         except RuntimeError as e:

@@ -37,7 +37,7 @@ controller:
   rest_angular_speed: 0.02
   rest_duration: 0.06
   rest_timeout: 1.0
-  module_grouping: leg
+  module_grouping: robot      # one LeafSystem for all 30 machines (fastest; see README)
 fitness:
   target_distance_mm: 20.0
   n_min: 1

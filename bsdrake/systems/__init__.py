@@ -1,0 +1,1 @@
+"""The LeafSystems of the robot diagram, one per file."""

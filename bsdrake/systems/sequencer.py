@@ -8,17 +8,20 @@ this system only reads its inputs, calls them, and writes state.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 
 import numpy as np
-from pydrake.common.value import AbstractValue
 from pydrake.systems.framework import Context, EventStatus, LeafSystem, State
 
 from bsdrake import fsm
 
+# Layout of the "machine" discrete state: fsm.SequencerState as numbers.
+_PHASE, _STEP, _SINCE, _REST_SINCE, _TRANSITIONS = range(5)
+
 
 class Sequencer(LeafSystem):
-    """Plays the program held in its abstract state.
+    """Plays the program held in its discrete state.
 
     Input ports:
       module_modes, module_targets: the module machines' outputs, concatenated.
@@ -29,11 +32,15 @@ class Sequencer(LeafSystem):
     With `stop_when_done`, the update that reaches DONE ends the simulation
     (EventStatus.ReachedTermination), so an evaluation lasts as long as the
     robot needs and no longer.
+
+    All state is numeric (program, machine, fault flags): Drake copies it in
+    C++ at every update, where Python objects would be deep-copied.
     """
 
     def __init__(
         self,
         module_count: int,
+        max_states: int,
         plant_state_size: int,
         body_velocity_indices: Sequence[int],
         frame_period: float,
@@ -44,6 +51,7 @@ class Sequencer(LeafSystem):
     ):
         super().__init__()
         self._count = module_count
+        self._max_steps = max_states + 1  # R^1..R^q and the final HOME
         self._body_v = np.asarray(body_velocity_indices, dtype=int)  # [wx wy wz vx vy vz]
         self._timing = timing
         self._rest_linear, self._rest_angular = rest_linear_speed, rest_angular_speed
@@ -51,44 +59,92 @@ class Sequencer(LeafSystem):
         self.DeclareVectorInputPort(name="module_modes", size=module_count)
         self.DeclareVectorInputPort(name="module_targets", size=module_count)
         self.DeclareVectorInputPort(name="plant_state", size=plant_state_size)
-        self._machine = self.DeclareAbstractState(AbstractValue.Make(fsm.SequencerState()))
-        empty: tuple[fsm.RobotState, ...] = (fsm.home_robot_state(module_count),)
-        self._program = self.DeclareAbstractState(AbstractValue.Make(empty))
+        home = fsm.home_robot_state(module_count)
+        self._machine = self.DeclareDiscreteState(self._machine_vector(fsm.SequencerState()))
+        self._faults = self.DeclareDiscreteState(np.zeros(self._max_steps + 1))
+        self._program = self.DeclareDiscreteState(self._program_vector((home,)))
         self._command = self.DeclareDiscreteState(np.full(module_count, float(fsm.HOME_TARGET)))
         self._status = self.DeclareDiscreteState(np.zeros(3))
         self.DeclareStateOutputPort("command", self._command)
         self.DeclareStateOutputPort("status", self._status)
         self.DeclarePeriodicUnrestrictedUpdateEvent(
-            period_sec=frame_period, offset_sec=frame_period, update=self._update
+            period_sec=frame_period, offset_sec=0.0, update=self._update
         )
 
-    # -- used by the evaluator between runs ---------------------------------
+    # -- fsm.SequencerState <-> numbers -------------------------------------
 
-    def load_program(self, context: Context, chromosome: Sequence[fsm.RobotState]) -> None:
-        """Start playing `chromosome` (R^1..R^q) from the context's time."""
-        program = fsm.played_program(chromosome)
-        machine = fsm.sequencer_start(context.get_time())
-        context.SetAbstractState(int(self._program), program)
-        context.SetAbstractState(int(self._machine), machine)
-        self._write(context.get_mutable_state(), machine, program)
+    def _program_vector(self, program: Sequence[fsm.RobotState]) -> np.ndarray:
+        rows = np.full((self._max_steps, self._count), float(fsm.HOME_TARGET))
+        rows[: len(program)] = np.asarray(program, dtype=float)
+        return np.concatenate([[len(program)], rows.reshape(-1)])
 
-    def machine(self, context: Context) -> fsm.SequencerState:
-        return context.get_abstract_state(self._machine).get_value()
+    def _program_of(self, vector: np.ndarray) -> tuple[fsm.RobotState, ...]:
+        rows = vector[1:].reshape(self._max_steps, self._count)[: int(vector[0])]
+        return tuple(tuple(int(x) for x in row) for row in rows)
 
-    # -- the decision step --------------------------------------------------
+    @staticmethod
+    def _machine_vector(machine: fsm.SequencerState) -> np.ndarray:
+        rest = math.nan if machine.rest_since is None else machine.rest_since
+        return np.array([machine.phase, machine.step, machine.since, rest, machine.transitions],
+                        dtype=float)
+
+    def _fault_flags(self, faults: Sequence[str], program_length: int) -> np.ndarray:
+        flags = np.zeros(self._max_steps + 1)
+        for fault in faults:
+            if fault == "rest_timeout":
+                flags[-1] = 1.0
+            else:
+                label = fault.split(":", 1)[1]
+                flags[program_length - 1 if label == "HOME" else int(label[1:]) - 1] = 1.0
+        return flags
+
+    def _faults_of(self, flags: np.ndarray, program_length: int) -> tuple[str, ...]:
+        faults = tuple(f"timeout:{fsm.step_label(i, program_length)}"
+                       for i in range(program_length) if flags[i])
+        return faults + (("rest_timeout",) if flags[-1] else ())
+
+    def _read(self, context: Context) -> tuple[fsm.SequencerState, tuple[fsm.RobotState, ...]]:
+        program = self._program_of(context.get_discrete_state(self._program).value())
+        m = context.get_discrete_state(self._machine).value()
+        faults = self._faults_of(context.get_discrete_state(self._faults).value(), len(program))
+        machine = fsm.SequencerState(
+            phase=fsm.SequencerPhase(int(m[_PHASE])), step=int(m[_STEP]), since=float(m[_SINCE]),
+            rest_since=None if math.isnan(m[_REST_SINCE]) else float(m[_REST_SINCE]),
+            faults=faults, transitions=int(m[_TRANSITIONS]),
+        )
+        return machine, program
 
     def _write(self, state: State, machine: fsm.SequencerState, program) -> None:
+        state.get_mutable_discrete_state(self._machine).set_value(self._machine_vector(machine))
+        state.get_mutable_discrete_state(self._faults).set_value(
+            self._fault_flags(machine.faults, len(program)))
         command = fsm.sequencer_command(machine, program)
         state.get_mutable_discrete_state(self._command).set_value(np.asarray(command, dtype=float))
         state.get_mutable_discrete_state(self._status).set_value(
             np.array([float(machine.phase), float(machine.transitions), float(len(machine.faults))])
         )
 
+    # -- used by the evaluator between runs ---------------------------------
+
+    def load_program(self, context: Context, chromosome: Sequence[fsm.RobotState]) -> None:
+        """Start playing `chromosome` (R^1..R^q) from the context's time."""
+        if not 1 <= len(chromosome) < self._max_steps:
+            raise ValueError(f"program of {len(chromosome)} states; at most {self._max_steps - 1}")
+        program = fsm.played_program(chromosome)
+        state = context.get_mutable_state()
+        state.get_mutable_discrete_state(self._program).set_value(self._program_vector(program))
+        self._write(state, fsm.sequencer_start(context.get_time()), program)
+
+    def machine(self, context: Context) -> fsm.SequencerState:
+        return self._read(context)[0]
+
+    # -- the decision step --------------------------------------------------
+
     def _update(self, context: Context, state: State) -> EventStatus:
-        machine = context.get_abstract_state(self._machine).get_value()
-        if machine.phase in (fsm.SequencerPhase.IDLE, fsm.SequencerPhase.DONE):
+        phase = fsm.SequencerPhase(int(context.get_discrete_state(self._machine).value()[_PHASE]))
+        if phase in (fsm.SequencerPhase.IDLE, fsm.SequencerPhase.DONE):
             return EventStatus.DidNothing()
-        program = context.get_abstract_state(self._program).get_value()
+        machine, program = self._read(context)
         command = fsm.sequencer_command(machine, program)
         modes = self.get_input_port(0).Eval(context)
         targets = self.get_input_port(1).Eval(context)
@@ -103,7 +159,6 @@ class Sequencer(LeafSystem):
         updated = fsm.sequencer_transition(
             machine, program, all_settled, at_rest, context.get_time(), self._timing
         )
-        state.get_mutable_abstract_state(self._machine).set_value(updated)
         self._write(state, updated, program)
         if updated.phase is fsm.SequencerPhase.DONE and self._stop_when_done:
             return EventStatus.ReachedTermination(self, "program done")

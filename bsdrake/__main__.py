@@ -1,0 +1,7 @@
+"""Run the bsdrake command line: python -m bsdrake."""
+
+import sys
+
+from bsdrake.cli import main
+
+sys.exit(main())

@@ -1,0 +1,26 @@
+"""Shared fixtures: one real Evaluator (Drake plant with contact) per session."""
+
+import pytest
+
+from bsdrake.config import load_scenario
+from bsdrake.encoding import state_from_hex
+from bsdrake.evaluator import Evaluator
+
+# A one-state chromosome that moves the robot without legs colliding:
+# leg 0's base module to +pi/3, leg 0's outer modules to -pi/3, legs 1-4 slightly bent.
+DEMO_STATE = "f00000777777777777777777777777"
+
+
+@pytest.fixture(scope="session")
+def scenario():
+    return load_scenario()
+
+
+@pytest.fixture(scope="session")
+def traced_evaluator(scenario):
+    return Evaluator(scenario, log_trace=True)
+
+
+@pytest.fixture(scope="session")
+def demo_chromosome():
+    return [state_from_hex(DEMO_STATE, 30)]

@@ -1,0 +1,76 @@
+"""The command line as a user meets it: one-line errors, exit code 2, no traceback."""
+
+import json
+import subprocess
+import sys
+
+import pytest
+
+from tests.conftest import DEMO_STATE
+
+
+def bsdrake(*args, cwd=None):
+    return subprocess.run([sys.executable, "-m", "bsdrake", *args], capture_output=True,
+                          text=True, cwd=cwd)
+
+
+def assert_user_error(result, *fragments):
+    assert result.returncode == 2, result.stderr
+    assert "Traceback" not in result.stderr
+    lines = result.stderr.strip().splitlines()
+    assert len(lines) == 1, result.stderr
+    for fragment in fragments:
+        assert fragment in lines[0]
+
+
+@pytest.mark.parametrize("chromosome, fragment", [
+    ([DEMO_STATE[:-1] + "g"], "'g' at position 29 is not a hex digit"),
+    ([DEMO_STATE[:-2]], "has 28 digits, expected 30"),
+    ([DEMO_STATE] * 7, "has 7 robot states, expected 1..6"),
+])
+def test_bad_chromosomes(chromosome, fragment):
+    assert_user_error(bsdrake("simulate", "--direction", "0", "--chromosome", *chromosome),
+                      fragment)
+
+
+def test_bad_config_key_and_value(tmp_path):
+    bad_key = tmp_path / "key.yaml"
+    bad_key.write_text("robot:\n  mass: 2\n")
+    assert_user_error(bsdrake("simulate", "--direction", "0", "--chromosome", DEMO_STATE,
+                              "--config", str(bad_key)), str(bad_key), "robot.mass = 2",
+                      "unknown key")
+    bad_value = tmp_path / "value.yaml"
+    bad_value.write_text("controller:\n  step_timeout: -1\n")
+    assert_user_error(bsdrake("diagram", "--out", str(tmp_path), "--config", str(bad_value)),
+                      "controller.step_timeout = -1.0", "must be > 0")
+
+
+def test_bad_demo_chromosome_in_the_config(tmp_path):
+    cfg = tmp_path / "demo.yaml"
+    cfg.write_text("demo:\n  chromosome: ['12']\n")
+    assert_user_error(bsdrake("run", "--config", str(cfg), "--out", str(tmp_path / "o")),
+                      "demo.chromosome", "has 2 digits")
+
+
+def test_bad_direction_is_a_usage_error():
+    assert_user_error(bsdrake("simulate", "--direction", "north", "--chromosome", DEMO_STATE),
+                      "not a number")
+
+
+def test_simulate_json_has_the_documented_keys():
+    result = bsdrake("simulate", "--direction", "90", "--chromosome", DEMO_STATE, "--json")
+    assert result.returncode == 0, result.stderr
+    record = json.loads(result.stdout)
+    for key in ("fitness", "d_path_mm", "d_target_mm", "n_excess", "dx_mm", "dy_mm", "yaw_deg",
+                "transitions", "sim_time_s", "faults"):
+        assert key in record
+    assert record["fitness"] == pytest.approx(
+        record["d_path_mm"] + record["d_target_mm"] + record["n_excess"])
+
+
+def test_sdf_command_writes_the_default_model(tmp_path):
+    from bsdrake.model import DEFAULT_SDF_PATH
+
+    result = bsdrake("sdf", "--out", str(tmp_path / "robot.sdf"))
+    assert result.returncode == 0, result.stderr
+    assert (tmp_path / "robot.sdf").read_text() == DEFAULT_SDF_PATH.read_text()

@@ -1,0 +1,45 @@
+"""The strict config loader: every mistake names file, key and value."""
+
+import pytest
+
+from bsdrake.config import DEFAULT_CONFIG_PATH, Scenario, load_scenario, scenario_to_dict
+from bsdrake.errors import ConfigError
+
+
+def test_default_file_matches_the_dataclass_defaults():
+    assert scenario_to_dict(load_scenario(DEFAULT_CONFIG_PATH)) == scenario_to_dict(Scenario())
+
+
+@pytest.mark.parametrize("text, message", [
+    ("robot:\n  legz: 5\n", "bad.yaml: robot.legz = 5: unknown key"),
+    ("plant:\n  time_stepp: 0.001\n", "bad.yaml: plant.time_stepp = 0.001: unknown key"),
+    ("robot:\n  legs: five\n", "bad.yaml: robot.legs = 'five': expected an integer"),
+    ("robot:\n  friction: -0.1\n", "bad.yaml: robot.friction = -0.1: must be >= 0"),
+    ("plant:\n  time_step: 0\n", "bad.yaml: plant.time_step = 0.0: must be > 0"),
+    ("states:\n  levels: 17\n", "bad.yaml: states.levels = 17: must be in 2..16"),
+    ("fitness:\n  n_min: 3\n  n_max: 2\n", "bad.yaml: fitness.n_max = 2: must be >= fitness.n_min"),
+    ("controller:\n  module_grouping: legs\n", "module_grouping = 'legs': must be module, leg or robot"),
+    ("robot: [1, 2]\n", "bad.yaml: robot = [1, 2]: expected a mapping"),
+    ("robot:\n  legs: 5\n   x: 1\n", "bad.yaml: not valid YAML at line"),
+    ("- 1\n", "bad.yaml: expected a mapping at the top level"),
+])
+def test_bad_values_name_file_key_and_value(tmp_path, text, message):
+    path = tmp_path / "bad.yaml"
+    path.write_text(text)
+    with pytest.raises(ConfigError) as info:
+        load_scenario(path)
+    assert message in str(info.value)
+    assert "\n" not in str(info.value)
+
+
+def test_missing_file_is_a_config_error(tmp_path):
+    with pytest.raises(ConfigError, match="nope.yaml: cannot read file"):
+        load_scenario(tmp_path / "nope.yaml")
+
+
+def test_partial_file_keeps_other_defaults(tmp_path):
+    path = tmp_path / "p.yaml"
+    path.write_text("robot:\n  friction: 0.5\nplant:\n  time_step: 0.0025\n")
+    s = load_scenario(path)
+    assert s.robot.friction == 0.5 and s.plant.time_step == 0.0025
+    assert s.robot.legs == 5 and s.plant.discrete_contact_approximation == "lagged"

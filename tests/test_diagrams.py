@@ -1,0 +1,41 @@
+"""The committed diagrams are current and show what they claim."""
+
+from pathlib import Path
+
+from bsdrake.config import Scenario
+from bsdrake.visualize import diagram_dots, module_fsm_dot, render_svg
+
+DIAGRAMS = Path(__file__).resolve().parent.parent / "diagrams"
+
+
+def current_dots():
+    return diagram_dots(Scenario())
+
+
+def test_committed_dot_files_are_current():
+    for stem, dot in current_dots().items():
+        committed = (DIAGRAMS / f"{stem}.dot").read_text()
+        assert committed == dot, f"diagrams/{stem}.dot is stale: run `bsdrake diagram --out diagrams`"
+        assert (DIAGRAMS / f"{stem}.svg").exists()
+
+
+def test_systems_diagram_shows_the_parts_with_named_ports():
+    dot = current_dots()["systems"]
+    for name in ("name=plant", "name=scene_graph", "name=sequencer", "name=touch_sensors",
+                 "name=module_state_machines", "name=modules",
+                 "name=servo_references", "contact_results", "module_modes", "servo_setpoint",
+                 "brittle_star_desired_state", ">touch<", ">command<"):
+        assert name in dot, name
+
+
+def test_every_module_machine_is_drawn_in_the_per_module_diagram():
+    dot = current_dots()["systems_per_module"]
+    for leg in range(5):
+        assert f"name=leg{leg}\n" in dot
+        for m in range(6):
+            assert f"name=leg{leg}_module{m}\n" in dot
+
+
+def test_svg_renders_after_the_pip_install_alone(tmp_path):
+    svg = render_svg(module_fsm_dot(), tmp_path / "m.svg").read_text()
+    assert svg.lstrip().startswith("<?xml") and "SETTLED(1)" in svg and "MOVING(HOME)" in svg
