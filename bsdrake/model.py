@@ -108,8 +108,9 @@ def _body_link(robot: RobotConfig) -> str:
         <geometry><cylinder><radius>{inscribed:.9g}</radius><length>{t:.9g}</length></cylinder></geometry>
         <material><diffuse>0.85 0.55 0.2 1</diffuse></material>
       </visual>""")
+    dark = "<material><diffuse>0.2 0.2 0.2 1</diffuse></material>"
     parts.append(_box("heading_marker", "visual", _fmt(inscribed * 0.6, 0, t / 2, 0, 0, 0),
-                      (inscribed * 0.5, 0.01, 0.004), "<material><diffuse>0.2 0.2 0.2 1</diffuse></material>"))
+                      (inscribed * 0.5, 0.01, 0.004), dark))
     sr = robot.contact_sphere_radius
     z = -t / 2 + sr
     for i, (x, y) in enumerate(pentagon_vertices(robot)):
