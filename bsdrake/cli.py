@@ -1,4 +1,4 @@
-"""The `bsdrake` command line: run, simulate, diagram, sdf.
+"""The `bsdrake` command line: run, evolve, table2, simulate, demo, diagram, sdf.
 
 User mistakes (bad YAML, a malformed chromosome) print one line and exit 2;
 Ctrl-C exits 130 without a traceback.
@@ -81,8 +81,102 @@ def cmd_diagram(args) -> int:
     return 0
 
 
+PROFILES_DIR = Path(__file__).resolve().parent.parent / "studies" / "profiles"
+
+
+def resolve_profile(profile: str | None, config: Path | None) -> Path | None:
+    """--profile NAME (studies/profiles/NAME.yaml) or --config FILE."""
+    if profile and config:
+        raise UserError("give --profile or --config, not both")
+    if profile is None:
+        return config
+    path = PROFILES_DIR / f"{profile}.yaml"
+    if not path.exists():
+        known = ", ".join(sorted(p.stem for p in PROFILES_DIR.glob("*.yaml")))
+        raise UserError(f"unknown profile {profile!r} (available: {known})")
+    return path
+
+
+def _evolve_one(scenario, direction: float, seed: int, out: Path, backend, resume: bool) -> dict:
+    from bsdrake.runs import EvolutionRun
+
+    if resume:
+        run = EvolutionRun.open(out)
+    else:
+        run = EvolutionRun.create(out, scenario, direction, seed)
+    best = run.evolve(backend, resume=resume)
+    r = best["record"]
+    print(f"best for {run.direction:.0f} deg: F = {r['fitness']:.3f} (D_path {r['d_path_mm']:.3f} mm, "
+          f"D_target {r['d_target_mm']:.3f} mm, q = {r['n_states']}) -> {out}/best.json")
+    return best
+
+
+def cmd_evolve(args) -> int:
+    from bsdrake.config import load_scenario
+    from bsdrake.executors import make_backend
+    from bsdrake.runs import EvolutionRun
+
+    if args.resume:
+        run = EvolutionRun.open(args.resume)
+        scenario, direction, out = run.scenario, run.direction, Path(args.resume)
+        run.load_state()  # a corrupt checkpoint stops us before any worker starts
+    else:
+        if args.direction is None or args.out is None:
+            raise UserError("evolve needs --direction and --out (or --resume RUN_DIR)")
+        scenario = load_scenario(resolve_profile(args.profile, args.config))
+        direction, out = args.direction, Path(args.out)
+    backend = make_backend(scenario, args.workers, args.dask_scheduler)
+    try:
+        _evolve_one(scenario, direction, args.seed, out, backend, resume=bool(args.resume))
+    finally:
+        backend.close()
+    return 0
+
+
+def cmd_table2(args) -> int:
+    from bsdrake.config import load_scenario
+    from bsdrake.executors import make_backend
+    from bsdrake.runs import EvolutionRun
+    from bsdrake.table2 import DIRECTIONS_DEG, assemble, direction_dir
+
+    out = Path(args.out)
+    source = resolve_profile(args.profile, args.config)
+    scenario = load_scenario(source)
+    directions = [float(d) for d in args.directions] if args.directions else list(DIRECTIONS_DEG)
+    if not args.assemble_only:
+        backend = make_backend(scenario, args.workers, args.dask_scheduler)
+        try:
+            for d in directions:
+                run_dir = direction_dir(out, d)
+                if (run_dir / "checkpoint.json").exists():
+                    run = EvolutionRun.open(run_dir)
+                    if run.is_complete():
+                        print(f"direction {d:.0f} deg: finished run in {run_dir}, reused")
+                        continue
+                    _evolve_one(scenario, d, args.seed, run_dir, backend, resume=True)
+                else:
+                    _evolve_one(scenario, d, args.seed, run_dir, backend, resume=False)
+        finally:
+            backend.close()
+    name = args.profile or (source.stem if source else "default")
+    written = assemble(out, f"Table 2 ({name} profile, seed {args.seed})", directions)
+    print((out / "table2.md").read_text())
+    print(f"wrote {', '.join(str(p) for p in written if p.suffix != '.svg')}")
+    return 0
+
+
 def cmd_run(args) -> int:
-    """The main job: evaluate the config's demo chromosome in every direction."""
+    """The main job: the quick Table 2 (all 8 directions) on all cores."""
+    import os
+
+    args.profile, args.config = args.profile or "quick", None
+    args.workers = args.workers or min(2, os.cpu_count() or 1)
+    args.dask_scheduler, args.directions, args.assemble_only = None, None, False
+    return cmd_table2(args)
+
+
+def cmd_demo(args) -> int:
+    """Evaluate the config's demo chromosome in every direction."""
     import yaml
 
     from bsdrake.atomic import write_json_atomic, write_text_atomic
@@ -134,10 +228,44 @@ def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="bsdrake", description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
 
-    run = sub.add_parser("run", help="the main job on a config (default: models/default.yaml)")
-    run.add_argument("--config", type=Path, default=None, help="scenario YAML")
-    run.add_argument("--out", type=Path, default=Path("runs/demo"), help="run folder")
+    run = sub.add_parser("run", help="the main job: the quick Table 2 on the default robot")
+    run.add_argument("--profile", default="quick", help="GA profile (default: quick)")
+    run.add_argument("--seed", type=int, default=1)
+    run.add_argument("--workers", type=int, default=None, help="default: 2 (or the cores)")
+    run.add_argument("--out", type=Path, default=Path("runs/table2-quick"), help="run folder")
     run.set_defaults(func=cmd_run)
+
+    def add_engine(p):
+        p.add_argument("--workers", type=int, default=1, help="local worker processes")
+        p.add_argument("--dask-scheduler", default=None, metavar="ADDR",
+                       help="evaluate on a Dask cluster, e.g. tcp://127.0.0.1:8786")
+
+    evo = sub.add_parser("evolve", help="evolve one direction (resumable)")
+    evo.add_argument("--direction", type=_finite_float, default=None, help="degrees")
+    evo.add_argument("--profile", default=None, help="studies/profiles/NAME.yaml")
+    evo.add_argument("--config", type=Path, default=None, help="scenario YAML")
+    evo.add_argument("--seed", type=int, default=1)
+    evo.add_argument("--out", type=Path, default=None, help="run folder")
+    evo.add_argument("--resume", type=Path, default=None, metavar="RUN_DIR")
+    add_engine(evo)
+    evo.set_defaults(func=cmd_evolve)
+
+    t2 = sub.add_parser("table2", help="evolve all 8 directions and write Table 2")
+    t2.add_argument("--profile", default=None, help="studies/profiles/NAME.yaml")
+    t2.add_argument("--config", type=Path, default=None, help="scenario YAML")
+    t2.add_argument("--seed", type=int, default=1)
+    t2.add_argument("--out", type=Path, required=True, help="study folder")
+    t2.add_argument("--directions", nargs="+", type=_finite_float, default=None,
+                    help="a subset of the 8 directions (default: all)")
+    t2.add_argument("--assemble-only", action="store_true",
+                    help="only assemble the table from finished runs")
+    add_engine(t2)
+    t2.set_defaults(func=cmd_table2)
+
+    demo = sub.add_parser("demo", help="evaluate the config's demo chromosome in 8 directions")
+    demo.add_argument("--config", type=Path, default=None, help="scenario YAML")
+    demo.add_argument("--out", type=Path, default=Path("runs/demo"), help="run folder")
+    demo.set_defaults(func=cmd_demo)
 
     sim = sub.add_parser("simulate", help="evaluate one chromosome for one direction")
     sim.add_argument("--direction", type=_finite_float, required=True, help="degrees")
@@ -169,6 +297,13 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("bsdrake: interrupted", file=sys.stderr)
         return 130
+    except Exception as e:
+        from bsdrake.runs import Interrupted
+
+        if isinstance(e, Interrupted):
+            print(f"bsdrake: {e}", file=sys.stderr)
+            return 130
+        raise
 
 
 if __name__ == "__main__":

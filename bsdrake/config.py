@@ -144,6 +144,33 @@ class DemoConfig:
     )
 
 
+@dataclasses.dataclass
+class GAConfig:
+    """The genetic algorithm of paper section 3.3 (D5); Table 1 is the paper profile."""
+
+    # Individuals per generation (POP_SIZE).
+    population: int = 55
+    # Generations to run (MAX_GEN).
+    generations: int = 400
+    # One-point crossover probability per selected pair (P_C).
+    crossover_probability: float = 0.8
+    # Bit-flip mutation probability (P_M); what it applies to is mutation_unit.
+    mutation_probability: float = 0.005
+    # "bit": every bit flips with P_M.  "chromosome": with P_M a chromosome
+    # gets one flipped bit.
+    mutation_unit: str = "bit"
+    # Probability per chromosome of the resizing mutation: delete a state at a
+    # random position or insert a random state at a random position, within
+    # [N_min, N_max].
+    resize_probability: float = 0.005
+    # C in F' = C - F, the roulette-wheel weight (paper section 3.3) [mm].
+    fitness_offset: float = 100.0
+    # Weight given to an individual whose F' is at or below 0.
+    min_weight: float = 1e-6
+    # Best individuals copied unchanged into the next generation (0 in the paper).
+    elitism: int = 0
+
+
 def _default_plant_config() -> MultibodyPlantConfig:
     return MultibodyPlantConfig(
         time_step=0.005,
@@ -167,7 +194,9 @@ class Scenario:
     controller: ControllerConfig = dataclasses.field(default_factory=ControllerConfig)
     # Fitness definition.
     fitness: FitnessConfig = dataclasses.field(default_factory=FitnessConfig)
-    # The demo chromosome of the main job.
+    # The genetic algorithm.
+    ga: GAConfig = dataclasses.field(default_factory=GAConfig)
+    # The demo chromosome of `bsdrake run --demo`.
     demo: DemoConfig = dataclasses.field(default_factory=DemoConfig)
 
     @property
@@ -344,6 +373,18 @@ def validate_scenario(s: Scenario, source: str) -> None:
     check(c.rest_duration >= 0, source, "controller.rest_duration", c.rest_duration, "must be >= 0")
     check(c.servo_frame_period >= s.plant.time_step, source, "controller.servo_frame_period",
           c.servo_frame_period, "must be at least plant.time_step")
+    g = s.ga
+    check(g.population >= 2, source, "ga.population", g.population, "must be >= 2")
+    check(g.generations >= 1, source, "ga.generations", g.generations, "must be >= 1")
+    for key in ("crossover_probability", "mutation_probability", "resize_probability"):
+        value = getattr(g, key)
+        check(0.0 <= value <= 1.0, source, f"ga.{key}", value, "must be in [0, 1]")
+    check(g.mutation_unit in ("bit", "chromosome"), source, "ga.mutation_unit", g.mutation_unit,
+          "must be bit or chromosome")
+    check(g.fitness_offset > 0, source, "ga.fitness_offset", g.fitness_offset, "must be > 0")
+    check(g.min_weight > 0, source, "ga.min_weight", g.min_weight, "must be > 0")
+    check(0 <= g.elitism < g.population, source, "ga.elitism", g.elitism,
+          f"must be in 0..ga.population - 1 ({g.population - 1})")
     f = s.fitness
     check(f.n_min >= 1, source, "fitness.n_min", f.n_min, "must be >= 1")
     check(f.n_max >= f.n_min, source, "fitness.n_max", f.n_max,
@@ -361,6 +402,13 @@ def load_scenario(path: Path | str | None = None, overrides: dict | None = None)
     scenario = load_struct(Scenario, read_yaml_mapping(path), source)
     if overrides:
         scenario = load_struct(Scenario, overrides, "<overrides>", base=scenario)
+    validate_scenario(scenario, source)
+    return scenario
+
+
+def scenario_from_dict(data: dict, source: str = "<scenario>") -> Scenario:
+    """Inverse of scenario_to_dict (used to ship a scenario to worker processes)."""
+    scenario = load_struct(Scenario, data, source)
     validate_scenario(scenario, source)
     return scenario
 

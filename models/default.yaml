@@ -46,3 +46,13 @@ fitness:
 demo:
   chromosome: ["f00000777777777777777777777777"]
   directions_deg: [0, 45, 90, 135, 180, 225, 270, 315]
+ga:                           # Table 1 of the paper (the `paper` profile)
+  population: 55
+  generations: 400
+  crossover_probability: 0.8
+  mutation_probability: 0.005
+  mutation_unit: bit          # P_M per bit
+  resize_probability: 0.005   # per chromosome: delete or insert one state
+  fitness_offset: 100.0       # C in F' = C - F
+  min_weight: 1.0e-06
+  elitism: 0

@@ -1,0 +1,172 @@
+"""Where evaluations run (D8, D10): in process, on a local process pool, or
+on a Dask distributed cluster, behind one `evaluate_many`, plus the cache
+that makes sure an identical chromosome is never simulated twice in a run.
+
+Every back end runs the same `Evaluator`, built once per worker process and
+reset per evaluation, so results are identical whichever one is used.
+"""
+
+from __future__ import annotations
+
+import concurrent.futures
+import multiprocessing
+import signal
+from collections.abc import Sequence
+
+from bsdrake.config import Scenario, scenario_from_dict, scenario_to_dict
+from bsdrake.encoding import chromosome_to_hex
+from bsdrake.evaluator import EvaluationRecord, Evaluator
+
+# -- the per-process evaluator (pool and Dask workers) -------------------------
+
+_WORKER_EVALUATORS: dict[str, Evaluator] = {}
+
+
+def _worker_evaluator(scenario_data: dict) -> Evaluator:
+    """The calling process's Evaluator for a scenario, built on first use."""
+    import json
+
+    key = json.dumps(scenario_data, sort_keys=True)
+    if key not in _WORKER_EVALUATORS:
+        _WORKER_EVALUATORS[key] = Evaluator(scenario_from_dict(scenario_data))
+    return _WORKER_EVALUATORS[key]
+
+
+def _evaluate_task(scenario_data: dict, chromosome, direction_deg: float) -> dict:
+    return _worker_evaluator(scenario_data).evaluate(chromosome, direction_deg).to_json()
+
+
+def _pool_initializer(scenario_data: dict) -> None:
+    # Ctrl-C is the parent's to handle: it writes the checkpoint and stops us.
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    _worker_evaluator(scenario_data)
+
+
+class SerialBackend:
+    """Evaluations in this process, on one Evaluator."""
+
+    workers = 1
+
+    def __init__(self, scenario: Scenario):
+        self._evaluator = Evaluator(scenario)
+
+    def evaluate_many(self, chromosomes: Sequence, direction_deg: float) -> list[EvaluationRecord]:
+        return [self._evaluator.evaluate(c, direction_deg) for c in chromosomes]
+
+    def close(self) -> None:
+        pass
+
+
+class ProcessPoolBackend:
+    """A local pool of worker processes, each building its diagram once.
+
+    A worker that dies (killed, out of memory) breaks the pool; the pool is
+    then replaced and the evaluations that had not returned are run again,
+    so the result does not change.
+    """
+
+    def __init__(self, scenario: Scenario, workers: int):
+        self.workers = workers
+        self._scenario_data = scenario_to_dict(scenario)
+        self.restarts = 0
+        self._pool = self._new_pool()
+
+    def _new_pool(self) -> concurrent.futures.ProcessPoolExecutor:
+        return concurrent.futures.ProcessPoolExecutor(
+            max_workers=self.workers,
+            mp_context=multiprocessing.get_context("spawn"),
+            initializer=_pool_initializer,
+            initargs=(self._scenario_data,),
+        )
+
+    def worker_pids(self) -> list[int]:
+        return [p.pid for p in getattr(self._pool, "_processes", {}).values()]
+
+    def evaluate_many(self, chromosomes: Sequence, direction_deg: float) -> list[EvaluationRecord]:
+        results: dict[int, EvaluationRecord] = {}
+        pending = list(range(len(chromosomes)))
+        while pending:
+            futures = {
+                self._pool.submit(_evaluate_task, self._scenario_data, chromosomes[i], direction_deg): i
+                for i in pending
+            }
+            try:
+                for future in concurrent.futures.as_completed(futures):
+                    results[futures[future]] = EvaluationRecord.from_json(future.result())
+            except concurrent.futures.process.BrokenProcessPool:
+                self.restarts += 1
+                self._pool.shutdown(wait=False, cancel_futures=True)
+                self._pool = self._new_pool()
+            pending = [i for i in range(len(chromosomes)) if i not in results]
+        return [results[i] for i in range(len(chromosomes))]
+
+    def close(self) -> None:
+        self._pool.shutdown(wait=True, cancel_futures=True)
+
+
+class DaskBackend:
+    """The same evaluator on a Dask distributed cluster (D10).
+
+    Each Dask worker process keeps one Evaluator per scenario in a module
+    global, so diagrams are built once per worker, as with the local pool.
+    """
+
+    def __init__(self, scenario: Scenario, address: str):
+        try:
+            from distributed import Client
+        except ImportError:
+            from bsdrake.errors import UserError
+
+            raise UserError("--dask-scheduler needs the 'distributed' package: "
+                            "pip install -e '.[dask]'") from None
+        self._scenario_data = scenario_to_dict(scenario)
+        self._client = Client(address, timeout=30)
+        self.workers = max(1, sum(self._client.nthreads().values()))
+
+    def evaluate_many(self, chromosomes: Sequence, direction_deg: float) -> list[EvaluationRecord]:
+        futures = self._client.map(
+            _evaluate_task, [self._scenario_data] * len(chromosomes), list(chromosomes),
+            [direction_deg] * len(chromosomes), pure=False,
+        )
+        return [EvaluationRecord.from_json(r) for r in self._client.gather(futures)]
+
+    def close(self) -> None:
+        self._client.close()
+
+
+def make_backend(scenario: Scenario, workers: int = 1, dask_scheduler: str | None = None):
+    if dask_scheduler:
+        return DaskBackend(scenario, dask_scheduler)
+    if workers <= 1:
+        return SerialBackend(scenario)
+    return ProcessPoolBackend(scenario, workers)
+
+
+def hex_key(hex_states: Sequence[str]) -> str:
+    """The cache key of a chromosome written as hex robot states."""
+    return " ".join(hex_states)
+
+
+def chromosome_key(chromosome) -> str:
+    return hex_key(chromosome_to_hex(chromosome))
+
+
+class EvaluationCache:
+    """Records by chromosome for one run (one direction): a chromosome seen
+    before, in this generation or an earlier one, is never simulated again."""
+
+    def __init__(self, records: dict[str, EvaluationRecord] | None = None):
+        self.records: dict[str, EvaluationRecord] = dict(records or {})
+
+    def evaluate(self, backend, population: Sequence, direction_deg: float
+                 ) -> tuple[list[EvaluationRecord], list[EvaluationRecord], int]:
+        """Returns (records in population order, newly simulated records, cache hits)."""
+        keys = [chromosome_key(c) for c in population]
+        missing: dict[str, object] = {}
+        for key, chromosome in zip(keys, population, strict=True):
+            if key not in self.records and key not in missing:
+                missing[key] = chromosome
+        fresh = backend.evaluate_many(list(missing.values()), direction_deg) if missing else []
+        for key, record in zip(missing, fresh, strict=True):
+            self.records[key] = record
+        return [self.records[k] for k in keys], fresh, len(population) - len(fresh)

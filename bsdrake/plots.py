@@ -1,0 +1,70 @@
+"""Convergence plots (D7): best and mean F and mean chromosome length per generation."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+from bsdrake.atomic import write_bytes_atomic  # noqa: E402
+
+
+def _save(figure, stem: Path) -> list[Path]:
+    import io
+
+    paths = []
+    for suffix in ("png", "svg"):
+        buffer = io.BytesIO()
+        figure.savefig(buffer, format=suffix, dpi=120, metadata={"Date": None} if suffix == "svg"
+                       else None)
+        path = Path(f"{stem}.{suffix}")
+        write_bytes_atomic(path, buffer.getvalue())
+        paths.append(path)
+    plt.close(figure)
+    return paths
+
+
+def _draw(ax, history: list[dict], direction_deg: float) -> None:
+    generations = [row["generation"] + 1 for row in history]
+    ax.plot(generations, [row["best_so_far"] for row in history], color="tab:green",
+            linewidth=3, alpha=0.5, label="best so far")
+    ax.plot(generations, [row["best_fitness"] for row in history], color="tab:blue",
+            linestyle=":", marker=".", label="best of generation")
+    ax.plot(generations, [row["mean_fitness"] for row in history], color="tab:orange",
+            label="mean", alpha=0.7)
+    ax.set_yscale("log")
+    ax.set_xlabel("generation")
+    ax.set_ylabel("F = D_path + D_target + N [mm]")
+    ax.set_title(f"{direction_deg:.0f}°")
+    ax.grid(True, which="both", alpha=0.3)
+    twin = ax.twinx()
+    twin.plot(generations, [row["mean_q"] for row in history], color="tab:gray", linestyle="--",
+              label="mean q")
+    twin.set_ylabel("mean chromosome length q")
+    twin.set_ylim(0, 7)
+    return twin
+
+
+def convergence_plot(history: list[dict], direction_deg: float, stem: Path) -> list[Path]:
+    figure, ax = plt.subplots(figsize=(7, 4.5))
+    twin = _draw(ax, history, direction_deg)
+    lines = ax.get_lines() + twin.get_lines()
+    ax.legend(lines, [line.get_label() for line in lines], loc="upper right", fontsize=8)
+    ax.set_title(f"GA convergence, direction {direction_deg:.0f}°")
+    figure.tight_layout()
+    return _save(figure, stem)
+
+
+def convergence_overview(histories: dict[float, list[dict]], stem: Path) -> list[Path]:
+    figure, axes = plt.subplots(2, 4, figsize=(18, 8), sharey=True)
+    twin = None
+    for ax, (direction, history) in zip(axes.flat, histories.items(), strict=False):
+        twin = _draw(ax, history, direction)
+    lines = axes.flat[0].get_lines() + (twin.get_lines() if twin else [])
+    figure.suptitle("GA convergence per direction")
+    figure.tight_layout(rect=(0, 0.05, 1, 0.97))
+    figure.legend(lines, [line.get_label() for line in lines], loc="lower center", ncol=4)
+    return _save(figure, stem)

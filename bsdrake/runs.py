@@ -1,0 +1,282 @@
+"""One evolution run in its own folder (D7, D9): resolved config, a checkpoint
+per generation written atomically, history, best chromosome, and the
+evaluation log that persists the cache.  `--resume` continues from the last
+checkpoint and ends bit-identical to a run that was never interrupted.
+
+    RUN_DIR/config.yaml        the resolved scenario (what --resume reloads)
+    RUN_DIR/run.json           direction and seed
+    RUN_DIR/checkpoint.json    generation, RNG state, next population, history, best
+    RUN_DIR/evaluations.jsonl  every simulated record, in order (the cache)
+    RUN_DIR/history.csv        per generation: best/mean/worst F, mean q, evaluations, cache hits
+    RUN_DIR/best.json          the best chromosome and its full fitness record
+"""
+
+from __future__ import annotations
+
+import csv
+import dataclasses
+import io
+import json
+import math
+import os
+import signal
+import time
+from collections.abc import Callable
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+from bsdrake import ga
+from bsdrake.atomic import write_json_atomic, write_text_atomic
+from bsdrake.config import Scenario, load_scenario, scenario_to_dict
+from bsdrake.encoding import chromosome_from_hex, chromosome_to_hex
+from bsdrake.errors import UserError
+from bsdrake.evaluator import EvaluationRecord
+from bsdrake.executors import EvaluationCache, hex_key
+
+CHECKPOINT = "checkpoint.json"
+CHECKPOINT_FORMAT = "bsdrake-checkpoint/1"
+HISTORY_COLUMNS = ["generation", "best_fitness", "mean_fitness", "worst_fitness", "mean_q",
+                   "evaluations", "cache_hits", "best_so_far"]
+
+
+class Interrupted(Exception):
+    """Ctrl-C or SIGTERM during a run; the last checkpoint is on disk."""
+
+    def __init__(self, run_dir: Path, generation: int):
+        self.run_dir, self.generation = run_dir, generation
+        super().__init__(
+            f"interrupted; generation {generation} is checkpointed in {run_dir}/{CHECKPOINT}. "
+            f"Resume with: bsdrake evolve --resume {run_dir}")
+
+
+def run_rng(seed: int, direction_deg: float) -> np.random.Generator:
+    """The one Generator of a run: from the seed and the direction, so each
+    direction evolves independently and a table2 run equals 8 evolve runs."""
+    return np.random.default_rng([int(seed), int(round(direction_deg * 1000)) % (2**32)])
+
+
+@dataclasses.dataclass
+class RunState:
+    completed: int  # generations evaluated so far
+    rng: np.random.Generator
+    population: list  # the population to evaluate next
+    history: list[dict]
+    best: dict | None  # {"generation": g, "record": {...}}
+    logged: int  # lines of evaluations.jsonl that belong to this state
+
+
+def _history_csv(history: list[dict]) -> str:
+    buffer = io.StringIO()
+    writer = csv.DictWriter(buffer, fieldnames=HISTORY_COLUMNS, lineterminator="\n")
+    writer.writeheader()
+    for row in history:
+        writer.writerow({k: (repr(v) if isinstance(v, float) else v) for k, v in row.items()})
+    return buffer.getvalue()
+
+
+class EvolutionRun:
+    """An evolution run bound to its folder."""
+
+    def __init__(self, run_dir: Path, scenario: Scenario, direction_deg: float, seed: int):
+        self.dir = Path(run_dir)
+        self.scenario, self.direction, self.seed = scenario, float(direction_deg), int(seed)
+
+    # -- creating and reopening -------------------------------------------
+
+    @classmethod
+    def create(cls, run_dir: Path, scenario: Scenario, direction_deg: float, seed: int) -> EvolutionRun:
+        run_dir = Path(run_dir)
+        if (run_dir / CHECKPOINT).exists():
+            raise UserError(f"{run_dir} already holds a run ({CHECKPOINT}); "
+                            f"continue it with --resume {run_dir} or choose another --out")
+        run = cls(run_dir, scenario, direction_deg, seed)
+        write_text_atomic(run_dir / "config.yaml",
+                          yaml.safe_dump(scenario_to_dict(scenario), sort_keys=False))
+        write_json_atomic(run_dir / "run.json", {"direction_deg": run.direction, "seed": run.seed})
+        return run
+
+    @classmethod
+    def open(cls, run_dir: Path) -> EvolutionRun:
+        run_dir = Path(run_dir)
+        for name in ("run.json", "config.yaml", CHECKPOINT):
+            if not (run_dir / name).exists():
+                raise UserError(f"{run_dir / name}: missing; is {run_dir} a bsdrake run folder?")
+        info = _read_json(run_dir / "run.json")
+        try:
+            direction, seed = float(info["direction_deg"]), int(info["seed"])
+        except (KeyError, TypeError, ValueError):
+            raise UserError(f"{run_dir / 'run.json'}: corrupt (needs direction_deg and seed)") from None
+        return cls(run_dir, load_scenario(run_dir / "config.yaml"), direction, seed)
+
+    # -- state on disk ------------------------------------------------------
+
+    def _fresh_state(self) -> RunState:
+        s, f = self.scenario, self.scenario.fitness
+        rng = run_rng(self.seed, self.direction)
+        population = ga.initial_population(rng, s.ga.population, s.module_count, f.n_min, f.n_max,
+                                           s.states.levels)
+        return RunState(0, rng, population, [], None, 0)
+
+    def load_state(self) -> tuple[RunState, EvaluationCache]:
+        """Read and check the checkpoint and the evaluation log (never writes)."""
+        path = self.dir / CHECKPOINT
+        data = _read_json(path)
+        s, f = self.scenario, self.scenario.fitness
+        try:
+            if data.get("format") != CHECKPOINT_FORMAT:
+                raise ValueError(f"format is {data.get('format')!r}, expected {CHECKPOINT_FORMAT!r}")
+            rng = np.random.default_rng()
+            rng.bit_generator.state = data["rng_state"]
+            population = [chromosome_from_hex(c, s.module_count, f.n_min, f.n_max, s.states.levels)
+                          for c in data["population"]]
+            state = RunState(int(data["completed_generations"]), rng, population,
+                             list(data["history"]), data["best"], int(data["evaluations_logged"]))
+            if len(state.history) != state.completed or len(population) != s.ga.population:
+                raise ValueError("history or population size does not match the generation count")
+        except (KeyError, TypeError, ValueError, UserError) as e:
+            raise UserError(f"{path}: corrupt checkpoint ({e}); left untouched") from None
+        cache = EvaluationCache(self._read_log(state.logged))
+        return state, cache
+
+    def _read_log(self, count: int) -> dict[str, EvaluationRecord]:
+        path = self.dir / "evaluations.jsonl"
+        records: dict[str, EvaluationRecord] = {}
+        number = 0
+        if count == 0:
+            return records
+        try:
+            with open(path) as f:
+                for number in range(count):  # noqa: B007 (reported on error)
+                    line = f.readline()
+                    item = json.loads(line)
+                    records[item["key"]] = EvaluationRecord.from_json(item["record"])
+        except (OSError, ValueError, KeyError, TypeError):
+            raise UserError(f"{path}: corrupt or short evaluation log (line {number + 1}); "
+                            "left untouched") from None
+        return records
+
+    def _append_log(self, records: list[EvaluationRecord], state: RunState) -> None:
+        path = self.dir / "evaluations.jsonl"
+        # Drop lines written after the last checkpoint (an interrupted generation).
+        if path.exists():
+            with open(path, "rb+") as f:
+                for _ in range(state.logged):
+                    f.readline()
+                f.truncate()
+        with open(path, "a") as f:
+            for r in records:
+                f.write(json.dumps({"key": hex_key(r.chromosome), "record": r.to_json()},
+                                   sort_keys=True) + "\n")
+            f.flush()
+            os.fsync(f.fileno())
+        state.logged += len(records)
+
+    def _save(self, state: RunState) -> None:
+        write_json_atomic(self.dir / CHECKPOINT, {
+            "format": CHECKPOINT_FORMAT,
+            "direction_deg": self.direction,
+            "seed": self.seed,
+            "completed_generations": state.completed,
+            "rng_state": state.rng.bit_generator.state,
+            "population": [chromosome_to_hex(c) for c in state.population],
+            "history": state.history,
+            "best": state.best,
+            "evaluations_logged": state.logged,
+        })
+        write_text_atomic(self.dir / "history.csv", _history_csv(state.history))
+        if state.best is not None:
+            write_json_atomic(self.dir / "best.json", {
+                "direction_deg": self.direction, "seed": self.seed,
+                "generations": state.completed, **state.best,
+            })
+
+    # -- the loop -----------------------------------------------------------
+
+    def is_complete(self) -> bool:
+        if not (self.dir / CHECKPOINT).exists():
+            return False
+        return self.load_state()[0].completed >= self.scenario.ga.generations
+
+    def evolve(self, backend, progress: Callable[[str], None] = print, resume: bool = False) -> dict:
+        """Run (or continue) the GA to the configured number of generations."""
+        s, f = self.scenario, self.scenario.fitness
+        if resume:
+            state, cache = self.load_state()
+        else:
+            state, cache = self._fresh_state(), EvaluationCache()
+        generations = s.ga.generations
+        started = time.monotonic()
+        done_here = 0
+        previous_handler = signal.getsignal(signal.SIGTERM)
+
+        def on_sigterm(signum, frame):
+            raise KeyboardInterrupt
+
+        signal.signal(signal.SIGTERM, on_sigterm)
+        try:
+            while state.completed < generations:
+                t0 = time.monotonic()
+                records, fresh, hits = cache.evaluate(backend, state.population, self.direction)
+                fitness = [r.fitness for r in records]
+                g = state.completed
+                best_index = int(np.argmin(fitness))
+                if state.best is None or fitness[best_index] < state.best["record"]["fitness"]:
+                    state.best = {"generation": g, "record": records[best_index].to_json()}
+                state.history.append({
+                    "generation": g,
+                    "best_fitness": float(min(fitness)),
+                    "mean_fitness": float(np.mean(fitness)),
+                    "worst_fitness": float(max(fitness)),
+                    "mean_q": float(np.mean([len(c) for c in state.population])),
+                    "evaluations": len(fresh),
+                    "cache_hits": hits,
+                    "best_so_far": float(state.best["record"]["fitness"]),
+                })
+                if g + 1 < generations:
+                    state.population = ga.next_generation(
+                        state.rng, state.population, fitness, s.ga, s.module_count,
+                        f.n_min, f.n_max, s.states.levels)
+                self._append_log(fresh, state)
+                state.completed = g + 1
+                self._save(state)
+                done_here += 1
+                elapsed = time.monotonic() - t0
+                per_gen = (time.monotonic() - started) / done_here
+                eta = per_gen * (generations - state.completed)
+                row = state.history[-1]
+                progress(
+                    f"[{self.direction:5.1f} deg] gen {g + 1}/{generations}  "
+                    f"best {row['best_fitness']:.3f}  mean {row['mean_fitness']:.3f}  "
+                    f"best-so-far {row['best_so_far']:.3f}  q {row['mean_q']:.2f}  "
+                    f"{len(fresh) / max(elapsed, 1e-9):.1f} eval/s  "
+                    f"cache {hits}/{len(records)} ({100.0 * hits / len(records):.0f}%)  "
+                    f"ETA {_duration(eta)}")
+        except KeyboardInterrupt:
+            raise Interrupted(self.dir, state.completed) from None
+        finally:
+            signal.signal(signal.SIGTERM, previous_handler)
+        return state.best
+
+
+def _read_json(path: Path) -> dict:
+    try:
+        data = json.loads(Path(path).read_text())
+    except OSError as e:
+        raise UserError(f"{path}: cannot read ({e.strerror})") from None
+    except ValueError as e:
+        raise UserError(f"{path}: corrupt, not valid JSON ({e.msg} at line {e.lineno}); "
+                        "left untouched") from None
+    if not isinstance(data, dict):
+        raise UserError(f"{path}: corrupt, expected a JSON object; left untouched")
+    return data
+
+
+def _duration(seconds: float) -> str:
+    if not math.isfinite(seconds):
+        return "?"
+    seconds = int(round(seconds))
+    h, rem = divmod(seconds, 3600)
+    m, s = divmod(rem, 60)
+    return f"{h}h{m:02d}m" if h else f"{m}m{s:02d}s"
