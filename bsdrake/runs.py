@@ -262,10 +262,14 @@ class EvolutionRun:
 
 def _read_json(path: Path) -> dict:
     try:
-        data = json.loads(Path(path).read_text())
+        raw = Path(path).read_bytes()
     except OSError as e:
         raise UserError(f"{path}: cannot read ({e.strerror})") from None
-    except ValueError as e:
+    try:
+        data = json.loads(raw.decode("utf-8"))
+    except UnicodeDecodeError:
+        raise UserError(f"{path}: corrupt, not UTF-8 text; left untouched") from None
+    except json.JSONDecodeError as e:
         raise UserError(f"{path}: corrupt, not valid JSON ({e.msg} at line {e.lineno}); "
                         "left untouched") from None
     if not isinstance(data, dict):

@@ -1,0 +1,192 @@
+"""Evolution runs on the real plant: determinism across back ends, resume,
+Ctrl-C/SIGTERM, a killed worker, Dask, and bad input (D5, D9, D10)."""
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from bsdrake.config import load_scenario
+from bsdrake.executors import ProcessPoolBackend, SerialBackend
+from bsdrake.runs import CHECKPOINT, EvolutionRun
+
+TINY = """\
+ga:
+  population: 6
+  generations: 3
+  crossover_probability: 0.8
+  mutation_probability: 0.01
+  resize_probability: 0.3
+  fitness_offset: 60.0
+"""
+RESULT_FILES = ("best.json", "history.csv")
+
+
+def bsdrake(*args, **kwargs):
+    return subprocess.run([sys.executable, "-m", "bsdrake", *args], capture_output=True, text=True,
+                          **kwargs)
+
+
+def start(*args):
+    return subprocess.Popen([sys.executable, "-m", "bsdrake", *args], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True)
+
+
+def results(run_dir: Path) -> dict[str, bytes]:
+    return {name: (run_dir / name).read_bytes() for name in RESULT_FILES}
+
+
+@pytest.fixture(scope="module")
+def tiny_profile(tmp_path_factory):
+    path = tmp_path_factory.mktemp("profile") / "tiny.yaml"
+    path.write_text(TINY)
+    return path
+
+
+@pytest.fixture(scope="module")
+def reference(tiny_profile, tmp_path_factory):
+    """The uninterrupted serial run every other run must reproduce byte for byte."""
+    out = tmp_path_factory.mktemp("reference") / "run"
+    scenario = load_scenario(tiny_profile)
+    EvolutionRun.create(out, scenario, 90.0, 5).evolve(SerialBackend(scenario), progress=lambda s: None)
+    return results(out)
+
+
+def wait_for(predicate, timeout=240.0):
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        if predicate():
+            return True
+        time.sleep(0.1)
+    return False
+
+
+def completed(run_dir: Path) -> int:
+    try:
+        return json.loads((run_dir / CHECKPOINT).read_text())["completed_generations"]
+    except (OSError, ValueError):
+        return 0
+
+
+def test_two_workers_give_the_serial_result(tiny_profile, reference, tmp_path):
+    scenario = load_scenario(tiny_profile)
+    backend = ProcessPoolBackend(scenario, 2)
+    try:
+        EvolutionRun.create(tmp_path, scenario, 90.0, 5).evolve(backend, progress=lambda s: None)
+    finally:
+        backend.close()
+    assert results(tmp_path) == reference
+    history = (tmp_path / "history.csv").read_text().splitlines()
+    assert history[0].split(",") == ["generation", "best_fitness", "mean_fitness", "worst_fitness",
+                                     "mean_q", "evaluations", "cache_hits", "best_so_far"]
+    assert len(history) == 4
+    best = json.loads(reference["best.json"])
+    assert set(best["record"]) >= {"fitness", "d_path_mm", "d_target_mm", "chromosome", "faults"}
+    assert "time" not in json.dumps(best).replace("sim_time_s", "")  # result only
+
+
+@pytest.mark.parametrize("signum", [signal.SIGINT, signal.SIGTERM])
+def test_interrupt_writes_the_checkpoint_and_resume_is_bit_identical(tiny_profile, reference,
+                                                                    tmp_path, signum):
+    out = tmp_path / "run"
+    proc = start("evolve", "--direction", "90", "--config", str(tiny_profile), "--seed", "5",
+                 "--out", str(out))
+    assert wait_for(lambda: completed(out) >= 1), "no checkpoint appeared"
+    proc.send_signal(signum)
+    _, stderr = proc.communicate(timeout=120)
+    if proc.returncode == 0:
+        pytest.skip("the run finished before the signal arrived")
+    assert proc.returncode == 130, stderr
+    assert "Traceback" not in stderr
+    assert f"Resume with: bsdrake evolve --resume {out}" in stderr
+    assert 1 <= completed(out) < 3
+    resumed = bsdrake("evolve", "--resume", str(out))
+    assert resumed.returncode == 0, resumed.stderr
+    assert results(out) == reference
+
+
+def test_a_killed_worker_is_replaced_and_the_result_is_unchanged(tiny_profile, reference, tmp_path):
+    out = tmp_path / "run"
+    proc = start("evolve", "--direction", "90", "--config", str(tiny_profile), "--seed", "5",
+                 "--out", str(out), "--workers", "2")
+
+    def workers():
+        try:
+            children = Path(f"/proc/{proc.pid}/task/{proc.pid}/children").read_text().split()
+        except OSError:
+            return []
+        return [int(pid) for pid in children
+                if "multiprocessing" in Path(f"/proc/{pid}/cmdline").read_text(errors="ignore")
+                and "resource_tracker" not in Path(f"/proc/{pid}/cmdline").read_text(errors="ignore")]
+
+    assert wait_for(lambda: len(workers()) >= 2 and completed(out) >= 1)
+    os.kill(workers()[0], signal.SIGKILL)
+    stdout, stderr = proc.communicate(timeout=300)
+    assert proc.returncode == 0, stderr
+    assert results(out) == reference
+
+
+def test_dask_cluster_gives_the_local_result(tiny_profile, reference, tmp_path):
+    distributed = pytest.importorskip("distributed")
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                                  host="127.0.0.1", dashboard_address=None) as cluster:
+        result = bsdrake("evolve", "--direction", "90", "--config", str(tiny_profile), "--seed", "5",
+                         "--out", str(tmp_path / "run"), "--dask-scheduler", cluster.scheduler_address)
+    assert result.returncode == 0, result.stderr
+    assert results(tmp_path / "run") == reference
+
+
+def test_a_corrupt_checkpoint_is_an_error_and_left_untouched(tiny_profile, tmp_path):
+    out = tmp_path / "run"
+    ok = bsdrake("evolve", "--direction", "0", "--config", str(tiny_profile), "--out", str(out))
+    assert ok.returncode == 0, ok.stderr
+    for garbage in (b'{"format": "bsdrake-checkpoint/1", "completed_generations": "x"', b"\x00\xff",
+                    b'{"format": "bsdrake-checkpoint/1", "population": [["zz"]]}'):
+        (out / CHECKPOINT).write_bytes(garbage)
+        result = bsdrake("evolve", "--resume", str(out))
+        assert result.returncode == 2
+        assert "Traceback" not in result.stderr and len(result.stderr.strip().splitlines()) == 1
+        assert str(out / CHECKPOINT) in result.stderr and "corrupt" in result.stderr
+        assert (out / CHECKPOINT).read_bytes() == garbage
+
+
+def test_resume_of_a_folder_without_a_run_is_an_error(tmp_path):
+    result = bsdrake("evolve", "--resume", str(tmp_path))
+    assert result.returncode == 2 and "missing" in result.stderr and "Traceback" not in result.stderr
+
+
+def test_a_new_run_never_overwrites_an_existing_one(tiny_profile, tmp_path):
+    out = tmp_path / "run"
+    assert bsdrake("evolve", "--direction", "0", "--config", str(tiny_profile), "--out",
+                   str(out)).returncode == 0
+    before = (out / CHECKPOINT).read_bytes()
+    again = bsdrake("evolve", "--direction", "0", "--config", str(tiny_profile), "--out", str(out))
+    assert again.returncode == 2 and "--resume" in again.stderr
+    assert (out / CHECKPOINT).read_bytes() == before
+
+
+@pytest.mark.parametrize("text, fragment", [
+    ("fitness:\n  n_min: 4\n  n_max: 2\n", "fitness.n_max = 2: must be >= fitness.n_min (4)"),
+    ("ga:\n  crossover_probability: 1.5\n", "ga.crossover_probability = 1.5: must be in [0, 1]"),
+    ("ga:\n  mutation_probability: -0.1\n", "ga.mutation_probability = -0.1: must be in [0, 1]"),
+    ("ga:\n  population: 1\n", "ga.population = 1: must be >= 2"),
+    ("ga:\n  popsize: 10\n", "ga.popsize = 10: unknown key"),
+])
+def test_bad_profiles_are_one_line_errors(tmp_path, text, fragment):
+    path = tmp_path / "bad.yaml"
+    path.write_text(text)
+    result = bsdrake("evolve", "--direction", "0", "--config", str(path), "--out", str(tmp_path / "o"))
+    assert result.returncode == 2 and fragment in result.stderr and str(path) in result.stderr
+    assert "Traceback" not in result.stderr
+    assert not (tmp_path / "o" / CHECKPOINT).exists()
+
+
+def test_unknown_profile_lists_the_known_ones(tmp_path):
+    result = bsdrake("table2", "--profile", "fast", "--out", str(tmp_path))
+    assert result.returncode == 2
+    assert "unknown profile 'fast' (available: paper, quick)" in result.stderr

@@ -1,0 +1,80 @@
+"""A real quick Table 2 (8 directions, Drake plant): the GA improves every
+direction, and the table, plots and primitive library say what they claim."""
+
+import csv
+import json
+import subprocess
+import sys
+
+import pytest
+import yaml
+
+from bsdrake.encoding import chromosome_from_hex
+from bsdrake.table2 import DIRECTIONS_DEG, PAPER_TABLE2, direction_dir
+
+
+@pytest.fixture(scope="module")
+def quick_table(tmp_path_factory):
+    out = tmp_path_factory.mktemp("table2")
+    result = subprocess.run([sys.executable, "-m", "bsdrake", "table2", "--profile", "quick",
+                             "--seed", "1", "--out", str(out), "--workers", "2"],
+                            capture_output=True, text=True)
+    assert result.returncode == 0, result.stderr
+    return out, result.stdout
+
+
+def test_every_direction_improves_over_the_generations(quick_table):
+    out, stdout = quick_table
+    for d in DIRECTIONS_DEG:
+        with open(direction_dir(out, d) / "history.csv") as f:
+            rows = list(csv.DictReader(f))
+        assert len(rows) == 6
+        first, last = float(rows[0]["best_fitness"]), float(rows[-1]["best_so_far"])
+        assert last < first, f"direction {d}: no improvement ({first} -> {last})"
+        mean_first, mean_last = float(rows[0]["mean_fitness"]), float(rows[-1]["mean_fitness"])
+        assert mean_last < mean_first
+    assert "gen 6/6" in stdout and "eval/s" in stdout and "cache" in stdout and "ETA" in stdout
+
+
+def test_table_and_library_match_the_runs(quick_table, scenario):
+    out, _ = quick_table
+    with open(out / "table2.csv") as f:
+        rows = list(csv.DictReader(f))
+    assert [float(r["direction_deg"]) for r in rows] == list(DIRECTIONS_DEG)
+    for r in rows:
+        best = json.loads((direction_dir(out, float(r["direction_deg"])) / "best.json").read_text())
+        assert float(r["fitness"]) == best["record"]["fitness"]
+        assert float(r["paper_fitness"]) == PAPER_TABLE2[float(r["direction_deg"])][0]
+    md = (out / "table2.md").read_text()
+    assert md.count("\n| ") == 10 and "F (paper)" in md  # header, rule, 8 rows
+    library = yaml.safe_load((out / "primitives.yaml").read_text())["primitives"]
+    assert [p["direction_deg"] for p in library] == list(DIRECTIONS_DEG)
+    for p in library:
+        chromosome_from_hex(p["chromosome"], 30, 1, 6)
+        assert {"dx_mm", "dy_mm", "yaw_deg"} <= set(p)
+
+
+def test_best_records_are_reproduced_by_a_fresh_simulation(quick_table, traced_evaluator):
+    out, _ = quick_table
+    for d in (0.0, 225.0):
+        record = json.loads((direction_dir(out, d) / "best.json").read_text())["record"]
+        chromosome = chromosome_from_hex(record["chromosome"], 30, 1, 6)
+        assert traced_evaluator.evaluate(chromosome, d).to_json() == record
+
+
+def test_plots_exist_for_every_direction_and_the_overview(quick_table):
+    out, _ = quick_table
+    for stem in [f"convergence_{int(d):03d}" for d in DIRECTIONS_DEG] + ["convergence_overview"]:
+        for suffix in ("png", "svg"):
+            path = out / "plots" / f"{stem}.{suffix}"
+            assert path.stat().st_size > 5000, path
+
+
+def test_finished_runs_are_reused_and_assembly_is_reproducible(quick_table):
+    out, _ = quick_table
+    before = (out / "table2.csv").read_bytes()
+    again = subprocess.run([sys.executable, "-m", "bsdrake", "table2", "--profile", "quick",
+                            "--seed", "1", "--out", str(out)], capture_output=True, text=True)
+    assert again.returncode == 0, again.stderr
+    assert again.stdout.count("reused") == 8
+    assert (out / "table2.csv").read_bytes() == before
