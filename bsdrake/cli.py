@@ -130,7 +130,16 @@ def cmd_evolve(args) -> int:
         _evolve_one(scenario, direction, args.seed, out, backend, resume=bool(args.resume))
     finally:
         backend.close()
+    _write_run_diagrams(scenario, out)
     return 0
+
+
+def _write_run_diagrams(scenario, out: Path) -> None:
+    """D7: every run folder carries the diagrams of the scenario it ran."""
+    from bsdrake.visualize import write_diagrams
+
+    if not (out / "diagrams" / "systems.svg").exists():
+        write_diagrams(scenario, out / "diagrams")
 
 
 def cmd_table2(args) -> int:
@@ -158,6 +167,7 @@ def cmd_table2(args) -> int:
                     _evolve_one(scenario, d, args.seed, run_dir, backend, resume=False)
         finally:
             backend.close()
+    _write_run_diagrams(scenario, out)
     name = args.profile or (source.stem if source else "default")
     written = assemble(out, f"Table 2 ({name} profile, seed {args.seed})", directions)
     print((out / "table2.md").read_text())
