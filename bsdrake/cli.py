@@ -234,6 +234,30 @@ def cmd_sdf(args) -> int:
     return 0
 
 
+def cmd_follow(args) -> int:
+    from bsdrake.config import load_scenario
+    from bsdrake.follower import PathFollower, write_follow_outputs
+    from bsdrake.paths import load_path
+    from bsdrake.selection import load_library
+
+    scenario = load_scenario(args.config)
+    path = load_path(args.path)
+    library = load_library(args.library)
+    follower = PathFollower(scenario, path, library)
+    result, trajectory, decisions = follower.run()
+    written = write_follow_outputs(Path(args.out), result, trajectory, decisions, path, library)
+    if args.json:
+        print(json.dumps(result.to_json(), sort_keys=True))
+    else:
+        print(f"{path.name}: {'reached' if result.reached else 'stopped: ' + result.stop_reason}, "
+              f"final error {result.final_error_mm:.1f} mm, cross-track max "
+              f"{result.max_cross_track_mm:.1f} mm / RMS {result.rms_cross_track_mm:.1f} mm, "
+              f"{result.steps} primitives, {result.transitions} transitions, "
+              f"{result.sim_time_s:.1f} s sim")
+        print(f"wrote {', '.join(str(p) for p in written)}")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="bsdrake", description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
@@ -289,6 +313,14 @@ def build_parser() -> argparse.ArgumentParser:
     dia.add_argument("--out", type=Path, required=True, help="output folder")
     dia.add_argument("--config", type=Path, default=None, help="scenario YAML")
     dia.set_defaults(func=cmd_diagram)
+
+    fol = sub.add_parser("follow", help="follow a path by chaining the evolved primitives")
+    fol.add_argument("--path", type=Path, required=True, help="path YAML")
+    fol.add_argument("--library", type=Path, required=True, help="primitives.yaml")
+    fol.add_argument("--config", type=Path, default=None, help="scenario YAML")
+    fol.add_argument("--out", type=Path, required=True, help="output folder")
+    fol.add_argument("--json", action="store_true", help="print one JSON object")
+    fol.set_defaults(func=cmd_follow)
 
     sdf = sub.add_parser("sdf", help="write the robot's SDFormat model for a config")
     sdf.add_argument("--out", type=Path, default=Path("models/brittle_star.sdf"))

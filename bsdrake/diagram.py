@@ -32,6 +32,7 @@ from bsdrake.model import (
     robot_sdf,
     touch_pad_name,
 )
+from bsdrake.systems.direction_selector import DirectionSelector
 from bsdrake.systems.module_state_machines import ModuleStateMachines
 from bsdrake.systems.sequencer import Sequencer
 from bsdrake.systems.servo_references import make_servo_references
@@ -63,6 +64,7 @@ class RobotDiagram:
     module_machines: list[ModuleStateMachines]
     servo_references: Diagram
     touch_sensors: TouchSensors
+    direction_selector: DirectionSelector | None
     state_logger: VectorLogSink | None
     # Per-frame logs of the machines (mode, target, command, sequencer status)
     # when built with log_trace, for checking traces against bsdrake.fsm.
@@ -167,8 +169,14 @@ def build_robot_diagram(
     log_trace: bool = False,
     log_setpoints: bool = False,
     sdf_text: str | None = None,
+    follow: tuple | None = None,
 ) -> RobotDiagram:
-    """Build the robot's Diagram for a scenario (once per worker; reset per run)."""
+    """Build the robot's Diagram for a scenario (once per worker; reset per run).
+
+    With `follow` = (PathSpec, [Primitive]) a DirectionSelector chains the
+    primitives along the path, and the sequencer no longer ends the
+    simulation when a program is done (the selector does, at the path's end).
+    """
     r, st, c = scenario.robot, scenario.states, scenario.controller
     builder = DiagramBuilder()
     plant, scene_graph = add_robot_plant(builder, scenario, obstacles, sdf_text)
@@ -192,7 +200,7 @@ def build_robot_diagram(
     timing = fsm.SequencerTiming(c.step_timeout, c.rest_duration, c.rest_timeout)
     sequencer = builder.AddNamedSystem("sequencer", Sequencer(
         count, scenario.fitness.n_max, state_size, body_v, c.servo_frame_period, timing,
-        c.rest_linear_speed, c.rest_angular_speed,
+        c.rest_linear_speed, c.rest_angular_speed, stop_when_done=follow is None,
     ))
 
     def make_machine(indices: list[int]) -> ModuleStateMachines:
@@ -219,6 +227,17 @@ def build_robot_diagram(
     builder.Connect(machines.GetOutputPort("servo_setpoint"), servo.GetInputPort("setpoint"))
     builder.Connect(servo.GetOutputPort("desired_state"), plant.get_desired_state_input_port(instance))
     builder.Connect(plant.get_contact_results_output_port(), touch.GetInputPort("contact_results"))
+    selector = None
+    if follow is not None:
+        path, library = follow
+        selector = builder.AddNamedSystem("direction_selector", DirectionSelector(
+            path, library, count, scenario.fitness.n_max, state_size, body.floating_positions_start(),
+            c.servo_frame_period, st.levels))
+        builder.Connect(selector.GetOutputPort("program_request"),
+                        sequencer.GetInputPort("program_request"))
+        builder.Connect(sequencer.GetOutputPort("status"), selector.GetInputPort("sequencer_status"))
+        builder.Connect(plant.get_state_output_port(), selector.GetInputPort("plant_state"))
+        builder.ExportOutput(selector.GetOutputPort("selector_status"), "selector_status")
 
     builder.ExportOutput(plant.get_state_output_port(), "plant_state")
     builder.ExportOutput(sequencer.GetOutputPort("command"), "command")
@@ -247,6 +266,7 @@ def build_robot_diagram(
     return RobotDiagram(
         diagram=diagram, plant=plant, scene_graph=scene_graph, sequencer=sequencer,
         module_machines=created, servo_references=servo, touch_sensors=touch,
+        direction_selector=selector,
         state_logger=logger, trace_loggers=trace_loggers, joint_q_indices=joint_q, joint_v_indices=joint_v,
         body_q_start=body.floating_positions_start(), body_v_indices=body_v, home_angles=home,
     )

@@ -11,13 +11,16 @@ class UserError(Exception):
     exit_code = 2
 
 
+MISSING = object()  # the value of a key that is not there
+
+
 class ConfigError(UserError):
     """A bad value in a YAML file: names the file, the dotted key and the value."""
 
     def __init__(self, source: str, key: str, value: Any, problem: str):
         self.source, self.key, self.value, self.problem = source, key, value, problem
         where = f"{source}: {key}" if key else source
-        shown = "" if value is None and not key else f" = {value!r}"
+        shown = "" if value is MISSING or (value is None and not key) else f" = {value!r}"
         super().__init__(f"{where}{shown}: {problem}")
 
 

@@ -138,10 +138,11 @@ def played_program(chromosome: Sequence[RobotState]) -> tuple[RobotState, ...]:
 
 
 def sequencer_start(t: float, previous: SequencerState | None = None) -> SequencerState:
-    """Begin playing a program at time t (from IDLE, or DONE when chaining)."""
+    """Begin playing a program at time t (from IDLE, or DONE when chaining).
+
+    Transitions count on across chained programs; faults are per program."""
     transitions = previous.transitions if previous else 0
-    faults = previous.faults if previous else ()
-    return SequencerState(SequencerPhase.STEPPING, 0, t, None, faults, transitions + 1)
+    return SequencerState(SequencerPhase.STEPPING, 0, t, None, (), transitions + 1)
 
 
 def sequencer_command(state: SequencerState, program: Sequence[RobotState]) -> RobotState:

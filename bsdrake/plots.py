@@ -68,3 +68,37 @@ def convergence_overview(histories: dict[float, list[dict]], stem: Path) -> list
     figure.tight_layout(rect=(0, 0.05, 1, 0.97))
     figure.legend(lines, [line.get_label() for line in lines], loc="lower center", ncol=4)
     return _save(figure, stem)
+
+
+def follow_plot(runs: dict, path, library, stem: Path, title: str) -> list[Path]:
+    """Centre trajectories over the desired path (Fig. 6 / Fig. 7 style).
+
+    `runs` maps a label to (xy array in m, decisions) where decisions are
+    (primitive index or -1, x, y, heading) at each decision point; the
+    primitive chosen there is marked, coloured by its direction.
+    """
+    figure, ax = plt.subplots(figsize=(8, 6))
+    ax.plot(path.points[:, 0] * 1000, path.points[:, 1] * 1000, "k--", linewidth=1.5,
+            label="desired path")
+    colours = matplotlib.colormaps["tab10"]
+    styles = ["-", "-.", ":"]
+    shown = set()
+    for k, (label, (xy, decisions)) in enumerate(runs.items()):
+        ax.plot(xy[:, 0] * 1000, xy[:, 1] * 1000, styles[k % 3], linewidth=1.8, label=label)
+        for index, x, y, _ in decisions or []:
+            if index < 0:
+                continue
+            name = f"{library[index].direction_deg:g}° primitive"
+            ax.plot(x * 1000, y * 1000, "o", markersize=5, color=colours(index),
+                    label=None if name in shown else name)
+            shown.add(name)
+    ax.plot(0, 0, "ks", label="start")
+    ax.plot(path.end[0] * 1000, path.end[1] * 1000, "k*", markersize=12, label="end")
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.set_xlabel("x [mm]")
+    ax.set_ylabel("y [mm]")
+    ax.set_title(title)
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=7, loc="best")
+    figure.tight_layout()
+    return _save(figure, stem)

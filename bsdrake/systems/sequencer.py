@@ -16,8 +16,9 @@ from pydrake.systems.framework import Context, EventStatus, LeafSystem, State
 
 from bsdrake import fsm
 
-# Layout of the "machine" discrete state: fsm.SequencerState as numbers.
-_PHASE, _STEP, _SINCE, _REST_SINCE, _TRANSITIONS = range(5)
+# Layout of the "machine" discrete state: fsm.SequencerState as numbers,
+# then the id of the last program request started.
+_PHASE, _STEP, _SINCE, _REST_SINCE, _TRANSITIONS, _STARTED = range(6)
 
 
 class Sequencer(LeafSystem):
@@ -26,9 +27,12 @@ class Sequencer(LeafSystem):
     Input ports:
       module_modes, module_targets: the module machines' outputs, concatenated.
       plant_state: the plant's full state [q; v] (for the body's velocity).
+      program_request (optional): [id, q, states...] from the direction
+        selector; a new id starts that program when IDLE or DONE (chaining).
     Output ports (read state only):
       command: target code per module.
-      status: [phase, transitions, fault count].
+      status: [phase, transitions, fault count of the current program,
+        id of the last request started].
     With `stop_when_done`, the update that reaches DONE ends the simulation
     (EventStatus.ReachedTermination), so an evaluation lasts as long as the
     robot needs and no longer.
@@ -59,12 +63,14 @@ class Sequencer(LeafSystem):
         self.DeclareVectorInputPort(name="module_modes", size=module_count)
         self.DeclareVectorInputPort(name="module_targets", size=module_count)
         self.DeclareVectorInputPort(name="plant_state", size=plant_state_size)
+        self._request_port = self.DeclareVectorInputPort(
+            name="program_request", size=2 + self._max_steps * module_count)
         home = fsm.home_robot_state(module_count)
-        self._machine = self.DeclareDiscreteState(self._machine_vector(fsm.SequencerState()))
+        self._machine = self.DeclareDiscreteState(self._machine_vector(fsm.SequencerState(), 0))
         self._faults = self.DeclareDiscreteState(np.zeros(self._max_steps + 1))
         self._program = self.DeclareDiscreteState(self._program_vector((home,)))
         self._command = self.DeclareDiscreteState(np.full(module_count, float(fsm.HOME_TARGET)))
-        self._status = self.DeclareDiscreteState(np.zeros(3))
+        self._status = self.DeclareDiscreteState(np.zeros(4))
         self.DeclareStateOutputPort("command", self._command)
         self.DeclareStateOutputPort("status", self._status)
         self.DeclarePeriodicUnrestrictedUpdateEvent(
@@ -83,10 +89,10 @@ class Sequencer(LeafSystem):
         return tuple(tuple(int(x) for x in row) for row in rows)
 
     @staticmethod
-    def _machine_vector(machine: fsm.SequencerState) -> np.ndarray:
+    def _machine_vector(machine: fsm.SequencerState, started: int) -> np.ndarray:
         rest = math.nan if machine.rest_since is None else machine.rest_since
-        return np.array([machine.phase, machine.step, machine.since, rest, machine.transitions],
-                        dtype=float)
+        return np.array([machine.phase, machine.step, machine.since, rest, machine.transitions,
+                         started], dtype=float)
 
     def _fault_flags(self, faults: Sequence[str], program_length: int) -> np.ndarray:
         flags = np.zeros(self._max_steps + 1)
@@ -114,15 +120,16 @@ class Sequencer(LeafSystem):
         )
         return machine, program
 
-    def _write(self, state: State, machine: fsm.SequencerState, program) -> None:
-        state.get_mutable_discrete_state(self._machine).set_value(self._machine_vector(machine))
+    def _write(self, state: State, machine: fsm.SequencerState, program, started: int) -> None:
+        state.get_mutable_discrete_state(self._machine).set_value(
+            self._machine_vector(machine, started))
         state.get_mutable_discrete_state(self._faults).set_value(
             self._fault_flags(machine.faults, len(program)))
         command = fsm.sequencer_command(machine, program)
         state.get_mutable_discrete_state(self._command).set_value(np.asarray(command, dtype=float))
         state.get_mutable_discrete_state(self._status).set_value(
-            np.array([float(machine.phase), float(machine.transitions), float(len(machine.faults))])
-        )
+            np.array([float(machine.phase), float(machine.transitions), float(len(machine.faults)),
+                      float(started)]))
 
     # -- used by the evaluator between runs ---------------------------------
 
@@ -133,17 +140,33 @@ class Sequencer(LeafSystem):
         program = fsm.played_program(chromosome)
         state = context.get_mutable_state()
         state.get_mutable_discrete_state(self._program).set_value(self._program_vector(program))
-        self._write(state, fsm.sequencer_start(context.get_time()), program)
+        started = int(context.get_discrete_state(self._machine).value()[_STARTED])
+        self._write(state, fsm.sequencer_start(context.get_time()), program, started)
 
     def machine(self, context: Context) -> fsm.SequencerState:
         return self._read(context)[0]
 
     # -- the decision step --------------------------------------------------
 
-    def _update(self, context: Context, state: State) -> EventStatus:
-        phase = fsm.SequencerPhase(int(context.get_discrete_state(self._machine).value()[_PHASE]))
-        if phase in (fsm.SequencerPhase.IDLE, fsm.SequencerPhase.DONE):
+    def _start_requested(self, context: Context, state: State) -> EventStatus:
+        """IDLE or DONE: start a program the selector asks for, if any."""
+        if not self._request_port.HasValue(context):
             return EventStatus.DidNothing()
+        request = self._request_port.Eval(context)
+        started = int(context.get_discrete_state(self._machine).value()[_STARTED])
+        if int(request[0]) <= started:
+            return EventStatus.DidNothing()
+        machine, _ = self._read(context)
+        program = fsm.played_program(self._program_of(request[1:]))
+        state.get_mutable_discrete_state(self._program).set_value(self._program_vector(program))
+        self._write(state, fsm.sequencer_start(context.get_time(), machine), program, int(request[0]))
+        return EventStatus.Succeeded()
+
+    def _update(self, context: Context, state: State) -> EventStatus:
+        m = context.get_discrete_state(self._machine).value()
+        phase = fsm.SequencerPhase(int(m[_PHASE]))
+        if phase in (fsm.SequencerPhase.IDLE, fsm.SequencerPhase.DONE):
+            return self._start_requested(context, state)
         machine, program = self._read(context)
         command = fsm.sequencer_command(machine, program)
         modes = self.get_input_port(0).Eval(context)
@@ -159,7 +182,7 @@ class Sequencer(LeafSystem):
         updated = fsm.sequencer_transition(
             machine, program, all_settled, at_rest, context.get_time(), self._timing
         )
-        self._write(state, updated, program)
+        self._write(state, updated, program, int(m[_STARTED]))
         if updated.phase is fsm.SequencerPhase.DONE and self._stop_when_done:
             return EventStatus.ReachedTermination(self, "program done")
         return EventStatus.Succeeded()

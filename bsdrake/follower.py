@@ -1,0 +1,107 @@
+"""Path following with chained primitives (D6): one Drake simulation over
+the whole path, the robot never reset between primitives.  Uses the one
+Evaluator (its diagram gains a DirectionSelector) and writes the metrics,
+trajectory and plot of a `bsdrake follow` run.
+"""
+
+from __future__ import annotations
+
+import csv
+import dataclasses
+import io
+from collections import Counter
+from collections.abc import Sequence
+from pathlib import Path
+
+import numpy as np
+
+from bsdrake.config import Scenario
+from bsdrake.evaluator import Evaluator, Trajectory
+from bsdrake.paths import PathSpec
+from bsdrake.selection import Primitive
+
+
+@dataclasses.dataclass
+class FollowResult:
+    reached: bool
+    stop_reason: str
+    final_error_mm: float
+    max_cross_track_mm: float
+    rms_cross_track_mm: float
+    transitions: int
+    primitives_used: dict[str, int]
+    steps: int
+    faults: int
+    sim_time_s: float
+    path_length_mm: float
+
+    def to_json(self) -> dict:
+        return dataclasses.asdict(self)
+
+
+def path_metrics(path: PathSpec, xy: np.ndarray) -> tuple[float, float, float]:
+    """(final error, max and RMS cross-track deviation) in mm over a trajectory."""
+    deviation = path.cross_track_mm(xy)
+    final = float(np.linalg.norm(xy[-1] - path.end) * 1000.0)
+    return final, float(deviation.max()), float(np.sqrt(np.mean(deviation**2)))
+
+
+class PathFollower:
+    """A reusable diagram (plant, machines, sequencer, selector) for one path."""
+
+    def __init__(self, scenario: Scenario, path: PathSpec, library: Sequence[Primitive]):
+        self.path, self.library = path, list(library)
+        self.evaluator = Evaluator(scenario, follow=(path, self.library))
+        self.selector = self.evaluator.robot.direction_selector
+
+    def run(self) -> tuple[FollowResult, Trajectory, list]:
+        ev = self.evaluator
+        ev.reset()
+        selector_context = self.selector.GetMyMutableContextFromRoot(ev.context)
+        self.selector.enable(selector_context)
+        per_primitive = ev.max_duration(ev.scenario.fitness.n_max)
+        ev.simulator.Initialize()
+        ev.simulator.AdvanceTo((self.path.max_primitives + 1) * per_primitive)
+        trajectory = ev.trajectory()
+        finished, reason, faults = self.selector.outcome(selector_context)
+        decisions = self.selector.decisions(selector_context)
+        chosen = [d[0] for d in decisions if d[0] >= 0]
+        counts = Counter(f"{self.library[i].direction_deg:g}" for i in chosen)
+        final, max_dev, rms_dev = path_metrics(self.path, trajectory.xy)
+        result = FollowResult(
+            reached=finished and reason == "reached",
+            stop_reason=reason if finished else "time_limit",
+            final_error_mm=final, max_cross_track_mm=max_dev, rms_cross_track_mm=rms_dev,
+            transitions=int(ev.sequencer_state().transitions),
+            primitives_used={f"{p.direction_deg:g}": counts.get(f"{p.direction_deg:g}", 0)
+                             for p in self.library},
+            steps=len(chosen), faults=int(faults), sim_time_s=float(ev.context.get_time()),
+            path_length_mm=self.path.length * 1000.0,
+        )
+        return result, trajectory, decisions
+
+
+def trajectory_csv(trajectory: Trajectory, path: PathSpec) -> str:
+    buffer = io.StringIO()
+    writer = csv.writer(buffer, lineterminator="\n")
+    writer.writerow(["t_s", "x_m", "y_m", "yaw_rad", "cross_track_mm"])
+    deviation = path.cross_track_mm(trajectory.xy)
+    for t, (x, y), yaw, d in zip(trajectory.t, trajectory.xy, trajectory.yaw, deviation, strict=True):
+        writer.writerow([f"{t:.4f}", repr(float(x)), repr(float(y)), repr(float(yaw)), repr(float(d))])
+    return buffer.getvalue()
+
+
+def write_follow_outputs(out: Path, result: FollowResult, trajectory: Trajectory, decisions: list,
+                         path: PathSpec, library: Sequence[Primitive]) -> list[Path]:
+    from bsdrake.atomic import write_json_atomic, write_text_atomic
+    from bsdrake.plots import follow_plot
+
+    out = Path(out)
+    write_json_atomic(out / "result.json", result.to_json())
+    write_text_atomic(out / "trajectory.csv", trajectory_csv(trajectory, path))
+    decision_rows = [{"primitive_direction_deg": library[i].direction_deg if i >= 0 else None,
+                      "x_m": x, "y_m": y, "heading_rad": h} for i, x, y, h in decisions]
+    write_json_atomic(out / "decisions.json", decision_rows)
+    plots = follow_plot({"chained primitives": (trajectory.xy, decisions)}, path, library,
+                        out / "follow", f"{path.name}: centre of the robot over the path")
+    return [out / "result.json", out / "trajectory.csv", out / "decisions.json", *plots]

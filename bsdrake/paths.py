@@ -1,0 +1,150 @@
+"""Paths for the robot to follow (D6), in metres, and their geometry (pure).
+
+A path file is YAML:
+
+    path: {type: line, length: 0.2, heading_deg: 0}
+    path: {type: polyline, points: [[0, 0], [0.1, 0], [0.1, 0.1]]}
+    path: {type: arc, radius: 0.15, sweep_deg: 90}      # starts at the origin heading +x
+    path: {type: samples, points: [[x, y], ...]}        # any sampled curve
+    end_tolerance_mm: 10        # optional: "reached" within this of the end
+    max_primitives: 200         # optional: give up after this many steps
+
+Every path becomes a polyline; distances along it (arc length s) and from
+it (cross-track) are what the direction selector and the metrics use.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from pathlib import Path as FilePath
+
+import numpy as np
+
+from bsdrake.config import read_yaml_mapping
+from bsdrake.errors import MISSING, ConfigError
+
+ARC_SAMPLES_PER_RADIAN = 40
+
+
+@dataclasses.dataclass(frozen=True)
+class PathSpec:
+    """A path as a polyline, with the stopping rules that go with it."""
+
+    points: np.ndarray  # (n, 2) [m]
+    end_tolerance_m: float = 0.01
+    max_primitives: int = 200
+    name: str = "path"
+
+    def __post_init__(self):
+        pts = np.asarray(self.points, dtype=float)
+        object.__setattr__(self, "points", pts)
+        seg = np.diff(pts, axis=0)
+        object.__setattr__(self, "_lengths", np.linalg.norm(seg, axis=1))
+        object.__setattr__(self, "_cumulative", np.concatenate([[0.0], np.cumsum(self._lengths)]))
+
+    @property
+    def length(self) -> float:
+        return float(self._cumulative[-1])
+
+    @property
+    def end(self) -> np.ndarray:
+        return self.points[-1]
+
+    def project(self, xy) -> tuple[float, float]:
+        """(s, d): arc length of the closest point on the path, and the
+        unsigned distance to it (the cross-track deviation).
+
+        The first and last segments extend as rays, so a point behind the
+        start has s < 0 and one past the end s > length: progress is still
+        measurable there."""
+        p = np.asarray(xy, dtype=float)
+        a, b = self.points[:-1], self.points[1:]
+        seg = b - a
+        lengths2 = np.maximum(np.einsum("ij,ij->i", seg, seg), 1e-30)
+        low = np.zeros(len(seg))
+        high = np.ones(len(seg))
+        low[0], high[-1] = -np.inf, np.inf
+        t = np.clip(np.einsum("ij,ij->i", p - a, seg) / lengths2, low, high)
+        closest = a + t[:, None] * seg
+        distances = np.linalg.norm(closest - p, axis=1)
+        k = int(np.argmin(distances))
+        return float(self._cumulative[k] + t[k] * self._lengths[k]), float(distances[k])
+
+    def cross_track_mm(self, xy: np.ndarray) -> np.ndarray:
+        return np.array([self.project(p)[1] for p in np.asarray(xy)]) * 1000.0
+
+
+def _number(value, source: str, key: str) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+        raise ConfigError(source, key, value, "expected a finite number")
+    return float(value)
+
+
+def _points(value, source: str, key: str) -> np.ndarray:
+    if not isinstance(value, list):
+        raise ConfigError(source, key, value, "expected a list of [x, y] points")
+    pts = []
+    for i, p in enumerate(value):
+        if not isinstance(p, list) or len(p) != 2:
+            raise ConfigError(source, f"{key}[{i}]", p, "expected [x, y]")
+        pts.append([_number(p[0], source, f"{key}[{i}][0]"), _number(p[1], source, f"{key}[{i}][1]")])
+    if len(pts) < 2:
+        raise ConfigError(source, key, value, "a path needs at least 2 points")
+    return np.array(pts)
+
+
+def path_from_data(data: dict, source: str) -> PathSpec:
+    """Build a PathSpec from a parsed path file; errors name file, key, value."""
+    known = {"path", "end_tolerance_mm", "max_primitives"}
+    for key in data:
+        if key not in known:
+            raise ConfigError(source, str(key), data[key], f"unknown key (known: {', '.join(sorted(known))})")
+    spec = data.get("path")
+    if not isinstance(spec, dict):
+        raise ConfigError(source, "path", spec, "expected a mapping with a type")
+    kind = spec.get("type")
+    fields = {"line": {"length", "heading_deg"}, "polyline": {"points"}, "arc": {"radius", "sweep_deg"},
+              "samples": {"points"}}
+    if kind not in fields:
+        raise ConfigError(source, "path.type", kind, "must be line, polyline, arc or samples")
+    for key in spec:
+        if key != "type" and key not in fields[kind]:
+            raise ConfigError(source, f"path.{key}", spec[key], f"unknown key for a {kind} path")
+    for key in fields[kind]:
+        if key not in spec and not (kind == "line" and key == "heading_deg"):
+            raise ConfigError(source, f"path.{key}", MISSING, f"missing (needed by a {kind} path)")
+    if kind == "line":
+        length = _number(spec["length"], source, "path.length")
+        heading = math.radians(_number(spec.get("heading_deg", 0.0), source, "path.heading_deg"))
+        if length <= 0:
+            raise ConfigError(source, "path.length", length, "must be > 0")
+        points = np.array([[0.0, 0.0], [length * math.cos(heading), length * math.sin(heading)]])
+    elif kind == "arc":
+        radius = _number(spec["radius"], source, "path.radius")
+        sweep = math.radians(_number(spec["sweep_deg"], source, "path.sweep_deg"))
+        if radius <= 0:
+            raise ConfigError(source, "path.radius", radius, "must be > 0")
+        if sweep == 0:
+            raise ConfigError(source, "path.sweep_deg", spec["sweep_deg"], "must not be 0")
+        n = max(2, int(abs(sweep) * ARC_SAMPLES_PER_RADIAN) + 1)
+        angles = np.linspace(0.0, sweep, n)
+        sign = 1.0 if sweep > 0 else -1.0  # left (counter-clockwise) for positive sweeps
+        points = np.column_stack([radius * np.sin(np.abs(angles)),
+                                  sign * radius * (1.0 - np.cos(angles))])
+    else:
+        points = _points(spec["points"], source, "path.points")
+    tolerance = _number(data.get("end_tolerance_mm", 10.0), source, "end_tolerance_mm")
+    if tolerance <= 0:
+        raise ConfigError(source, "end_tolerance_mm", tolerance, "must be > 0")
+    max_primitives = data.get("max_primitives", 200)
+    if isinstance(max_primitives, bool) or not isinstance(max_primitives, int) or max_primitives < 1:
+        raise ConfigError(source, "max_primitives", max_primitives, "must be an integer >= 1")
+    spec_out = PathSpec(points, tolerance / 1000.0, max_primitives, FilePath(source).stem)
+    if spec_out.length <= 1e-9:
+        raise ConfigError(source, "path", spec, "has zero length")
+    return spec_out
+
+
+def load_path(path: FilePath | str) -> PathSpec:
+    return path_from_data(read_yaml_mapping(FilePath(path)), str(path))

@@ -1,0 +1,45 @@
+"""Path following through Drake's Simulator with real primitives: one
+simulation, chained primitives, the end of a short line reached."""
+
+import json
+import math
+import subprocess
+import sys
+
+import yaml
+
+from bsdrake.encoding import chromosome_from_hex
+
+# A one-state chromosome evolved by the paper-profile GA for 0 deg (generation
+# 53 of seed 1).  Only the chromosome is taken from there: what it does is
+# measured here, on the plant.
+PRIMITIVE = ["1e48d4ffa9057704e7669a076a4bc4"]
+
+
+def test_follows_a_short_line_to_its_end(traced_evaluator, tmp_path):
+    record = traced_evaluator.evaluate(chromosome_from_hex(PRIMITIVE, 30, 1, 6), 0.0)
+    step = math.hypot(record.dx_mm, record.dy_mm)
+    assert step > 10.0
+    library = {"primitives": [{"direction_deg": 0.0, "chromosome": PRIMITIVE, "dx_mm": record.dx_mm,
+                               "dy_mm": record.dy_mm, "yaw_deg": record.yaw_deg}]}
+    (tmp_path / "lib.yaml").write_text(yaml.safe_dump(library))
+    heading = math.degrees(math.atan2(record.dy_mm, record.dx_mm))
+    (tmp_path / "line.yaml").write_text(
+        f"path: {{type: line, length: {3 * step / 1000:.4f}, heading_deg: {heading:.3f}}}\n"
+        "end_tolerance_mm: 10\nmax_primitives: 8\n")
+    result = subprocess.run([sys.executable, "-m", "bsdrake", "follow", "--path",
+                             str(tmp_path / "line.yaml"), "--library", str(tmp_path / "lib.yaml"),
+                             "--out", str(tmp_path / "out"), "--json"], capture_output=True, text=True)
+    assert result.returncode == 0, result.stderr
+    out = json.loads(result.stdout)
+    assert out["reached"] and out["stop_reason"] == "reached"
+    assert out["final_error_mm"] <= 10.0
+    assert out["steps"] >= 2 and out["primitives_used"] == {"0": out["steps"]}
+    assert out["transitions"] == 2 * out["steps"]  # HOME -> R1 -> HOME each, never reset
+    for key in ("max_cross_track_mm", "rms_cross_track_mm", "sim_time_s"):
+        assert out[key] > 0
+    lines = (tmp_path / "out" / "trajectory.csv").read_text().splitlines()
+    assert lines[0] == "t_s,x_m,y_m,yaw_rad,cross_track_mm"
+    t = [float(row.split(",")[0]) for row in lines[1:]]
+    assert t[0] == 0.0 and all(b > a for a, b in zip(t, t[1:], strict=False))  # one simulation
+    assert (tmp_path / "out" / "follow.png").stat().st_size > 10000
