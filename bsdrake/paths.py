@@ -55,16 +55,17 @@ class PathSpec:
         """(s, d): arc length of the closest point on the path, and the
         unsigned distance to it (the cross-track deviation).
 
-        The first and last segments extend as rays, so a point behind the
-        start has s < 0 and one past the end s > length: progress is still
-        measurable there."""
+        The first segment extends backwards as a ray, so a point behind the
+        start has s < 0 and progress toward the start still counts.  The end
+        does not extend: past it nothing advances, so the robot stops there
+        instead of walking on along the last segment's direction."""
         p = np.asarray(xy, dtype=float)
         a, b = self.points[:-1], self.points[1:]
         seg = b - a
         lengths2 = np.maximum(np.einsum("ij,ij->i", seg, seg), 1e-30)
         low = np.zeros(len(seg))
         high = np.ones(len(seg))
-        low[0], high[-1] = -np.inf, np.inf
+        low[0] = -np.inf
         t = np.clip(np.einsum("ij,ij->i", p - a, seg) / lengths2, low, high)
         closest = a + t[:, None] * seg
         distances = np.linalg.norm(closest - p, axis=1)

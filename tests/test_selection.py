@@ -119,3 +119,10 @@ def test_path_types():
     assert right.end == pytest.approx([0.1, -0.1], abs=1e-9)
     line = path_from_data(yaml.safe_load("path: {type: line, length: 0.2, heading_deg: 90}"), "x")
     assert line.end == pytest.approx([0, 0.2], abs=1e-12)
+
+
+def test_nothing_advances_past_the_end_of_the_path():
+    # Beside and beyond the end, no move increases the arc length: stop there.
+    d = choose_primitive([0.25, 0.05], 0.0, LINE, compass())
+    assert d.reason == "no_primitive_advances"
+    assert LINE.project([0.25, 0.0]) == pytest.approx((0.2, 0.05))
