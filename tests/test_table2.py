@@ -78,3 +78,14 @@ def test_finished_runs_are_reused_and_assembly_is_reproducible(quick_table):
     assert again.returncode == 0, again.stderr
     assert again.stdout.count("reused") == 8
     assert (out / "table2.csv").read_bytes() == before
+
+
+def test_committed_quick_results_are_what_this_code_produces(quick_table):
+    """studies/results/table2-quick was made by `bsdrake run` (quick, seed 1):
+    regenerated here, it must match byte for byte."""
+    from pathlib import Path
+
+    committed = Path(__file__).resolve().parent.parent / "studies" / "results" / "table2-quick"
+    out, _ = quick_table
+    for name in ("table2.csv", "primitives.yaml"):
+        assert (out / name).read_bytes() == (committed / name).read_bytes(), name
