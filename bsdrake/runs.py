@@ -199,8 +199,12 @@ class EvolutionRun:
             return False
         return self.load_state()[0].completed >= self.scenario.ga.generations
 
-    def evolve(self, backend, progress: Callable[[str], None] = print, resume: bool = False) -> dict:
+    def evolve(self, backend, progress: Callable[[str], None] | None = None, resume: bool = False
+               ) -> dict:
         """Run (or continue) the GA to the configured number of generations."""
+        if progress is None:
+            def progress(line: str) -> None:  # flushed, so logs of background runs keep up
+                print(line, flush=True)
         s, f = self.scenario, self.scenario.fitness
         if resume:
             state, cache = self.load_state()

@@ -48,7 +48,7 @@ def test_bad_config_key_and_value(tmp_path):
 def test_bad_demo_chromosome_in_the_config(tmp_path):
     cfg = tmp_path / "demo.yaml"
     cfg.write_text("demo:\n  chromosome: ['12']\n")
-    assert_user_error(bsdrake("run", "--config", str(cfg), "--out", str(tmp_path / "o")),
+    assert_user_error(bsdrake("demo", "--config", str(cfg), "--out", str(tmp_path / "o")),
                       "demo.chromosome", "has 2 digits")
 
 
