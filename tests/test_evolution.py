@@ -99,8 +99,7 @@ def test_interrupt_writes_the_checkpoint_and_resume_is_bit_identical(tiny_profil
     assert wait_for(lambda: completed(out) >= 1), "no checkpoint appeared"
     proc.send_signal(signum)
     _, stderr = proc.communicate(timeout=120)
-    if proc.returncode == 0:
-        pytest.skip("the run finished before the signal arrived")
+    # Two generations were still to run when the signal was sent.
     assert proc.returncode == 130, stderr
     assert "Traceback" not in stderr
     assert f"Resume with: bsdrake evolve --resume {out}" in stderr
@@ -189,4 +188,5 @@ def test_bad_profiles_are_one_line_errors(tmp_path, text, fragment):
 def test_unknown_profile_lists_the_known_ones(tmp_path):
     result = bsdrake("table2", "--profile", "fast", "--out", str(tmp_path))
     assert result.returncode == 2
-    assert "unknown profile 'fast' (available: paper, quick)" in result.stderr
+    assert "unknown profile 'fast' (available: " in result.stderr
+    assert all(name in result.stderr for name in ("paper", "quick", "line200"))
