@@ -65,9 +65,29 @@ def cmd_simulate(args) -> int:
     scenario = load_scenario(args.config)
     chromosome = chromosome_from_hex(args.chromosome, scenario.module_count, scenario.fitness.n_min,
                                      scenario.fitness.n_max, scenario.states.levels)
-    record = Evaluator(scenario).evaluate(chromosome, args.direction)
+    replay = _replay(args)
+    evaluator = Evaluator(scenario, meshcat=replay.meshcat if replay else None)
+    if replay:
+        record = replay.record(lambda: evaluator.evaluate(chromosome, args.direction))
+    else:
+        record = evaluator.evaluate(chromosome, args.direction)
     print(json.dumps(record.to_json(), sort_keys=True) if args.json else _format_record(record))
+    _save_replay(replay, args)
     return 0
+
+
+def _replay(args):
+    if not args.replay:
+        return None
+    from bsdrake.replay import Replay
+
+    return Replay()
+
+
+def _save_replay(replay, args) -> None:
+    if replay is not None:
+        path = replay.save(args.replay)
+        print(f"wrote {path} (Meshcat replay)", file=sys.stderr)
 
 
 def cmd_diagram(args) -> int:
@@ -243,8 +263,10 @@ def cmd_follow(args) -> int:
     scenario = load_scenario(args.config)
     path = load_path(args.path)
     library = load_library(args.library)
-    follower = PathFollower(scenario, path, library)
-    result, trajectory, decisions = follower.run()
+    replay = _replay(args)
+    follower = PathFollower(scenario, path, library, meshcat=replay.meshcat if replay else None)
+    result, trajectory, decisions = replay.record(follower.run) if replay else follower.run()
+    _save_replay(replay, args)
     written = write_follow_outputs(Path(args.out), result, trajectory, decisions, path, library)
     if args.json:
         print(json.dumps(result.to_json(), sort_keys=True))
@@ -307,6 +329,8 @@ def build_parser() -> argparse.ArgumentParser:
                      help="robot states, one hex digit per module")
     sim.add_argument("--config", type=Path, default=None, help="scenario YAML")
     sim.add_argument("--json", action="store_true", help="print one JSON object")
+    sim.add_argument("--replay", type=Path, default=None, metavar="FILE.html",
+                     help="save a Meshcat replay as one self-contained HTML file")
     sim.set_defaults(func=cmd_simulate)
 
     dia = sub.add_parser("diagram", help="write the systems and state-machine diagrams as SVG")
@@ -320,6 +344,8 @@ def build_parser() -> argparse.ArgumentParser:
     fol.add_argument("--config", type=Path, default=None, help="scenario YAML")
     fol.add_argument("--out", type=Path, required=True, help="output folder")
     fol.add_argument("--json", action="store_true", help="print one JSON object")
+    fol.add_argument("--replay", type=Path, default=None, metavar="FILE.html",
+                     help="save a Meshcat replay as one self-contained HTML file")
     fol.set_defaults(func=cmd_follow)
 
     sdf = sub.add_parser("sdf", help="write the robot's SDFormat model for a config")

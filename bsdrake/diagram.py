@@ -16,7 +16,7 @@ import math
 from collections.abc import Sequence
 
 import numpy as np
-from pydrake.geometry import Box, SceneGraph
+from pydrake.geometry import Box, MeshcatVisualizer, MeshcatVisualizerParams, Role, SceneGraph
 from pydrake.math import RigidTransform, RotationMatrix
 from pydrake.multibody.parsing import Parser
 from pydrake.multibody.plant import AddMultibodyPlant, CoulombFriction, MultibodyPlant
@@ -170,12 +170,14 @@ def build_robot_diagram(
     log_setpoints: bool = False,
     sdf_text: str | None = None,
     follow: tuple | None = None,
+    meshcat=None,
 ) -> RobotDiagram:
     """Build the robot's Diagram for a scenario (once per worker; reset per run).
 
     With `follow` = (PathSpec, [Primitive]) a DirectionSelector chains the
     primitives along the path, and the sequencer no longer ends the
     simulation when a program is done (the selector does, at the path's end).
+    With `meshcat`, a MeshcatVisualizer draws the robot (for replays).
     """
     r, st, c = scenario.robot, scenario.states, scenario.controller
     builder = DiagramBuilder()
@@ -245,6 +247,9 @@ def build_robot_diagram(
     builder.ExportOutput(machines.GetOutputPort("mode"), "module_modes")
     builder.ExportOutput(touch.GetOutputPort("touch"), "touch")
     builder.ExportOutput(plant.get_body_poses_output_port(), "body_poses")
+    if meshcat is not None:
+        MeshcatVisualizer.AddToBuilder(builder, scene_graph, meshcat,
+                                       MeshcatVisualizerParams(role=Role.kIllustration))
     logger = None
     if log_state:
         logger = LogVectorOutput(plant.get_state_output_port(), builder, scenario.plant.time_step)

@@ -86,10 +86,12 @@ class Evaluator:
         log_trace: bool = False,
         log_setpoints: bool = False,
         follow: tuple | None = None,
+        meshcat=None,
     ):
         self.scenario = scenario
         self.robot: RobotDiagram = build_robot_diagram(
-            scenario, obstacles, log_trace=log_trace, log_setpoints=log_setpoints, follow=follow)
+            scenario, obstacles, log_trace=log_trace, log_setpoints=log_setpoints, follow=follow,
+            meshcat=meshcat)
         self.simulator = Simulator(self.robot.diagram)
         self.context = self.simulator.get_mutable_context()
         self._initial = self._settled_initial_context()

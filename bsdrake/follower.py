@@ -49,9 +49,9 @@ def path_metrics(path: PathSpec, xy: np.ndarray) -> tuple[float, float, float]:
 class PathFollower:
     """A reusable diagram (plant, machines, sequencer, selector) for one path."""
 
-    def __init__(self, scenario: Scenario, path: PathSpec, library: Sequence[Primitive]):
+    def __init__(self, scenario: Scenario, path: PathSpec, library: Sequence[Primitive], meshcat=None):
         self.path, self.library = path, list(library)
-        self.evaluator = Evaluator(scenario, follow=(path, self.library))
+        self.evaluator = Evaluator(scenario, follow=(path, self.library), meshcat=meshcat)
         self.selector = self.evaluator.robot.direction_selector
 
     def run(self) -> tuple[FollowResult, Trajectory, list]:

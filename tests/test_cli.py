@@ -74,3 +74,17 @@ def test_sdf_command_writes_the_default_model(tmp_path):
     result = bsdrake("sdf", "--out", str(tmp_path / "robot.sdf"))
     assert result.returncode == 0, result.stderr
     assert (tmp_path / "robot.sdf").read_text() == DEFAULT_SDF_PATH.read_text()
+
+
+def test_replay_is_one_self_contained_html_file(tmp_path):
+    page = tmp_path / "replay.html"
+    result = bsdrake("simulate", "--direction", "0", "--chromosome", DEMO_STATE, "--json",
+                     "--replay", str(page))
+    assert result.returncode == 0, result.stderr
+    html = page.read_text()
+    assert html.startswith("<!DOCTYPE html>") or html.lstrip().lower().startswith("<!doctype html")
+    assert len(html) > 500_000  # the viewer and the recorded animation are inside the file
+    assert "localhost:7" not in html  # no live server needed
+    # The replay does not change the physics.
+    plain = bsdrake("simulate", "--direction", "0", "--chromosome", DEMO_STATE, "--json")
+    assert json.loads(plain.stdout) == json.loads(result.stdout)
