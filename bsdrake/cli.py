@@ -33,7 +33,7 @@ def _finite_float(text: str) -> float:
 class _Parser(argparse.ArgumentParser):
     """argparse that exits 2 with one line (it already does; keep usage short)."""
 
-    def error(self, message: str) -> None:  # noqa: D401
+    def error(self, message: str) -> None:
         self.exit(2, f"{self.prog}: error: {message}\n")
 
 
@@ -291,6 +291,11 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--out", type=Path, default=Path("runs/table2-quick"), help="run folder")
     run.set_defaults(func=cmd_run)
 
+    def add_output_options(p):
+        p.add_argument("--json", action="store_true", help="print one JSON object")
+        p.add_argument("--replay", type=Path, default=None, metavar="FILE.html",
+                       help="save a Meshcat replay as one self-contained HTML file")
+
     def add_engine(p):
         p.add_argument("--workers", type=int, default=1, help="local worker processes")
         p.add_argument("--dask-scheduler", default=None, metavar="ADDR",
@@ -328,9 +333,7 @@ def build_parser() -> argparse.ArgumentParser:
     sim.add_argument("--chromosome", nargs="+", required=True, metavar="HEX",
                      help="robot states, one hex digit per module")
     sim.add_argument("--config", type=Path, default=None, help="scenario YAML")
-    sim.add_argument("--json", action="store_true", help="print one JSON object")
-    sim.add_argument("--replay", type=Path, default=None, metavar="FILE.html",
-                     help="save a Meshcat replay as one self-contained HTML file")
+    add_output_options(sim)
     sim.set_defaults(func=cmd_simulate)
 
     dia = sub.add_parser("diagram", help="write the systems and state-machine diagrams as SVG")
@@ -343,9 +346,7 @@ def build_parser() -> argparse.ArgumentParser:
     fol.add_argument("--library", type=Path, required=True, help="primitives.yaml")
     fol.add_argument("--config", type=Path, default=None, help="scenario YAML")
     fol.add_argument("--out", type=Path, required=True, help="output folder")
-    fol.add_argument("--json", action="store_true", help="print one JSON object")
-    fol.add_argument("--replay", type=Path, default=None, metavar="FILE.html",
-                     help="save a Meshcat replay as one self-contained HTML file")
+    add_output_options(fol)
     fol.set_defaults(func=cmd_follow)
 
     sdf = sub.add_parser("sdf", help="write the robot's SDFormat model for a config")

@@ -194,7 +194,7 @@ class Evaluator:
             direction_deg=float(direction_deg),
             chromosome=chromosome_to_hex(chromosome),
             n_states=len(chromosome),
-            n_excess=len(chromosome) - f.n_min,
+            n_excess=len(chromosome) - f.n_min,  # eq. (7); fitness_terms agrees
             transitions=int(machine.transitions),
             sim_time_s=float(self.context.get_time()),
             faults=faults,
@@ -216,6 +216,5 @@ class Evaluator:
             dx_mm=float(trajectory.xy[-1, 0] * 1000.0),
             dy_mm=float(trajectory.xy[-1, 1] * 1000.0),
             yaw_deg=float(math.degrees(trajectory.yaw[-1] - trajectory.yaw[0])),
-            **{k: v for k, v in common.items() if k != "n_excess"},
-            n_excess=terms.n_excess,
+            **common,
         )
