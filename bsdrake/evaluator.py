@@ -22,7 +22,7 @@ from bsdrake import fsm
 from bsdrake.config import Scenario
 from bsdrake.diagram import Obstacle, RobotDiagram, build_robot_diagram
 from bsdrake.encoding import chromosome_to_hex
-from bsdrake.fitness import fitness_terms
+from bsdrake.fitness import fitness_terms, yaw_of_quaternion
 from bsdrake.systems.servo_references import set_reference
 
 # How long the robot is left to settle under gravity before the first run.
@@ -64,11 +64,6 @@ class Trajectory:
     xy: np.ndarray  # (n, 2) [m]
     yaw: np.ndarray  # (n,) [rad]
     joint_q: np.ndarray  # (n, modules) [rad]
-
-
-def yaw_of_quaternion(wxyz: np.ndarray) -> np.ndarray:
-    w, x, y, z = np.asarray(wxyz, dtype=float).T
-    return np.arctan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
 
 
 class Evaluator:

@@ -27,6 +27,12 @@ def cross_track_mm(xy_m: np.ndarray, direction_deg: float) -> np.ndarray:
     return np.abs(np.asarray(xy_m) @ normal) * 1000.0
 
 
+def yaw_of_quaternion(wxyz: np.ndarray) -> np.ndarray:
+    """Heading (rotation about z) of unit quaternions given as (..., 4) w, x, y, z."""
+    w, x, y, z = np.moveaxis(np.asarray(wxyz, dtype=float), -1, 0)
+    return np.arctan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
+
+
 def target_point_m(direction_deg: float, distance_mm: float) -> np.ndarray:
     theta = math.radians(direction_deg)
     return np.array([math.cos(theta), math.sin(theta)]) * distance_mm / 1000.0

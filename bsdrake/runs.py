@@ -195,9 +195,16 @@ class EvolutionRun:
     # -- the loop -----------------------------------------------------------
 
     def is_complete(self) -> bool:
-        if not (self.dir / CHECKPOINT).exists():
+        """Whether the checkpoint has all generations (reads only the checkpoint)."""
+        path = self.dir / CHECKPOINT
+        if not path.exists():
             return False
-        return self.load_state()[0].completed >= self.scenario.ga.generations
+        try:
+            completed = int(_read_json(path)["completed_generations"])
+        except (KeyError, TypeError, ValueError):
+            raise UserError(f"{path}: corrupt checkpoint (no completed_generations); "
+                            "left untouched") from None
+        return completed >= self.scenario.ga.generations
 
     def evolve(self, backend, progress: Callable[[str], None] | None = None, resume: bool = False
                ) -> dict:

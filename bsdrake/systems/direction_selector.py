@@ -18,8 +18,10 @@ from pydrake.systems.framework import Context, EventStatus, LeafSystem, State
 
 from bsdrake import fsm
 from bsdrake.encoding import chromosome_from_hex
+from bsdrake.fitness import yaw_of_quaternion
 from bsdrake.paths import PathSpec
 from bsdrake.selection import Decision, Primitive, choose_primitive
+from bsdrake.systems.sequencer import program_vector
 
 STOP_REASONS = ("advance", "reached", "no_primitive_advances", "max_primitives")
 
@@ -67,9 +69,7 @@ class DirectionSelector(LeafSystem):
 
     def pose(self, x: np.ndarray) -> tuple[np.ndarray, float]:
         q = x[self._q0 : self._q0 + 7]
-        w, qx, qy, qz = q[:4]
-        yaw = math.atan2(2.0 * (w * qz + qx * qy), 1.0 - 2.0 * (qy * qy + qz * qz))
-        return q[4:6].copy(), yaw
+        return q[4:6].copy(), float(yaw_of_quaternion(q[:4]))
 
     def decisions(self, context: Context) -> list[tuple[int, float, float, float]]:
         """(primitive index, x, y, heading) at each decision point."""
@@ -101,11 +101,9 @@ class DirectionSelector(LeafSystem):
             status[1], status[2] = 1.0, STOP_REASONS.index(decision.reason)
             state.get_mutable_discrete_state(self._status).set_value(status)
             return EventStatus.ReachedTermination(self, f"path following: {decision.reason}")
-        program = self._programs[decision.index]
-        rows = np.full((self._max_steps, self._count), float(fsm.HOME_TARGET))
-        rows[: len(program)] = np.asarray(program, dtype=float)
+        program = program_vector(self._programs[decision.index], self._max_steps, self._count)
         state.get_mutable_discrete_state(self._request).set_value(
-            np.concatenate([[request[0] + 1, len(program)], rows.reshape(-1)]))
+            np.concatenate([[request[0] + 1], program]))
         status[3] = steps + 1
         state.get_mutable_discrete_state(self._status).set_value(status)
         return EventStatus.Succeeded()

@@ -16,6 +16,17 @@ from pydrake.systems.framework import Context, EventStatus, LeafSystem, State
 
 from bsdrake import fsm
 
+
+def program_vector(program: Sequence[fsm.RobotState], max_steps: int, module_count: int) -> np.ndarray:
+    """A program as numbers: [q, state 1, ..., state max_steps], unused rows HOME.
+
+    The layout of the sequencer's program state and, after a request id, of
+    its program_request input."""
+    rows = np.full((max_steps, module_count), float(fsm.HOME_TARGET))
+    rows[: len(program)] = np.asarray(program, dtype=float)
+    return np.concatenate([[len(program)], rows.reshape(-1)])
+
+
 # Layout of the "machine" discrete state: fsm.SequencerState as numbers,
 # then the id of the last program request started.
 _PHASE, _STEP, _SINCE, _REST_SINCE, _TRANSITIONS, _STARTED = range(6)
@@ -80,9 +91,7 @@ class Sequencer(LeafSystem):
     # -- fsm.SequencerState <-> numbers -------------------------------------
 
     def _program_vector(self, program: Sequence[fsm.RobotState]) -> np.ndarray:
-        rows = np.full((self._max_steps, self._count), float(fsm.HOME_TARGET))
-        rows[: len(program)] = np.asarray(program, dtype=float)
-        return np.concatenate([[len(program)], rows.reshape(-1)])
+        return program_vector(program, self._max_steps, self._count)
 
     def _program_of(self, vector: np.ndarray) -> tuple[fsm.RobotState, ...]:
         rows = vector[1:].reshape(self._max_steps, self._count)[: int(vector[0])]
