@@ -17,7 +17,7 @@ from pathlib import Path
 from bsdrake.errors import UserError
 
 RECORD_COLUMNS = ["direction_deg", "fitness", "d_path_mm", "d_target_mm", "n_excess",
-                  "dx_mm", "dy_mm", "yaw_deg", "transitions", "sim_time_s", "faults"]
+                  "n_off_home", "dx_mm", "dy_mm", "yaw_deg", "transitions", "sim_time_s", "faults"]
 
 
 def _finite_float(text: str) -> float:
@@ -41,7 +41,8 @@ def _format_record(record) -> str:
     faults = ", ".join(record.faults) if record.faults else "none"
     return (f"direction {record.direction_deg:6.1f} deg: F = {record.fitness:8.3f}  "
             f"D_path = {record.d_path_mm:7.3f} mm  D_target = {record.d_target_mm:7.3f} mm  "
-            f"N = {record.n_excess}  moved ({record.dx_mm:+.2f}, {record.dy_mm:+.2f}) mm  "
+            f"N = {record.n_excess}  off HOME {record.n_off_home}  "
+            f"moved ({record.dx_mm:+.2f}, {record.dy_mm:+.2f}) mm  "
             f"yaw {record.yaw_deg:+.2f} deg  {record.transitions} transitions  "
             f"{record.sim_time_s:.2f} s sim  faults: {faults}")
 

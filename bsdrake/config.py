@@ -126,6 +126,11 @@ class FitnessConfig:
     n_min: int = 1
     # Maximum number of robot states in a chromosome (N_max).
     n_max: int = 6
+    # Added to F for each module whose angle is more than
+    # controller.settle_angle_tolerance from HOME at the end [mm].  Ours, not
+    # the paper's: a primitive must return to the initial posture to be
+    # chained.  0 gives eq. (4) exactly.
+    off_home_penalty_mm: float = 10.0
     # Fitness given to an evaluation whose simulation failed (large, finite).
     failure_fitness: float = 1000.0
 
@@ -386,6 +391,8 @@ def validate_scenario(s: Scenario, source: str) -> None:
     check(0 <= g.elitism < g.population, source, "ga.elitism", g.elitism,
           f"must be in 0..ga.population - 1 ({g.population - 1})")
     f = s.fitness
+    check(f.off_home_penalty_mm >= 0, source, "fitness.off_home_penalty_mm",
+          f.off_home_penalty_mm, "must be >= 0")
     check(f.n_min >= 1, source, "fitness.n_min", f.n_min, "must be >= 1")
     check(f.n_max >= f.n_min, source, "fitness.n_max", f.n_max,
           f"must be >= fitness.n_min ({f.n_min})")

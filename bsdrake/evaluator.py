@@ -40,6 +40,8 @@ class EvaluationRecord:
     d_path_mm: float
     d_target_mm: float
     n_excess: int
+    # Modules more than the settle tolerance from HOME at the end.
+    n_off_home: int
     dx_mm: float
     dy_mm: float
     yaw_deg: float
@@ -170,6 +172,11 @@ class Evaluator:
             joint_q=joint_q.copy(),
         )
 
+    def modules_off_home(self, joint_q: np.ndarray) -> int:
+        """How many modules are further than the settle tolerance from HOME."""
+        tolerance = self.scenario.controller.settle_angle_tolerance
+        return int(np.count_nonzero(np.abs(joint_q - self.robot.home_angles) > tolerance))
+
     def sequencer_state(self) -> fsm.SequencerState:
         return self.robot.sequencer.machine(self.robot.sequencer.GetMyContextFromRoot(self.context))
 
@@ -200,14 +207,17 @@ class Evaluator:
             nan = float("nan")
             return EvaluationRecord(
                 fitness=float(f.failure_fitness), d_path_mm=nan, d_target_mm=nan,
-                dx_mm=nan, dy_mm=nan, yaw_deg=nan, **{**common, "failed": True},
+                n_off_home=self.module_count, dx_mm=nan, dy_mm=nan, yaw_deg=nan,
+                **{**common, "failed": True},
             )
+        n_off_home = self.modules_off_home(trajectory.joint_q[-1])
         terms = fitness_terms(trajectory.xy, direction_deg, f.target_distance_mm,
-                              len(chromosome), f.n_min)
+                              len(chromosome), f.n_min, n_off_home, f.off_home_penalty_mm)
         return EvaluationRecord(
             fitness=terms.fitness,
             d_path_mm=terms.d_path_mm,
             d_target_mm=terms.d_target_mm,
+            n_off_home=terms.n_off_home,
             dx_mm=float(trajectory.xy[-1, 0] * 1000.0),
             dy_mm=float(trajectory.xy[-1, 1] * 1000.0),
             yaw_deg=float(math.degrees(trajectory.yaw[-1] - trajectory.yaw[0])),

@@ -1,6 +1,10 @@
 """The fitness of paper eq. (4)-(7) from a logged trajectory (DESIGN D4), pure.
 
-Distances are in millimetres, as in the paper's Table 2.
+Distances are in millimetres, as in the paper's Table 2.  One term is ours:
+a penalty per module that is not back at HOME at the end.  The paper's
+primitives move the robot "from and back to a fixed initial posture", and
+chaining them needs that; eq. (4) alone rewards legs that hook into each
+other and stay there (README, "Deviations").
 """
 
 from __future__ import annotations
@@ -16,6 +20,7 @@ class FitnessTerms:
     d_path_mm: float
     d_target_mm: float
     n_excess: int
+    n_off_home: int
     fitness: float
 
 
@@ -39,9 +44,11 @@ def target_point_m(direction_deg: float, distance_mm: float) -> np.ndarray:
 
 
 def fitness_terms(
-    xy_m: np.ndarray, direction_deg: float, distance_mm: float, n_states: int, n_min: int
+    xy_m: np.ndarray, direction_deg: float, distance_mm: float, n_states: int, n_min: int,
+    n_off_home: int = 0, off_home_penalty_mm: float = 0.0,
 ) -> FitnessTerms:
-    """F = D_path + D_target + N for a centre trajectory starting at the origin.
+    """F = D_path + D_target + N (+ off_home_penalty_mm per module off HOME)
+    for a centre trajectory starting at the origin.
 
     `xy_m` is (samples, 2), the body centre every plant step; its last row
     is the final position, taken after the robot has come to rest.
@@ -50,4 +57,5 @@ def fitness_terms(
     d_path = float(cross_track_mm(xy_m, direction_deg).max())
     d_target = float(np.linalg.norm(xy_m[-1] - target_point_m(direction_deg, distance_mm)) * 1000.0)
     n_excess = int(n_states - n_min)
-    return FitnessTerms(d_path, d_target, n_excess, d_path + d_target + n_excess)
+    fitness = d_path + d_target + n_excess + off_home_penalty_mm * n_off_home
+    return FitnessTerms(d_path, d_target, n_excess, int(n_off_home), fitness)

@@ -31,7 +31,8 @@ PAPER_TABLE2 = {
     315.0: (2.51, 1.61, 0.90),
 }
 
-TABLE_COLUMNS = ["direction_deg", "fitness", "d_path_mm", "d_target_mm", "q", "dx_mm", "dy_mm",
+TABLE_COLUMNS = ["direction_deg", "fitness", "d_path_mm", "d_target_mm", "q", "n_off_home",
+                 "dx_mm", "dy_mm",
                  "yaw_deg", "faults", "generations", "paper_fitness", "paper_d_path_mm",
                  "paper_d_target_mm"]
 
@@ -64,7 +65,8 @@ def table_rows(out: Path, directions=DIRECTIONS_DEG) -> list[dict]:
         paper = PAPER_TABLE2.get(float(d), (float("nan"),) * 3)
         rows.append({
             "direction_deg": d, "fitness": r["fitness"], "d_path_mm": r["d_path_mm"],
-            "d_target_mm": r["d_target_mm"], "q": r["n_states"], "dx_mm": r["dx_mm"],
+            "d_target_mm": r["d_target_mm"], "q": r["n_states"],
+            "n_off_home": r["n_off_home"], "dx_mm": r["dx_mm"],
             "dy_mm": r["dy_mm"], "yaw_deg": r["yaw_deg"], "faults": ";".join(r["faults"]),
             "generations": best["generations"], "paper_fitness": paper[0],
             "paper_d_path_mm": paper[1], "paper_d_target_mm": paper[2],
@@ -82,13 +84,13 @@ def table_csv(rows: list[dict]) -> str:
 
 def table_markdown(rows: list[dict], title: str) -> str:
     lines = [f"### {title}", "",
-             "| direction | F (ours) | D_path mm | D_target mm | q | F (paper) | D_path (paper) | "
-             "D_target (paper) |",
-             "| ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"]
+             "| direction | F (ours) | D_path mm | D_target mm | q | off HOME | F (paper) | "
+             "D_path (paper) | D_target (paper) |",
+             "| ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"]
     for r in rows:
         lines.append(
             f"| {r['direction_deg']:.0f}° | {r['fitness']:.2f} | {r['d_path_mm']:.2f} | "
-            f"{r['d_target_mm']:.2f} | {r['q']} | {r['paper_fitness']:.2f} | "
+            f"{r['d_target_mm']:.2f} | {r['q']} | {r['n_off_home']} | {r['paper_fitness']:.2f} | "
             f"{r['paper_d_path_mm']:.2f} | {r['paper_d_target_mm']:.2f} |")
     return "\n".join(lines) + "\n"
 

@@ -7,6 +7,7 @@ Usage: python studies/fig7_path.py --library PRIMITIVES.yaml --out DIR [--path F
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 from pathlib import Path
 
@@ -30,7 +31,7 @@ def main(argv: list[str] | None = None) -> int:
     result, trajectory, decisions = PathFollower(load_scenario(), path, library).run()
     r = result.to_json()
     write_json_atomic(args.out / "fig7.json", {**r, "library": str(args.library),
-                                               "path": str(args.path)})
+                                               "path": os.path.relpath(args.path)})
     used = ", ".join(f"{k}°: {v}" for k, v in r["primitives_used"].items() if v)
     table = "\n".join([
         "| path | reached | steps | transitions | final error mm | max dev mm | RMS dev mm | sim s |",

@@ -61,9 +61,10 @@ def test_simulate_json_has_the_documented_keys():
     result = bsdrake("simulate", "--direction", "90", "--chromosome", DEMO_STATE, "--json")
     assert result.returncode == 0, result.stderr
     record = json.loads(result.stdout)
-    for key in ("fitness", "d_path_mm", "d_target_mm", "n_excess", "dx_mm", "dy_mm", "yaw_deg",
-                "transitions", "sim_time_s", "faults"):
+    for key in ("fitness", "d_path_mm", "d_target_mm", "n_excess", "n_off_home", "dx_mm", "dy_mm",
+                "yaw_deg", "transitions", "sim_time_s", "faults"):
         assert key in record
+    assert record["n_off_home"] == 0
     assert record["fitness"] == pytest.approx(
         record["d_path_mm"] + record["d_target_mm"] + record["n_excess"])
 

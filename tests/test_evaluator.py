@@ -33,11 +33,32 @@ def test_record_agrees_with_the_logged_trajectory(traced_evaluator, demo_chromos
         dt = np.diff(traj.t)
         assert np.allclose(dt, traced_evaluator.scenario.plant.time_step)  # every plant step
         terms = fitness_terms(traj.xy, direction, 20.0, 1, 1)
+        assert record.n_off_home == 0
         assert record.d_path_mm == terms.d_path_mm and record.d_target_mm == terms.d_target_mm
         assert record.fitness == pytest.approx(record.d_path_mm + record.d_target_mm + 0)
         assert record.dx_mm == pytest.approx(traj.xy[-1, 0] * 1000)
         assert record.dy_mm == pytest.approx(traj.xy[-1, 1] * 1000)
         assert record.yaw_deg == pytest.approx(np.degrees(traj.yaw[-1] - traj.yaw[0]))
+
+
+# Found by the paper profile under eq. (4) alone (direction 0, F 2.59): legs 1
+# and 2 curl into each other, hook, and stay hooked when commanded HOME.
+HOOKED_LEGS = ["945d44af1aef4a760d92ee45074a50"]
+
+
+def test_legs_that_stay_hooked_are_counted_off_home_and_penalised(traced_evaluator):
+    from bsdrake.encoding import chromosome_from_hex
+
+    evaluator = traced_evaluator
+    f = evaluator.scenario.fitness
+    record = evaluator.evaluate(chromosome_from_hex(HOOKED_LEGS, 30, f.n_min, f.n_max), 0.0)
+    q = evaluator.trajectory().joint_q[-1].reshape(5, 6)
+    tolerance = evaluator.scenario.controller.settle_angle_tolerance
+    off = np.abs(q) > tolerance
+    assert off[1].any() and off[2].any() and not off[[0, 3, 4]].any()  # only legs 1 and 2
+    assert record.n_off_home == int(off.sum()) >= 4
+    assert record.fitness == pytest.approx(
+        record.d_path_mm + record.d_target_mm + f.off_home_penalty_mm * record.n_off_home)
 
 
 def test_module_and_sequencer_traces_follow_the_formal_model(traced_evaluator):

@@ -25,6 +25,14 @@ def test_terms_for_a_detour_in_a_diagonal_direction():
     assert t.fitness == pytest.approx(7.0)
 
 
+def test_each_module_off_home_adds_the_penalty():
+    xy = np.linspace([0, 0], [0.02, 0], 50)
+    t = fitness_terms(xy, 0.0, 20.0, n_states=2, n_min=1, n_off_home=3, off_home_penalty_mm=10.0)
+    assert t.n_off_home == 3
+    assert t.fitness == pytest.approx(1 + 30.0)
+    assert fitness_terms(xy, 0.0, 20.0, 2, 1, n_off_home=3).fitness == pytest.approx(1)  # eq. (4)
+
+
 def test_cross_track_is_unsigned_distance_from_the_line():
     assert cross_track_mm(np.array([[0.0, -0.004], [0.0, 0.002]]), 0.0).tolist() == pytest.approx(
         [4.0, 2.0])

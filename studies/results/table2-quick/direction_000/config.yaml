@@ -45,6 +45,7 @@ fitness:
   target_distance_mm: 20.0
   n_min: 1
   n_max: 6
+  off_home_penalty_mm: 10.0
   failure_fitness: 1000.0
 ga:
   population: 16
