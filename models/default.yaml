@@ -23,11 +23,16 @@ states:
   levels: 16
   angle_max: 1.0471975511965976   # pi/3
   home_angle: 0.0
-plant:
+plant:                        # Drake's MultibodyPlantConfig
   time_step: 0.005
   discrete_contact_approximation: lagged
   contact_model: point
   use_sampled_output_ports: false
+  penetration_allowance: 0.001
+  stiction_tolerance: 0.0001
+  sap_near_rigid_threshold: 1.0
+  contact_surface_representation: polygon
+  adjacent_bodies_collision_filters: true
 controller:
   servo_frame_period: 0.02
   settle_angle_tolerance: 0.05
@@ -42,6 +47,7 @@ fitness:
   target_distance_mm: 20.0
   n_min: 1
   n_max: 6
+  off_home_penalty_mm: 10.0   # per module not back at HOME at the end (ours; 0 = eq. 4)
   failure_fitness: 1000.0
 demo:
   chromosome: ["f00000777777777777777777777777"]

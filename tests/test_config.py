@@ -10,6 +10,21 @@ def test_default_file_matches_the_dataclass_defaults():
     assert scenario_to_dict(load_scenario(DEFAULT_CONFIG_PATH)) == scenario_to_dict(Scenario())
 
 
+def test_default_file_lists_every_key():
+    import yaml
+
+    def keys(data: dict, prefix: str = "") -> set[str]:
+        found = set()
+        for name, value in data.items():
+            found.add(prefix + name)
+            if isinstance(value, dict):
+                found |= keys(value, f"{prefix}{name}.")
+        return found
+
+    written = keys(yaml.safe_load(DEFAULT_CONFIG_PATH.read_text()))
+    assert keys(scenario_to_dict(Scenario())) - written == set()
+
+
 @pytest.mark.parametrize("text, message", [
     ("robot:\n  legz: 5\n", "bad.yaml: robot.legz = 5: unknown key"),
     ("plant:\n  time_stepp: 0.001\n", "bad.yaml: plant.time_stepp = 0.001: unknown key"),
@@ -17,6 +32,8 @@ def test_default_file_matches_the_dataclass_defaults():
     ("robot:\n  friction: -0.1\n", "bad.yaml: robot.friction = -0.1: must be >= 0"),
     ("plant:\n  time_step: 0\n", "bad.yaml: plant.time_step = 0.0: must be > 0"),
     ("states:\n  levels: 17\n", "bad.yaml: states.levels = 17: must be in 2..16"),
+    ("fitness:\n  off_home_penalty_mm: -1\n",
+     "bad.yaml: fitness.off_home_penalty_mm = -1.0: must be >= 0"),
     ("fitness:\n  n_min: 3\n  n_max: 2\n", "bad.yaml: fitness.n_max = 2: must be >= fitness.n_min"),
     ("controller:\n  module_grouping: legs\n", "module_grouping = 'legs': must be module, leg or robot"),
     ("robot: [1, 2]\n", "bad.yaml: robot = [1, 2]: expected a mapping"),
