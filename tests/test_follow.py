@@ -43,3 +43,36 @@ def test_follows_a_short_line_to_its_end(traced_evaluator, tmp_path):
     t = [float(row.split(",")[0]) for row in lines[1:]]
     assert t[0] == 0.0 and all(b > a for a, b in zip(t, t[1:], strict=False))  # one simulation
     assert (tmp_path / "out" / "follow.png").stat().st_size > 10000
+
+
+def _chained_step_errors_mm(evaluator, hex_states: list[str], steps: int) -> list[float]:
+    """Chain one primitive `steps` times along a long line; return how far each
+    step lands from the position predicted from its measured displacement."""
+    import numpy as np
+
+    from bsdrake.follower import PathFollower
+    from bsdrake.paths import path_from_data
+    from bsdrake.selection import Primitive, predicted_position
+
+    record = evaluator.evaluate(chromosome_from_hex(hex_states, 30, 1, 6), 0.0)
+    primitive = Primitive(0.0, tuple(hex_states), record.dx_mm, record.dy_mm, record.yaw_deg)
+    path = path_from_data({"path": {"type": "line", "length": 1.0, "heading_deg": 0},
+                           "max_primitives": steps}, "<test>")
+    _, _, decisions = PathFollower(evaluator.scenario, path, [primitive]).run()
+    errors = []
+    for (_, x0, y0, h0), (_, x1, y1, _) in zip(decisions, decisions[1:], strict=False):
+        predicted = predicted_position((x0, y0), h0, primitive)
+        errors.append(float(np.linalg.norm(predicted - (x1, y1)) * 1000.0))
+    return errors
+
+
+def test_a_primitive_back_at_home_repeats_its_move_and_hooked_legs_do_not(traced_evaluator):
+    """Why F penalises modules off HOME: chaining relies on every step doing
+    what the primitive did from the initial posture."""
+    from tests.test_evaluator import HOOKED_LEGS
+
+    returning = _chained_step_errors_mm(traced_evaluator, PRIMITIVE, 4)
+    assert len(returning) == 4 and max(returning) < 2.0
+    hooked = _chained_step_errors_mm(traced_evaluator, HOOKED_LEGS, 4)
+    assert hooked[0] < 0.1  # the first step starts from the initial posture ...
+    assert min(hooked[1:]) > 8.0  # ... the later ones from legs still hooked
