@@ -6,8 +6,8 @@ fitness:
   n_min: 1
   n_max: 24
 ga:
-  population: 24
-  generations: 20
+  population: 40
+  generations: 60
   crossover_probability: 0.8
   mutation_probability: 0.005
   mutation_unit: bit

@@ -45,10 +45,11 @@ fitness:
   target_distance_mm: 200.0
   n_min: 1
   n_max: 24
+  off_home_penalty_mm: 10.0
   failure_fitness: 1000.0
 ga:
-  population: 24
-  generations: 20
+  population: 40
+  generations: 60
   crossover_probability: 0.8
   mutation_probability: 0.005
   mutation_unit: bit
