@@ -37,7 +37,7 @@ def _draw(ax, history: list[dict], direction_deg: float) -> None:
             label="mean", alpha=0.7)
     ax.set_yscale("log")
     ax.set_xlabel("generation")
-    ax.set_ylabel("F = D_path + D_target + N [mm]")
+    ax.set_ylabel("F = D_path + D_target + N + off-HOME penalty [mm]")
     ax.set_title(f"{direction_deg:.0f}°")
     ax.grid(True, which="both", alpha=0.3)
     twin = ax.twinx()
