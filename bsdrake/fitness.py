@@ -4,7 +4,7 @@ Distances are in millimetres, as in the paper's Table 2.  One term is ours:
 a penalty per module that is not back at HOME at the end.  The paper's
 primitives move the robot "from and back to a fixed initial posture", and
 chaining them needs that; eq. (4) alone rewards legs that hook into each
-other and stay there (README, "Deviations").
+other and stay there (README, "Fitness, and the one term we add").
 """
 
 from __future__ import annotations
