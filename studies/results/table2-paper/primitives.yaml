@@ -8,3 +8,12 @@ primitives:
   fitness: 3.1564213064605546
   transitions: 2
   sim_time_s: 1.16
+- direction_deg: 45.0
+  chromosome:
+  - 18f5af79e267c6eb59a4b6e553343b
+  dx_mm: 13.075535015110454
+  dy_mm: 14.795694618671803
+  yaw_deg: -2.9113327888059057
+  fitness: 5.437653412901478
+  transitions: 2
+  sim_time_s: 1.44
