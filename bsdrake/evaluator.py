@@ -40,7 +40,7 @@ class EvaluationRecord:
     d_path_mm: float
     d_target_mm: float
     n_excess: int
-    # Modules more than the settle tolerance from HOME at the end.
+    # Modules more than the settle tolerance from HOME at the end (all, if the run failed).
     n_off_home: int
     dx_mm: float
     dy_mm: float
