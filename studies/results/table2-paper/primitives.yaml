@@ -17,3 +17,12 @@ primitives:
   fitness: 5.437653412901478
   transitions: 2
   sim_time_s: 1.44
+- direction_deg: 90.0
+  chromosome:
+  - 52162442d0cc7fbd485943b7378a3e
+  dx_mm: -0.765288357433641
+  dy_mm: 19.840231147395134
+  yaw_deg: -0.8133197744604461
+  fitness: 6.177378380932507
+  transitions: 2
+  sim_time_s: 1.48
