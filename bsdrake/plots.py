@@ -13,13 +13,15 @@ from bsdrake.atomic import write_bytes_atomic  # noqa: E402
 
 
 def _save(figure, stem: Path) -> list[Path]:
+    """Write PNG and SVG; the SVG has no date and fixed ids, so a replot is byte-identical."""
     import io
 
     paths = []
     for suffix in ("png", "svg"):
         buffer = io.BytesIO()
-        figure.savefig(buffer, format=suffix, dpi=120, metadata={"Date": None} if suffix == "svg"
-                       else None)
+        with matplotlib.rc_context({"svg.hashsalt": "bsdrake"}):
+            figure.savefig(buffer, format=suffix, dpi=120,
+                           metadata={"Date": None} if suffix == "svg" else None)
         path = Path(f"{stem}.{suffix}")
         write_bytes_atomic(path, buffer.getvalue())
         paths.append(path)

@@ -72,12 +72,14 @@ def test_plots_exist_for_every_direction_and_the_overview(quick_table):
 
 def test_finished_runs_are_reused_and_assembly_is_reproducible(quick_table):
     out, _ = quick_table
-    before = (out / "table2.csv").read_bytes()
+    outputs = [out / "table2.csv", out / "plots" / "convergence_000.svg",
+               out / "plots" / "convergence_overview.svg"]
+    before = [path.read_bytes() for path in outputs]
     again = subprocess.run([sys.executable, "-m", "bsdrake", "table2", "--profile", "quick",
                             "--seed", "1", "--out", str(out)], capture_output=True, text=True)
     assert again.returncode == 0, again.stderr
     assert again.stdout.count("reused") == 8
-    assert (out / "table2.csv").read_bytes() == before
+    assert [path.read_bytes() for path in outputs] == before
 
 
 def test_committed_quick_results_are_what_this_code_produces(quick_table):
