@@ -12,6 +12,7 @@ import io
 import json
 import math
 import sys
+from collections.abc import Callable
 from pathlib import Path
 
 from bsdrake.errors import UserError
@@ -357,28 +358,35 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
-def main(argv: list[str] | None = None) -> int:
+def report_errors(command: Callable[[], int], prog: str = "bsdrake") -> int:
+    """Run an entry point (the CLI or a study script) the one way: a user
+    mistake is one line and exit code 2, Ctrl-C or SIGTERM exits 130 and
+    says how to resume, and only a bug shows a traceback."""
     import signal
 
     # Ctrl-C must reach a run even when a shell started us with SIGINT
     # ignored (as non-interactive shells do for background jobs).
     signal.signal(signal.SIGINT, signal.default_int_handler)
-    args = build_parser().parse_args(argv)
     try:
-        return args.func(args)
+        return command()
     except UserError as e:
-        print(f"bsdrake: error: {e}", file=sys.stderr)
+        print(f"{prog}: error: {e}", file=sys.stderr)
         return e.exit_code
     except KeyboardInterrupt:
-        print("bsdrake: interrupted", file=sys.stderr)
+        print(f"{prog}: interrupted", file=sys.stderr)
         return 130
     except Exception as e:
         from bsdrake.runs import Interrupted
 
         if isinstance(e, Interrupted):
-            print(f"bsdrake: {e}", file=sys.stderr)
+            print(f"{prog}: {e}", file=sys.stderr)
             return 130
         raise
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    return report_errors(lambda: args.func(args))
 
 
 if __name__ == "__main__":

@@ -31,6 +31,7 @@ from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import LogVectorOutput, TrajectorySource
 from pydrake.trajectories import PiecewisePolynomial
 
+from bsdrake.cli import report_errors
 from bsdrake.config import load_scenario
 from bsdrake.diagram import add_robot_plant
 from bsdrake.encoding import state_from_hex
@@ -173,4 +174,4 @@ def main(argv: list[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(report_errors(main, "bench_eval.py"))

@@ -23,6 +23,7 @@ import tempfile
 import time
 from pathlib import Path
 
+from bsdrake.cli import report_errors
 from bsdrake.config import load_scenario
 from bsdrake.executors import make_backend
 from bsdrake.runs import EvolutionRun
@@ -104,4 +105,4 @@ def main(argv: list[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(report_errors(main, "bench_ga.py"))

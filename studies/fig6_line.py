@@ -14,7 +14,7 @@ import sys
 from pathlib import Path
 
 from bsdrake.atomic import write_json_atomic, write_text_atomic
-from bsdrake.cli import resolve_profile
+from bsdrake.cli import report_errors, resolve_profile
 from bsdrake.config import load_scenario
 from bsdrake.encoding import chromosome_from_hex
 from bsdrake.evaluator import Evaluator
@@ -97,4 +97,4 @@ def main(argv: list[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(report_errors(main, "fig6_line.py"))

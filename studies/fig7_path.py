@@ -12,6 +12,7 @@ import sys
 from pathlib import Path
 
 from bsdrake.atomic import write_json_atomic, write_text_atomic
+from bsdrake.cli import report_errors
 from bsdrake.config import load_scenario
 from bsdrake.follower import PathFollower
 from bsdrake.paths import load_path
@@ -49,4 +50,4 @@ def main(argv: list[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(report_errors(main, "fig7_path.py"))

@@ -3,10 +3,13 @@
 import json
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 
 from tests.conftest import DEMO_STATE
+
+STUDIES = Path(__file__).resolve().parents[1] / "studies"
 
 
 def bsdrake(*args, cwd=None):
@@ -89,3 +92,13 @@ def test_replay_is_one_self_contained_html_file(tmp_path):
     # The replay does not change the physics.
     plain = bsdrake("simulate", "--direction", "0", "--chromosome", DEMO_STATE, "--json")
     assert json.loads(plain.stdout) == json.loads(result.stdout)
+
+
+@pytest.mark.parametrize("script", ["fig6_line.py", "fig7_path.py"])
+def test_study_scripts_report_a_bad_library_in_one_line(tmp_path, script):
+    library = tmp_path / "library.yaml"
+    library.write_text("primitives: [{direction_deg: 0, chromosome: zz}]\n")
+    study = subprocess.run([sys.executable, str(STUDIES / script), "--library", str(library),
+                            "--out", str(tmp_path / "out")], capture_output=True, text=True)
+    assert_user_error(study, script, str(library), "primitives[0]")
+    assert not (tmp_path / "out").exists()
