@@ -61,10 +61,13 @@ def convergence_plot(history: list[dict], direction_deg: float, stem: Path) -> l
 
 
 def convergence_overview(histories: dict[float, list[dict]], stem: Path) -> list[Path]:
+    """All directions on one page; panels past the finished ones are left blank."""
     figure, axes = plt.subplots(2, 4, figsize=(18, 8), sharey=True)
     twin = None
     for ax, (direction, history) in zip(axes.flat, histories.items(), strict=False):
         twin = _draw(ax, history, direction)
+    for ax in axes.flat[len(histories):]:
+        ax.set_axis_off()
     lines = axes.flat[0].get_lines() + (twin.get_lines() if twin else [])
     figure.suptitle("GA convergence per direction")
     figure.tight_layout(rect=(0, 0.05, 1, 0.97))

@@ -26,3 +26,12 @@ primitives:
   fitness: 6.177378380932507
   transitions: 2
   sim_time_s: 1.48
+- direction_deg: 135.0
+  chromosome:
+  - 9385bc0f27c1915fca5e7cea1b54af
+  dx_mm: -12.62375812937961
+  dy_mm: 14.001919827248875
+  yaw_deg: -2.3699646169864326
+  fitness: 6.194187501314499
+  transitions: 2
+  sim_time_s: 1.4000000000000001
