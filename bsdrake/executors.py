@@ -86,11 +86,13 @@ class ProcessPoolBackend:
         results: dict[int, EvaluationRecord] = {}
         pending = list(range(len(chromosomes)))
         while pending:
-            futures = {
-                self._pool.submit(_evaluate_task, self._scenario_data, chromosomes[i], direction_deg): i
-                for i in pending
-            }
             try:
+                # A worker that died between calls breaks the pool at submit.
+                futures = {
+                    self._pool.submit(_evaluate_task, self._scenario_data, chromosomes[i],
+                                      direction_deg): i
+                    for i in pending
+                }
                 for future in concurrent.futures.as_completed(futures):
                     results[futures[future]] = EvaluationRecord.from_json(future.result())
             except concurrent.futures.process.BrokenProcessPool:

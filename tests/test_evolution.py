@@ -130,6 +130,20 @@ def test_a_killed_worker_is_replaced_and_the_result_is_unchanged(tiny_profile, r
     assert results(out) == reference
 
 
+def test_a_worker_killed_between_generations_is_replaced(scenario, demo_chromosome):
+    """The pool breaks while idle, so the next submit (not a result) raises."""
+    backend = ProcessPoolBackend(scenario, 2)
+    try:
+        first = backend.evaluate_many([demo_chromosome] * 2, 0.0)
+        os.kill(backend.worker_pids()[0], signal.SIGKILL)
+        assert wait_for(lambda: backend._pool._broken, timeout=30), "the pool never noticed"
+        again = backend.evaluate_many([demo_chromosome] * 2, 0.0)
+    finally:
+        backend.close()
+    assert backend.restarts == 1
+    assert [r.to_json() for r in again] == [r.to_json() for r in first]
+
+
 def test_dask_cluster_gives_the_local_result(tiny_profile, reference, tmp_path):
     distributed = pytest.importorskip("distributed")
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
