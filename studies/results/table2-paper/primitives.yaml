@@ -35,3 +35,12 @@ primitives:
   fitness: 6.194187501314499
   transitions: 2
   sim_time_s: 1.4000000000000001
+- direction_deg: 180.0
+  chromosome:
+  - 58e5d610a3990d159a7cf24e7a60ff
+  dx_mm: -17.384449302543864
+  dy_mm: 0.49763827196425625
+  yaw_deg: 2.84057858987273
+  fitness: 7.062138364791405
+  transitions: 2
+  sim_time_s: 1.36
