@@ -44,3 +44,12 @@ primitives:
   fitness: 7.062138364791405
   transitions: 2
   sim_time_s: 1.36
+- direction_deg: 225.0
+  chromosome:
+  - dc0fa584c5b3b170d42aedd19b96cd
+  dx_mm: -14.472684150969148
+  dy_mm: -12.813617749103177
+  yaw_deg: -0.10198209966817622
+  fitness: 4.83640280962725
+  transitions: 2
+  sim_time_s: 1.12
