@@ -53,3 +53,12 @@ primitives:
   fitness: 4.83640280962725
   transitions: 2
   sim_time_s: 1.12
+- direction_deg: 270.0
+  chromosome:
+  - eaf62097b6cabb6578b226f2b7f494
+  dx_mm: -0.16154720436579167
+  dy_mm: -18.646521564916295
+  yaw_deg: 0.19245697204258497
+  fitness: 3.935773556287069
+  transitions: 2
+  sim_time_s: 1.2
