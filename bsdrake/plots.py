@@ -29,7 +29,13 @@ def _save(figure, stem: Path) -> list[Path]:
     return paths
 
 
-def _draw(ax, history: list[dict], direction_deg: float) -> None:
+F_LABEL = "F = D_path + D_target + N + off-HOME penalty [mm]"
+Q_LABEL = "mean chromosome length q"
+
+
+def _draw(ax, history: list[dict], direction_deg: float, left_label: str | None = F_LABEL,
+          right_label: str | None = Q_LABEL):
+    """Draw one direction's convergence on ax; return the twin axis that holds mean q."""
     generations = [row["generation"] + 1 for row in history]
     ax.plot(generations, [row["best_so_far"] for row in history], color="tab:green",
             linewidth=3, alpha=0.5, label="best so far")
@@ -39,13 +45,15 @@ def _draw(ax, history: list[dict], direction_deg: float) -> None:
             label="mean", alpha=0.7)
     ax.set_yscale("log")
     ax.set_xlabel("generation")
-    ax.set_ylabel("F = D_path + D_target + N + off-HOME penalty [mm]")
+    if left_label:
+        ax.set_ylabel(left_label)
     ax.set_title(f"{direction_deg:.0f}°")
     ax.grid(True, which="both", alpha=0.3)
     twin = ax.twinx()
     twin.plot(generations, [row["mean_q"] for row in history], color="tab:gray", linestyle="--",
               label="mean q")
-    twin.set_ylabel("mean chromosome length q")
+    if right_label:
+        twin.set_ylabel(right_label)
     twin.set_ylim(0, 7)
     return twin
 
@@ -64,12 +72,17 @@ def convergence_overview(histories: dict[float, list[dict]], stem: Path) -> list
     """All directions on one page; panels past the finished ones are left blank."""
     figure, axes = plt.subplots(2, 4, figsize=(18, 8), sharey=True)
     twin = None
-    for ax, (direction, history) in zip(axes.flat, histories.items(), strict=False):
-        twin = _draw(ax, history, direction)
+    columns = axes.shape[1]
+    for index, (ax, (direction, history)) in enumerate(
+            zip(axes.flat, histories.items(), strict=False)):
+        # Short labels on the outer columns only: the full ones overlap the neighbours.
+        twin = _draw(ax, history, direction,
+                     left_label="F [mm]" if index % columns == 0 else None,
+                     right_label="mean q" if index % columns == columns - 1 else None)
     for ax in axes.flat[len(histories):]:
         ax.set_axis_off()
     lines = axes.flat[0].get_lines() + (twin.get_lines() if twin else [])
-    figure.suptitle("GA convergence per direction")
+    figure.suptitle(f"GA convergence per direction: {F_LABEL}, and {Q_LABEL}")
     figure.tight_layout(rect=(0, 0.05, 1, 0.97))
     figure.legend(lines, [line.get_label() for line in lines], loc="lower center", ncol=4)
     return _save(figure, stem)
