@@ -62,3 +62,12 @@ primitives:
   fitness: 3.935773556287069
   transitions: 2
   sim_time_s: 1.2
+- direction_deg: 315.0
+  chromosome:
+  - 6cfd8f78ad73f7389a06d7bb1eafbe
+  dx_mm: 14.178158665550116
+  dy_mm: -14.716747172534113
+  yaw_deg: -2.019304874012944
+  fitness: 4.356212523069985
+  transitions: 2
+  sim_time_s: 1.34
