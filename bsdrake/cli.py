@@ -275,7 +275,8 @@ def cmd_follow(args) -> int:
     else:
         print(f"{path.name}: {'reached' if result.reached else 'stopped: ' + result.stop_reason}, "
               f"final error {result.final_error_mm:.1f} mm, cross-track max "
-              f"{result.max_cross_track_mm:.1f} mm / RMS {result.rms_cross_track_mm:.1f} mm, "
+              f"{result.max_cross_track_mm:.1f} mm / RMS {result.rms_cross_track_mm:.1f} mm "
+              f"(at step ends {result.max_step_end_cross_track_mm:.1f} mm), "
               f"{result.steps} primitives, {result.transitions} transitions, "
               f"{result.sim_time_s:.1f} s sim")
         print(f"wrote {', '.join(str(p) for p in written)}")

@@ -28,6 +28,9 @@ class FollowResult:
     final_error_mm: float
     max_cross_track_mm: float
     rms_cross_track_mm: float
+    # At the decision points only (the robot at rest, HOME): where each step
+    # lands, without the swing of the body within a step.
+    max_step_end_cross_track_mm: float
     transitions: int
     primitives_used: dict[str, int]
     steps: int
@@ -72,6 +75,8 @@ class PathFollower:
             reached=finished and reason == "reached",
             stop_reason=reason if finished else "time_limit",
             final_error_mm=final, max_cross_track_mm=max_dev, rms_cross_track_mm=rms_dev,
+            max_step_end_cross_track_mm=float(
+                self.path.cross_track_mm(np.array([d[1:3] for d in decisions])).max()),
             transitions=int(ev.sequencer_state().transitions),
             primitives_used={f"{p.direction_deg:g}": counts.get(f"{p.direction_deg:g}", 0)
                              for p in self.library},

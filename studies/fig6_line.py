@@ -79,13 +79,14 @@ def main(argv: list[str] | None = None) -> int:
     e = summary["evolved_for_200mm"]
     c = summary["chained_primitives"]
     table = "\n".join([
-        "| 20 cm line | transitions | final error mm | max dev mm | RMS dev mm | sim s | faults |",
-        "| --- | ---: | ---: | ---: | ---: | ---: | ---: |",
+        "| 20 cm line | transitions | final error mm | max dev mm | RMS dev mm "
+        "| max dev at step ends mm | sim s | faults |",
+        "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |",
         f"| chained primitives ({c['steps']} steps, {c['stop_reason']}) | {c['transitions']} | "
         f"{c['final_error_mm']:.1f} | {c['max_cross_track_mm']:.1f} | {c['rms_cross_track_mm']:.1f} | "
-        f"{c['sim_time_s']:.1f} | {c['faults']} |",
+        f"{c['max_step_end_cross_track_mm']:.1f} | {c['sim_time_s']:.1f} | {c['faults']} |",
         f"| evolved for 200 mm (q = {e['states']}) | {e['transitions']} | {e['final_error_mm']:.1f} | "
-        f"{e['max_cross_track_mm']:.1f} | {e['rms_cross_track_mm']:.1f} | {e['sim_time_s']:.1f} | "
+        f"{e['max_cross_track_mm']:.1f} | {e['rms_cross_track_mm']:.1f} | no steps | {e['sim_time_s']:.1f} | "
         f"{e['faults']} |",
     ]) + "\n"
     write_text_atomic(args.out / "fig6.md", table)

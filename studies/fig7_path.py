@@ -35,11 +35,13 @@ def main(argv: list[str] | None = None) -> int:
                                                "path": os.path.relpath(args.path)})
     used = ", ".join(f"{k}°: {v}" for k, v in r["primitives_used"].items() if v)
     table = "\n".join([
-        "| path | reached | steps | transitions | final error mm | max dev mm | RMS dev mm | sim s |",
-        "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: |",
+        "| path | reached | steps | transitions | final error mm | max dev mm | RMS dev mm "
+        "| max dev at step ends mm | sim s |",
+        "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |",
         f"| {path.name} ({path.length * 1000:.0f} mm) | {r['reached']} ({r['stop_reason']}) | "
         f"{r['steps']} | {r['transitions']} | {r['final_error_mm']:.1f} | "
-        f"{r['max_cross_track_mm']:.1f} | {r['rms_cross_track_mm']:.1f} | {r['sim_time_s']:.1f} |",
+        f"{r['max_cross_track_mm']:.1f} | {r['rms_cross_track_mm']:.1f} | "
+        f"{r['max_step_end_cross_track_mm']:.1f} | {r['sim_time_s']:.1f} |",
         "", f"Primitives used: {used}.",
     ]) + "\n"
     write_text_atomic(args.out / "fig7.md", table)

@@ -38,6 +38,8 @@ def test_follows_a_short_line_to_its_end(traced_evaluator, tmp_path):
     assert out["transitions"] == 2 * out["steps"]  # HOME -> R1 -> HOME each, never reset
     for key in ("max_cross_track_mm", "rms_cross_track_mm", "sim_time_s"):
         assert out[key] > 0
+    # Where the steps land is part of the trajectory, so it cannot exceed its worst point.
+    assert 0 <= out["max_step_end_cross_track_mm"] <= out["max_cross_track_mm"]
     lines = (tmp_path / "out" / "trajectory.csv").read_text().splitlines()
     assert lines[0] == "t_s,x_m,y_m,yaw_rad,cross_track_mm"
     t = [float(row.split(",")[0]) for row in lines[1:]]
