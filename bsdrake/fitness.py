@@ -14,6 +14,8 @@ import math
 
 import numpy as np
 
+from bsdrake import portable_math
+
 
 @dataclasses.dataclass(frozen=True)
 class FitnessTerms:
@@ -29,13 +31,13 @@ def cross_track_mm(xy_m: np.ndarray, direction_deg: float) -> np.ndarray:
     start (the origin) in direction theta, in mm."""
     theta = math.radians(direction_deg)
     normal = np.array([-math.sin(theta), math.cos(theta)])
-    return np.abs(np.asarray(xy_m) @ normal) * 1000.0
+    return np.abs(portable_math.row_dot2(xy_m, normal)) * 1000.0
 
 
 def yaw_of_quaternion(wxyz: np.ndarray) -> np.ndarray:
     """Heading (rotation about z) of unit quaternions given as (..., 4) w, x, y, z."""
     w, x, y, z = np.moveaxis(np.asarray(wxyz, dtype=float), -1, 0)
-    return np.arctan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
+    return portable_math.atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
 
 
 def target_point_m(direction_deg: float, distance_mm: float) -> np.ndarray:
@@ -55,7 +57,7 @@ def fitness_terms(
     """
     xy_m = np.asarray(xy_m, dtype=float)
     d_path = float(cross_track_mm(xy_m, direction_deg).max())
-    d_target = float(np.linalg.norm(xy_m[-1] - target_point_m(direction_deg, distance_mm)) * 1000.0)
+    d_target = portable_math.norm2(xy_m[-1] - target_point_m(direction_deg, distance_mm)) * 1000.0
     n_excess = int(n_states - n_min)
     fitness = d_path + d_target + n_excess + off_home_penalty_mm * n_off_home
     return FitnessTerms(d_path, d_target, n_excess, int(n_off_home), fitness)

@@ -9,12 +9,14 @@ from __future__ import annotations
 import csv
 import dataclasses
 import io
+import math
 from collections import Counter
 from collections.abc import Sequence
 from pathlib import Path
 
 import numpy as np
 
+from bsdrake import portable_math
 from bsdrake.config import Scenario
 from bsdrake.evaluator import Evaluator, Trajectory
 from bsdrake.paths import PathSpec
@@ -45,8 +47,8 @@ class FollowResult:
 def path_metrics(path: PathSpec, xy: np.ndarray) -> tuple[float, float, float]:
     """(final error, max and RMS cross-track deviation) in mm over a trajectory."""
     deviation = path.cross_track_mm(xy)
-    final = float(np.linalg.norm(xy[-1] - path.end) * 1000.0)
-    return final, float(deviation.max()), float(np.sqrt(np.mean(deviation**2)))
+    final = portable_math.norm2(xy[-1] - path.end) * 1000.0
+    return final, float(deviation.max()), math.sqrt(portable_math.mean(deviation * deviation))
 
 
 class PathFollower:

@@ -10,6 +10,7 @@ robot states.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 
 import numpy as np
@@ -43,7 +44,7 @@ def roulette_select(rng: np.random.Generator, fitness: Sequence[float], count: i
                     offset: float, min_weight: float) -> np.ndarray:
     """Indices of `count` individuals drawn with probability proportional to F'."""
     weights = roulette_weights(fitness, offset, min_weight)
-    return rng.choice(len(weights), size=count, replace=True, p=weights / weights.sum())
+    return rng.choice(len(weights), size=count, replace=True, p=weights / math.fsum(weights))
 
 
 def one_point_crossover(

@@ -21,6 +21,7 @@ from pathlib import Path as FilePath
 
 import numpy as np
 
+from bsdrake import portable_math
 from bsdrake.config import read_yaml_mapping
 from bsdrake.errors import MISSING, ConfigError
 
@@ -40,7 +41,7 @@ class PathSpec:
         pts = np.asarray(self.points, dtype=float)
         object.__setattr__(self, "points", pts)
         seg = np.diff(pts, axis=0)
-        object.__setattr__(self, "_lengths", np.linalg.norm(seg, axis=1))
+        object.__setattr__(self, "_lengths", portable_math.row_norm2(seg))
         object.__setattr__(self, "_cumulative", np.concatenate([[0.0], np.cumsum(self._lengths)]))
 
     @property
@@ -62,13 +63,13 @@ class PathSpec:
         p = np.asarray(xy, dtype=float)
         a, b = self.points[:-1], self.points[1:]
         seg = b - a
-        lengths2 = np.maximum(np.einsum("ij,ij->i", seg, seg), 1e-30)
+        lengths2 = np.maximum(portable_math.row_dot2(seg, seg), 1e-30)
         low = np.zeros(len(seg))
         high = np.ones(len(seg))
         low[0] = -np.inf
-        t = np.clip(np.einsum("ij,ij->i", p - a, seg) / lengths2, low, high)
+        t = np.clip(portable_math.row_dot2(p - a, seg) / lengths2, low, high)
         closest = a + t[:, None] * seg
-        distances = np.linalg.norm(closest - p, axis=1)
+        distances = portable_math.row_norm2(closest - p)
         k = int(np.argmin(distances))
         return float(self._cumulative[k] + t[k] * self._lengths[k]), float(distances[k])
 
@@ -131,8 +132,8 @@ def path_from_data(data: dict, source: str) -> PathSpec:
         n = max(2, int(abs(sweep) * ARC_SAMPLES_PER_RADIAN) + 1)
         angles = np.linspace(0.0, sweep, n)
         sign = 1.0 if sweep > 0 else -1.0  # left (counter-clockwise) for positive sweeps
-        points = np.column_stack([radius * np.sin(np.abs(angles)),
-                                  sign * radius * (1.0 - np.cos(angles))])
+        points = np.array([[radius * math.sin(abs(a)), sign * radius * (1.0 - math.cos(a))]
+                           for a in angles.tolist()])
     else:
         points = _points(spec["points"], source, "path.points")
     tolerance = _number(data.get("end_tolerance_mm", 10.0), source, "end_tolerance_mm")

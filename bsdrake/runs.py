@@ -27,7 +27,7 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from bsdrake import ga
+from bsdrake import ga, portable_math
 from bsdrake.atomic import write_json_atomic, write_text_atomic
 from bsdrake.config import Scenario, load_scenario, scenario_to_dict
 from bsdrake.encoding import chromosome_from_hex, chromosome_to_hex
@@ -238,9 +238,9 @@ class EvolutionRun:
                 state.history.append({
                     "generation": g,
                     "best_fitness": float(min(fitness)),
-                    "mean_fitness": float(np.mean(fitness)),
+                    "mean_fitness": portable_math.mean(fitness),
                     "worst_fitness": float(max(fitness)),
-                    "mean_q": float(np.mean([len(c) for c in state.population])),
+                    "mean_q": portable_math.mean(len(c) for c in state.population),
                     "evaluations": len(fresh),
                     "cache_hits": hits,
                     "best_so_far": float(state.best["record"]["fitness"]),

@@ -16,6 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
+from bsdrake import portable_math
 from bsdrake.config import read_yaml_mapping
 from bsdrake.errors import MISSING, ConfigError
 from bsdrake.paths import PathSpec
@@ -55,7 +56,7 @@ def choose_primitive(
     xy, heading_rad: float, path: PathSpec, primitives: Sequence[Primitive], steps_taken: int = 0
 ) -> Decision:
     """Pick the next primitive (Fig. 5), or say why the robot stops."""
-    if np.linalg.norm(np.asarray(xy) - path.end) <= path.end_tolerance_m:
+    if portable_math.norm2(np.asarray(xy) - path.end) <= path.end_tolerance_m:
         return Decision(None, "reached")
     if steps_taken >= path.max_primitives:
         return Decision(None, "max_primitives")

@@ -31,6 +31,7 @@ from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import LogVectorOutput, TrajectorySource
 from pydrake.trajectories import PiecewisePolynomial
 
+from bsdrake import portable_math
 from bsdrake.cli import report_errors
 from bsdrake.config import load_scenario
 from bsdrake.diagram import add_robot_plant
@@ -105,7 +106,7 @@ def bare_plant_wall(scenario, evaluator: Evaluator, chromosomes: list) -> tuple[
         simulator.AdvanceTo(evaluator.context.get_time())
         wall += time.perf_counter() - start
         xy = plant.GetPositions(plant_context)[body_xy]
-        worst = max(worst, float(np.linalg.norm(xy - final_xy) * 1000))
+        worst = max(worst, portable_math.norm2(xy - final_xy) * 1000)
     return wall, worst
 
 

@@ -186,7 +186,7 @@ class Sequencer(LeafSystem):
         )
         v = self.get_input_port(2).Eval(context)[self._body_v]
         at_rest = bool(
-            np.hypot(v[3], v[4]) < self._rest_linear and abs(v[2]) < self._rest_angular
+            math.hypot(v[3], v[4]) < self._rest_linear and abs(v[2]) < self._rest_angular
         )
         updated = fsm.sequencer_transition(
             machine, program, all_settled, at_rest, context.get_time(), self._timing
