@@ -35,7 +35,7 @@ primitives:
   dx_mm: -14.927489279453857
   dy_mm: 13.654622806917253
   yaw_deg: -1.3150354714865717
-  fitness: 23.083842369810395
+  fitness: 23.083842369810398
   transitions: 5
   sim_time_s: 3.3000000000000003
 - direction_deg: 180.0
@@ -44,7 +44,7 @@ primitives:
   dx_mm: -2.26660334103881
   dy_mm: -1.066660463288835
   yaw_deg: -0.08319869211654936
-  fitness: 24.016537589046475
+  fitness: 24.01653758904647
   transitions: 2
   sim_time_s: 0.8200000000000001
 - direction_deg: 225.0
@@ -53,7 +53,7 @@ primitives:
   dx_mm: -2.027577986016051
   dy_mm: -6.149665128899597
   yaw_deg: -4.252140858252112
-  fitness: 26.2266608370538
+  fitness: 26.226660837053796
   transitions: 2
   sim_time_s: 1.28
 - direction_deg: 270.0
