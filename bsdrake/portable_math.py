@@ -2,13 +2,14 @@
 
 Results are compared byte for byte (DESIGN D9), across worker counts and
 across machines.  Some numpy routines are not portable to the last bit:
-`np.linalg.norm` and `@` on vectors go through OpenBLAS, whose kernels
+`np.linalg.norm` and `@` on vectors go through OpenBLAS, whose kernel
 (chosen per CPU) may fuse multiply-adds, and `np.arctan2` uses SVML on
-AVX-512 CPUs.  Both were seen to change a committed table in its 16th digit
-on another machine of the same kind.  Everything that reaches a fitness, a
-decision of the direction selector or a results file uses these instead:
-element-wise IEEE operations and Python's own `math`, which round the same
-everywhere.
+AVX-512 CPUs.  The first changed a committed table in its 16th digit on
+another machine of the same kind; the second differs from libm in about
+7% of random inputs here.  Everything that reaches a fitness, a decision
+of the direction selector or a results file uses these instead:
+element-wise IEEE operations, `math.fsum`, and `math`'s scalar libm calls,
+none of which follow numpy's or OpenBLAS's choice of kernel.
 """
 
 from __future__ import annotations
