@@ -16,6 +16,7 @@ from collections.abc import Callable
 from pathlib import Path
 
 from bsdrake.errors import UserError
+from bsdrake.goals import ROTATIONS
 
 RECORD_COLUMNS = ["direction_deg", "fitness", "d_path_mm", "d_target_mm", "n_excess",
                   "n_off_home", "dx_mm", "dy_mm", "yaw_deg", "transitions", "sim_time_s", "faults"]
@@ -40,7 +41,9 @@ class _Parser(argparse.ArgumentParser):
 
 def _format_record(record) -> str:
     faults = ", ".join(record.faults) if record.faults else "none"
-    return (f"direction {record.direction_deg:6.1f} deg: F = {record.fitness:8.3f}  "
+    goal = (f"rotation {record.rotation:>3}" if record.rotation
+            else f"direction {record.direction_deg:6.1f} deg")
+    return (f"{goal}: F = {record.fitness:8.3f}  "
             f"D_path = {record.d_path_mm:7.3f} mm  D_target = {record.d_target_mm:7.3f} mm  "
             f"N = {record.n_excess}  off HOME {record.n_off_home}  "
             f"moved ({record.dx_mm:+.2f}, {record.dy_mm:+.2f}) mm  "
@@ -59,20 +62,37 @@ def _records_csv(records) -> str:
     return buffer.getvalue()
 
 
+def _goal(args, required: bool = True):
+    """--direction DEG or --rotation ccw|cw (one of them, not both)."""
+    from bsdrake.goals import Rotation, Translation
+
+    if args.direction is not None and args.rotation is not None:
+        raise UserError(f"give --direction or --rotation, not both (got --direction "
+                        f"{args.direction:g} and --rotation {args.rotation})")
+    if args.rotation is not None:
+        return Rotation(args.rotation)
+    if args.direction is not None:
+        return Translation(args.direction)
+    if required:
+        raise UserError("give --direction DEG or --rotation ccw|cw")
+    return None
+
+
 def cmd_simulate(args) -> int:
     from bsdrake.config import load_scenario
     from bsdrake.encoding import chromosome_from_hex
     from bsdrake.evaluator import Evaluator
 
+    goal = _goal(args)
     scenario = load_scenario(args.config)
     chromosome = chromosome_from_hex(args.chromosome, scenario.module_count, scenario.fitness.n_min,
                                      scenario.fitness.n_max, scenario.states.levels)
     replay = _replay(args)
     evaluator = Evaluator(scenario, meshcat=replay.meshcat if replay else None)
     if replay:
-        record = replay.record(lambda: evaluator.evaluate(chromosome, args.direction))
+        record = replay.record(lambda: evaluator.evaluate(chromosome, goal))
     else:
-        record = evaluator.evaluate(chromosome, args.direction)
+        record = evaluator.evaluate(chromosome, goal)
     print(json.dumps(record.to_json(), sort_keys=True) if args.json else _format_record(record))
     _save_replay(replay, args)
     return 0
@@ -119,16 +139,16 @@ def resolve_profile(profile: str | None, config: Path | None) -> Path | None:
     return path
 
 
-def _evolve_one(scenario, direction: float, seed: int, out: Path, backend, resume: bool) -> dict:
+def _evolve_one(scenario, goal, seed: int, out: Path, backend, resume: bool) -> dict:
     from bsdrake.runs import EvolutionRun
 
     if resume:
         run = EvolutionRun.open(out)
     else:
-        run = EvolutionRun.create(out, scenario, direction, seed)
+        run = EvolutionRun.create(out, scenario, goal, seed)
     best = run.evolve(backend, resume=resume)
     r = best["record"]
-    print(f"best for {run.direction:.0f} deg: F = {r['fitness']:.3f} (D_path {r['d_path_mm']:.3f} mm, "
+    print(f"best for {run.goal.name}: F = {r['fitness']:.3f} (D_path {r['d_path_mm']:.3f} mm, "
           f"D_target {r['d_target_mm']:.3f} mm, q = {r['n_states']}) -> {out}/best.json")
     return best
 
@@ -138,18 +158,20 @@ def cmd_evolve(args) -> int:
     from bsdrake.executors import make_backend
     from bsdrake.runs import EvolutionRun
 
+    goal = _goal(args, required=False)
     if args.resume:
         run = EvolutionRun.open(args.resume)
-        scenario, direction, out = run.scenario, run.direction, Path(args.resume)
+        scenario, goal, out = run.scenario, run.goal, Path(args.resume)
         run.load_state()  # a corrupt checkpoint stops us before any worker starts
     else:
-        if args.direction is None or args.out is None:
-            raise UserError("evolve needs --direction and --out (or --resume RUN_DIR)")
+        if goal is None or args.out is None:
+            raise UserError("evolve needs --direction DEG or --rotation ccw|cw, and --out "
+                            "(or --resume RUN_DIR)")
         scenario = load_scenario(resolve_profile(args.profile, args.config))
-        direction, out = args.direction, Path(args.out)
+        out = Path(args.out)
     backend = make_backend(scenario, args.workers, args.dask_scheduler)
     try:
-        _evolve_one(scenario, direction, args.seed, out, backend, resume=bool(args.resume))
+        _evolve_one(scenario, goal, args.seed, out, backend, resume=bool(args.resume))
     finally:
         backend.close()
     _write_run_diagrams(scenario, out)
@@ -304,8 +326,10 @@ def build_parser() -> argparse.ArgumentParser:
         p.add_argument("--dask-scheduler", default=None, metavar="ADDR",
                        help="evaluate on a Dask cluster, e.g. tcp://127.0.0.1:8786")
 
-    evo = sub.add_parser("evolve", help="evolve one direction (resumable)")
+    evo = sub.add_parser("evolve", help="evolve one direction or rotation (resumable)")
     evo.add_argument("--direction", type=_finite_float, default=None, help="degrees")
+    evo.add_argument("--rotation", choices=ROTATIONS, default=None,
+                     help="evolve a turn on the spot instead of a direction")
     evo.add_argument("--profile", default=None, help="studies/profiles/NAME.yaml")
     evo.add_argument("--config", type=Path, default=None, help="scenario YAML")
     evo.add_argument("--seed", type=int, default=1)
@@ -331,8 +355,9 @@ def build_parser() -> argparse.ArgumentParser:
     demo.add_argument("--out", type=Path, default=Path("runs/demo"), help="run folder")
     demo.set_defaults(func=cmd_demo)
 
-    sim = sub.add_parser("simulate", help="evaluate one chromosome for one direction")
-    sim.add_argument("--direction", type=_finite_float, required=True, help="degrees")
+    sim = sub.add_parser("simulate", help="evaluate one chromosome for one direction or rotation")
+    sim.add_argument("--direction", type=_finite_float, default=None, help="degrees")
+    sim.add_argument("--rotation", choices=ROTATIONS, default=None, help="score it as a turn")
     sim.add_argument("--chromosome", nargs="+", required=True, metavar="HEX",
                      help="robot states, one hex digit per module")
     sim.add_argument("--config", type=Path, default=None, help="scenario YAML")

@@ -136,6 +136,21 @@ class FitnessConfig:
 
 
 @dataclasses.dataclass
+class RotationConfig:
+    """The fitness of a turn on the spot (`bsdrake evolve --rotation ccw|cw`)."""
+
+    # Yaw the turn should reach [deg], in (0, 90]; ccw turns by +target, cw
+    # by -target.  10 deg: the body's corners sweep 17 mm, about one 20 mm
+    # translation step, and it takes evolving: of 134k fault-free records of
+    # the paper-scale translation runs, 131 turned by more than 10 deg.
+    target_deg: float = 10.0
+    # How a degree of yaw error is weighed against millimetres [mm/deg].
+    # None: the arc swept by the body's corners, robot.body_circumradius x
+    # pi/180 (1.745 mm/deg for the 0.10 m body).
+    yaw_weight_mm_per_deg: float | None = None
+
+
+@dataclasses.dataclass
 class DemoConfig:
     """What `bsdrake run` evaluates before the GA exists: one chromosome."""
 
@@ -199,6 +214,8 @@ class Scenario:
     controller: ControllerConfig = dataclasses.field(default_factory=ControllerConfig)
     # Fitness definition.
     fitness: FitnessConfig = dataclasses.field(default_factory=FitnessConfig)
+    # Fitness of the rotation primitives (turning on the spot).
+    rotation: RotationConfig = dataclasses.field(default_factory=RotationConfig)
     # The genetic algorithm.
     ga: GAConfig = dataclasses.field(default_factory=GAConfig)
     # The demo chromosome of `bsdrake run --demo`.
@@ -207,6 +224,13 @@ class Scenario:
     @property
     def module_count(self) -> int:
         return self.robot.legs * self.robot.modules_per_leg
+
+    @property
+    def yaw_weight_mm_per_deg(self) -> float:
+        """rotation.yaw_weight_mm_per_deg, or the body corners' arc per degree."""
+        if self.rotation.yaw_weight_mm_per_deg is not None:
+            return self.rotation.yaw_weight_mm_per_deg
+        return self.robot.body_circumradius * 1000.0 * math.pi / 180.0
 
 
 # ----------------------------------------------------------------------------
@@ -396,6 +420,12 @@ def validate_scenario(s: Scenario, source: str) -> None:
     check(f.n_min >= 1, source, "fitness.n_min", f.n_min, "must be >= 1")
     check(f.n_max >= f.n_min, source, "fitness.n_max", f.n_max,
           f"must be >= fitness.n_min ({f.n_min})")
+    rot = s.rotation
+    check(0 < rot.target_deg <= 90, source, "rotation.target_deg", rot.target_deg,
+          "must be in (0, 90] degrees")
+    if rot.yaw_weight_mm_per_deg is not None:
+        check(rot.yaw_weight_mm_per_deg > 0, source, "rotation.yaw_weight_mm_per_deg",
+              rot.yaw_weight_mm_per_deg, "must be > 0")
 
 
 def load_scenario(path: Path | str | None = None, overrides: dict | None = None) -> Scenario:

@@ -22,7 +22,8 @@ from bsdrake import fsm
 from bsdrake.config import Scenario
 from bsdrake.diagram import Obstacle, RobotDiagram, build_robot_diagram
 from bsdrake.encoding import chromosome_to_hex
-from bsdrake.fitness import fitness_terms, yaw_of_quaternion
+from bsdrake.fitness import fitness_terms, rotation_terms, yaw_of_quaternion
+from bsdrake.goals import Goal, Rotation, goal_of
 from bsdrake.systems.servo_references import set_reference
 
 # How long the robot is left to settle under gravity before the first run.
@@ -31,9 +32,13 @@ PREROLL_SECONDS = 0.5
 
 @dataclasses.dataclass
 class EvaluationRecord:
-    """One evaluation's full result (D4); nothing is silently dropped."""
+    """One evaluation's full result; nothing is silently dropped.
 
-    direction_deg: float
+    A translation's record names its `direction_deg`; a rotation's has
+    direction_deg None and names its `rotation` ("ccw" or "cw"), which a
+    translation's JSON leaves out (so records keep their earlier format)."""
+
+    direction_deg: float | None
     chromosome: list[str]
     n_states: int
     fitness: float
@@ -49,9 +54,13 @@ class EvaluationRecord:
     sim_time_s: float
     faults: list[str]
     failed: bool
+    rotation: str | None = None
 
     def to_json(self) -> dict:
-        return dataclasses.asdict(self)
+        data = dataclasses.asdict(self)
+        if data["rotation"] is None:
+            del data["rotation"]
+        return data
 
     @classmethod
     def from_json(cls, data: dict) -> EvaluationRecord:
@@ -186,14 +195,18 @@ class Evaluator:
             states += system.machines(system.GetMyContextFromRoot(self.context))
         return states
 
-    def evaluate(self, chromosome: Sequence[fsm.RobotState], direction_deg: float) -> EvaluationRecord:
-        """Simulate one chromosome for one direction and score it (eq. 4)."""
+    def evaluate(self, chromosome: Sequence[fsm.RobotState], goal: float | Goal) -> EvaluationRecord:
+        """Simulate one chromosome and score it for a goal: a direction in
+        degrees or a Translation (eq. 4), or a Rotation (fitness.rotation_terms)."""
+        goal = goal_of(goal)
         f = self.scenario.fitness
         faults = self.run_program(chromosome)
         failed = any(x.startswith("solver_failure") for x in faults)
         machine = self.sequencer_state()
+        rotation = goal.sense if isinstance(goal, Rotation) else None
         common = dict(
-            direction_deg=float(direction_deg),
+            direction_deg=None if rotation else float(goal.direction_deg),
+            rotation=rotation,
             chromosome=chromosome_to_hex(chromosome),
             n_states=len(chromosome),
             n_excess=len(chromosome) - f.n_min,  # eq. (7); fitness_terms agrees
@@ -211,8 +224,15 @@ class Evaluator:
                 **{**common, "failed": True},
             )
         n_off_home = self.modules_off_home(trajectory.joint_q[-1])
-        terms = fitness_terms(trajectory.xy, direction_deg, f.target_distance_mm,
-                              len(chromosome), f.n_min, n_off_home, f.off_home_penalty_mm)
+        yaw_deg = float(math.degrees(trajectory.yaw[-1] - trajectory.yaw[0]))
+        if rotation:
+            terms = rotation_terms(
+                trajectory.xy, yaw_deg, goal.sign * self.scenario.rotation.target_deg,
+                self.scenario.yaw_weight_mm_per_deg, len(chromosome), f.n_min, n_off_home,
+                f.off_home_penalty_mm)
+        else:
+            terms = fitness_terms(trajectory.xy, goal.direction_deg, f.target_distance_mm,
+                                  len(chromosome), f.n_min, n_off_home, f.off_home_penalty_mm)
         return EvaluationRecord(
             fitness=terms.fitness,
             d_path_mm=terms.d_path_mm,
@@ -220,6 +240,6 @@ class Evaluator:
             n_off_home=terms.n_off_home,
             dx_mm=float(trajectory.xy[-1, 0] * 1000.0),
             dy_mm=float(trajectory.xy[-1, 1] * 1000.0),
-            yaw_deg=float(math.degrees(trajectory.yaw[-1] - trajectory.yaw[0])),
+            yaw_deg=yaw_deg,
             **common,
         )

@@ -16,6 +16,7 @@ from collections.abc import Sequence
 from bsdrake.config import Scenario, scenario_from_dict, scenario_to_dict
 from bsdrake.encoding import chromosome_to_hex
 from bsdrake.evaluator import EvaluationRecord, Evaluator
+from bsdrake.goals import Goal
 
 # -- the per-process evaluator (pool and Dask workers) -------------------------
 
@@ -32,8 +33,8 @@ def _worker_evaluator(scenario_data: dict) -> Evaluator:
     return _WORKER_EVALUATORS[key]
 
 
-def _evaluate_task(scenario_data: dict, chromosome, direction_deg: float) -> dict:
-    return _worker_evaluator(scenario_data).evaluate(chromosome, direction_deg).to_json()
+def _evaluate_task(scenario_data: dict, chromosome, goal: Goal) -> dict:
+    return _worker_evaluator(scenario_data).evaluate(chromosome, goal).to_json()
 
 
 def _pool_initializer(scenario_data: dict) -> None:
@@ -50,8 +51,8 @@ class SerialBackend:
     def __init__(self, scenario: Scenario):
         self._evaluator = Evaluator(scenario)
 
-    def evaluate_many(self, chromosomes: Sequence, direction_deg: float) -> list[EvaluationRecord]:
-        return [self._evaluator.evaluate(c, direction_deg) for c in chromosomes]
+    def evaluate_many(self, chromosomes: Sequence, goal: Goal) -> list[EvaluationRecord]:
+        return [self._evaluator.evaluate(c, goal) for c in chromosomes]
 
     def close(self) -> None:
         pass
@@ -82,15 +83,14 @@ class ProcessPoolBackend:
     def worker_pids(self) -> list[int]:
         return [p.pid for p in getattr(self._pool, "_processes", {}).values()]
 
-    def evaluate_many(self, chromosomes: Sequence, direction_deg: float) -> list[EvaluationRecord]:
+    def evaluate_many(self, chromosomes: Sequence, goal: Goal) -> list[EvaluationRecord]:
         results: dict[int, EvaluationRecord] = {}
         pending = list(range(len(chromosomes)))
         while pending:
             try:
                 # A worker that died between calls breaks the pool at submit.
                 futures = {
-                    self._pool.submit(_evaluate_task, self._scenario_data, chromosomes[i],
-                                      direction_deg): i
+                    self._pool.submit(_evaluate_task, self._scenario_data, chromosomes[i], goal): i
                     for i in pending
                 }
                 for future in concurrent.futures.as_completed(futures):
@@ -125,10 +125,10 @@ class DaskBackend:
         self._client = Client(address, timeout=30)
         self.workers = max(1, sum(self._client.nthreads().values()))
 
-    def evaluate_many(self, chromosomes: Sequence, direction_deg: float) -> list[EvaluationRecord]:
+    def evaluate_many(self, chromosomes: Sequence, goal: Goal) -> list[EvaluationRecord]:
         futures = self._client.map(
             _evaluate_task, [self._scenario_data] * len(chromosomes), list(chromosomes),
-            [direction_deg] * len(chromosomes), pure=False,
+            [goal] * len(chromosomes), pure=False,
         )
         return [EvaluationRecord.from_json(r) for r in self._client.gather(futures)]
 
@@ -154,13 +154,13 @@ def chromosome_key(chromosome) -> str:
 
 
 class EvaluationCache:
-    """Records by chromosome for one run (one direction): a chromosome seen
+    """Records by chromosome for one run (one goal): a chromosome seen
     before, in this generation or an earlier one, is never simulated again."""
 
     def __init__(self, records: dict[str, EvaluationRecord] | None = None):
         self.records: dict[str, EvaluationRecord] = dict(records or {})
 
-    def evaluate(self, backend, population: Sequence, direction_deg: float
+    def evaluate(self, backend, population: Sequence, goal: Goal
                  ) -> tuple[list[EvaluationRecord], list[EvaluationRecord], int]:
         """Returns (records in population order, newly simulated records, cache hits)."""
         keys = [chromosome_key(c) for c in population]
@@ -168,7 +168,7 @@ class EvaluationCache:
         for key, chromosome in zip(keys, population, strict=True):
             if key not in self.records and key not in missing:
                 missing[key] = chromosome
-        fresh = backend.evaluate_many(list(missing.values()), direction_deg) if missing else []
+        fresh = backend.evaluate_many(list(missing.values()), goal) if missing else []
         for key, record in zip(missing, fresh, strict=True):
             self.records[key] = record
         return [self.records[k] for k in keys], fresh, len(population) - len(fresh)

@@ -61,3 +61,29 @@ def fitness_terms(
     n_excess = int(n_states - n_min)
     fitness = d_path + d_target + n_excess + off_home_penalty_mm * n_off_home
     return FitnessTerms(d_path, d_target, n_excess, int(n_off_home), fitness)
+
+
+def rotation_terms(
+    xy_m: np.ndarray, yaw_change_deg: float, target_yaw_deg: float, yaw_weight_mm_per_deg: float,
+    n_states: int, n_min: int, n_off_home: int = 0, off_home_penalty_mm: float = 0.0,
+) -> FitnessTerms:
+    """The fitness of a turn on the spot, in the shape of eq. (4).
+
+    The "path" of a turn is the start point itself, so D_path is the largest
+    distance of the centre from where it started; the target is the start
+    pose turned by `target_yaw_deg`, so D_target is the distance to that
+    pose, the yaw error weighed as `yaw_weight_mm_per_deg` millimetres per
+    degree (by default the arc the body's corners sweep):
+
+        D_path   = max_t |p(t)|
+        D_target = sqrt(|p(T)|^2 + (w (yaw_T - target))^2)
+
+    N and the off-HOME penalty are those of a translation.
+    """
+    xy_m = np.asarray(xy_m, dtype=float)
+    d_path = float(portable_math.row_norm2(xy_m).max()) * 1000.0
+    yaw_error_mm = yaw_weight_mm_per_deg * (yaw_change_deg - target_yaw_deg)
+    d_target = math.hypot(portable_math.norm2(xy_m[-1]) * 1000.0, yaw_error_mm)
+    n_excess = int(n_states - n_min)
+    fitness = d_path + d_target + n_excess + off_home_penalty_mm * n_off_home
+    return FitnessTerms(d_path, d_target, n_excess, int(n_off_home), fitness)

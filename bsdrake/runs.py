@@ -4,7 +4,7 @@ evaluation log that persists the cache.  `--resume` continues from the last
 checkpoint and ends bit-identical to a run that was never interrupted.
 
     RUN_DIR/config.yaml        the resolved scenario (what --resume reloads)
-    RUN_DIR/run.json           direction and seed
+    RUN_DIR/run.json           the goal (direction_deg, or rotation) and seed
     RUN_DIR/checkpoint.json    generation, RNG state, next population, history, best
     RUN_DIR/evaluations.jsonl  every simulated record, in order (the cache)
     RUN_DIR/history.csv        per generation: best/mean/worst F, mean q, evaluations, cache hits
@@ -34,6 +34,7 @@ from bsdrake.encoding import chromosome_from_hex, chromosome_to_hex
 from bsdrake.errors import UserError
 from bsdrake.evaluator import EvaluationRecord
 from bsdrake.executors import EvaluationCache, hex_key
+from bsdrake.goals import Goal, goal_from_run_info, goal_of
 
 CHECKPOINT = "checkpoint.json"
 CHECKPOINT_FORMAT = "bsdrake-checkpoint/1"
@@ -51,10 +52,11 @@ class Interrupted(Exception):
             f"Resume with: bsdrake evolve --resume {run_dir}")
 
 
-def run_rng(seed: int, direction_deg: float) -> np.random.Generator:
-    """The one Generator of a run: from the seed and the direction, so each
-    direction evolves independently and a table2 run equals 8 evolve runs."""
-    return np.random.default_rng([int(seed), int(round(direction_deg * 1000)) % (2**32)])
+def run_rng(seed: int, goal: float | Goal) -> np.random.Generator:
+    """The one Generator of a run: from the seed and the goal, so each
+    direction (and rotation) evolves independently and a table2 run equals
+    8 evolve runs."""
+    return np.random.default_rng([int(seed), goal_of(goal).rng_tag])
 
 
 @dataclasses.dataclass
@@ -79,22 +81,27 @@ def _history_csv(history: list[dict]) -> str:
 class EvolutionRun:
     """An evolution run bound to its folder."""
 
-    def __init__(self, run_dir: Path, scenario: Scenario, direction_deg: float, seed: int):
+    def __init__(self, run_dir: Path, scenario: Scenario, goal: float | Goal, seed: int):
         self.dir = Path(run_dir)
-        self.scenario, self.direction, self.seed = scenario, float(direction_deg), int(seed)
+        self.scenario, self.goal, self.seed = scenario, goal_of(goal), int(seed)
+
+    @property
+    def direction(self) -> float:
+        """The direction of a translation run [deg]."""
+        return self.goal.direction_deg
 
     # -- creating and reopening -------------------------------------------
 
     @classmethod
-    def create(cls, run_dir: Path, scenario: Scenario, direction_deg: float, seed: int) -> EvolutionRun:
+    def create(cls, run_dir: Path, scenario: Scenario, goal: float | Goal, seed: int) -> EvolutionRun:
         run_dir = Path(run_dir)
         if (run_dir / CHECKPOINT).exists():
             raise UserError(f"{run_dir} already holds a run ({CHECKPOINT}); "
                             f"continue it with --resume {run_dir} or choose another --out")
-        run = cls(run_dir, scenario, direction_deg, seed)
+        run = cls(run_dir, scenario, goal, seed)
         write_text_atomic(run_dir / "config.yaml",
                           yaml.safe_dump(scenario_to_dict(scenario), sort_keys=False))
-        write_json_atomic(run_dir / "run.json", {"direction_deg": run.direction, "seed": run.seed})
+        write_json_atomic(run_dir / "run.json", {**run.goal.run_info(), "seed": run.seed})
         return run
 
     @classmethod
@@ -105,16 +112,17 @@ class EvolutionRun:
                 raise UserError(f"{run_dir / name}: missing; is {run_dir} a bsdrake run folder?")
         info = _read_json(run_dir / "run.json")
         try:
-            direction, seed = float(info["direction_deg"]), int(info["seed"])
-        except (KeyError, TypeError, ValueError):
-            raise UserError(f"{run_dir / 'run.json'}: corrupt (needs direction_deg and seed)") from None
-        return cls(run_dir, load_scenario(run_dir / "config.yaml"), direction, seed)
+            goal, seed = goal_from_run_info(info), int(info["seed"])
+        except (KeyError, TypeError, ValueError, UserError):
+            raise UserError(f"{run_dir / 'run.json'}: corrupt (needs direction_deg or rotation, "
+                            "and seed)") from None
+        return cls(run_dir, load_scenario(run_dir / "config.yaml"), goal, seed)
 
     # -- state on disk ------------------------------------------------------
 
     def _fresh_state(self) -> RunState:
         s, f = self.scenario, self.scenario.fitness
-        rng = run_rng(self.seed, self.direction)
+        rng = run_rng(self.seed, self.goal)
         population = ga.initial_population(rng, s.ga.population, s.module_count, f.n_min, f.n_max,
                                            s.states.levels)
         return RunState(0, rng, population, [], None, 0)
@@ -176,7 +184,7 @@ class EvolutionRun:
     def _save(self, state: RunState) -> None:
         write_json_atomic(self.dir / CHECKPOINT, {
             "format": CHECKPOINT_FORMAT,
-            "direction_deg": self.direction,
+            **self.goal.run_info(),
             "seed": self.seed,
             "completed_generations": state.completed,
             "rng_state": state.rng.bit_generator.state,
@@ -188,7 +196,7 @@ class EvolutionRun:
         write_text_atomic(self.dir / "history.csv", _history_csv(state.history))
         if state.best is not None:
             write_json_atomic(self.dir / "best.json", {
-                "direction_deg": self.direction, "seed": self.seed,
+                **self.goal.run_info(), "seed": self.seed,
                 "generations": state.completed, **state.best,
             })
 
@@ -229,7 +237,7 @@ class EvolutionRun:
         try:
             while state.completed < generations:
                 t0 = time.monotonic()
-                records, fresh, hits = cache.evaluate(backend, state.population, self.direction)
+                records, fresh, hits = cache.evaluate(backend, state.population, self.goal)
                 fitness = [r.fitness for r in records]
                 g = state.completed
                 best_index = int(np.argmin(fitness))
@@ -258,7 +266,7 @@ class EvolutionRun:
                 eta = per_gen * (generations - state.completed)
                 row = state.history[-1]
                 progress(
-                    f"[{self.direction:5.1f} deg] gen {g + 1}/{generations}  "
+                    f"[{self.goal.label}] gen {g + 1}/{generations}  "
                     f"best {row['best_fitness']:.3f}  mean {row['mean_fitness']:.3f}  "
                     f"best-so-far {row['best_so_far']:.3f}  q {row['mean_q']:.2f}  "
                     f"{len(fresh) / max(elapsed, 1e-9):.1f} eval/s  "

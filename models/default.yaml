@@ -49,6 +49,9 @@ fitness:
   n_max: 6
   off_home_penalty_mm: 10.0   # per module not back at HOME at the end (ours; 0 = eq. 4)
   failure_fitness: 1000.0
+rotation:                     # turning on the spot (bsdrake evolve --rotation ccw|cw)
+  target_deg: 10.0            # yaw to reach [deg], in (0, 90]
+  yaw_weight_mm_per_deg: null # null: the body corners' arc, 1.745 mm per degree
 demo:
   chromosome: ["f00000777777777777777777777777"]
   directions_deg: [0, 45, 90, 135, 180, 225, 270, 315]

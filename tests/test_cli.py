@@ -5,6 +5,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from tests.conftest import DEMO_STATE
@@ -58,6 +59,37 @@ def test_bad_demo_chromosome_in_the_config(tmp_path):
 def test_bad_direction_is_a_usage_error():
     assert_user_error(bsdrake("simulate", "--direction", "north", "--chromosome", DEMO_STATE),
                       "not a number")
+
+
+def test_rotation_and_direction_together_are_refused(tmp_path):
+    for command in (["simulate", "--chromosome", DEMO_STATE],
+                    ["evolve", "--profile", "quick", "--out", str(tmp_path / "run")]):
+        assert_user_error(bsdrake(*command, "--direction", "90", "--rotation", "ccw"),
+                          "give --direction or --rotation, not both")
+    assert not (tmp_path / "run").exists()
+
+
+def test_unknown_rotation_and_bad_target_are_one_line_errors(tmp_path):
+    assert_user_error(bsdrake("simulate", "--rotation", "left", "--chromosome", DEMO_STATE),
+                      "--rotation", "'left'")
+    for value, problem in (("120", "must be in (0, 90] degrees"), ("0", "must be in (0, 90]"),
+                           ("'ten'", "expected a number")):
+        cfg = tmp_path / "rot.yaml"
+        cfg.write_text(f"rotation:\n  target_deg: {value}\n")
+        assert_user_error(bsdrake("simulate", "--rotation", "cw", "--chromosome", DEMO_STATE,
+                                  "--config", str(cfg)), str(cfg), "rotation.target_deg", problem)
+
+
+def test_simulate_scores_a_rotation_as_a_turn():
+    result = bsdrake("simulate", "--rotation", "cw", "--chromosome", DEMO_STATE, "--json")
+    assert result.returncode == 0, result.stderr
+    record = json.loads(result.stdout)
+    assert record["rotation"] == "cw" and record["direction_deg"] is None
+    # D_target is the distance to the start pose turned by -10 deg (1.745 mm per degree).
+    moved = np.hypot(record["dx_mm"], record["dy_mm"])
+    yaw_error = record["yaw_deg"] + 10.0
+    assert record["d_target_mm"] == pytest.approx(np.hypot(moved, 1.7453292519943295 * yaw_error))
+    assert record["d_path_mm"] >= moved
 
 
 def test_simulate_json_has_the_documented_keys():
