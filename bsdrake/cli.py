@@ -189,33 +189,39 @@ def _write_run_diagrams(scenario, out: Path) -> None:
 def cmd_table2(args) -> int:
     from bsdrake.config import load_scenario
     from bsdrake.executors import make_backend
+    from bsdrake.goals import Rotation, Translation
     from bsdrake.runs import EvolutionRun
-    from bsdrake.table2 import DIRECTIONS_DEG, assemble, direction_dir
+    from bsdrake.table2 import DIRECTIONS_DEG, assemble, build_library
 
     out = Path(args.out)
     source = resolve_profile(args.profile, args.config)
     scenario = load_scenario(source)
     directions = [float(d) for d in args.directions] if args.directions else list(DIRECTIONS_DEG)
-    if not args.assemble_only:
-        backend = make_backend(scenario, args.workers, args.dask_scheduler)
-        try:
-            for d in directions:
-                run_dir = direction_dir(out, d)
-                if (run_dir / "checkpoint.json").exists():
-                    run = EvolutionRun.open(run_dir)
-                    if run.is_complete():
-                        print(f"direction {d:.0f} deg: finished run in {run_dir}, reused")
-                        continue
-                    _evolve_one(scenario, d, args.seed, run_dir, backend, resume=True)
-                else:
-                    _evolve_one(scenario, d, args.seed, run_dir, backend, resume=False)
-        finally:
-            backend.close()
-    _write_run_diagrams(scenario, out)
-    name = args.profile or (source.stem if source else "default")
-    written = assemble(out, f"Table 2 ({name} profile, seed {args.seed})", directions)
+    rotations = list(ROTATIONS) if args.rotations else []
+    goals = [Translation(d) for d in directions] + [Rotation(r) for r in rotations]
+    backend = make_backend(scenario, args.workers, args.dask_scheduler)
+    try:
+        for goal in [] if args.assemble_only else goals:
+            run_dir = out / goal.folder
+            if (run_dir / "checkpoint.json").exists():
+                run = EvolutionRun.open(run_dir)
+                if run.is_complete():
+                    print(f"{goal.name}: finished run in {run_dir}, reused")
+                    continue
+                _evolve_one(scenario, goal, args.seed, run_dir, backend, resume=True)
+            else:
+                _evolve_one(scenario, goal, args.seed, run_dir, backend, resume=False)
+        _write_run_diagrams(scenario, out)
+        name = args.profile or (source.stem if source else "default")
+        written = assemble(out, f"Table 2 ({name} profile, seed {args.seed})", directions, rotations,
+                           scenario.rotation.target_deg)
+        written += build_library(out, directions, rotations, backend, scenario.library)
+    finally:
+        backend.close()
     print((out / "table2.md").read_text())
-    print(f"wrote {', '.join(str(p) for p in written if p.suffix != '.svg')}")
+    if rotations:
+        print((out / "rotations.md").read_text())
+    print(f"wrote {', '.join(str(p) for p in written if p.suffix not in ('.svg', '.png'))}")
     return 0
 
 
@@ -226,6 +232,7 @@ def cmd_run(args) -> int:
     args.profile, args.config = args.profile or "quick", None
     args.workers = args.workers or min(2, os.cpu_count() or 1)
     args.dask_scheduler, args.directions, args.assemble_only = None, None, False
+    args.rotations = False
     return cmd_table2(args)
 
 
@@ -281,8 +288,8 @@ def cmd_sdf(args) -> int:
 def cmd_follow(args) -> int:
     from bsdrake.config import load_scenario
     from bsdrake.follower import PathFollower, write_follow_outputs
+    from bsdrake.library import load_library
     from bsdrake.paths import load_path
-    from bsdrake.selection import load_library
 
     scenario = load_scenario(args.config)
     path = load_path(args.path)
@@ -303,6 +310,42 @@ def cmd_follow(args) -> int:
               f"{result.sim_time_s:.1f} s sim")
         print(f"wrote {', '.join(str(p) for p in written)}")
     return 0
+
+
+def cmd_chain(args) -> int:
+    """The chaining matrix of a library: every ordered pair, played i, j, j."""
+    from bsdrake.chaining import chain_matrix, write_chain
+    from bsdrake.config import load_scenario
+    from bsdrake.executors import make_backend
+    from bsdrake.library import load_library
+
+    scenario = load_scenario(args.config)
+    library = load_library(args.library, scenario.module_count, scenario.fitness.n_max,
+                           scenario.states.levels)
+    backend = make_backend(scenario, args.workers, args.dask_scheduler)
+    try:
+        matrix = chain_matrix(backend, library)
+    finally:
+        backend.close()
+    written = write_chain(Path(args.out), matrix, f"chaining matrix of {args.library}",
+                          args.tolerance_mm, args.tolerance_deg)
+    summary = matrix.summary(args.tolerance_mm, args.tolerance_deg)
+    if args.json:
+        print(json.dumps(summary, sort_keys=True))
+    else:
+        bad = ", ".join(summary["bad_pairs"]) or "none"
+        print(f"{summary['pairs']} pairs: max error {summary['max_error_mm']:.2f} mm / "
+              f"{summary['max_error_deg']:.2f} deg, median {summary['median_error_mm']:.2f} mm; "
+              f"over {args.tolerance_mm:g} mm or {args.tolerance_deg:g} deg: {bad}")
+        print(f"wrote {', '.join(str(p) for p in written)}")
+    return 0
+
+
+def _positive_float(text: str) -> float:
+    value = _finite_float(text)
+    if value <= 0:
+        raise argparse.ArgumentTypeError(f"must be > 0: {text!r}")
+    return value
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -345,8 +388,10 @@ def build_parser() -> argparse.ArgumentParser:
     t2.add_argument("--out", type=Path, required=True, help="study folder")
     t2.add_argument("--directions", nargs="+", type=_finite_float, default=None,
                     help="a subset of the 8 directions (default: all)")
+    t2.add_argument("--rotations", action="store_true",
+                    help="also evolve the ccw and cw turns (rotation_ccw/, rotation_cw/)")
     t2.add_argument("--assemble-only", action="store_true",
-                    help="only assemble the table from finished runs")
+                    help="only assemble the tables and libraries from finished runs")
     add_engine(t2)
     t2.set_defaults(func=cmd_table2)
 
@@ -376,6 +421,18 @@ def build_parser() -> argparse.ArgumentParser:
     fol.add_argument("--out", type=Path, required=True, help="output folder")
     add_output_options(fol)
     fol.set_defaults(func=cmd_follow)
+
+    chain = sub.add_parser("chain", help="the chaining matrix: every ordered pair of a library")
+    chain.add_argument("--library", type=Path, required=True, help="primitives.yaml")
+    chain.add_argument("--out", type=Path, required=True, help="output folder")
+    chain.add_argument("--config", type=Path, default=None, help="scenario YAML")
+    chain.add_argument("--tolerance-mm", type=_positive_float, default=3.0,
+                       help="a pair is bad when a move is off by more than this (default 3)")
+    chain.add_argument("--tolerance-deg", type=_positive_float, default=2.0,
+                       help="... or its heading by more than this (default 2)")
+    chain.add_argument("--json", action="store_true", help="print the summary as one JSON object")
+    add_engine(chain)
+    chain.set_defaults(func=cmd_chain)
 
     sdf = sub.add_parser("sdf", help="write the robot's SDFormat model for a config")
     sdf.add_argument("--out", type=Path, default=Path("models/brittle_star.sdf"))

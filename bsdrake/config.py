@@ -151,6 +151,22 @@ class RotationConfig:
 
 
 @dataclasses.dataclass
+class LibraryConfig:
+    """How `bsdrake table2` chooses a primitive library that chains
+    (bsdrake.library_builder): among each run's simulated records, in order of F."""
+
+    # A pair (i, j) chains when each of j's moves after i is within this of
+    # j's library move [mm] ...
+    tolerance_mm: float = 3.0
+    # ... and its change of heading within this [deg].
+    tolerance_deg: float = 2.0
+    # Candidates per direction or rotation: the best by F of the run's records.
+    candidates: int = 30
+    # Candidate swaps before giving up (the set with fewest bad pairs is kept).
+    max_swaps: int = 60
+
+
+@dataclasses.dataclass
 class DemoConfig:
     """What `bsdrake run` evaluates before the GA exists: one chromosome."""
 
@@ -216,6 +232,8 @@ class Scenario:
     fitness: FitnessConfig = dataclasses.field(default_factory=FitnessConfig)
     # Fitness of the rotation primitives (turning on the spot).
     rotation: RotationConfig = dataclasses.field(default_factory=RotationConfig)
+    # Choosing the primitive library that chains.
+    library: LibraryConfig = dataclasses.field(default_factory=LibraryConfig)
     # The genetic algorithm.
     ga: GAConfig = dataclasses.field(default_factory=GAConfig)
     # The demo chromosome of `bsdrake run --demo`.
@@ -420,6 +438,11 @@ def validate_scenario(s: Scenario, source: str) -> None:
     check(f.n_min >= 1, source, "fitness.n_min", f.n_min, "must be >= 1")
     check(f.n_max >= f.n_min, source, "fitness.n_max", f.n_max,
           f"must be >= fitness.n_min ({f.n_min})")
+    lib = s.library
+    check(lib.tolerance_mm > 0, source, "library.tolerance_mm", lib.tolerance_mm, "must be > 0")
+    check(lib.tolerance_deg > 0, source, "library.tolerance_deg", lib.tolerance_deg, "must be > 0")
+    check(lib.candidates >= 1, source, "library.candidates", lib.candidates, "must be >= 1")
+    check(lib.max_swaps >= 0, source, "library.max_swaps", lib.max_swaps, "must be >= 0")
     rot = s.rotation
     check(0 < rot.target_deg <= 90, source, "rotation.target_deg", rot.target_deg,
           "must be in (0, 90] degrees")

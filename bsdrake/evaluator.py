@@ -28,6 +28,8 @@ from bsdrake.systems.servo_references import set_reference
 
 # How long the robot is left to settle under gravity before the first run.
 PREROLL_SECONDS = 0.5
+# Servo frames between one chained program's DONE and the next one's start.
+CHAIN_GAP_FRAMES = 2
 
 
 @dataclasses.dataclass
@@ -167,6 +169,43 @@ class Evaluator:
         if machine.phase is not fsm.SequencerPhase.DONE:
             faults.append("not_done")
         return faults
+
+    def body_pose(self) -> tuple[float, float, float]:
+        """The body's (x [m], y [m], yaw [rad]) now."""
+        plant = self.robot.plant
+        x = plant.GetPositions(plant.GetMyContextFromRoot(self.context))
+        q = x[self.robot.body_q_start : self.robot.body_q_start + 7]
+        return float(q[4]), float(q[5]), float(yaw_of_quaternion(q[:4]))
+
+    def play_chain(self, programs: Sequence[Sequence[fsm.RobotState]]
+                   ) -> tuple[list[tuple[float, float, float]], list[list[str]]]:
+        """Reset, then play `programs` back to back in one simulation, never
+        resetting between them, as path following does: each starts
+        CHAIN_GAP_FRAMES servo frames after the previous one is DONE (the
+        frames the direction selector and the sequencer take to pass on a
+        request).  Returns the body pose before the first program and after
+        each, and each program's faults; stops early on a solver failure."""
+        frame = self.scenario.controller.servo_frame_period
+        poses, faults = [], []
+        for k, program in enumerate(programs):
+            if k == 0:
+                self.start_program(program)
+                poses.append(self.body_pose())
+            else:
+                self.simulator.AdvanceTo(self.context.get_time() + CHAIN_GAP_FRAMES * frame)
+                sequencer_context = self.robot.sequencer.GetMyMutableContextFromRoot(self.context)
+                self.robot.sequencer.load_program(sequencer_context, program)
+                self.simulator.Initialize()
+            try:
+                self.simulator.AdvanceTo(self.context.get_time() + self.max_duration(len(program)))
+            except RuntimeError as e:
+                faults.append([f"solver_failure: {str(e).splitlines()[0][:200]}"])
+                break
+            machine = self.sequencer_state()
+            faults.append(list(machine.faults) + ([] if machine.phase is fsm.SequencerPhase.DONE
+                                                  else ["not_done"]))
+            poses.append(self.body_pose())
+        return poses, faults
 
     def trajectory(self) -> Trajectory:
         """The last run's logged trajectory."""

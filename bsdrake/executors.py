@@ -1,9 +1,11 @@
-"""Where evaluations run (D8, D10): in process, on a local process pool, or
-on a Dask distributed cluster, behind one `evaluate_many`, plus the cache
-that makes sure an identical chromosome is never simulated twice in a run.
+"""Where simulations run: in process, on a local process pool, or on a Dask
+distributed cluster, behind one `map` (and `evaluate_many`, the GA's use of
+it), plus the cache that makes sure an identical chromosome is never
+simulated twice in a run.
 
 Every back end runs the same `Evaluator`, built once per worker process and
-reset per evaluation, so results are identical whichever one is used.
+reset per task, so results are identical whichever one is used.  A task is
+a module-level function `task(evaluator, *args)` returning plain data.
 """
 
 from __future__ import annotations
@@ -11,7 +13,7 @@ from __future__ import annotations
 import concurrent.futures
 import multiprocessing
 import signal
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 
 from bsdrake.config import Scenario, scenario_from_dict, scenario_to_dict
 from bsdrake.encoding import chromosome_to_hex
@@ -33,8 +35,13 @@ def _worker_evaluator(scenario_data: dict) -> Evaluator:
     return _WORKER_EVALUATORS[key]
 
 
-def _evaluate_task(scenario_data: dict, chromosome, goal: Goal) -> dict:
-    return _worker_evaluator(scenario_data).evaluate(chromosome, goal).to_json()
+def _run_task(scenario_data: dict, task: Callable, args: tuple):
+    return task(_worker_evaluator(scenario_data), *args)
+
+
+def evaluate_task(evaluator: Evaluator, chromosome, goal: Goal) -> dict:
+    """One GA evaluation, as plain data."""
+    return evaluator.evaluate(chromosome, goal).to_json()
 
 
 def _pool_initializer(scenario_data: dict) -> None:
@@ -43,7 +50,24 @@ def _pool_initializer(scenario_data: dict) -> None:
     _worker_evaluator(scenario_data)
 
 
-class SerialBackend:
+class Backend:
+    """What every back end offers: `map` a task over argument tuples (in
+    order), and the GA's evaluations on top of it."""
+
+    workers = 1
+
+    def map(self, task: Callable, arg_tuples: Sequence[tuple]) -> list:
+        raise NotImplementedError
+
+    def evaluate_many(self, chromosomes: Sequence, goal: Goal) -> list[EvaluationRecord]:
+        results = self.map(evaluate_task, [(c, goal) for c in chromosomes])
+        return [EvaluationRecord.from_json(r) for r in results]
+
+    def close(self) -> None:
+        pass
+
+
+class SerialBackend(Backend):
     """Evaluations in this process, on one Evaluator."""
 
     workers = 1
@@ -51,14 +75,11 @@ class SerialBackend:
     def __init__(self, scenario: Scenario):
         self._evaluator = Evaluator(scenario)
 
-    def evaluate_many(self, chromosomes: Sequence, goal: Goal) -> list[EvaluationRecord]:
-        return [self._evaluator.evaluate(c, goal) for c in chromosomes]
-
-    def close(self) -> None:
-        pass
+    def map(self, task: Callable, arg_tuples: Sequence[tuple]) -> list:
+        return [task(self._evaluator, *args) for args in arg_tuples]
 
 
-class ProcessPoolBackend:
+class ProcessPoolBackend(Backend):
     """A local pool of worker processes, each building its diagram once.
 
     A worker that dies (killed, out of memory) breaks the pool; the pool is
@@ -83,30 +104,30 @@ class ProcessPoolBackend:
     def worker_pids(self) -> list[int]:
         return [p.pid for p in getattr(self._pool, "_processes", {}).values()]
 
-    def evaluate_many(self, chromosomes: Sequence, goal: Goal) -> list[EvaluationRecord]:
-        results: dict[int, EvaluationRecord] = {}
-        pending = list(range(len(chromosomes)))
+    def map(self, task: Callable, arg_tuples: Sequence[tuple]) -> list:
+        results: dict[int, object] = {}
+        pending = list(range(len(arg_tuples)))
         while pending:
             try:
                 # A worker that died between calls breaks the pool at submit.
                 futures = {
-                    self._pool.submit(_evaluate_task, self._scenario_data, chromosomes[i], goal): i
+                    self._pool.submit(_run_task, self._scenario_data, task, arg_tuples[i]): i
                     for i in pending
                 }
                 for future in concurrent.futures.as_completed(futures):
-                    results[futures[future]] = EvaluationRecord.from_json(future.result())
+                    results[futures[future]] = future.result()
             except concurrent.futures.process.BrokenProcessPool:
                 self.restarts += 1
                 self._pool.shutdown(wait=False, cancel_futures=True)
                 self._pool = self._new_pool()
-            pending = [i for i in range(len(chromosomes)) if i not in results]
-        return [results[i] for i in range(len(chromosomes))]
+            pending = [i for i in range(len(arg_tuples)) if i not in results]
+        return [results[i] for i in range(len(arg_tuples))]
 
     def close(self) -> None:
         self._pool.shutdown(wait=True, cancel_futures=True)
 
 
-class DaskBackend:
+class DaskBackend(Backend):
     """The same evaluator on a Dask distributed cluster (D10).
 
     Each Dask worker process keeps one Evaluator per scenario in a module
@@ -125,12 +146,11 @@ class DaskBackend:
         self._client = Client(address, timeout=30)
         self.workers = max(1, sum(self._client.nthreads().values()))
 
-    def evaluate_many(self, chromosomes: Sequence, goal: Goal) -> list[EvaluationRecord]:
-        futures = self._client.map(
-            _evaluate_task, [self._scenario_data] * len(chromosomes), list(chromosomes),
-            [goal] * len(chromosomes), pure=False,
-        )
-        return [EvaluationRecord.from_json(r) for r in self._client.gather(futures)]
+    def map(self, task: Callable, arg_tuples: Sequence[tuple]) -> list:
+        count = len(arg_tuples)
+        futures = self._client.map(_run_task, [self._scenario_data] * count, [task] * count,
+                                   list(arg_tuples), pure=False)
+        return self._client.gather(futures)
 
     def close(self) -> None:
         self._client.close()

@@ -19,8 +19,8 @@ import numpy as np
 from bsdrake import portable_math
 from bsdrake.config import Scenario
 from bsdrake.evaluator import Evaluator, Trajectory
+from bsdrake.library import Primitive
 from bsdrake.paths import PathSpec
-from bsdrake.selection import Primitive
 
 
 @dataclasses.dataclass

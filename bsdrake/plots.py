@@ -1,4 +1,4 @@
-"""Convergence plots (D7): best and mean F and mean chromosome length per generation."""
+"""The plots: GA convergence, path following, the chaining matrix."""
 
 from __future__ import annotations
 
@@ -7,6 +7,7 @@ from pathlib import Path
 import matplotlib
 
 matplotlib.use("Agg")
+import matplotlib.patches  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 
 from bsdrake.atomic import write_bytes_atomic  # noqa: E402
@@ -33,9 +34,9 @@ F_LABEL = "F = D_path + D_target + N + off-HOME penalty [mm]"
 Q_LABEL = "mean chromosome length q"
 
 
-def _draw(ax, history: list[dict], direction_deg: float, left_label: str | None = F_LABEL,
+def _draw(ax, history: list[dict], name: str, left_label: str | None = F_LABEL,
           right_label: str | None = Q_LABEL):
-    """Draw one direction's convergence on ax; return the twin axis that holds mean q."""
+    """Draw one run's convergence on ax; return the twin axis that holds mean q."""
     generations = [row["generation"] + 1 for row in history]
     ax.plot(generations, [row["best_so_far"] for row in history], color="tab:green",
             linewidth=3, alpha=0.5, label="best so far")
@@ -47,7 +48,7 @@ def _draw(ax, history: list[dict], direction_deg: float, left_label: str | None 
     ax.set_xlabel("generation")
     if left_label:
         ax.set_ylabel(left_label)
-    ax.set_title(f"{direction_deg:.0f}°")
+    ax.set_title(name)
     ax.grid(True, which="both", alpha=0.3)
     twin = ax.twinx()
     twin.plot(generations, [row["mean_q"] for row in history], color="tab:gray", linestyle="--",
@@ -58,12 +59,13 @@ def _draw(ax, history: list[dict], direction_deg: float, left_label: str | None 
     return twin
 
 
-def convergence_plot(history: list[dict], direction_deg: float, stem: Path) -> list[Path]:
+def convergence_plot(history: list[dict], name: str, stem: Path) -> list[Path]:
+    """One run; `name` says what it evolved ("direction 90°", "rotation ccw")."""
     figure, ax = plt.subplots(figsize=(7, 4.5))
-    twin = _draw(ax, history, direction_deg)
+    twin = _draw(ax, history, name)
     lines = ax.get_lines() + twin.get_lines()
     ax.legend(lines, [line.get_label() for line in lines], loc="upper right", fontsize=8)
-    ax.set_title(f"GA convergence, direction {direction_deg:.0f}°")
+    ax.set_title(f"GA convergence, {name}")
     figure.tight_layout()
     return _save(figure, stem)
 
@@ -76,7 +78,7 @@ def convergence_overview(histories: dict[float, list[dict]], stem: Path) -> list
     for index, (ax, (direction, history)) in enumerate(
             zip(axes.flat, histories.items(), strict=False)):
         # Short labels on the outer columns only: the full ones overlap the neighbours.
-        twin = _draw(ax, history, direction,
+        twin = _draw(ax, history, f"{direction:.0f}°",
                      left_label="F [mm]" if index % columns == 0 else None,
                      right_label="mean q" if index % columns == columns - 1 else None)
     for ax in axes.flat[len(histories):]:
@@ -86,6 +88,10 @@ def convergence_overview(histories: dict[float, list[dict]], stem: Path) -> list
     figure.tight_layout(rect=(0, 0.05, 1, 0.97))
     figure.legend(lines, [line.get_label() for line in lines], loc="lower center", ncol=4)
     return _save(figure, stem)
+
+
+def _primitive_label(primitive) -> str:
+    return primitive.rotation if primitive.rotation else f"{primitive.direction_deg:g}°"
 
 
 def follow_plot(runs: dict, path, library, stem: Path, title: str) -> list[Path]:
@@ -106,7 +112,7 @@ def follow_plot(runs: dict, path, library, stem: Path, title: str) -> list[Path]
         for index, x, y, _ in decisions or []:
             if index < 0:
                 continue
-            name = f"{library[index].direction_deg:g}° primitive"
+            name = f"{_primitive_label(library[index])} primitive"
             ax.plot(x * 1000, y * 1000, "o", markersize=5, color=colours(index),
                     label=None if name in shown else name)
             shown.add(name)
@@ -118,5 +124,41 @@ def follow_plot(runs: dict, path, library, stem: Path, title: str) -> list[Path]
     ax.set_title(title)
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=7, loc="best")
+    figure.tight_layout()
+    return _save(figure, stem)
+
+
+def chain_heat_map(matrix, tolerance_mm: float, tolerance_deg: float, stem: Path, title: str
+                   ) -> list[Path]:
+    """Rows: the primitive played first; columns: the one played after it.
+    Colour and number: the second's worst position error [mm] against its
+    library move; a red frame marks a pair over either tolerance."""
+    import numpy as np
+
+    names = matrix.names
+    n = len(names)
+    errors = np.array([[matrix.pairs[(a, b)].error_mm for b in names] for a in names])
+    shown = np.where(np.isfinite(errors), errors, np.nan)
+    figure, ax = plt.subplots(figsize=(1.0 + 0.75 * n, 0.8 + 0.7 * n))
+    vmax = max(3 * tolerance_mm, float(np.nanmax(shown)) if np.isfinite(shown).any() else 1.0)
+    image = ax.imshow(shown, cmap="viridis_r", vmin=0, vmax=vmax)
+    for i, a in enumerate(names):
+        for j, b in enumerate(names):
+            pair = matrix.pairs[(a, b)]
+            text = "fail" if not np.isfinite(errors[i, j]) else f"{errors[i, j]:.1f}"
+            ax.text(j, i, text, ha="center", va="center", fontsize=8,
+                    color="white" if np.isfinite(errors[i, j]) and errors[i, j] > vmax / 2 else "black")
+            if pair.is_bad(tolerance_mm, tolerance_deg):
+                ax.add_patch(matplotlib.patches.Rectangle((j - 0.5, i - 0.5), 1, 1, fill=False,
+                                                          edgecolor="red", linewidth=2))
+    labels = [f"{name}°" if name not in ("ccw", "cw") else name for name in names]
+    ax.set_xticks(range(n), labels)
+    ax.set_yticks(range(n), labels)
+    ax.set_xlabel("played second (twice)")
+    ax.set_ylabel("played first")
+    bad = sum(p.is_bad(tolerance_mm, tolerance_deg) for p in matrix.pairs.values())
+    ax.set_title(f"{title}\n{bad} of {n * n} pairs over {tolerance_mm:g} mm or {tolerance_deg:g}° "
+                 "(red)", fontsize=9)
+    figure.colorbar(image, ax=ax, label="error of the second's move [mm]", shrink=0.8)
     figure.tight_layout()
     return _save(figure, stem)

@@ -12,28 +12,15 @@ from __future__ import annotations
 import dataclasses
 import math
 from collections.abc import Sequence
-from pathlib import Path
 
 import numpy as np
 
 from bsdrake import portable_math
-from bsdrake.config import read_yaml_mapping
-from bsdrake.errors import MISSING, ConfigError
+from bsdrake.library import Primitive
 from bsdrake.paths import PathSpec
 
 # A primitive must advance at least this far along the path to count [m].
 MIN_ADVANCE_M = 1e-4
-
-
-@dataclasses.dataclass(frozen=True)
-class Primitive:
-    """One evolved 2 cm movement: its chromosome and what it measurably does."""
-
-    direction_deg: float
-    chromosome: tuple[str, ...]
-    dx_mm: float
-    dy_mm: float
-    yaw_deg: float
 
 
 @dataclasses.dataclass(frozen=True)
@@ -70,27 +57,3 @@ def choose_primitive(
         if best is None or deviation < best.deviation_m:
             best = Decision(i, "advance", (float(p[0]), float(p[1])), deviation)
     return best or Decision(None, "no_primitive_advances")
-
-
-def load_library(path: Path | str) -> list[Primitive]:
-    """Read a primitive library (primitives.yaml from `bsdrake table2`)."""
-    source = str(path)
-    data = read_yaml_mapping(Path(path))
-    items = data.get("primitives")
-    if not isinstance(items, list) or not items:
-        raise ConfigError(source, "primitives", items, "expected a non-empty list of primitives")
-    library = []
-    for i, item in enumerate(items):
-        key = f"primitives[{i}]"
-        if not isinstance(item, dict):
-            raise ConfigError(source, key, item, "expected a mapping")
-        try:
-            chromosome = tuple(str(h) for h in item["chromosome"])
-            library.append(Primitive(float(item["direction_deg"]), chromosome, float(item["dx_mm"]),
-                                     float(item["dy_mm"]), float(item["yaw_deg"])))
-        except (KeyError, TypeError, ValueError) as e:
-            raise ConfigError(source, key, MISSING, "needs direction_deg, chromosome, dx_mm, dy_mm, "
-                              f"yaw_deg ({e.__class__.__name__}: {e})") from None
-        if not all(map(math.isfinite, (library[-1].dx_mm, library[-1].dy_mm, library[-1].yaw_deg))):
-            raise ConfigError(source, key, MISSING, "dx_mm, dy_mm and yaw_deg must be finite")
-    return library

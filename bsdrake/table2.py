@@ -1,8 +1,10 @@
-"""Table 2: evolve the 8 directions (one run folder each) and assemble the
-table, convergence plots and the primitive library from finished runs (D7).
+"""Table 2: evolve the 8 directions (and, with --rotations, the two turns),
+one run folder each, and assemble the tables, convergence plots and the
+primitive libraries from finished runs.
 
-Each direction is its own resumable run, so a long study can be run, and
-committed, one direction at a time; `assemble` only reads run folders.
+Each run is its own resumable folder, so a long study can be run, and
+committed, one run at a time; `assemble` only reads run folders, and
+`build_library` simulates only pairs its pair log does not hold yet.
 """
 
 from __future__ import annotations
@@ -10,12 +12,16 @@ from __future__ import annotations
 import csv
 import io
 import json
+import math
+import os
+from collections.abc import Sequence
 from pathlib import Path
 
-import yaml
-
 from bsdrake.atomic import write_text_atomic
+from bsdrake.config import LibraryConfig
 from bsdrake.errors import UserError
+from bsdrake.goals import Rotation
+from bsdrake.library import Primitive, library_yaml, primitive_from_record
 
 DIRECTIONS_DEG = (0.0, 45.0, 90.0, 135.0, 180.0, 225.0, 270.0, 315.0)
 
@@ -39,6 +45,7 @@ TABLE_COLUMNS = ["direction_deg", "fitness", "d_path_mm", "d_target_mm", "q", "n
 
 def direction_dir(out: Path, direction_deg: float) -> Path:
     return Path(out) / f"direction_{int(round(direction_deg)):03d}"
+
 
 
 def read_best(run_dir: Path) -> dict:
@@ -75,11 +82,7 @@ def table_rows(out: Path, directions=DIRECTIONS_DEG) -> list[dict]:
 
 
 def table_csv(rows: list[dict]) -> str:
-    buffer = io.StringIO()
-    writer = csv.DictWriter(buffer, fieldnames=TABLE_COLUMNS, lineterminator="\n")
-    writer.writeheader()
-    writer.writerows(rows)
-    return buffer.getvalue()
+    return _csv(rows, TABLE_COLUMNS)
 
 
 def table_markdown(rows: list[dict], title: str) -> str:
@@ -95,35 +98,123 @@ def table_markdown(rows: list[dict], title: str) -> str:
     return "\n".join(lines) + "\n"
 
 
-def primitives_yaml(rows: list[dict], out: Path) -> str:
-    """The primitive library for the path follower (D6)."""
-    library = {"primitives": []}
-    for r in rows:
-        best = read_best(direction_dir(out, r["direction_deg"]))
-        rec = best["record"]
-        library["primitives"].append({
-            "direction_deg": float(r["direction_deg"]),
-            "chromosome": list(rec["chromosome"]),
-            "dx_mm": rec["dx_mm"], "dy_mm": rec["dy_mm"], "yaw_deg": rec["yaw_deg"],
-            "fitness": rec["fitness"], "transitions": rec["transitions"],
-            "sim_time_s": rec["sim_time_s"],
+ROTATION_COLUMNS = ["rotation", "fitness", "yaw_deg", "target_yaw_deg", "displacement_mm",
+                    "d_path_mm", "d_target_mm", "q", "n_off_home", "faults", "generations"]
+
+
+def rotation_rows(out: Path, rotations: Sequence[str], target_deg: float) -> list[dict]:
+    rows = []
+    for sense in rotations:
+        best = read_best(Path(out) / Rotation(sense).folder)
+        r = best["record"]
+        rows.append({
+            "rotation": sense, "fitness": r["fitness"], "yaw_deg": r["yaw_deg"],
+            "target_yaw_deg": Rotation(sense).sign * target_deg,
+            "displacement_mm": math.hypot(r["dx_mm"], r["dy_mm"]), "d_path_mm": r["d_path_mm"],
+            "d_target_mm": r["d_target_mm"], "q": r["n_states"], "n_off_home": r["n_off_home"],
+            "faults": ";".join(r["faults"]), "generations": best["generations"],
         })
-    return yaml.safe_dump(library, sort_keys=False)
+    return rows
 
 
-def assemble(out: Path, title: str, directions=DIRECTIONS_DEG) -> list[Path]:
-    """Write table2.csv, table2.md, primitives.yaml and the plots from finished runs."""
+def rotation_markdown(rows: list[dict], title: str) -> str:
+    lines = [f"### {title}", "",
+             "| rotation | F | yaw reached | target | displacement mm | D_path mm | D_target mm | q "
+             "| off HOME |",
+             "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"]
+    for r in rows:
+        lines.append(
+            f"| {r['rotation']} | {r['fitness']:.2f} | {r['yaw_deg']:+.2f}° | "
+            f"{r['target_yaw_deg']:+.0f}° | {r['displacement_mm']:.2f} | {r['d_path_mm']:.2f} | "
+            f"{r['d_target_mm']:.2f} | {r['q']} | {r['n_off_home']} |")
+    return "\n".join(lines) + "\n"
+
+
+def _csv(rows: list[dict], columns: list[str]) -> str:
+    buffer = io.StringIO()
+    writer = csv.DictWriter(buffer, fieldnames=columns, lineterminator="\n")
+    writer.writeheader()
+    writer.writerows(rows)
+    return buffer.getvalue()
+
+
+def run_folders(out: Path, directions: Sequence[float], rotations: Sequence[str]) -> list[Path]:
+    return ([direction_dir(out, d) for d in directions]
+            + [Path(out) / Rotation(r).folder for r in rotations])
+
+
+def best_f_library(out: Path, directions: Sequence[float], rotations: Sequence[str]
+                   ) -> list[Primitive]:
+    """Each run's best chromosome, with its move from the initial posture."""
+    return [primitive_from_record(read_best(folder)["record"], rank=0, run=_relative(folder))
+            for folder in run_folders(out, directions, rotations)]
+
+
+def _relative(folder: Path) -> str:
+    return Path(os.path.relpath(folder)).as_posix()
+
+
+def assemble(out: Path, title: str, directions=DIRECTIONS_DEG, rotations: Sequence[str] = (),
+             target_deg: float = 10.0) -> list[Path]:
+    """Write table2.csv, table2.md (and rotations.csv/.md), primitives_best_f.yaml
+    and the convergence plots from finished runs."""
     from bsdrake.plots import convergence_overview, convergence_plot
 
     out = Path(out)
     rows = table_rows(out, directions)
+    outputs = [("table2.csv", table_csv(rows)), ("table2.md", table_markdown(rows, title))]
+    if rotations:
+        rot = rotation_rows(out, rotations, target_deg)
+        outputs += [("rotations.csv", _csv(rot, ROTATION_COLUMNS)),
+                    ("rotations.md", rotation_markdown(rot, f"Rotations, {title[0].lower()}{title[1:]}"))]
+    outputs.append(("primitives_best_f.yaml", library_yaml(
+        best_f_library(out, directions, rotations),
+        {"source": "each run's best-F chromosome; moves from the initial posture"})))
     written = []
-    for name, text in (("table2.csv", table_csv(rows)), ("table2.md", table_markdown(rows, title)),
-                       ("primitives.yaml", primitives_yaml(rows, out))):
+    for name, text in outputs:
         write_text_atomic(out / name, text)
         written.append(out / name)
     histories = {d: read_history(direction_dir(out, d)) for d in directions}
     for d, history in histories.items():
-        written += convergence_plot(history, d, out / "plots" / f"convergence_{int(d):03d}")
-    written += convergence_overview(histories, out / "plots" / "convergence_overview")
+        written += convergence_plot(history, f"direction {d:.0f}°",
+                                    out / "plots" / f"convergence_{int(d):03d}")
+    if histories:
+        written += convergence_overview(histories, out / "plots" / "convergence_overview")
+    for sense in rotations:
+        written += convergence_plot(read_history(out / Rotation(sense).folder), f"rotation {sense}",
+                                    out / "plots" / f"convergence_{sense}")
+    return written
+
+
+def build_library(out: Path, directions: Sequence[float], rotations: Sequence[str], backend,
+                  settings: LibraryConfig) -> list[Path]:
+    """Choose the chaining library from the runs' records and write
+    primitives.yaml, chain/ (its matrix, the search) and chain_best_f/ (the
+    matrix of the best-F library, against its moves from the initial posture)."""
+    from bsdrake.atomic import write_json_atomic
+    from bsdrake.chaining import write_chain
+    from bsdrake.library_builder import build_chaining_library, matrix_of, read_candidates
+
+    out = Path(out)
+    folders = run_folders(out, directions, rotations)
+    candidates = {f.name: read_candidates(f, settings.candidates, _relative(f)) for f in folders}
+    result = build_chaining_library(candidates, backend, settings.tolerance_mm,
+                                    settings.tolerance_deg, settings.max_swaps,
+                                    out / "chain" / "pairs.jsonl")
+    tol = (settings.tolerance_mm, settings.tolerance_deg)
+    summary = result.matrix.summary(*tol)
+    header = {"source": f"chosen to chain (bsdrake.library_builder): every pair within "
+                        f"{tol[0]:g} mm and {tol[1]:g} deg; moves measured chained",
+              "chain": {"chains": result.chains, "bad_pairs": summary["bad_pairs"],
+                        "max_error_mm": summary["max_error_mm"],
+                        "max_error_deg": summary["max_error_deg"], "rounds": len(result.log)}}
+    write_text_atomic(out / "primitives.yaml", library_yaml(result.library, header))
+    written = [out / "primitives.yaml"]
+    written += write_chain(out / "chain", result.matrix, "chaining library (moves measured chained)",
+                           *tol)
+    write_json_atomic(out / "chain" / "search.json", result.log)
+    written.append(out / "chain" / "search.json")
+    best_f = [c.primitive for c in result.best_f]
+    written += write_chain(out / "chain_best_f", matrix_of(result.best_f, best_f, result.store),
+                           "best-F library (moves from the initial posture)", *tol)
     return written

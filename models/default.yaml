@@ -52,6 +52,11 @@ fitness:
 rotation:                     # turning on the spot (bsdrake evolve --rotation ccw|cw)
   target_deg: 10.0            # yaw to reach [deg], in (0, 90]
   yaw_weight_mm_per_deg: null # null: the body corners' arc, 1.745 mm per degree
+library:                      # bsdrake table2: choosing a primitive library that chains
+  tolerance_mm: 3.0           # every move after any primitive within this of its library move
+  tolerance_deg: 2.0          # ... and its heading within this
+  candidates: 30              # per direction: the best records by F
+  max_swaps: 60               # candidate swaps before keeping the best set found
 demo:
   chromosome: ["f00000777777777777777777777777"]
   directions_deg: [0, 45, 90, 135, 180, 225, 270, 315]

@@ -19,8 +19,9 @@ from pydrake.systems.framework import Context, EventStatus, LeafSystem, State
 from bsdrake import fsm
 from bsdrake.encoding import chromosome_from_hex
 from bsdrake.fitness import yaw_of_quaternion
+from bsdrake.library import Primitive
 from bsdrake.paths import PathSpec
-from bsdrake.selection import Decision, Primitive, choose_primitive
+from bsdrake.selection import Decision, choose_primitive
 from bsdrake.systems.sequencer import program_vector
 
 STOP_REASONS = ("advance", "reached", "no_primitive_advances", "max_primitives")

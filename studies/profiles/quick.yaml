@@ -15,3 +15,6 @@ ga:
   fitness_offset: 60.0
   min_weight: 1.0e-06
   elitism: 1
+library:                      # a short search for a chaining library (the main job's time)
+  candidates: 10
+  max_swaps: 6
