@@ -201,6 +201,8 @@ class GAConfig:
     resize_probability: float = 0.005
     # C in F' = C - F, the roulette-wheel weight (paper section 3.3) [mm].
     fitness_offset: float = 100.0
+    # Windowing: C is each generation's worst finite F instead of fitness_offset.
+    windowing: bool = False
     # Weight given to an individual whose F' is at or below 0.
     min_weight: float = 1e-6
     # Best individuals copied unchanged into the next generation (0 in the paper).

@@ -33,17 +33,29 @@ def initial_population(rng: np.random.Generator, size: int, modules: int, n_min:
     return [random_chromosome(rng, modules, n_min, n_max, levels) for _ in range(size)]
 
 
-def roulette_weights(fitness: Sequence[float], offset: float, min_weight: float) -> np.ndarray:
-    """F' = C - F (roulette wheel wants a maximisation); F' <= 0 gets min_weight."""
-    weights = offset - np.asarray(fitness, dtype=float)
-    weights[~np.isfinite(weights)] = min_weight
+def roulette_weights(fitness: Sequence[float], offset: float, min_weight: float,
+                     windowing: bool = False) -> np.ndarray:
+    """F' = C - F (roulette wheel wants a maximisation); F' <= 0 gets min_weight.
+
+    With `windowing`, C is the generation's worst finite F instead of the
+    constant `offset` (the textbook remedy for weak selection pressure when
+    F is small against C): the worst individual gets min_weight and the
+    others their distance from it.  Non-finite F (a failed simulation) gets
+    min_weight either way; when every finite F is equal, all weights are equal.
+    """
+    values = np.asarray(fitness, dtype=float)
+    finite = np.isfinite(values)
+    if windowing:
+        offset = float(values[finite].max()) if finite.any() else 0.0
+    weights = offset - values
+    weights[~finite] = min_weight
     return np.maximum(weights, min_weight)
 
 
 def roulette_select(rng: np.random.Generator, fitness: Sequence[float], count: int,
-                    offset: float, min_weight: float) -> np.ndarray:
+                    offset: float, min_weight: float, windowing: bool = False) -> np.ndarray:
     """Indices of `count` individuals drawn with probability proportional to F'."""
-    weights = roulette_weights(fitness, offset, min_weight)
+    weights = roulette_weights(fitness, offset, min_weight, windowing)
     return rng.choice(len(weights), size=count, replace=True, p=weights / math.fsum(weights))
 
 
@@ -113,11 +125,14 @@ def next_generation(
     n_max: int,
     levels: int = 16,
 ) -> list[Chromosome]:
-    """Selection, crossover and two-fold mutation applied to the whole population."""
+    """Selection, crossover and two-fold mutation applied to the whole population.
+
+    `fitness` gives a failed simulation inf (or its large failure value)."""
     size = len(population)
     state_bits = modules * BITS_PER_MODULE
     elite = [population[k] for k in np.argsort(np.asarray(fitness), kind="stable")[: ga.elitism]]
-    chosen = roulette_select(rng, fitness, size - len(elite), ga.fitness_offset, ga.min_weight)
+    chosen = roulette_select(rng, fitness, size - len(elite), ga.fitness_offset, ga.min_weight,
+                             ga.windowing)
     parents = [chromosome_to_bits(population[k]) for k in chosen]
     children: list[np.ndarray] = []
     for k in range(0, len(parents) - 1, 2):

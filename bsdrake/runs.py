@@ -254,8 +254,11 @@ class EvolutionRun:
                     "best_so_far": float(state.best["record"]["fitness"]),
                 })
                 if g + 1 < generations:
+                    # A failed simulation is infinitely bad for selection (windowing
+                    # must not take its failure value as the generation's worst).
+                    selection = [math.inf if r.failed else r.fitness for r in records]
                     state.population = ga.next_generation(
-                        state.rng, state.population, fitness, s.ga, s.module_count,
+                        state.rng, state.population, selection, s.ga, s.module_count,
                         f.n_min, f.n_max, s.states.levels)
                 self._append_log(fresh, state)
                 state.completed = g + 1

@@ -68,5 +68,6 @@ ga:                           # Table 1 of the paper (the `paper` profile)
   mutation_unit: bit          # P_M per bit
   resize_probability: 0.005   # per chromosome: delete or insert one state
   fitness_offset: 100.0       # C in F' = C - F
+  windowing: false            # true: C = the generation's worst finite F
   min_weight: 1.0e-06
   elitism: 0

@@ -20,10 +20,10 @@ from bsdrake.encoding import chromosome_from_hex
 from bsdrake.evaluator import Evaluator
 from bsdrake.executors import make_backend
 from bsdrake.follower import PathFollower, path_metrics
+from bsdrake.library import load_library
 from bsdrake.paths import load_path
 from bsdrake.plots import follow_plot
 from bsdrake.runs import EvolutionRun
-from bsdrake.selection import load_library
 
 HERE = Path(__file__).resolve().parent
 LINE = HERE / "paths" / "line_200mm.yaml"

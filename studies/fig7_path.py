@@ -15,9 +15,9 @@ from bsdrake.atomic import write_json_atomic, write_text_atomic
 from bsdrake.cli import report_errors
 from bsdrake.config import load_scenario
 from bsdrake.follower import PathFollower
+from bsdrake.library import load_library
 from bsdrake.paths import load_path
 from bsdrake.plots import follow_plot
-from bsdrake.selection import load_library
 
 HERE = Path(__file__).resolve().parent
 

@@ -53,8 +53,9 @@ def _chained_step_errors_mm(evaluator, hex_states: list[str], steps: int) -> lis
     import numpy as np
 
     from bsdrake.follower import PathFollower
+    from bsdrake.library import Primitive
     from bsdrake.paths import path_from_data
-    from bsdrake.selection import Primitive, predicted_position
+    from bsdrake.selection import predicted_position
 
     record = evaluator.evaluate(chromosome_from_hex(hex_states, 30, 1, 6), 0.0)
     primitive = Primitive(0.0, tuple(hex_states), record.dx_mm, record.dy_mm, record.yaw_deg)

@@ -21,6 +21,30 @@ def test_roulette_weights_are_c_minus_f_with_a_floor():
     assert w.tolist() == pytest.approx([90.0, 40.0, 1e-6, 1e-6])
 
 
+def test_windowed_weights_measure_from_the_generations_worst_finite_f():
+    inf = float("inf")
+    # C = 40 (the worst finite F); the failed individual is ignored for C and floored.
+    w = ga.roulette_weights([10.0, 25.0, 40.0, inf], offset=100.0, min_weight=1e-6, windowing=True)
+    assert w.tolist() == pytest.approx([30.0, 15.0, 1e-6, 1e-6])
+    # Ties share a weight; the best two get twice the middle one's.
+    w = ga.roulette_weights([5.0, 5.0, 10.0, 15.0], 100.0, 1e-6, windowing=True)
+    assert w.tolist() == pytest.approx([10.0, 10.0, 5.0, 1e-6])
+    # All equal (or all failed): every weight is the floor, so the wheel is uniform.
+    assert ga.roulette_weights([7.0] * 4, 100.0, 1e-6, windowing=True).tolist() == [1e-6] * 4
+    assert ga.roulette_weights([inf] * 3, 100.0, 1e-6, windowing=True).tolist() == [1e-6] * 3
+    # Without windowing the same list keeps the paper's C - F.
+    assert ga.roulette_weights([5.0, 10.0], 100.0, 1e-6).tolist() == [95.0, 90.0]
+
+
+def test_windowing_raises_the_selection_pressure_over_c_100():
+    fitness = [5.0, 20.0, 35.0, 50.0]
+    paper = ga.roulette_weights(fitness, 100.0, 1e-6)
+    window = ga.roulette_weights(fitness, 100.0, 1e-6, windowing=True)
+    share = lambda w: w[0] / w.sum()  # noqa: E731
+    assert share(paper) == pytest.approx(95 / 290)
+    assert share(window) == pytest.approx(45 / 90)
+
+
 def test_selection_frequency_is_proportional_to_f_prime():
     rng = np.random.default_rng(0)
     fitness = [10.0, 40.0, 70.0, 95.0]

@@ -9,8 +9,9 @@ import numpy as np
 import pytest
 
 from bsdrake.errors import ConfigError
+from bsdrake.library import Primitive
 from bsdrake.paths import PathSpec, load_path
-from bsdrake.selection import Primitive, choose_primitive, predicted_position
+from bsdrake.selection import choose_primitive, predicted_position
 
 
 def compass(step_mm=20.0, skew_deg=0.0):
