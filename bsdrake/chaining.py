@@ -21,20 +21,12 @@ from pathlib import Path
 
 from bsdrake.encoding import chromosome_from_hex
 from bsdrake.library import Primitive
+from bsdrake.selection import move_in_frame
 
 CHAIN_FORMAT = "bsdrake-chain/1"
 DEFAULT_TOLERANCE_MM = 3.0
 DEFAULT_TOLERANCE_DEG = 2.0
 SECOND_PLAYS = 2  # how often j is played after i
-
-
-def move_in_frame(start: Sequence[float], end: Sequence[float]) -> tuple[float, float, float]:
-    """The move from pose `start` to pose `end` (x [m], y [m], yaw [rad]) in
-    the frame of `start`: (dx [mm], dy [mm], dyaw [deg])."""
-    c, s = math.cos(start[2]), math.sin(start[2])
-    dx, dy = end[0] - start[0], end[1] - start[1]
-    dyaw = math.remainder(end[2] - start[2], 2 * math.pi)
-    return (c * dx + s * dy) * 1000.0, (-s * dx + c * dy) * 1000.0, math.degrees(dyaw)
 
 
 def chain_task(evaluator, programs: Sequence[Sequence[str]]) -> dict:

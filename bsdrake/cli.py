@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import argparse
 import csv
+import dataclasses
 import io
 import json
 import math
@@ -17,6 +18,7 @@ from pathlib import Path
 
 from bsdrake.errors import UserError
 from bsdrake.goals import ROTATIONS
+from bsdrake.selection import RULES
 
 RECORD_COLUMNS = ["direction_deg", "fitness", "d_path_mm", "d_target_mm", "n_excess",
                   "n_off_home", "dx_mm", "dy_mm", "yaw_deg", "transitions", "sim_time_s", "faults"]
@@ -293,12 +295,15 @@ def cmd_follow(args) -> int:
 
     scenario = load_scenario(args.config)
     path = load_path(args.path)
-    library = load_library(args.library)
+    if args.selection:
+        path = dataclasses.replace(path, selection=args.selection)
+    library = load_library(args.library, scenario.module_count, scenario.fitness.n_max,
+                           scenario.states.levels)
     replay = _replay(args)
     follower = PathFollower(scenario, path, library, meshcat=replay.meshcat if replay else None)
-    result, trajectory, decisions = replay.record(follower.run) if replay else follower.run()
+    result, trajectory, log = replay.record(follower.run) if replay else follower.run()
     _save_replay(replay, args)
-    written = write_follow_outputs(Path(args.out), result, trajectory, decisions, path, library)
+    written = write_follow_outputs(Path(args.out), result, trajectory, log, path, library)
     if args.json:
         print(json.dumps(result.to_json(), sort_keys=True))
     else:
@@ -419,6 +424,8 @@ def build_parser() -> argparse.ArgumentParser:
     fol.add_argument("--library", type=Path, required=True, help="primitives.yaml")
     fol.add_argument("--config", type=Path, default=None, help="scenario YAML")
     fol.add_argument("--out", type=Path, required=True, help="output folder")
+    fol.add_argument("--selection", choices=RULES, default=None,
+                     help="the selector's rule (default: the path file's, else paper)")
     add_output_options(fol)
     fol.set_defaults(func=cmd_follow)
 

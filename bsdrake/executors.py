@@ -72,8 +72,8 @@ class SerialBackend(Backend):
 
     workers = 1
 
-    def __init__(self, scenario: Scenario):
-        self._evaluator = Evaluator(scenario)
+    def __init__(self, scenario: Scenario, evaluator: Evaluator | None = None):
+        self._evaluator = evaluator or Evaluator(scenario)
 
     def map(self, task: Callable, arg_tuples: Sequence[tuple]) -> list:
         return [task(self._evaluator, *args) for args in arg_tuples]

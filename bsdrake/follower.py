@@ -27,6 +27,7 @@ from bsdrake.paths import PathSpec
 class FollowResult:
     reached: bool
     stop_reason: str
+    selection: str  # the rule that chose the primitives
     final_error_mm: float
     max_cross_track_mm: float
     rms_cross_track_mm: float
@@ -36,6 +37,8 @@ class FollowResult:
     transitions: int
     primitives_used: dict[str, int]
     steps: int
+    # Steps the adaptive rule took to get unstuck (not to advance by prediction).
+    recoveries: int
     faults: int
     sim_time_s: float
     path_length_mm: float
@@ -70,22 +73,24 @@ class PathFollower:
         trajectory = ev.trajectory()
         finished, reason, faults = self.selector.outcome(selector_context)
         decisions = self.selector.decisions(selector_context)
+        log = self.selector.decision_log(selector_context)
         chosen = [d[0] for d in decisions if d[0] >= 0]
-        counts = Counter(f"{self.library[i].direction_deg:g}" for i in chosen)
+        counts = Counter(self.library[i].name for i in chosen)
         final, max_dev, rms_dev = path_metrics(self.path, trajectory.xy)
         result = FollowResult(
             reached=finished and reason == "reached",
             stop_reason=reason if finished else "time_limit",
+            selection=self.path.selection,
             final_error_mm=final, max_cross_track_mm=max_dev, rms_cross_track_mm=rms_dev,
             max_step_end_cross_track_mm=float(
                 self.path.cross_track_mm(np.array([d[1:3] for d in decisions])).max()),
             transitions=int(ev.sequencer_state().transitions),
-            primitives_used={f"{p.direction_deg:g}": counts.get(f"{p.direction_deg:g}", 0)
-                             for p in self.library},
-            steps=len(chosen), faults=int(faults), sim_time_s=float(ev.context.get_time()),
+            primitives_used={p.name: counts.get(p.name, 0) for p in self.library},
+            steps=len(chosen), recoveries=sum(row["reason"] == "recover" for row in log),
+            faults=int(faults), sim_time_s=float(ev.context.get_time()),
             path_length_mm=self.path.length * 1000.0,
         )
-        return result, trajectory, decisions
+        return result, trajectory, log
 
 
 def trajectory_csv(trajectory: Trajectory, path: PathSpec) -> str:
@@ -98,7 +103,12 @@ def trajectory_csv(trajectory: Trajectory, path: PathSpec) -> str:
     return buffer.getvalue()
 
 
-def write_follow_outputs(out: Path, result: FollowResult, trajectory: Trajectory, decisions: list,
+def plot_decisions(log: list[dict]) -> list[tuple[int, float, float, float]]:
+    """(index, x, y, heading) of each decision point, as the plots take them."""
+    return [(row["index"], row["x_m"], row["y_m"], row["heading_rad"]) for row in log]
+
+
+def write_follow_outputs(out: Path, result: FollowResult, trajectory: Trajectory, log: list[dict],
                          path: PathSpec, library: Sequence[Primitive]) -> list[Path]:
     from bsdrake.atomic import write_json_atomic, write_text_atomic
     from bsdrake.plots import follow_plot
@@ -106,9 +116,26 @@ def write_follow_outputs(out: Path, result: FollowResult, trajectory: Trajectory
     out = Path(out)
     write_json_atomic(out / "result.json", result.to_json())
     write_text_atomic(out / "trajectory.csv", trajectory_csv(trajectory, path))
-    decision_rows = [{"primitive_direction_deg": library[i].direction_deg if i >= 0 else None,
-                      "x_m": x, "y_m": y, "heading_rad": h} for i, x, y, h in decisions]
+    decision_rows = [{"primitive": library[row["index"]].name if row["index"] >= 0 else None, **row}
+                     for row in log]
     write_json_atomic(out / "decisions.json", decision_rows)
-    plots = follow_plot({"chained primitives": (trajectory.xy, decisions)}, path, library,
+    plots = follow_plot({f"chained primitives ({path.selection} rule)":
+                         (trajectory.xy, plot_decisions(log))}, path, library,
                         out / "follow", f"{path.name}: centre of the robot over the path")
     return [out / "result.json", out / "trajectory.csv", out / "decisions.json", *plots]
+
+
+def follow_task(evaluator: Evaluator, path_file: str, library_file: str, selection: str | None
+                ) -> dict:
+    """One `bsdrake follow` as a back-end task (bsdrake.executors): the path
+    and library are read in the worker, which builds the path's own diagram."""
+    from bsdrake.library import load_library
+    from bsdrake.paths import load_path
+
+    s = evaluator.scenario
+    path = load_path(path_file)
+    if selection:
+        path = dataclasses.replace(path, selection=selection)
+    library = load_library(library_file, s.module_count, s.fitness.n_max, s.states.levels)
+    result, trajectory, log = PathFollower(s, path, library).run()
+    return {"result": result.to_json(), "xy": trajectory.xy.tolist(), "decisions": log}

@@ -8,6 +8,11 @@ A path file is YAML:
     path: {type: samples, points: [[x, y], ...]}        # any sampled curve
     end_tolerance_mm: 10        # optional: "reached" within this of the end
     max_primitives: 200         # optional: give up after this many steps
+    selection: adaptive         # optional: the selector's rule, paper (default) or adaptive
+    end_heading_deg: 90         # optional: the heading to end with (rule `heading`)
+
+A path whose end is its start (a full circle, a closed polyline) is walked
+round: progress is measured along the path, never as the distance to the end.
 
 Every path becomes a polyline; distances along it (arc length s) and from
 it (cross-track) are what the direction selector and the metrics use.
@@ -26,6 +31,10 @@ from bsdrake.config import read_yaml_mapping
 from bsdrake.errors import MISSING, ConfigError
 
 ARC_SAMPLES_PER_RADIAN = 40
+# The stretch of path searched around the robot's progress [m]: more than
+# two 2 cm steps ahead, one behind.
+SEARCH_AHEAD_M = 0.06
+SEARCH_BEHIND_M = 0.03
 
 
 @dataclasses.dataclass(frozen=True)
@@ -36,6 +45,8 @@ class PathSpec:
     end_tolerance_m: float = 0.01
     max_primitives: int = 200
     name: str = "path"
+    selection: str = "paper"  # the selector's rule (bsdrake.selection.RULES)
+    end_heading_deg: float | None = None  # the heading to end with [deg], if any
 
     def __post_init__(self):
         pts = np.asarray(self.points, dtype=float)
@@ -52,29 +63,71 @@ class PathSpec:
     def end(self) -> np.ndarray:
         return self.points[-1]
 
-    def project(self, xy) -> tuple[float, float]:
+    def project(self, xy, near_s: float | None = None) -> tuple[float, float]:
         """(s, d): arc length of the closest point on the path, and the
         unsigned distance to it (the cross-track deviation).
 
         The first segment extends backwards as a ray, so a point behind the
         start has s < 0 and progress toward the start still counts.  The end
         does not extend: past it nothing advances, so the robot stops there
-        instead of walking on along the last segment's direction."""
+        instead of walking on along the last segment's direction.
+
+        With `near_s`, only the stretch of path from SEARCH_BEHIND_M before
+        to SEARCH_AHEAD_M after arc length near_s is searched: progress is
+        measured along the path, so a closed path is walked round (its end is
+        its start) and a spiral's inner turn is not mistaken for its outer one."""
         p = np.asarray(xy, dtype=float)
         a, b = self.points[:-1], self.points[1:]
         seg = b - a
+        lengths = np.maximum(self._lengths, 1e-15)
         lengths2 = np.maximum(portable_math.row_dot2(seg, seg), 1e-30)
         low = np.zeros(len(seg))
         high = np.ones(len(seg))
         low[0] = -np.inf
+        usable = np.ones(len(seg), dtype=bool)
+        if near_s is not None:
+            lo, hi = near_s - SEARCH_BEHIND_M, near_s + SEARCH_AHEAD_M
+            start = self._cumulative[:-1]
+            low = np.maximum(low, (lo - start) / lengths) if lo > 0 else low
+            high = np.minimum(high, (hi - start) / lengths)
+            # (the first segment's ray behind the start is always in reach)
+            usable = (high >= low) & (low <= 1) & ((high >= 0) | (np.arange(len(seg)) == 0))
         t = np.clip(portable_math.row_dot2(p - a, seg) / lengths2, low, high)
         closest = a + t[:, None] * seg
-        distances = portable_math.row_norm2(closest - p)
+        distances = np.where(usable, portable_math.row_norm2(closest - p), np.inf)
         k = int(np.argmin(distances))
         return float(self._cumulative[k] + t[k] * self._lengths[k]), float(distances[k])
 
+    def point_at(self, s: float) -> np.ndarray:
+        """The point at arc length s, clamped to the path."""
+        s = min(max(s, 0.0), self.length)
+        k = min(int(np.searchsorted(self._cumulative, s, side="right")) - 1, len(self._lengths) - 1)
+        t = (s - self._cumulative[k]) / max(self._lengths[k], 1e-15)
+        return self.points[k] + t * (self.points[k + 1] - self.points[k])
+
+    def is_reached(self, xy, s: float) -> bool:
+        """At the end: within end_tolerance of the end point, having come
+        (along the path) to within end_tolerance of its length."""
+        return (s >= self.length - self.end_tolerance_m
+                and portable_math.norm2(np.asarray(xy) - self.end) <= self.end_tolerance_m)
+
+    @property
+    def closed(self) -> bool:
+        return portable_math.norm2(self.points[-1] - self.points[0]) <= self.end_tolerance_m
+
+    def track(self, xy: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(s, d) [m] of each point of a trajectory, the closest point tracked
+        along the path from the start (see `project`)."""
+        s, out = 0.0, []
+        for p in np.asarray(xy):
+            s, d = self.project(p, near_s=s)
+            out.append((s, d))
+        track = np.array(out).reshape(-1, 2)
+        return track[:, 0], track[:, 1]
+
     def cross_track_mm(self, xy: np.ndarray) -> np.ndarray:
-        return np.array([self.project(p)[1] for p in np.asarray(xy)]) * 1000.0
+        """Distance [mm] of each point of a trajectory from the path."""
+        return self.track(xy)[1] * 1000.0
 
 
 def _number(value, source: str, key: str) -> float:
@@ -98,7 +151,9 @@ def _points(value, source: str, key: str) -> np.ndarray:
 
 def path_from_data(data: dict, source: str) -> PathSpec:
     """Build a PathSpec from a parsed path file; errors name file, key, value."""
-    known = {"path", "end_tolerance_mm", "max_primitives"}
+    from bsdrake.selection import RULES
+
+    known = {"path", "end_tolerance_mm", "max_primitives", "selection", "end_heading_deg"}
     for key in data:
         if key not in known:
             raise ConfigError(source, str(key), data[key], f"unknown key (known: {', '.join(sorted(known))})")
@@ -142,7 +197,14 @@ def path_from_data(data: dict, source: str) -> PathSpec:
     max_primitives = data.get("max_primitives", 200)
     if isinstance(max_primitives, bool) or not isinstance(max_primitives, int) or max_primitives < 1:
         raise ConfigError(source, "max_primitives", max_primitives, "must be an integer >= 1")
-    spec_out = PathSpec(points, tolerance / 1000.0, max_primitives, FilePath(source).stem)
+    selection = data.get("selection", "paper")
+    if selection not in RULES:
+        raise ConfigError(source, "selection", selection, f"must be {' or '.join(RULES)}")
+    end_heading = data.get("end_heading_deg")
+    if end_heading is not None:
+        end_heading = _number(end_heading, source, "end_heading_deg")
+    spec_out = PathSpec(points, tolerance / 1000.0, max_primitives, FilePath(source).stem,
+                        selection, end_heading)
     if spec_out.length <= 1e-9:
         raise ConfigError(source, "path", spec, "has zero length")
     return spec_out

@@ -162,3 +162,43 @@ def chain_heat_map(matrix, tolerance_mm: float, tolerance_deg: float, stem: Path
     figure.colorbar(image, ax=ax, label="error of the second's move [mm]", shrink=0.8)
     figure.tight_layout()
     return _save(figure, stem)
+
+
+def path_suite_grid(runs: dict, library, stem: Path, title: str) -> list[Path]:
+    """One panel per path: the desired path and each rule's centre trajectory,
+    with the decision points marked (hollow: a recovery step)."""
+    import math
+
+    names = list(runs)
+    columns = min(4, len(names))
+    rows = math.ceil(len(names) / columns)
+    figure, axes = plt.subplots(rows, columns, figsize=(4.2 * columns, 4.0 * rows), squeeze=False)
+    # The first rule broad and pale beneath, so that where both rules agree both show.
+    styles = {"paper": ("tab:blue", 2.6, 0.45), "adaptive": ("tab:orange", 1.0, 0.9)}
+    for ax, name in zip(axes.flat, names, strict=False):
+        path, by_rule = runs[name]
+        ax.plot(path.points[:, 0] * 1000, path.points[:, 1] * 1000, "k--", linewidth=1.2,
+                label="desired path")
+        for rule, (xy, log) in by_rule.items():
+            colour, width, alpha = styles.get(rule, ("tab:green", 1.0, 0.9))
+            ax.plot(xy[:, 0] * 1000, xy[:, 1] * 1000, "-", color=colour, linewidth=width, alpha=alpha,
+                    label=f"{rule} rule")
+            ends = [(row["x_m"] * 1000, row["y_m"] * 1000, row["reason"]) for row in log]
+            ax.plot([e[0] for e in ends], [e[1] for e in ends], ".", color=colour, markersize=4)
+            recovered = [e for e in ends if e[2] == "recover"]
+            if recovered:
+                ax.plot([e[0] for e in recovered], [e[1] for e in recovered], "o", color=colour,
+                        markerfacecolor="none", markersize=7)
+        ax.plot(0, 0, "ks", markersize=4)
+        ax.plot(path.end[0] * 1000, path.end[1] * 1000, "k*", markersize=9)
+        ax.set_title(name, fontsize=10)
+        ax.set_aspect("equal", adjustable="datalim")
+        ax.grid(True, alpha=0.3)
+        ax.tick_params(labelsize=7)
+    for ax in axes.flat[len(names):]:
+        ax.set_axis_off()
+    handles, labels = axes.flat[0].get_legend_handles_labels()
+    figure.legend(handles, labels, loc="lower center", ncol=len(labels))
+    figure.suptitle(f"{title} (x, y in mm; dots: where each step landed; o: a recovery step)")
+    figure.tight_layout(rect=(0, 0.04, 1, 0.97))
+    return _save(figure, stem)

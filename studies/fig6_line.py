@@ -19,7 +19,7 @@ from bsdrake.config import load_scenario
 from bsdrake.encoding import chromosome_from_hex
 from bsdrake.evaluator import Evaluator
 from bsdrake.executors import make_backend
-from bsdrake.follower import PathFollower, path_metrics
+from bsdrake.follower import PathFollower, path_metrics, plot_decisions
 from bsdrake.library import load_library
 from bsdrake.paths import load_path
 from bsdrake.plots import follow_plot
@@ -90,7 +90,7 @@ def main(argv: list[str] | None = None) -> int:
         f"{e['faults']} |",
     ]) + "\n"
     write_text_atomic(args.out / "fig6.md", table)
-    follow_plot({"chained primitives": (chained_traj.xy, decisions),
+    follow_plot({"chained primitives": (chained_traj.xy, plot_decisions(decisions)),
                  f"evolved for 200 mm (q = {e['states']})": (evolved["trajectory"].xy, [])},
                 path, library, args.out / "fig6", "Fig. 6: centre of the robot, 20 cm line")
     print(table)

@@ -14,7 +14,7 @@ from pathlib import Path
 from bsdrake.atomic import write_json_atomic, write_text_atomic
 from bsdrake.cli import report_errors
 from bsdrake.config import load_scenario
-from bsdrake.follower import PathFollower
+from bsdrake.follower import PathFollower, plot_decisions
 from bsdrake.library import load_library
 from bsdrake.paths import load_path
 from bsdrake.plots import follow_plot
@@ -45,7 +45,7 @@ def main(argv: list[str] | None = None) -> int:
         "", f"Primitives used: {used}.",
     ]) + "\n"
     write_text_atomic(args.out / "fig7.md", table)
-    follow_plot({"chained primitives": (trajectory.xy, decisions)}, path, library,
+    follow_plot({"chained primitives": (trajectory.xy, plot_decisions(decisions))}, path, library,
                 args.out / "fig7", f"Fig. 7: centre of the robot, {path.name}")
     print(table)
     return 0

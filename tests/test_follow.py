@@ -52,7 +52,7 @@ def _chained_step_errors_mm(evaluator, hex_states: list[str], steps: int) -> lis
     step lands from the position predicted from its measured displacement."""
     import numpy as np
 
-    from bsdrake.follower import PathFollower
+    from bsdrake.follower import PathFollower, plot_decisions
     from bsdrake.library import Primitive
     from bsdrake.paths import path_from_data
     from bsdrake.selection import predicted_position
@@ -61,7 +61,8 @@ def _chained_step_errors_mm(evaluator, hex_states: list[str], steps: int) -> lis
     primitive = Primitive(0.0, tuple(hex_states), record.dx_mm, record.dy_mm, record.yaw_deg)
     path = path_from_data({"path": {"type": "line", "length": 1.0, "heading_deg": 0},
                            "max_primitives": steps}, "<test>")
-    _, _, decisions = PathFollower(evaluator.scenario, path, [primitive]).run()
+    _, _, log = PathFollower(evaluator.scenario, path, [primitive]).run()
+    decisions = plot_decisions(log)
     errors = []
     for (_, x0, y0, h0), (_, x1, y1, _) in zip(decisions, decisions[1:], strict=False):
         predicted = predicted_position((x0, y0), h0, primitive)

@@ -11,7 +11,14 @@ import pytest
 from bsdrake.errors import ConfigError
 from bsdrake.library import Primitive
 from bsdrake.paths import PathSpec, load_path
-from bsdrake.selection import choose_primitive, predicted_position
+from bsdrake.selection import (
+    AVOID_STEPS,
+    Memory,
+    choose_adaptive,
+    choose_primitive,
+    observe,
+    predicted_position,
+)
 
 
 def compass(step_mm=20.0, skew_deg=0.0):
@@ -127,3 +134,141 @@ def test_nothing_advances_past_the_end_of_the_path():
     d = choose_primitive([0.25, 0.05], 0.0, LINE, compass())
     assert d.reason == "no_primitive_advances"
     assert LINE.project([0.25, 0.0]) == pytest.approx((0.2, 0.05))
+
+
+# -- progress along the path, closed paths, and the adaptive rule (pure) -------
+
+CIRCLE = PathSpec(np.array([[0.1 * math.sin(a), 0.1 * (1 - math.cos(a))]
+                            for a in np.linspace(0, 2 * math.pi, 120)]), 0.01, 100, "circle")
+
+
+def test_a_closed_path_is_walked_round_not_reached_at_the_start():
+    assert CIRCLE.closed and not CIRCLE.is_reached([0.0, 0.0], 0.0)
+    for rule in ("paper", "adaptive"):
+        library, xy, s, steps = compass(10.0), np.zeros(2), 0.0, 0
+        memory = Memory.initial(library)
+        while True:
+            if rule == "paper":
+                d = choose_primitive(xy, 0.0, CIRCLE, library, steps, s)
+            else:
+                d = choose_adaptive(memory, xy, 0.0, CIRCLE, s, steps)
+            if d.index is None:
+                break
+            xy = predicted_position(xy, 0.0, library[d.index])
+            s = CIRCLE.project(xy, near_s=s)[0]
+            steps += 1
+        assert d.reason == "reached", rule
+        # Round the whole circle (2 pi x 100 mm) in 10 mm steps, not 0 steps.
+        assert 55 <= steps <= 75, (rule, steps)
+        assert s == pytest.approx(CIRCLE.length, abs=0.012)
+
+
+def test_progress_is_tracked_along_a_spiral_not_jumping_between_turns():
+    turns = [[(0.03 + 0.02 * u) * math.cos(6 * math.pi * u), (0.03 + 0.02 * u) * math.sin(6 * math.pi * u)]
+             for u in np.linspace(0, 1, 600)]
+    spiral = PathSpec(np.array(turns), 0.005, 100)
+    # A point on the second turn: tracked from the first turn's end it is found
+    # there, while the global projection may pick another turn.
+    s_mid = spiral.length / 2
+    p = spiral.point_at(s_mid)
+    s, d = spiral.project(p, near_s=s_mid - 0.01)
+    assert s == pytest.approx(s_mid, abs=1e-6) and d == pytest.approx(0, abs=1e-9)
+
+
+def test_observe_learns_the_actual_move_and_flags_the_pair_that_failed():
+    library = compass(20.0)
+    memory = Memory.initial(library)
+    # 90 deg (index 2) expected (0, 20); after 45 deg (index 1) it moved (5, 8).
+    learned = observe(memory, previous=1, index=2, observed=(5.0, 8.0, 1.0), step=4)
+    assert learned.pair_failed_at[1, 2] == 4 and (learned.pair_failed_at >= 0).sum() == 1
+    assert learned.moves[2] == pytest.approx([2.5, 14.0, 0.5])  # halfway: one prior observation
+    assert learned.counts[2] == 2 and (memory.counts == 1).all()  # the input is not changed
+    # A move within the tolerance updates the mean but flags nothing.
+    again = observe(learned, previous=0, index=2, observed=(2.0, 15.0, 0.0), step=5)
+    assert (again.pair_failed_at >= 0).sum() == 1
+    assert again.moves[2] == pytest.approx([2.5 - 0.5 / 3, 14.0 + 1 / 3, 0.5 - 0.5 / 3])
+    # Round trip through the LeafSystem's numeric state.
+    back = Memory.from_vector(again.to_vector(), len(library))
+    assert (back.moves == again.moves).all() and (back.pair_failed_at == again.pair_failed_at).all()
+
+
+def test_adaptive_avoids_a_pair_that_just_failed_and_predicts_with_what_it_learned():
+    library = compass(20.0)
+    memory = Memory.initial(library)
+    # On the line: 0 deg is the pick ...
+    assert choose_adaptive(memory, [0.05, 0.0], 0.0, LINE, 0.05, 3, previous=0).index == 0
+    # ... unless 0 after 0 just failed: then the next best advancing one.
+    failed = observe(memory, previous=0, index=0, observed=(4.0, 6.0, 0.0), step=3)
+    d = choose_adaptive(failed, [0.05, 0.0], 0.0, LINE, 0.05, 4, previous=0)
+    assert d.reason == "advance" and library[d.index].direction_deg in (45.0, 315.0)
+    # After AVOID_STEPS more steps the pair is tried again.
+    assert choose_adaptive(failed, [0.05, 0.0], 0.0, LINE, 0.05, 4 + AVOID_STEPS, previous=0).index == 0
+
+
+def test_adaptive_prefers_a_useful_step_to_a_creep_on_the_line():
+    creep = Primitive(0.0, ("0" * 30,), 2.0, 0.0, 0.0)
+    step = Primitive(45.0, ("0" * 30,), 14.0, 3.0, 0.0)
+    memory = Memory.initial([creep, step])
+    assert choose_primitive([0.05, 0.0], 0.0, LINE, [creep, step], 0, 0.05).index == 0  # the paper's
+    assert choose_adaptive(memory, [0.05, 0.0], 0.0, LINE, 0.05, 0).index == 1
+
+
+def test_adaptive_recovers_when_stuck_instead_of_stopping():
+    library = compass(20.0)
+    memory = Memory.initial(library)
+    # Nothing advances past the end of an open line, but it is not reached (y = 50 mm).
+    assert choose_primitive([0.25, 0.05], 0.0, LINE, library).reason == "no_primitive_advances"
+    d = choose_adaptive(memory, [0.25, 0.05], 0.0, LINE, 0.2, 10, previous=0)
+    assert d.reason == "recover" and library[d.index].direction_deg == 225.0  # toward the end
+    # No progress over the last STUCK_STEPS steps: recover, not the primitive just played.
+    d = choose_adaptive(memory, [0.05, 0.0], 0.0, LINE, 0.05, 8, previous=0,
+                        recent_s=[0.050, 0.050, 0.051, 0.051, 0.05])
+    assert d.reason == "recover" and d.index != 0
+
+
+def test_bad_selection_and_heading_in_a_path_file(tmp_path):
+    for text, fragment in (("selection: greedy\n", "selection = 'greedy': must be paper or adaptive"),
+                           ("end_heading_deg: north\n",
+                            "end_heading_deg = 'north': expected a finite number")):
+        f = tmp_path / "p.yaml"
+        f.write_text("path: {type: line, length: 0.1}\n" + text)
+        result = subprocess.run([sys.executable, "-m", "bsdrake", "follow", "--path", str(f),
+                                 "--library", str(f), "--out", str(tmp_path / "o")],
+                                capture_output=True, text=True)
+        assert result.returncode == 2 and fragment in result.stderr and str(f) in result.stderr
+        assert len(result.stderr.strip().splitlines()) == 1 and "Traceback" not in result.stderr
+
+
+GOOD = {"kind": "translation", "direction_deg": 0.0, "chromosome": ["0" * 30], "dx_mm": 20.0,
+        "dy_mm": 0.0, "yaw_deg": 0.0}
+
+
+@pytest.mark.parametrize("entry, fragment", [
+    ({k: v for k, v in GOOD.items() if k != "direction_deg"}, "primitives[1].direction_deg: missing"),
+    (GOOD | {"dx_mm": float("nan")}, "primitives[1].dx_mm = nan: expected a finite number"),
+    (GOOD | {"yaw_deg": float("inf")}, "primitives[1].yaw_deg = inf: expected a finite number"),
+    (GOOD | {"kind": "rotation", "rotation": "left"}, "primitives[1].rotation = 'left': must be ccw or cw"),
+    (GOOD | {"chromosome": ["0" * 29]}, "primitives[1].chromosome"),
+    (GOOD | {"speed": 2}, "primitives[1].speed = 2: unknown key"),
+])
+def test_bad_library_entries_are_one_line_errors(tmp_path, entry, fragment):
+    import yaml
+
+    f = tmp_path / "lib.yaml"
+    f.write_text(yaml.safe_dump({"primitives": [GOOD | {"direction_deg": 90.0}, entry]}))
+    result = subprocess.run([sys.executable, "-m", "bsdrake", "chain", "--library", str(f), "--out",
+                             str(tmp_path / "o")], capture_output=True, text=True)
+    assert result.returncode == 2, result.stderr
+    assert fragment in result.stderr and str(f) in result.stderr, result.stderr
+    assert len(result.stderr.strip().splitlines()) == 1 and "Traceback" not in result.stderr
+    assert not (tmp_path / "o").exists()
+
+
+def test_a_library_of_some_directions_is_fine(tmp_path):
+    import yaml
+
+    from bsdrake.library import load_library
+
+    f = tmp_path / "lib.yaml"
+    f.write_text(yaml.safe_dump({"primitives": [GOOD, GOOD | {"direction_deg": 270.0, "dy_mm": -20}]}))
+    assert [p.name for p in load_library(f)] == ["0", "270"]

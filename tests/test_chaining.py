@@ -1,0 +1,141 @@
+"""The chaining matrix and the library builder.
+
+Two tests run the real plant (a one-primitive library); the rest use a
+stand-in back end that returns hand-made moves, to test the pure logic of
+scoring pairs and choosing candidates (no plant there, by design)."""
+
+import json
+import math
+import subprocess
+import sys
+
+import pytest
+import yaml
+
+from bsdrake.chaining import SECOND_PLAYS, chain_matrix, pair_result, write_chain
+from bsdrake.encoding import chromosome_from_hex
+from bsdrake.executors import SerialBackend
+from bsdrake.library import Primitive
+from bsdrake.library_builder import Candidate, build_chaining_library, read_candidates
+from tests.test_follow import PRIMITIVE
+
+
+class MovesBackend:
+    """Stand-in back end (pure logic only): `moves(first, second)` gives the
+    second's move after the first; the first always moves as in its record."""
+
+    def __init__(self, moves):
+        self.moves, self.calls = moves, 0
+
+    def map(self, task, arg_tuples):
+        out = []
+        for (programs,) in arg_tuples:
+            self.calls += 1
+            first, second = programs[0][0], programs[1][0]
+            out.append({"moves": [[20.0, 0.0, 0.0]] + [list(self.moves(first, second))] * SECOND_PLAYS,
+                        "faults": [[]] * (1 + SECOND_PLAYS)})
+        return out
+
+
+def primitive(name, dx, dy, fitness=1.0, chromosome=None):
+    return Primitive(float(name), (chromosome or f"{int(name):030x}",), dx, dy, 0.0, fitness=fitness)
+
+
+def test_a_synthetic_matrix_flags_the_pair_that_breaks(tmp_path):
+    a, b = primitive(0, 20, 0), primitive(90, 0, 20)
+
+    def moves(first, second):  # b, after a, moves 6 mm short; everything else as in the library
+        if (first, second) == (a.chromosome[0], b.chromosome[0]):
+            return (0.0, 14.0, 0.5)
+        return (20.0, 0.0, 0.0) if second == a.chromosome[0] else (0.0, 20.0, 0.0)
+
+    matrix = chain_matrix(MovesBackend(moves), [a, b])
+    summary = matrix.summary(3.0, 2.0)
+    assert summary["pairs"] == 4 and summary["bad_pairs"] == ["0->90"]
+    assert summary["max_error_mm"] == pytest.approx(6.0) and summary["median_error_mm"] == 0.0
+    written = write_chain(tmp_path, matrix, "synthetic")
+    data = json.loads((tmp_path / "chain.json").read_text())
+    assert data["primitives"] == ["0", "90"] and len(data["pairs"]) == 4
+    assert all(p.stat().st_size > 2000 for p in written if p.suffix in (".png", ".svg"))
+    # A heading error alone makes a pair bad too.
+    assert pair_result(a, a, {"moves": [[20, 0, 0], [20, 0, 2.5], [20, 0, 0]], "faults": []}
+                       ).is_bad(3.0, 2.0)
+
+
+def test_the_builder_prefers_a_chaining_candidate_over_a_better_f_one(tmp_path):
+    """90's best-F candidate breaks when played after 0; its second candidate,
+    0.5 mm worse in F, chains.  The builder must choose the second."""
+    zero = Candidate(primitive(0, 20, 0, 1.0, "a" * 30), "a" * 30)
+    best = Candidate(primitive(90, 0, 20, 2.0, "b" * 30), "b" * 30)
+    second = Candidate(primitive(90, 0, 20, 2.5, "c" * 30), "c" * 30)
+
+    def moves(first, then):
+        if (first, then) == ("a" * 30, "b" * 30):
+            return (5.0, 12.0, 0.0)  # best-F 90 after 0: 9.4 mm off
+        return {"a": (20.0, 0.0, 0.0), "b": (0.0, 20.0, 0.0), "c": (0.0, 20.0, 0.0)}[then[0]]
+
+    backend = MovesBackend(moves)
+    result = build_chaining_library({"0": [zero], "90": [best, second]}, backend, 3.0, 2.0,
+                                    max_swaps=5, pairs_file=tmp_path / "pairs.jsonl",
+                                    progress=lambda line: None)
+    assert result.chains
+    assert [p.chromosome[0] for p in result.library] == ["a" * 30, "c" * 30]
+    assert [p.rank for p in result.library] == [None, None]  # ranks come from read_candidates
+    assert "0->90" in result.log[0]["bad_pairs"] and result.log[0]["swapped"] == "90"
+    assert result.log[-1]["bad_pairs"] == []
+    # The pair log makes a second build simulate nothing.
+    again = MovesBackend(moves)
+    build_chaining_library({"0": [zero], "90": [best, second]}, again, 3.0, 2.0, 5,
+                           tmp_path / "pairs.jsonl", progress=lambda line: None)
+    assert backend.calls == 7 and again.calls == 0
+
+
+def test_candidates_are_the_runs_records_in_order_of_f(tmp_path):
+    records = [
+        {"chromosome": ["1" * 30], "fitness": 5.0, "failed": False, "n_off_home": 0},
+        {"chromosome": ["2" * 30], "fitness": 3.0, "failed": False, "n_off_home": 2},  # off HOME
+        {"chromosome": ["3" * 30], "fitness": 4.0, "failed": False, "n_off_home": 0},
+        {"chromosome": ["4" * 30], "fitness": 1000.0, "failed": True, "n_off_home": 30},
+    ]
+    with open(tmp_path / "evaluations.jsonl", "w") as f:
+        for r in records:
+            r |= {"direction_deg": 45.0, "dx_mm": 1.0, "dy_mm": 1.0, "yaw_deg": 0.0}
+            f.write(json.dumps({"key": r["chromosome"][0], "record": r}) + "\n")
+    candidates = read_candidates(tmp_path, 10, "run")
+    assert [c.key for c in candidates] == ["3" * 30, "1" * 30]
+    assert [(c.primitive.rank, c.primitive.run) for c in candidates] == [(0, "run"), (1, "run")]
+
+
+def test_a_real_primitive_repeats_its_move_when_chained(scenario):
+    """On the plant: the one-primitive library's matrix (the primitive after itself)."""
+    from bsdrake.evaluator import Evaluator
+
+    evaluator = Evaluator(scenario)
+    record = evaluator.evaluate(chromosome_from_hex(PRIMITIVE, 30, 1, 6), 0.0)
+    lib = [Primitive(0.0, tuple(PRIMITIVE), record.dx_mm, record.dy_mm, record.yaw_deg)]
+    matrix = chain_matrix(SerialBackend(scenario, evaluator), lib)
+    pair = matrix.pairs[("0", "0")]
+    assert len(pair.moves) == SECOND_PLAYS
+    step = math.hypot(record.dx_mm, record.dy_mm)
+    for dx, dy, _ in pair.moves:  # it really moves, each time about as it did from the start
+        assert math.hypot(dx, dy) > 0.5 * step
+    assert pair.error_mm < 3.0 and pair.error_deg < 2.0
+
+
+def test_chain_command_prints_the_summary(tmp_path):
+    result = subprocess.run([sys.executable, "-m", "bsdrake", "simulate", "--direction", "0",
+                             "--chromosome", *PRIMITIVE, "--json"], capture_output=True, text=True)
+    record = json.loads(result.stdout)
+    library = {"primitives": [{"kind": "translation", "direction_deg": 0.0, "chromosome": PRIMITIVE,
+                               "dx_mm": record["dx_mm"], "dy_mm": record["dy_mm"],
+                               "yaw_deg": record["yaw_deg"]}]}
+    (tmp_path / "lib.yaml").write_text(yaml.safe_dump(library))
+    chain = subprocess.run([sys.executable, "-m", "bsdrake", "chain", "--library",
+                            str(tmp_path / "lib.yaml"), "--out", str(tmp_path / "out"), "--json"],
+                           capture_output=True, text=True)
+    assert chain.returncode == 0, chain.stderr
+    summary = json.loads(chain.stdout)
+    assert summary["pairs"] == 1 and summary["bad_pairs"] == []
+    assert summary["max_error_mm"] == summary["median_error_mm"] < 3.0
+    assert (tmp_path / "out" / "chain.png").stat().st_size > 5000
+    assert (tmp_path / "out" / "chain.svg").exists()
