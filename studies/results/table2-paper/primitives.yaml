@@ -1,73 +1,121 @@
+source: 'chosen to chain (bsdrake.library_builder): every pair within 3 mm and 2 deg;
+  moves measured chained'
+chain:
+  chains: true
+  bad_pairs: []
+  max_error_mm: 2.7170326078421976
+  max_error_deg: 0.9145755484281908
+  rounds: 26
 primitives:
-- direction_deg: 0.0
+- kind: translation
+  direction_deg: 0.0
   chromosome:
   - 1e7fbe4953cf182ce3be71e0a7c6c8
-  dx_mm: 19.556982849182013
-  dy_mm: 1.404560876770541
-  yaw_deg: 1.6041699196082928
+  dx_mm: 19.119698736766665
+  dy_mm: 1.3097417310809818
+  yaw_deg: 1.7065334217016281
   fitness: 3.1564213064605546
-  transitions: 2
-  sim_time_s: 1.16
-- direction_deg: 45.0
+  rank: 0
+  run: studies/results/table2-paper/direction_000
+  from_initial:
+    dx_mm: 19.556982849182013
+    dy_mm: 1.404560876770541
+    yaw_deg: 1.6041699196082928
+- kind: translation
+  direction_deg: 45.0
   chromosome:
-  - 18f5af79e267c6eb59a4b6e553343b
-  dx_mm: 13.075535015110454
-  dy_mm: 14.795694618671803
-  yaw_deg: -2.9113327888059057
-  fitness: 5.437653412901478
-  transitions: 2
-  sim_time_s: 1.44
-- direction_deg: 90.0
+  - 02710a6bf562a4649b81e7deaa07fe
+  dx_mm: 16.846661026843144
+  dy_mm: 12.646069289088913
+  yaw_deg: 1.2817735866695772
+  fitness: 7.720375642381619
+  rank: 7
+  run: studies/results/table2-paper/direction_045
+  from_initial:
+    dx_mm: 15.681845582113096
+    dy_mm: 12.795351962930935
+    yaw_deg: 1.6452216007162683
+- kind: translation
+  direction_deg: 90.0
   chromosome:
-  - 52162442d0cc7fbd485943b7378a3e
-  dx_mm: -0.765288357433641
-  dy_mm: 19.840231147395134
-  yaw_deg: -0.8133197744604461
-  fitness: 6.177378380932507
-  transitions: 2
-  sim_time_s: 1.48
-- direction_deg: 135.0
+  - 94b4a61ba1a1ef1e4c855a162dbbdc
+  dx_mm: -2.000998790733611
+  dy_mm: 19.15850874943846
+  yaw_deg: -1.2109388780083752
+  fitness: 7.19082250392004
+  rank: 2
+  run: studies/results/table2-paper/direction_090
+  from_initial:
+    dx_mm: -1.7665601143006158
+    dy_mm: 20.87777880113827
+    yaw_deg: -1.6916777346182772
+- kind: translation
+  direction_deg: 135.0
   chromosome:
-  - 9385bc0f27c1915fca5e7cea1b54af
-  dx_mm: -12.62375812937961
-  dy_mm: 14.001919827248875
-  yaw_deg: -2.3699646169864326
-  fitness: 6.194187501314499
-  transitions: 2
-  sim_time_s: 1.4000000000000001
-- direction_deg: 180.0
+  - b7e13ca95c69aa6dd8dcac0f7b99e7
+  dx_mm: -11.132192207054263
+  dy_mm: 12.235076295525015
+  yaw_deg: -0.8265002830281301
+  fitness: 8.493999141776252
+  rank: 9
+  run: studies/results/table2-paper/direction_135
+  from_initial:
+    dx_mm: -10.757009139188783
+    dy_mm: 10.850144898457946
+    yaw_deg: -1.0980128385002461
+- kind: translation
+  direction_deg: 180.0
   chromosome:
-  - 58e5d610a3990d159a7cf24e7a60ff
-  dx_mm: -17.384449302543864
-  dy_mm: 0.49763827196425625
-  yaw_deg: 2.84057858987273
-  fitness: 7.062138364791405
-  transitions: 2
-  sim_time_s: 1.36
-- direction_deg: 225.0
+  - 4dc29e10e716362e2b7f81436b2dd1
+  dx_mm: -22.09200717502186
+  dy_mm: 2.571098970517751
+  yaw_deg: 4.40625649118072
+  fitness: 7.1758613179932045
+  rank: 2
+  run: studies/results/table2-paper/direction_180
+  from_initial:
+    dx_mm: -20.80062287527739
+    dy_mm: 2.359182948520729
+    yaw_deg: 4.4974426705425685
+- kind: translation
+  direction_deg: 225.0
   chromosome:
   - dc0fa584c5b3b170d42aedd19b96cd
-  dx_mm: -14.472684150969148
-  dy_mm: -12.813617749103177
-  yaw_deg: -0.10198209966817622
+  dx_mm: -14.874900117150316
+  dy_mm: -13.435539391062866
+  yaw_deg: 0.2177674046012218
   fitness: 4.83640280962725
-  transitions: 2
-  sim_time_s: 1.12
-- direction_deg: 270.0
+  rank: 0
+  run: studies/results/table2-paper/direction_225
+  from_initial:
+    dx_mm: -14.472684150969148
+    dy_mm: -12.813617749103177
+    yaw_deg: -0.10198209966817622
+- kind: translation
+  direction_deg: 270.0
   chromosome:
-  - eaf62097b6cabb6578b226f2b7f494
-  dx_mm: -0.16154720436579167
-  dy_mm: -18.646521564916295
-  yaw_deg: 0.19245697204258497
-  fitness: 3.935773556287069
-  transitions: 2
-  sim_time_s: 1.2
-- direction_deg: 315.0
+  - b8fa1095b4caaa6452003ad3b3d41c
+  dx_mm: -0.5727617332814398
+  dy_mm: -20.848807081621196
+  yaw_deg: 2.1903382085576615
+  fitness: 4.990581332423954
+  rank: 2
+  run: studies/results/table2-paper/direction_270
+  from_initial:
+    dx_mm: -0.6678455935360498
+    dy_mm: -21.18482766545671
+    yaw_deg: 1.9695110960268356
+- kind: translation
+  direction_deg: 315.0
   chromosome:
-  - 6cfd8f78ad73f7389a06d7bb1eafbe
-  dx_mm: 14.178158665550116
-  dy_mm: -14.716747172534113
-  yaw_deg: -2.019304874012944
-  fitness: 4.356212523069985
-  transitions: 2
-  sim_time_s: 1.34
+  - a5e79efc6601b618df32c19288800d
+  dx_mm: 12.97851743577622
+  dy_mm: -16.287278454645687
+  yaw_deg: 2.0980918545973326
+  fitness: 6.6211986197332955
+  rank: 3
+  run: studies/results/table2-paper/direction_315
+  from_initial:
+    dx_mm: 12.935583390940263
+    dy_mm: -16.022240281553152
+    yaw_deg: 2.2016139538053543
