@@ -227,15 +227,36 @@ def cmd_table2(args) -> int:
     return 0
 
 
+MAIN_JOB_PATH = PROFILES_DIR.parent / "paths" / "s_curve.yaml"
+MAIN_JOB_LIBRARY = PROFILES_DIR.parent / "results" / "table2-paper" / "primitives.yaml"
+
+
 def cmd_run(args) -> int:
-    """The main job: the quick Table 2 (all 8 directions) on all cores."""
+    """The main job: the quick Table 2 (all 8 directions) on all cores, then
+    the robot walking a curved path with the committed paper-scale library,
+    saved as a Meshcat replay."""
     import os
+
+    from bsdrake.config import load_scenario
+    from bsdrake.library import load_library
+    from bsdrake.paths import load_path
 
     args.profile, args.config = args.profile or "quick", None
     args.workers = args.workers or min(2, os.cpu_count() or 1)
     args.dask_scheduler, args.directions, args.assemble_only = None, None, False
     args.rotations = False
-    return cmd_table2(args)
+    cmd_table2(args)
+    scenario = load_scenario()
+    path = dataclasses.replace(load_path(MAIN_JOB_PATH), selection="adaptive")
+    library = load_library(MAIN_JOB_LIBRARY)
+    out = Path(args.out) / "follow"
+    print(f"following {os.path.relpath(MAIN_JOB_PATH)} with {os.path.relpath(MAIN_JOB_LIBRARY)} ...",
+          flush=True)
+    result, _ = follow_path(scenario, path, library, out, out / "replay.html")
+    print(_follow_summary(path, result))
+    print(f"wrote {out}/ (result.json, trajectory.csv, decisions.json, follow.png/svg) and "
+          f"{out / 'replay.html'}: open it in a browser to see the robot walk")
+    return 0
 
 
 def cmd_demo(args) -> int:
@@ -287,9 +308,35 @@ def cmd_sdf(args) -> int:
     return 0
 
 
+def follow_path(scenario, path, library, out: Path, replay_file: Path | None = None):
+    """Follow a path, write its outputs (and a replay); returns (result, files written)."""
+    from bsdrake.follower import PathFollower, write_follow_outputs
+
+    replay = None
+    if replay_file is not None:
+        from bsdrake.replay import Replay
+
+        replay = Replay()
+    follower = PathFollower(scenario, path, library, meshcat=replay.meshcat if replay else None)
+    result, trajectory, log = replay.record(follower.run, path) if replay else follower.run()
+    written = write_follow_outputs(Path(out), result, trajectory, log, path, library)
+    if replay is not None:
+        written.append(replay.save(replay_file))
+    return result, written
+
+
+def _follow_summary(path, result) -> str:
+    return (f"{path.name} ({path.selection} rule): "
+            f"{'reached' if result.reached else 'stopped: ' + result.stop_reason}, "
+            f"final error {result.final_error_mm:.1f} mm, cross-track max "
+            f"{result.max_cross_track_mm:.1f} mm / RMS {result.rms_cross_track_mm:.1f} mm "
+            f"(at step ends {result.max_step_end_cross_track_mm:.1f} mm), "
+            f"{result.steps} primitives, {result.transitions} transitions, "
+            f"{result.sim_time_s:.1f} s sim")
+
+
 def cmd_follow(args) -> int:
     from bsdrake.config import load_scenario
-    from bsdrake.follower import PathFollower, write_follow_outputs
     from bsdrake.library import load_library
     from bsdrake.paths import load_path
 
@@ -299,20 +346,11 @@ def cmd_follow(args) -> int:
         path = dataclasses.replace(path, selection=args.selection)
     library = load_library(args.library, scenario.module_count, scenario.fitness.n_max,
                            scenario.states.levels)
-    replay = _replay(args)
-    follower = PathFollower(scenario, path, library, meshcat=replay.meshcat if replay else None)
-    result, trajectory, log = replay.record(follower.run) if replay else follower.run()
-    _save_replay(replay, args)
-    written = write_follow_outputs(Path(args.out), result, trajectory, log, path, library)
+    result, written = follow_path(scenario, path, library, Path(args.out), args.replay)
     if args.json:
         print(json.dumps(result.to_json(), sort_keys=True))
     else:
-        print(f"{path.name}: {'reached' if result.reached else 'stopped: ' + result.stop_reason}, "
-              f"final error {result.final_error_mm:.1f} mm, cross-track max "
-              f"{result.max_cross_track_mm:.1f} mm / RMS {result.rms_cross_track_mm:.1f} mm "
-              f"(at step ends {result.max_step_end_cross_track_mm:.1f} mm), "
-              f"{result.steps} primitives, {result.transitions} transitions, "
-              f"{result.sim_time_s:.1f} s sim")
+        print(_follow_summary(path, result))
         print(f"wrote {', '.join(str(p) for p in written)}")
     return 0
 
