@@ -47,6 +47,14 @@ fitness:
   n_max: 6
   off_home_penalty_mm: 10.0
   failure_fitness: 1000.0
+rotation:
+  target_deg: 10.0
+  yaw_weight_mm_per_deg: null
+library:
+  tolerance_mm: 3.0
+  tolerance_deg: 2.0
+  candidates: 10
+  max_swaps: 6
 ga:
   population: 16
   generations: 6
@@ -55,6 +63,7 @@ ga:
   mutation_unit: bit
   resize_probability: 0.05
   fitness_offset: 60.0
+  windowing: false
   min_weight: 1.0e-06
   elitism: 1
 demo:
