@@ -181,7 +181,7 @@ def cmd_evolve(args) -> int:
 
 
 def _write_run_diagrams(scenario, out: Path) -> None:
-    """D7: every run folder carries the diagrams of the scenario it ran."""
+    """Every run folder carries the diagrams of the scenario it ran."""
     from bsdrake.visualize import write_diagrams
 
     if not (out / "diagrams" / "systems.svg").exists():

@@ -28,7 +28,7 @@ DEFAULT_CONFIG_PATH = MODELS_DIR / "default.yaml"
 
 @dataclasses.dataclass
 class RobotConfig:
-    """Geometry, inertia and actuation of the brittle-star robot (DESIGN D1)."""
+    """Geometry, inertia and actuation of the brittle-star robot (docs/model.md)."""
 
     # Number of legs, evenly spaced; leg i points along azimuth 360/legs * i.
     legs: int = 5
@@ -57,7 +57,7 @@ class RobotConfig:
     # Hard joint limit beyond the commanded range [rad], so that a command
     # of exactly +-angle_max never presses the servo into its stop.
     joint_limit_margin: float = 0.05
-    # Servo effort limit [N m].  DESIGN D1's 1.0 stalls every base servo:
+    # Servo effort limit [N m].  1.0 N m stalls every base servo:
     # Coulomb friction on a 0.9 kg, 54 cm leg at mu 0.8 needs ~1.9 N m
     # about its base (measured: base joints stop 0.3-0.8 rad short).
     effort_limit: float = 3.0
@@ -90,7 +90,7 @@ class StateSpaceConfig:
 
 @dataclasses.dataclass
 class ControllerConfig:
-    """Timing and tolerances of the module state machines and the sequencer (D2)."""
+    """Timing and tolerances of the module state machines and the sequencer (docs/state-machines.md)."""
 
     # Period of the state machines' decision updates [s] (an RC servo frame).
     servo_frame_period: float = 0.02
@@ -118,7 +118,7 @@ class ControllerConfig:
 
 @dataclasses.dataclass
 class FitnessConfig:
-    """The fitness of eq. (4) and its failure value (D4)."""
+    """The fitness of eq. (4) and its failure value (docs/ga.md)."""
 
     # Distance from the start to the target [mm] (the paper's 2 cm).
     target_distance_mm: float = 20.0
@@ -182,7 +182,7 @@ class DemoConfig:
 
 @dataclasses.dataclass
 class GAConfig:
-    """The genetic algorithm of paper section 3.3 (D5); Table 1 is the paper profile."""
+    """The genetic algorithm of paper section 3.3 (docs/ga.md); Table 1 is the paper profile."""
 
     # Individuals per generation (POP_SIZE).
     population: int = 55

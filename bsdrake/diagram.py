@@ -79,7 +79,7 @@ class RobotDiagram:
 
 
 def module_order(scenario: Scenario) -> list[tuple[int, int]]:
-    """(leg, module) in encoding order: leg major, module minor (D3)."""
+    """(leg, module) in encoding order: leg major, module minor (docs/ga.md)."""
     r = scenario.robot
     return [(leg, m) for leg in range(r.legs) for m in range(r.modules_per_leg)]
 

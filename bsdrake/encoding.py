@@ -1,4 +1,4 @@
-"""Chromosome encoding (DESIGN D3): robot states <-> bits <-> hex.
+"""Chromosome encoding (docs/ga.md): robot states <-> bits <-> hex.
 
 A robot state is one level per module, leg major, module minor (leg 0
 module 0 first, module 0 next to the body).  In bits each level is 4 bits,

@@ -25,4 +25,4 @@ class ConfigError(UserError):
 
 
 class EncodingError(UserError):
-    """A chromosome or robot state that is not what D3 defines."""
+    """A chromosome or robot state that is not what the encoding defines (docs/ga.md)."""

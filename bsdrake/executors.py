@@ -128,7 +128,7 @@ class ProcessPoolBackend(Backend):
 
 
 class DaskBackend(Backend):
-    """The same evaluator on a Dask distributed cluster (D10).
+    """The same evaluator on a Dask distributed cluster.
 
     Each Dask worker process keeps one Evaluator per scenario in a module
     global, so diagrams are built once per worker, as with the local pool.

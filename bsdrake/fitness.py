@@ -1,4 +1,4 @@
-"""The fitness of paper eq. (4)-(7) from a logged trajectory (DESIGN D4), pure.
+"""The fitness of paper eq. (4)-(7) from a logged trajectory (docs/ga.md), pure.
 
 Distances are in millimetres, as in the paper's Table 2.  One term is ours:
 a penalty per module that is not back at HOME at the end.  The paper's

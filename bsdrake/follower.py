@@ -1,4 +1,4 @@
-"""Path following with chained primitives (D6): one Drake simulation over
+"""Path following with chained primitives (docs/path-following.md): one Drake simulation over
 the whole path, the robot never reset between primitives.  Uses the one
 Evaluator (its diagram gains a DirectionSelector) and writes the metrics,
 trajectory and plot of a `bsdrake follow` run.
@@ -39,9 +39,15 @@ class FollowResult:
     steps: int
     # Steps the adaptive rule took to get unstuck (not to advance by prediction).
     recoveries: int
+    # Rotation primitives the heading rule played.
+    turns: int
     faults: int
     sim_time_s: float
     path_length_mm: float
+    # The heading at the end [deg, (-180, 180]], and its error against the
+    # path's end_heading_deg (None when the path sets none).
+    final_heading_deg: float
+    final_heading_error_deg: float | None
 
     def to_json(self) -> dict:
         return dataclasses.asdict(self)
@@ -77,6 +83,7 @@ class PathFollower:
         chosen = [d[0] for d in decisions if d[0] >= 0]
         counts = Counter(self.library[i].name for i in chosen)
         final, max_dev, rms_dev = path_metrics(self.path, trajectory.xy)
+        heading = math.degrees(math.remainder(float(trajectory.yaw[-1]), 2 * math.pi))
         result = FollowResult(
             reached=finished and reason == "reached",
             stop_reason=reason if finished else "time_limit",
@@ -87,8 +94,12 @@ class PathFollower:
             transitions=int(ev.sequencer_state().transitions),
             primitives_used={p.name: counts.get(p.name, 0) for p in self.library},
             steps=len(chosen), recoveries=sum(row["reason"] == "recover" for row in log),
+            turns=sum(row["reason"] == "turn" for row in log),
             faults=int(faults), sim_time_s=float(ev.context.get_time()),
             path_length_mm=self.path.length * 1000.0,
+            final_heading_deg=heading,
+            final_heading_error_deg=None if self.path.end_heading_deg is None else
+            math.degrees(math.remainder(math.radians(heading - self.path.end_heading_deg), 2 * math.pi)),
         )
         return result, trajectory, log
 

@@ -1,4 +1,4 @@
-"""The formal state-machine model of the robot (DESIGN D2), pure Python.
+"""The formal state-machine model of the robot (docs/state-machines.md), pure Python.
 
 A module is a small state machine; the robot is a state machine of state
 machines (paper eq. 2), played by a sequencer.  This file is the only place

@@ -1,4 +1,4 @@
-"""The genetic algorithm of paper section 3.3 (DESIGN D5): operators and one
+"""The genetic algorithm of paper section 3.3 (docs/ga.md): operators and one
 generation step.  Pure and seeded: one numpy Generator drives every random
 choice, and evaluation consumes none, so the same seed gives bit-identical
 runs whatever evaluates the fitness (serial, a process pool, Dask).
@@ -62,7 +62,7 @@ def roulette_select(rng: np.random.Generator, fitness: Sequence[float], count: i
 def one_point_crossover(
     rng: np.random.Generator, a: np.ndarray, b: np.ndarray, state_bits: int, n_min: int, n_max: int
 ) -> tuple[np.ndarray, np.ndarray, bool]:
-    """One-point crossover at a random locus (D5).
+    """One-point crossover at a random locus.
 
     The locus is one bit offset o in 0..state_bits-1 and a state index in
     each parent (i in a, j in b).  The children are a's head up to bit

@@ -11,7 +11,7 @@ A library is a YAML file (`primitives.yaml`, written by `bsdrake table2`):
       yaw_deg: -0.81             # ... and its change of heading [deg]
       fitness: 6.18              # where it came from (optional):
       rank: 0                    #   its place among the run's candidates by F (0 = best)
-      run: studies/results/table2-paper/direction_090
+      run: direction_090         #   its run folder, beside the library file
       from_initial: {dx_mm: -0.77, dy_mm: 19.84, yaw_deg: -0.81}   # optional: the move
                                  #   from the pristine posture, when the move above is
                                  #   the one measured chained (bsdrake.library_builder)

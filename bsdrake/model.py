@@ -1,4 +1,4 @@
-"""SDFormat generation for the brittle-star robot from its YAML config (D1).
+"""SDFormat generation for the brittle-star robot from its YAML config (docs/model.md).
 
 The checked-in ``models/brittle_star.sdf`` is this module's output for the
 default config; ``tests/test_model.py`` keeps the two in sync.  Every name

@@ -1,4 +1,4 @@
-"""Paths for the robot to follow (D6), in metres, and their geometry (pure).
+"""Paths for the robot to follow, in metres, and their geometry (pure).
 
 A path file is YAML:
 

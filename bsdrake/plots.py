@@ -113,7 +113,7 @@ def follow_plot(runs: dict, path, library, stem: Path, title: str) -> list[Path]
             if index < 0:
                 continue
             name = f"{_primitive_label(library[index])} primitive"
-            ax.plot(x * 1000, y * 1000, "o", markersize=5, color=colours(index),
+            ax.plot(x * 1000, y * 1000, "o", markersize=5, color=colours((index + 3) % 10),
                     label=None if name in shown else name)
             shown.add(name)
     ax.plot(0, 0, "ks", label="start")

@@ -1,6 +1,6 @@
 """Arithmetic whose last bit does not depend on the CPU it runs on.
 
-Results are compared byte for byte (DESIGN D9), across worker counts and
+Results are compared byte for byte (docs/ga.md), across worker counts and
 across machines.  Some numpy routines are not portable to the last bit:
 `np.linalg.norm` and `@` on vectors go through OpenBLAS, whose kernel
 (chosen per CPU) may fuse multiply-adds, and `np.arctan2` uses SVML on

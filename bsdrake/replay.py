@@ -1,4 +1,4 @@
-"""Meshcat replays saved as one self-contained HTML file (D11).
+"""Meshcat replays saved as one self-contained HTML file.
 
 Meshcat serves on localhost only while we record; the saved page holds the
 whole animation and opens in a browser with no server.

@@ -1,4 +1,4 @@
-"""One evolution run in its own folder (D7, D9): resolved config, a checkpoint
+"""One evolution run in its own folder (docs/ga.md): resolved config, a checkpoint
 per generation written atomically, history, best chromosome, and the
 evaluation log that persists the cache.  `--resume` continues from the last
 checkpoint and ends bit-identical to a run that was never interrupted.

@@ -24,6 +24,17 @@ advances.
     STUCK_PROGRESS_M, it recovers instead of stopping: it plays the
     primitive that lands closest to the point LOOKAHEAD_M ahead on the path,
     not the one that just failed to make progress.
+
+`heading` (needs rotation primitives; without them it is `adaptive`): the
+adaptive rule for the translations, plus heading control with the
+rotations.  Before each step it finds the translation whose direction is
+closest to the path's direction LOOKAHEAD_M ahead; if the robot would have
+to turn by more than TURN_FRACTION of a rotation's expected yaw to align
+it, it turns (the rotation that leaves the smallest error) instead of
+stepping.  So the drift of the translations is corrected as it builds up,
+and a path between the 8 directions is walked straight instead of in a
+zig-zag.  At the end, if the path sets `end_heading_deg`, it turns until
+the heading is within half a turn of it.
 """
 
 from __future__ import annotations
@@ -38,7 +49,7 @@ from bsdrake import portable_math
 from bsdrake.library import Primitive
 from bsdrake.paths import PathSpec
 
-RULES = ("paper", "adaptive")
+RULES = ("paper", "adaptive", "heading")
 # A primitive must advance at least this far along the path to count [m].
 MIN_ADVANCE_M = 1e-4
 # The adaptive rule's settings.
@@ -63,7 +74,9 @@ class Decision:
     deviation_m: float | None = None
 
 
-STOP_REASONS = ("advance", "reached", "no_primitive_advances", "max_primitives", "recover")
+STOP_REASONS = ("advance", "reached", "no_primitive_advances", "max_primitives", "recover", "turn")
+# The heading rule turns when the heading error exceeds this fraction of a turn.
+TURN_FRACTION = 0.6
 
 
 def predicted_pose(xy, heading_rad: float, move: Sequence[float]) -> tuple[np.ndarray, float]:
@@ -169,18 +182,19 @@ def observe(memory: Memory, previous: int | None, index: int, observed: Sequence
 def choose_adaptive(
     memory: Memory, xy, heading_rad: float, path: PathSpec, s_now: float, steps_taken: int,
     previous: int | None = None, recent_s: Sequence[float] = (),
+    allowed: Sequence[int] | None = None,
 ) -> Decision:
     """The adaptive rule: the next primitive, or why the robot stops.
 
     `recent_s` is the progress at the latest decision points, oldest first,
-    ending with the current one (used to notice that the robot is stuck)."""
+    ending with the current one (used to notice that the robot is stuck);
+    `allowed` restricts the choice to some primitives (default: all)."""
     if path.is_reached(xy, s_now):
         return Decision(None, "reached")
     if steps_taken >= path.max_primitives:
         return Decision(None, "max_primitives")
-    n = len(memory.moves)
     predictions = []
-    for i in range(n):
+    for i in range(len(memory.moves)) if allowed is None else allowed:
         p, _ = predicted_pose(xy, heading_rad, memory.moves[i])
         s_next, deviation = path.project(p, near_s=s_now)
         avoided = previous is not None and memory.pair_failed_at[previous, i] >= 0 and (
@@ -201,3 +215,58 @@ def choose_adaptive(
     options = [x for x in predictions if x[0] != previous and not x[4]] or predictions
     i, p, _, deviation, _ = min(options, key=lambda x: (portable_math.norm2(x[1] - goal), x[0]))
     return Decision(i, "recover", (float(p[0]), float(p[1])), deviation)
+
+
+def _wrap(angle_rad: float) -> float:
+    return math.remainder(angle_rad, 2 * math.pi)
+
+
+def path_direction(path: PathSpec, s: float) -> float:
+    """The direction [rad] of the path around arc length s, looking ahead."""
+    a = path.point_at(min(s, path.length - 1e-6))
+    b = path.point_at(min(s + LOOKAHEAD_M, path.length))
+    if portable_math.norm2(b - a) < 1e-9:
+        b, a = path.point_at(path.length), path.point_at(max(path.length - LOOKAHEAD_M, 0.0))
+    return math.atan2(b[1] - a[1], b[0] - a[0])
+
+
+def _best_turn(memory: Memory, rotations: Sequence[int], error_rad: float) -> tuple[int, float] | None:
+    """The rotation that leaves the smallest heading error, if one reduces it
+    by more than (1 - TURN_FRACTION) of its own yaw; (index, error after)."""
+    best = None
+    for i in rotations:
+        yaw = math.radians(memory.moves[i][2])
+        after = abs(_wrap(error_rad - yaw))
+        if abs(error_rad) - after > (1.0 - TURN_FRACTION) * abs(yaw) and (best is None or after < best[1]):
+            best = (i, after)
+    return best
+
+
+def choose_heading(
+    memory: Memory, primitives: Sequence[Primitive], xy, heading_rad: float, path: PathSpec,
+    s_now: float, steps_taken: int, previous: int | None = None, recent_s: Sequence[float] = (),
+) -> Decision:
+    """The heading rule: turn when that aligns a translation with the path
+    (or, at the end, the robot with `path.end_heading_deg`); else adapt."""
+    rotations = [i for i, p in enumerate(primitives) if p.rotation]
+    translations = [i for i, p in enumerate(primitives) if not p.rotation]
+    if not rotations:
+        return choose_adaptive(memory, xy, heading_rad, path, s_now, steps_taken, previous, recent_s)
+    if path.is_reached(xy, s_now):
+        if path.end_heading_deg is None or steps_taken >= path.max_primitives:
+            return Decision(None, "reached")
+        turn = _best_turn(memory, rotations, _wrap(math.radians(path.end_heading_deg) - heading_rad))
+        return Decision(None, "reached") if turn is None else Decision(turn[0], "turn", tuple(xy))
+    if steps_taken >= path.max_primitives:
+        return Decision(None, "max_primitives")
+    direction = path_direction(path, s_now)
+    errors = [_wrap(direction - heading_rad - math.atan2(memory.moves[i][1], memory.moves[i][0]))
+              for i in translations]
+    if errors:
+        error = min(errors, key=abs)
+        limit = TURN_FRACTION * min(abs(math.radians(memory.moves[i][2])) for i in rotations)
+        turn = _best_turn(memory, rotations, error) if abs(error) > limit else None
+        if turn is not None:
+            return Decision(turn[0], "turn", (float(xy[0]), float(xy[1])))
+    return choose_adaptive(memory, xy, heading_rad, path, s_now, steps_taken, previous, recent_s,
+                           allowed=translations or None)

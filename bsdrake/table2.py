@@ -13,7 +13,6 @@ import csv
 import io
 import json
 import math
-import os
 from collections.abc import Sequence
 from pathlib import Path
 
@@ -146,12 +145,8 @@ def run_folders(out: Path, directions: Sequence[float], rotations: Sequence[str]
 def best_f_library(out: Path, directions: Sequence[float], rotations: Sequence[str]
                    ) -> list[Primitive]:
     """Each run's best chromosome, with its move from the initial posture."""
-    return [primitive_from_record(read_best(folder)["record"], rank=0, run=_relative(folder))
+    return [primitive_from_record(read_best(folder)["record"], rank=0, run=folder.name)
             for folder in run_folders(out, directions, rotations)]
-
-
-def _relative(folder: Path) -> str:
-    return Path(os.path.relpath(folder)).as_posix()
 
 
 def assemble(out: Path, title: str, directions=DIRECTIONS_DEG, rotations: Sequence[str] = (),
@@ -197,7 +192,8 @@ def build_library(out: Path, directions: Sequence[float], rotations: Sequence[st
 
     out = Path(out)
     folders = run_folders(out, directions, rotations)
-    candidates = {f.name: read_candidates(f, settings.candidates, _relative(f)) for f in folders}
+    # A primitive's `run` is its run folder, relative to the library's folder.
+    candidates = {f.name: read_candidates(f, settings.candidates, f.name) for f in folders}
     result = build_chaining_library(candidates, backend, settings.tolerance_mm,
                                     settings.tolerance_deg, settings.max_swaps,
                                     out / "chain" / "pairs.jsonl")

@@ -1,4 +1,4 @@
-# bsdrake default scenario: the paper's robot (DESIGN D1-D4).
+# bsdrake default scenario: the paper's robot (docs/model.md).
 # Every key is optional; an unknown key or out-of-range value is an error.
 robot:
   legs: 5
@@ -13,7 +13,7 @@ robot:
   spheres_per_module: 1
   touch_pad_thickness: 0.004  # m
   joint_limit_margin: 0.05    # rad beyond +-angle_max
-  effort_limit: 3.0           # N m (DESIGN says 1.0; that stalls every base servo, see README)
+  effort_limit: 3.0           # N m (1.0 stalls every base servo: docs/model.md)
   servo_reflected_inertia: 0.001  # kg m^2
   servo_kp: 100.0             # N m / rad
   servo_kd: 1.0               # N m s / rad

@@ -1,4 +1,4 @@
-"""Benchmark of one fitness evaluation (DESIGN D8), every figure measured in this run.
+"""Benchmark of one fitness evaluation (docs/performance.md), every figure measured in this run.
 
 - realtime_factor: simulated seconds per wall second of Evaluator.evaluate
   on a fixed, seeded set of chromosomes, one core.

@@ -1,4 +1,4 @@
-"""Benchmark of the GA's evaluation throughput (DESIGN D8), measured in one run.
+"""Benchmark of the GA's evaluation throughput (docs/performance.md), measured in one run.
 
 - parallel_speedup_2: wall time of the same seeded GA run with 1 worker over
   2 workers (their results are checked identical).

@@ -1,4 +1,4 @@
-"""Chromosome encoding D3 (pure logic: no plant)."""
+"""Chromosome encoding (docs/ga.md) (pure logic: no plant)."""
 
 import numpy as np
 import pytest

@@ -1,5 +1,5 @@
 """Evolution runs on the real plant: determinism across back ends, resume,
-Ctrl-C/SIGTERM, a killed worker, Dask, and bad input (D5, D9, D10)."""
+Ctrl-C/SIGTERM, a killed worker, Dask, and bad input (docs/ga.md)."""
 
 import json
 import os

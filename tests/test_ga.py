@@ -1,4 +1,4 @@
-"""GA operators against their definitions in paper section 3.3 / DESIGN D5
+"""GA operators against their definitions in paper section 3.3 (docs/ga.md)
 (pure logic on synthetic fitness values: no plant)."""
 
 import numpy as np

@@ -1,4 +1,4 @@
-"""The robot model (D1): the checked-in SDF and the plant built from it."""
+"""The robot model (docs/model.md): the checked-in SDF and the plant built from it."""
 
 import math
 

@@ -28,6 +28,7 @@ from bsdrake.selection import (
     Decision,
     Memory,
     choose_adaptive,
+    choose_heading,
     choose_primitive,
     move_in_frame,
     observe,
@@ -126,15 +127,20 @@ class DirectionSelector(LeafSystem):
         s_now, _ = self._path.project(xy, near_s=float(status[_PROGRESS]))
         log = self._log_rows(context).copy()
         previous = int(log[steps - 1, 0]) if steps else None
-        if self._path.selection == "adaptive":
+        if self._path.selection in ("adaptive", "heading"):
             memory = self.memory(context)
             if previous is not None:
                 before = int(log[steps - 2, 0]) if steps >= 2 else None
                 observed = move_in_frame(log[steps - 1, 1:4], (xy[0], xy[1], heading))
                 memory = observe(memory, before, previous, observed, steps)
                 state.get_mutable_discrete_state(self._memory).set_value(memory.to_vector())
-            decision: Decision = choose_adaptive(memory, xy, heading, self._path, s_now, steps,
-                                                 previous, [*log[:steps, 4], s_now])
+            recent = [*log[:steps, 4], s_now]
+            if self._path.selection == "heading":
+                decision: Decision = choose_heading(memory, self._library, xy, heading, self._path,
+                                                    s_now, steps, previous, recent)
+            else:
+                decision = choose_adaptive(memory, xy, heading, self._path, s_now, steps, previous,
+                                           recent)
         else:
             decision = choose_primitive(xy, heading, self._path, self._library, steps, s_now)
         status[_FAULTS] = faults if steps == 0 else status[_FAULTS] + faults

@@ -1,4 +1,4 @@
-"""The GA sequencer: a LeafSystem that plays a chromosome on the robot (D2).
+"""The GA sequencer: a LeafSystem that plays a chromosome on the robot (docs/state-machines.md).
 
 It commands R^1..R^q and then HOME, advancing when every module machine
 reports settled at the commanded target (or on a timeout, a fault), then

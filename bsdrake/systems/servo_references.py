@@ -1,4 +1,4 @@
-"""Rate-limited servo references built from Drake's C++ primitives (D1, D8).
+"""Rate-limited servo references built from Drake's C++ primitives (docs/model.md).
 
 An RC servo moves toward its set point at a bounded speed.  The reference
 r[n+1] = r[n] + h * sat((s - r[n]) / h, +-speed) and its velocity are fed

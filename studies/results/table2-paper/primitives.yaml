@@ -16,7 +16,7 @@ primitives:
   yaw_deg: 1.7065334217016281
   fitness: 3.1564213064605546
   rank: 0
-  run: studies/results/table2-paper/direction_000
+  run: direction_000
   from_initial:
     dx_mm: 19.556982849182013
     dy_mm: 1.404560876770541
@@ -30,7 +30,7 @@ primitives:
   yaw_deg: 1.2817735866695772
   fitness: 7.720375642381619
   rank: 7
-  run: studies/results/table2-paper/direction_045
+  run: direction_045
   from_initial:
     dx_mm: 15.681845582113096
     dy_mm: 12.795351962930935
@@ -44,7 +44,7 @@ primitives:
   yaw_deg: -1.2109388780083752
   fitness: 7.19082250392004
   rank: 2
-  run: studies/results/table2-paper/direction_090
+  run: direction_090
   from_initial:
     dx_mm: -1.7665601143006158
     dy_mm: 20.87777880113827
@@ -58,7 +58,7 @@ primitives:
   yaw_deg: -0.8265002830281301
   fitness: 8.493999141776252
   rank: 9
-  run: studies/results/table2-paper/direction_135
+  run: direction_135
   from_initial:
     dx_mm: -10.757009139188783
     dy_mm: 10.850144898457946
@@ -72,7 +72,7 @@ primitives:
   yaw_deg: 4.40625649118072
   fitness: 7.1758613179932045
   rank: 2
-  run: studies/results/table2-paper/direction_180
+  run: direction_180
   from_initial:
     dx_mm: -20.80062287527739
     dy_mm: 2.359182948520729
@@ -86,7 +86,7 @@ primitives:
   yaw_deg: 0.2177674046012218
   fitness: 4.83640280962725
   rank: 0
-  run: studies/results/table2-paper/direction_225
+  run: direction_225
   from_initial:
     dx_mm: -14.472684150969148
     dy_mm: -12.813617749103177
@@ -100,7 +100,7 @@ primitives:
   yaw_deg: 2.1903382085576615
   fitness: 4.990581332423954
   rank: 2
-  run: studies/results/table2-paper/direction_270
+  run: direction_270
   from_initial:
     dx_mm: -0.6678455935360498
     dy_mm: -21.18482766545671
@@ -114,7 +114,7 @@ primitives:
   yaw_deg: 2.0980918545973326
   fitness: 6.6211986197332955
   rank: 3
-  run: studies/results/table2-paper/direction_315
+  run: direction_315
   from_initial:
     dx_mm: 12.935583390940263
     dy_mm: -16.022240281553152

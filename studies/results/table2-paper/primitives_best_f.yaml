@@ -9,7 +9,7 @@ primitives:
   yaw_deg: 1.6041699196082928
   fitness: 3.1564213064605546
   rank: 0
-  run: studies/results/table2-paper/direction_000
+  run: direction_000
 - kind: translation
   direction_deg: 45.0
   chromosome:
@@ -19,7 +19,7 @@ primitives:
   yaw_deg: -2.9113327888059057
   fitness: 5.437653412901478
   rank: 0
-  run: studies/results/table2-paper/direction_045
+  run: direction_045
 - kind: translation
   direction_deg: 90.0
   chromosome:
@@ -29,7 +29,7 @@ primitives:
   yaw_deg: -0.8133197744604461
   fitness: 6.177378380932507
   rank: 0
-  run: studies/results/table2-paper/direction_090
+  run: direction_090
 - kind: translation
   direction_deg: 135.0
   chromosome:
@@ -39,7 +39,7 @@ primitives:
   yaw_deg: -2.3699646169864326
   fitness: 6.194187501314499
   rank: 0
-  run: studies/results/table2-paper/direction_135
+  run: direction_135
 - kind: translation
   direction_deg: 180.0
   chromosome:
@@ -49,7 +49,7 @@ primitives:
   yaw_deg: 2.84057858987273
   fitness: 7.062138364791405
   rank: 0
-  run: studies/results/table2-paper/direction_180
+  run: direction_180
 - kind: translation
   direction_deg: 225.0
   chromosome:
@@ -59,7 +59,7 @@ primitives:
   yaw_deg: -0.10198209966817622
   fitness: 4.83640280962725
   rank: 0
-  run: studies/results/table2-paper/direction_225
+  run: direction_225
 - kind: translation
   direction_deg: 270.0
   chromosome:
@@ -69,7 +69,7 @@ primitives:
   yaw_deg: 0.19245697204258497
   fitness: 3.935773556287069
   rank: 0
-  run: studies/results/table2-paper/direction_270
+  run: direction_270
 - kind: translation
   direction_deg: 315.0
   chromosome:
@@ -79,4 +79,4 @@ primitives:
   yaw_deg: -2.019304874012944
   fitness: 4.356212523069985
   rank: 0
-  run: studies/results/table2-paper/direction_315
+  run: direction_315

@@ -16,7 +16,7 @@ primitives:
   yaw_deg: 0.19730478073021268
   fitness: 22.454274765180664
   rank: 0
-  run: ../../tmp/quick1/direction_000
+  run: direction_000
   from_initial:
     dx_mm: 8.817667856730303
     dy_mm: -4.511855862587824
@@ -30,7 +30,7 @@ primitives:
   yaw_deg: -0.2695989704037611
   fitness: 19.763440442788166
   rank: 1
-  run: ../../tmp/quick1/direction_045
+  run: direction_045
   from_initial:
     dx_mm: 2.6635859973090517
     dy_mm: 7.396607053269924
@@ -44,7 +44,7 @@ primitives:
   yaw_deg: 0.21293201124082686
   fitness: 20.499255000323892
   rank: 0
-  run: ../../tmp/quick1/direction_090
+  run: direction_090
   from_initial:
     dx_mm: -1.2216420350366393
     dy_mm: 8.293551126288419
@@ -61,7 +61,7 @@ primitives:
   yaw_deg: -1.3617266847619836
   fitness: 23.083842369810398
   rank: 0
-  run: ../../tmp/quick1/direction_135
+  run: direction_135
   from_initial:
     dx_mm: -14.927489279453857
     dy_mm: 13.654622806917253
@@ -75,7 +75,7 @@ primitives:
   yaw_deg: -0.6141806373695917
   fitness: 24.01653758904647
   rank: 0
-  run: ../../tmp/quick1/direction_180
+  run: direction_180
   from_initial:
     dx_mm: -2.26660334103881
     dy_mm: -1.066660463288835
@@ -89,7 +89,7 @@ primitives:
   yaw_deg: -1.0369691935284369
   fitness: 27.357611370399866
   rank: 1
-  run: ../../tmp/quick1/direction_225
+  run: direction_225
   from_initial:
     dx_mm: 2.513352260867473
     dy_mm: 0.7159084961085238
@@ -103,7 +103,7 @@ primitives:
   yaw_deg: -1.2791761895930804
   fitness: 19.478443694058498
   rank: 0
-  run: ../../tmp/quick1/direction_270
+  run: direction_270
   from_initial:
     dx_mm: 1.3307815368809028
     dy_mm: -8.912091191150862
@@ -117,7 +117,7 @@ primitives:
   yaw_deg: 3.689920411522187
   fitness: 21.27835646504271
   rank: 1
-  run: ../../tmp/quick1/direction_315
+  run: direction_315
   from_initial:
     dx_mm: 5.806151906476034
     dy_mm: -9.721498339201416

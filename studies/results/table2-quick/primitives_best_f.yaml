@@ -9,7 +9,7 @@ primitives:
   yaw_deg: 0.8101140812021337
   fitness: 22.454274765180664
   rank: 0
-  run: ../../tmp/quick1/direction_000
+  run: direction_000
 - kind: translation
   direction_deg: 45.0
   chromosome:
@@ -19,7 +19,7 @@ primitives:
   yaw_deg: -0.9837740388854496
   fitness: 16.33548031640364
   rank: 0
-  run: ../../tmp/quick1/direction_045
+  run: direction_045
 - kind: translation
   direction_deg: 90.0
   chromosome:
@@ -29,7 +29,7 @@ primitives:
   yaw_deg: 0.0869507381007097
   fitness: 20.499255000323892
   rank: 0
-  run: ../../tmp/quick1/direction_090
+  run: direction_090
 - kind: translation
   direction_deg: 135.0
   chromosome:
@@ -42,7 +42,7 @@ primitives:
   yaw_deg: -1.3150354714865717
   fitness: 23.083842369810398
   rank: 0
-  run: ../../tmp/quick1/direction_135
+  run: direction_135
 - kind: translation
   direction_deg: 180.0
   chromosome:
@@ -52,7 +52,7 @@ primitives:
   yaw_deg: -0.08319869211654936
   fitness: 24.01653758904647
   rank: 0
-  run: ../../tmp/quick1/direction_180
+  run: direction_180
 - kind: translation
   direction_deg: 225.0
   chromosome:
@@ -62,7 +62,7 @@ primitives:
   yaw_deg: -4.252140858252112
   fitness: 26.226660837053796
   rank: 0
-  run: ../../tmp/quick1/direction_225
+  run: direction_225
 - kind: translation
   direction_deg: 270.0
   chromosome:
@@ -72,7 +72,7 @@ primitives:
   yaw_deg: -1.1893447009717149
   fitness: 19.478443694058498
   rank: 0
-  run: ../../tmp/quick1/direction_270
+  run: direction_270
 - kind: translation
   direction_deg: 315.0
   chromosome:
@@ -84,4 +84,4 @@ primitives:
   yaw_deg: 2.326336144751235
   fitness: 20.50156508214289
   rank: 0
-  run: ../../tmp/quick1/direction_315
+  run: direction_315

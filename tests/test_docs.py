@@ -1,0 +1,77 @@
+"""The README and docs stay true: every link resolves to a file in the
+repository, nothing points to a document that is not here, and every
+```console example (a `$ ` command, then exactly what it prints) is run and
+its output compared with what the page shows."""
+
+import re
+import shlex
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+PAGES = [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md"))]
+LINK = re.compile(r"\[[^\]]*\]\(([^)\s]+)\)")
+
+
+def console_examples(page: Path) -> list[tuple[str, str]]:
+    """(command, expected output) of every ```console block of a page."""
+    examples = []
+    for block in re.findall(r"```console\n(.*?)```", page.read_text(), flags=re.S):
+        command, output = None, []
+        for line in block.splitlines():
+            if line.startswith("$ "):
+                if command is not None:
+                    examples.append((command, "\n".join(output)))
+                command, output = line[2:], []
+            else:
+                output.append(line)
+        if command is not None:
+            examples.append((command, "\n".join(output)))
+    return examples
+
+
+EXAMPLES = [(page.name, cmd, out) for page in PAGES for cmd, out in console_examples(page)]
+
+
+def test_the_readme_is_a_front_page():
+    text = (ROOT / "README.md").read_text()
+    assert len(text.encode()) < 10_500
+    quick = re.search(r"## Quick start\n(.*?)\n## ", text, flags=re.S).group(1)
+    commands = re.findall(r"```bash\n(.*?)```", quick, flags=re.S)[0].strip().splitlines()
+    assert len(commands) == 2
+    assert commands[1] in (ROOT / ".ci" / "run").read_text()  # CI runs the test command
+
+
+@pytest.mark.parametrize("page", PAGES, ids=lambda p: p.name)
+def test_every_link_resolves_to_a_file_in_the_repository(page):
+    for target in LINK.findall(page.read_text()):
+        if target.startswith(("http://", "https://", "#")):
+            continue
+        path = (page.parent / target.split("#")[0]).resolve()
+        assert path.exists(), f"{page.name}: {target}"
+        assert ROOT in path.parents or path == ROOT
+
+
+def test_nothing_refers_to_a_document_that_is_not_here():
+    files = [p for p in ROOT.rglob("*") if p.suffix in (".py", ".md", ".yaml", ".toml", ".sdf")
+             and not any(part in (".venv", "results", ".git") for part in p.parts)]
+    for path in files:
+        text = path.read_text()
+        assert "DESIGN.md" not in text and not re.search(r"\bDESIGN D\d", text), path
+
+
+def test_there_are_examples_to_check():
+    assert len(EXAMPLES) >= 4
+
+
+@pytest.mark.parametrize("page, command, expected", EXAMPLES, ids=[e[1][:60] for e in EXAMPLES])
+def test_console_examples_print_what_the_page_shows(page, command, expected, tmp_path):
+    argv = shlex.split(command)
+    assert argv[0] == "bsdrake", f"{page}: only bsdrake commands are run"
+    result = subprocess.run([sys.executable, "-m", "bsdrake", *argv[1:]], capture_output=True,
+                            text=True, cwd=ROOT)
+    shown = (result.stdout + result.stderr).replace("INFO:drake:Meshcat listening", "").strip()
+    assert shown == expected.strip(), f"{page}: {command}"
