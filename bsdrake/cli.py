@@ -384,6 +384,25 @@ def cmd_chain(args) -> int:
     return 0
 
 
+def cmd_library(args) -> int:
+    """A chaining library from any run folders (seeds of one goal pool their candidates)."""
+    from bsdrake.config import load_scenario
+    from bsdrake.executors import make_backend
+    from bsdrake.library_builder import write_library
+
+    scenario = load_scenario(args.config)
+    for folder in args.runs:
+        if not (folder / "run.json").exists():
+            raise UserError(f"{folder}: not a run folder (no run.json)")
+    backend = make_backend(scenario, args.workers, args.dask_scheduler)
+    try:
+        written = write_library(Path(args.out), args.runs, backend, scenario.library)
+    finally:
+        backend.close()
+    print(f"wrote {', '.join(str(p) for p in written if p.suffix not in ('.svg', '.png'))}")
+    return 0
+
+
 def _positive_float(text: str) -> float:
     value = _finite_float(text)
     if value <= 0:
@@ -478,6 +497,14 @@ def build_parser() -> argparse.ArgumentParser:
     chain.add_argument("--json", action="store_true", help="print the summary as one JSON object")
     add_engine(chain)
     chain.set_defaults(func=cmd_chain)
+
+    lib = sub.add_parser("library", help="choose a chaining library from run folders' records")
+    lib.add_argument("--runs", nargs="+", type=Path, required=True, metavar="RUN_DIR")
+    lib.add_argument("--out", type=Path, required=True, help="library folder")
+    lib.add_argument("--config", type=Path, default=None,
+                     help="scenario YAML (its library: block sets the search)")
+    add_engine(lib)
+    lib.set_defaults(func=cmd_library)
 
     sdf = sub.add_parser("sdf", help="write the robot's SDFormat model for a config")
     sdf.add_argument("--out", type=Path, default=Path("models/brittle_star.sdf"))

@@ -11,7 +11,7 @@ The search is a deterministic greedy repair.  Start from the best-F
 candidate of every goal; measure all pairs; while some pair is bad, give
 the primitive involved in most bad pairs (ties: the larger error, then the
 smaller F) its next candidate, and measure only the pairs that changed.
-Pair measurements are cached by chromosome in `chain_pairs.jsonl`, so a
+Pair measurements are cached by chromosome in `chain/pairs.jsonl`, so a
 repeated or interrupted build simulates nothing twice.
 
 A library's move is what the primitive does when chained: the median of
@@ -34,7 +34,7 @@ from bsdrake.chaining import SECOND_PLAYS, ChainMatrix, PairResult, chain_task, 
 from bsdrake.errors import UserError
 from bsdrake.library import Primitive, primitive_from_record
 
-PAIRS_FILE = "chain_pairs.jsonl"
+PAIRS_FILE = "pairs.jsonl"
 
 
 @dataclasses.dataclass(frozen=True)
@@ -210,3 +210,62 @@ def _blame(bad: Sequence[PairResult], goals: list[str], library: Sequence[Primit
         if choice[g] + 1 < len(candidates[g]):
             return g
     return None
+
+
+def candidates_by_goal(out: Path, run_dirs: Sequence[Path], limit: int) -> dict[str, list[Candidate]]:
+    """Each goal's candidates, pooled over its runs (several seeds of one
+    direction compete), in order of F; each primitive's `run` is its run
+    folder relative to `out`, the library's folder."""
+    from bsdrake.goals import goal_from_run_info
+    from bsdrake.runs import _read_json
+
+    pooled: dict[str, list[Candidate]] = {}
+    for folder in run_dirs:
+        info = _read_json(Path(folder) / "run.json")
+        try:
+            goal = goal_from_run_info(info)
+        except (KeyError, TypeError, ValueError, UserError):
+            raise UserError(f"{Path(folder) / 'run.json'}: corrupt (needs direction_deg or "
+                            "rotation)") from None
+        label = Path(os.path.relpath(folder, out)).as_posix()
+        pooled.setdefault(goal.folder, []).extend(read_candidates(folder, limit, label))
+    merged = {}
+    for name, items in pooled.items():
+        items = sorted(dict((c.key, c) for c in reversed(items)).values(),
+                       key=lambda c: (c.fitness, c.key))[:limit]
+        merged[name] = [Candidate(dataclasses.replace(c.primitive, rank=i), c.key)
+                        for i, c in enumerate(items)]
+    return merged
+
+
+def write_library(out: Path, run_dirs: Sequence[Path], backend, settings) -> list[Path]:
+    """Choose the chaining library from the runs' records and write
+    primitives.yaml, chain/ (its matrix, the search, the pair log) and
+    chain_best_f/ (the best-F library's matrix, against its moves from the
+    initial posture)."""
+    from bsdrake.atomic import write_json_atomic, write_text_atomic
+    from bsdrake.chaining import write_chain
+    from bsdrake.library import library_yaml
+
+    out = Path(out)
+    candidates = candidates_by_goal(out, run_dirs, settings.candidates)
+    result = build_chaining_library(candidates, backend, settings.tolerance_mm,
+                                    settings.tolerance_deg, settings.max_swaps,
+                                    out / "chain" / PAIRS_FILE)
+    tol = (settings.tolerance_mm, settings.tolerance_deg)
+    summary = result.matrix.summary(*tol)
+    header = {"source": f"chosen to chain (bsdrake.library_builder): every pair within "
+                        f"{tol[0]:g} mm and {tol[1]:g} deg; moves measured chained",
+              "chain": {"chains": result.chains, "bad_pairs": summary["bad_pairs"],
+                        "max_error_mm": summary["max_error_mm"],
+                        "max_error_deg": summary["max_error_deg"], "rounds": len(result.log)}}
+    write_text_atomic(out / "primitives.yaml", library_yaml(result.library, header))
+    written = [out / "primitives.yaml"]
+    written += write_chain(out / "chain", result.matrix, "chaining library (moves measured chained)",
+                           *tol)
+    write_json_atomic(out / "chain" / "search.json", result.log)
+    written.append(out / "chain" / "search.json")
+    best_f = [c.primitive for c in result.best_f]
+    written += write_chain(out / "chain_best_f", matrix_of(result.best_f, best_f, result.store),
+                           "best-F library (moves from the initial posture)", *tol)
+    return written

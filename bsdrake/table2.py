@@ -183,34 +183,7 @@ def assemble(out: Path, title: str, directions=DIRECTIONS_DEG, rotations: Sequen
 
 def build_library(out: Path, directions: Sequence[float], rotations: Sequence[str], backend,
                   settings: LibraryConfig) -> list[Path]:
-    """Choose the chaining library from the runs' records and write
-    primitives.yaml, chain/ (its matrix, the search) and chain_best_f/ (the
-    matrix of the best-F library, against its moves from the initial posture)."""
-    from bsdrake.atomic import write_json_atomic
-    from bsdrake.chaining import write_chain
-    from bsdrake.library_builder import build_chaining_library, matrix_of, read_candidates
+    """The chaining library of a Table 2 folder's runs (bsdrake.library_builder.write_library)."""
+    from bsdrake.library_builder import write_library
 
-    out = Path(out)
-    folders = run_folders(out, directions, rotations)
-    # A primitive's `run` is its run folder, relative to the library's folder.
-    candidates = {f.name: read_candidates(f, settings.candidates, f.name) for f in folders}
-    result = build_chaining_library(candidates, backend, settings.tolerance_mm,
-                                    settings.tolerance_deg, settings.max_swaps,
-                                    out / "chain" / "pairs.jsonl")
-    tol = (settings.tolerance_mm, settings.tolerance_deg)
-    summary = result.matrix.summary(*tol)
-    header = {"source": f"chosen to chain (bsdrake.library_builder): every pair within "
-                        f"{tol[0]:g} mm and {tol[1]:g} deg; moves measured chained",
-              "chain": {"chains": result.chains, "bad_pairs": summary["bad_pairs"],
-                        "max_error_mm": summary["max_error_mm"],
-                        "max_error_deg": summary["max_error_deg"], "rounds": len(result.log)}}
-    write_text_atomic(out / "primitives.yaml", library_yaml(result.library, header))
-    written = [out / "primitives.yaml"]
-    written += write_chain(out / "chain", result.matrix, "chaining library (moves measured chained)",
-                           *tol)
-    write_json_atomic(out / "chain" / "search.json", result.log)
-    written.append(out / "chain" / "search.json")
-    best_f = [c.primitive for c in result.best_f]
-    written += write_chain(out / "chain_best_f", matrix_of(result.best_f, best_f, result.store),
-                           "best-F library (moves from the initial posture)", *tol)
-    return written
+    return write_library(out, run_folders(out, directions, rotations), backend, settings)
