@@ -189,10 +189,11 @@ def _write_run_diagrams(scenario, out: Path) -> None:
 
 
 def cmd_table2(args) -> int:
+    """Table 2: the 8 directions (and, with --rotations, the turns) as one
+    campaign of one seed, then the tables, plots and libraries."""
+    from bsdrake.campaign import flat_layout, goals_of, prepare_runs, run_all
     from bsdrake.config import load_scenario
     from bsdrake.executors import make_backend
-    from bsdrake.goals import Rotation, Translation
-    from bsdrake.runs import EvolutionRun
     from bsdrake.table2 import DIRECTIONS_DEG, assemble, build_library
 
     out = Path(args.out)
@@ -200,19 +201,18 @@ def cmd_table2(args) -> int:
     scenario = load_scenario(source)
     directions = [float(d) for d in args.directions] if args.directions else list(DIRECTIONS_DEG)
     rotations = list(ROTATIONS) if args.rotations else []
-    goals = [Translation(d) for d in directions] + [Rotation(r) for r in rotations]
+    goals = goals_of(directions, rotations)
     backend = make_backend(scenario, args.workers, args.dask_scheduler)
     try:
-        for goal in [] if args.assemble_only else goals:
-            run_dir = out / goal.folder
-            if (run_dir / "checkpoint.json").exists():
-                run = EvolutionRun.open(run_dir)
-                if run.is_complete():
-                    print(f"{goal.name}: finished run in {run_dir}, reused")
-                    continue
-                _evolve_one(scenario, goal, args.seed, run_dir, backend, resume=True)
-            else:
-                _evolve_one(scenario, goal, args.seed, run_dir, backend, resume=False)
+        if not args.assemble_only:
+            runs = prepare_runs(out, scenario, goals, [args.seed], flat_layout, resume=True)
+            for goal in goals:
+                if all(run.goal != goal for run, _ in runs):
+                    print(f"{goal.name}: finished run in {out / goal.folder}, reused")
+            try:
+                run_all(runs, backend, _progress)
+            except KeyboardInterrupt:
+                raise _interrupted(f"bsdrake table2 {' '.join(sys.argv[2:])}") from None
         _write_run_diagrams(scenario, out)
         name = args.profile or (source.stem if source else "default")
         written = assemble(out, f"Table 2 ({name} profile, seed {args.seed})", directions, rotations,
@@ -223,6 +223,59 @@ def cmd_table2(args) -> int:
     print((out / "table2.md").read_text())
     if rotations:
         print((out / "rotations.md").read_text())
+    print(f"wrote {', '.join(str(p) for p in written if p.suffix not in ('.svg', '.png'))}")
+    return 0
+
+
+def _progress(line: str) -> None:
+    print(line, flush=True)
+
+
+def _interrupted(command: str):
+    from bsdrake.campaign import CampaignInterrupted
+
+    return CampaignInterrupted(command)
+
+
+def cmd_campaign(args) -> int:
+    """Every (goal, seed) run of a study concurrently over one executor."""
+    from bsdrake.campaign import (
+        goals_of,
+        open_campaign,
+        prepare_runs,
+        run_all,
+        seed_layout,
+        start_campaign,
+        write_trials,
+    )
+    from bsdrake.config import load_scenario
+    from bsdrake.executors import make_backend
+    from bsdrake.library_builder import write_library
+
+    out = Path(args.out)
+    if args.resume:
+        info, scenario = open_campaign(out)
+    else:
+        if not args.seeds:
+            raise UserError("campaign needs --seeds (or --resume)")
+        scenario = load_scenario(resolve_profile(args.profile, args.config))
+        info = start_campaign(out, scenario, args.directions or [], args.rotations or [], args.seeds)
+    goals = goals_of(info["directions_deg"], info["rotations"])
+    runs = prepare_runs(out, scenario, goals, info["seeds"], seed_layout, resume=True)
+    backend = make_backend(scenario, args.workers, args.dask_scheduler)
+    try:
+        print(f"campaign: {len(goals)} goals x {len(info['seeds'])} seeds, {len(runs)} runs to go, "
+              f"{backend.workers} workers", flush=True)
+        try:
+            run_all(runs, backend, _progress, label_seed=len(info["seeds"]) > 1)
+        except KeyboardInterrupt:
+            raise _interrupted(f"bsdrake campaign --resume {out}") from None
+        written = write_trials(out, goals, info["seeds"], f"Trials ({len(info['seeds'])} seeds)")
+        folders = [seed_layout(out, g, s) for s in info["seeds"] for g in goals]
+        written += write_library(out, folders, backend, scenario.library)
+    finally:
+        backend.close()
+    print((out / "trials.md").read_text())
     print(f"wrote {', '.join(str(p) for p in written if p.suffix not in ('.svg', '.png'))}")
     return 0
 
@@ -485,6 +538,17 @@ def build_parser() -> argparse.ArgumentParser:
                      help="the selector's rule (default: the path file's, else paper)")
     add_output_options(fol)
     fol.set_defaults(func=cmd_follow)
+
+    camp = sub.add_parser("campaign", help="many (direction, seed) runs at once over one executor")
+    camp.add_argument("--profile", default=None, help="studies/profiles/NAME.yaml")
+    camp.add_argument("--config", type=Path, default=None, help="scenario YAML")
+    camp.add_argument("--directions", nargs="+", type=_finite_float, default=None, metavar="DEG")
+    camp.add_argument("--rotations", nargs="+", choices=ROTATIONS, default=None)
+    camp.add_argument("--seeds", nargs="+", type=int, default=None, metavar="N")
+    camp.add_argument("--out", type=Path, required=True, help="campaign folder")
+    camp.add_argument("--resume", action="store_true", help="continue the campaign in --out")
+    add_engine(camp)
+    camp.set_defaults(func=cmd_campaign)
 
     chain = sub.add_parser("chain", help="the chaining matrix: every ordered pair of a library")
     chain.add_argument("--library", type=Path, required=True, help="primitives.yaml")

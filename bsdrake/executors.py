@@ -52,12 +52,16 @@ def _pool_initializer(scenario_data: dict) -> None:
 
 class Backend:
     """What every back end offers: `map` a task over argument tuples (in
-    order), and the GA's evaluations on top of it."""
+    order), `queue` for tasks that finish in any order (campaigns), and the
+    GA's evaluations on top of them."""
 
     workers = 1
 
     def map(self, task: Callable, arg_tuples: Sequence[tuple]) -> list:
         raise NotImplementedError
+
+    def queue(self) -> TaskQueue:
+        return TaskQueue(self)
 
     def evaluate_many(self, chromosomes: Sequence, goal: Goal) -> list[EvaluationRecord]:
         results = self.map(evaluate_task, [(c, goal) for c in chromosomes])
@@ -180,15 +184,86 @@ class EvaluationCache:
     def __init__(self, records: dict[str, EvaluationRecord] | None = None):
         self.records: dict[str, EvaluationRecord] = dict(records or {})
 
+    def missing(self, population: Sequence) -> dict[str, object]:
+        """The chromosomes of a population not simulated yet, by key, in order."""
+        missing: dict[str, object] = {}
+        for chromosome in population:
+            key = chromosome_key(chromosome)
+            if key not in self.records and key not in missing:
+                missing[key] = chromosome
+        return missing
+
+    def lookup(self, population: Sequence) -> list[EvaluationRecord]:
+        return [self.records[chromosome_key(c)] for c in population]
+
     def evaluate(self, backend, population: Sequence, goal: Goal
                  ) -> tuple[list[EvaluationRecord], list[EvaluationRecord], int]:
         """Returns (records in population order, newly simulated records, cache hits)."""
-        keys = [chromosome_key(c) for c in population]
-        missing: dict[str, object] = {}
-        for key, chromosome in zip(keys, population, strict=True):
-            if key not in self.records and key not in missing:
-                missing[key] = chromosome
+        missing = self.missing(population)
         fresh = backend.evaluate_many(list(missing.values()), goal) if missing else []
-        for key, record in zip(missing, fresh, strict=True):
-            self.records[key] = record
-        return [self.records[k] for k in keys], fresh, len(population) - len(fresh)
+        self.records.update(zip(missing, fresh, strict=True))
+        return self.lookup(population), fresh, len(population) - len(fresh)
+
+
+class TaskQueue:
+    """Tasks put in with a tag, results got back as they finish, in any order.
+
+    On a process pool, a worker that dies breaks the pool: the pool is
+    replaced and every task that had not returned is submitted again (tasks
+    are deterministic, so nothing changes).  Dask reschedules the tasks of
+    a lost worker itself.  In process (serial), `get` runs the oldest task.
+    """
+
+    def __init__(self, backend: Backend):
+        self.backend = backend
+        self.pending: dict[object, tuple] = {}  # handle -> (tag, task, args)
+
+    def put(self, tag, task: Callable, args: tuple) -> None:
+        self.pending[self._submit(task, args)] = (tag, task, args)
+
+    def _submit(self, task: Callable, args: tuple):
+        b = self.backend
+        if isinstance(b, ProcessPoolBackend):
+            return b._pool.submit(_run_task, b._scenario_data, task, args)
+        if isinstance(b, DaskBackend):
+            return b._client.submit(_run_task, b._scenario_data, task, args, pure=False)
+        return object()  # serial: run when asked for
+
+    def __len__(self) -> int:
+        return len(self.pending)
+
+    def get(self) -> tuple[object, object]:
+        """(tag, result) of a finished task; blocks until one finishes."""
+        b = self.backend
+        if isinstance(b, ProcessPoolBackend):
+            while True:
+                done, _ = concurrent.futures.wait(list(self.pending),
+                                                  return_when=concurrent.futures.FIRST_COMPLETED)
+                handle = next(iter(done))
+                try:
+                    result = handle.result()
+                except concurrent.futures.process.BrokenProcessPool:
+                    b.restarts += 1
+                    b._pool.shutdown(wait=False, cancel_futures=True)
+                    b._pool = b._new_pool()
+                    self.pending = {self._submit(task, args): (tag, task, args)
+                                    for tag, task, args in self.pending.values()}
+                    continue
+                tag, _, _ = self.pending.pop(handle)
+                return tag, result
+        if isinstance(b, DaskBackend):
+            from distributed import wait
+
+            done = wait(list(self.pending), return_when="FIRST_COMPLETED").done
+            handle = next(iter(done))
+            tag, _, _ = self.pending.pop(handle)
+            return tag, handle.result()
+        handle = next(iter(self.pending))
+        tag, task, args = self.pending.pop(handle)
+        return tag, task(b._evaluator, *args)
+
+    def cancel(self) -> None:
+        for handle in self.pending:
+            if hasattr(handle, "cancel"):
+                handle.cancel()
+        self.pending.clear()

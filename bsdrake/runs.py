@@ -13,6 +13,7 @@ checkpoint and ends bit-identical to a run that was never interrupted.
 
 from __future__ import annotations
 
+import contextlib
 import csv
 import dataclasses
 import io
@@ -214,72 +215,90 @@ class EvolutionRun:
                             "left untouched") from None
         return completed >= self.scenario.ga.generations
 
+    def begin(self, resume: bool) -> tuple[RunState, EvaluationCache]:
+        """The state to continue from: the checkpoint's, or a fresh one."""
+        return self.load_state() if resume else (self._fresh_state(), EvaluationCache())
+
+    def end_generation(self, state: RunState, records: list[EvaluationRecord],
+                       fresh: list[EvaluationRecord], hits: int) -> dict:
+        """Score a fully evaluated generation, breed the next one, and write the
+        log and the checkpoint; returns the generation's history row."""
+        s, f = self.scenario, self.scenario.fitness
+        generations = s.ga.generations
+        fitness = [r.fitness for r in records]
+        g = state.completed
+        best_index = int(np.argmin(fitness))
+        if state.best is None or fitness[best_index] < state.best["record"]["fitness"]:
+            state.best = {"generation": g, "record": records[best_index].to_json()}
+        state.history.append({
+            "generation": g,
+            "best_fitness": float(min(fitness)),
+            "mean_fitness": portable_math.mean(fitness),
+            "worst_fitness": float(max(fitness)),
+            "mean_q": portable_math.mean(len(c) for c in state.population),
+            "evaluations": len(fresh),
+            "cache_hits": hits,
+            "best_so_far": float(state.best["record"]["fitness"]),
+        })
+        if g + 1 < generations:
+            # A failed simulation is infinitely bad for selection (windowing
+            # must not take its failure value as the generation's worst).
+            selection = [math.inf if r.failed else r.fitness for r in records]
+            state.population = ga.next_generation(
+                state.rng, state.population, selection, s.ga, s.module_count,
+                f.n_min, f.n_max, s.states.levels)
+        self._append_log(fresh, state)
+        state.completed = g + 1
+        self._save(state)
+        return state.history[-1]
+
+    def progress_line(self, row: dict, evaluations_per_s: float, eta_s: float) -> str:
+        size = self.scenario.ga.population
+        return (f"[{self.goal.label}] gen {row['generation'] + 1}/{self.scenario.ga.generations}  "
+                f"best {row['best_fitness']:.3f}  mean {row['mean_fitness']:.3f}  "
+                f"best-so-far {row['best_so_far']:.3f}  q {row['mean_q']:.2f}  "
+                f"{evaluations_per_s:.1f} eval/s  "
+                f"cache {row['cache_hits']}/{size} ({100.0 * row['cache_hits'] / size:.0f}%)  "
+                f"ETA {_duration(eta_s)}")
+
     def evolve(self, backend, progress: Callable[[str], None] | None = None, resume: bool = False
                ) -> dict:
         """Run (or continue) the GA to the configured number of generations."""
         if progress is None:
             def progress(line: str) -> None:  # flushed, so logs of background runs keep up
                 print(line, flush=True)
-        s, f = self.scenario, self.scenario.fitness
-        if resume:
-            state, cache = self.load_state()
-        else:
-            state, cache = self._fresh_state(), EvaluationCache()
-        generations = s.ga.generations
+        state, cache = self.begin(resume)
+        generations = self.scenario.ga.generations
         started = time.monotonic()
         done_here = 0
-        previous_handler = signal.getsignal(signal.SIGTERM)
-
-        def on_sigterm(signum, frame):
-            raise KeyboardInterrupt
-
-        signal.signal(signal.SIGTERM, on_sigterm)
-        try:
-            while state.completed < generations:
-                t0 = time.monotonic()
-                records, fresh, hits = cache.evaluate(backend, state.population, self.goal)
-                fitness = [r.fitness for r in records]
-                g = state.completed
-                best_index = int(np.argmin(fitness))
-                if state.best is None or fitness[best_index] < state.best["record"]["fitness"]:
-                    state.best = {"generation": g, "record": records[best_index].to_json()}
-                state.history.append({
-                    "generation": g,
-                    "best_fitness": float(min(fitness)),
-                    "mean_fitness": portable_math.mean(fitness),
-                    "worst_fitness": float(max(fitness)),
-                    "mean_q": portable_math.mean(len(c) for c in state.population),
-                    "evaluations": len(fresh),
-                    "cache_hits": hits,
-                    "best_so_far": float(state.best["record"]["fitness"]),
-                })
-                if g + 1 < generations:
-                    # A failed simulation is infinitely bad for selection (windowing
-                    # must not take its failure value as the generation's worst).
-                    selection = [math.inf if r.failed else r.fitness for r in records]
-                    state.population = ga.next_generation(
-                        state.rng, state.population, selection, s.ga, s.module_count,
-                        f.n_min, f.n_max, s.states.levels)
-                self._append_log(fresh, state)
-                state.completed = g + 1
-                self._save(state)
-                done_here += 1
-                elapsed = time.monotonic() - t0
-                per_gen = (time.monotonic() - started) / done_here
-                eta = per_gen * (generations - state.completed)
-                row = state.history[-1]
-                progress(
-                    f"[{self.goal.label}] gen {g + 1}/{generations}  "
-                    f"best {row['best_fitness']:.3f}  mean {row['mean_fitness']:.3f}  "
-                    f"best-so-far {row['best_so_far']:.3f}  q {row['mean_q']:.2f}  "
-                    f"{len(fresh) / max(elapsed, 1e-9):.1f} eval/s  "
-                    f"cache {hits}/{len(records)} ({100.0 * hits / len(records):.0f}%)  "
-                    f"ETA {_duration(eta)}")
-        except KeyboardInterrupt:
-            raise Interrupted(self.dir, state.completed) from None
-        finally:
-            signal.signal(signal.SIGTERM, previous_handler)
+        with interrupts_as_keyboard_interrupt():
+            try:
+                while state.completed < generations:
+                    t0 = time.monotonic()
+                    records, fresh, hits = cache.evaluate(backend, state.population, self.goal)
+                    row = self.end_generation(state, records, fresh, hits)
+                    done_here += 1
+                    per_gen = (time.monotonic() - started) / done_here
+                    progress(self.progress_line(row, len(fresh) / max(time.monotonic() - t0, 1e-9),
+                                                per_gen * (generations - state.completed)))
+            except KeyboardInterrupt:
+                raise Interrupted(self.dir, state.completed) from None
         return state.best
+
+
+@contextlib.contextmanager
+def interrupts_as_keyboard_interrupt():
+    """SIGTERM raises KeyboardInterrupt, as Ctrl-C does, while in the block."""
+    previous_handler = signal.getsignal(signal.SIGTERM)
+
+    def on_sigterm(signum, frame):
+        raise KeyboardInterrupt
+
+    signal.signal(signal.SIGTERM, on_sigterm)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, previous_handler)
 
 
 def _read_json(path: Path) -> dict:

@@ -60,7 +60,8 @@ def test_nothing_refers_to_a_document_that_is_not_here():
              and not any(part in (".venv", "results", ".git") for part in p.parts)]
     for path in files:
         text = path.read_text()
-        assert "DESIGN.md" not in text and not re.search(r"\bDESIGN D\d", text), path
+        forbidden = "DESIGN" + ".md"  # the starting spec, which is not in the repository
+        assert forbidden not in text and not re.search(r"\bDESIGN D\d", text), path
 
 
 def test_there_are_examples_to_check():

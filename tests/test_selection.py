@@ -15,8 +15,10 @@ from bsdrake.selection import (
     AVOID_STEPS,
     Memory,
     choose_adaptive,
+    choose_heading,
     choose_primitive,
     observe,
+    predicted_pose,
     predicted_position,
 )
 
@@ -272,3 +274,54 @@ def test_a_library_of_some_directions_is_fine(tmp_path):
     f = tmp_path / "lib.yaml"
     f.write_text(yaml.safe_dump({"primitives": [GOOD, GOOD | {"direction_deg": 270.0, "dy_mm": -20}]}))
     assert [p.name for p in load_library(f)] == ["0", "270"]
+
+
+# -- the heading rule (pure: ideal translations and two ideal 10-degree turns) --
+
+def with_turns(step_mm=20.0):
+    return compass(step_mm) + [Primitive(None, ("0" * 30,), 0.0, 0.0, 10.0, rotation="ccw"),
+                               Primitive(None, ("0" * 30,), 0.0, 0.0, -10.0, rotation="cw")]
+
+
+def test_heading_rule_turns_back_when_the_drift_builds_up_and_walks_otherwise():
+    library = with_turns()
+    memory = Memory.initial(library)
+    # 15 deg off: the nearest translation (0 deg) points 15 deg left of the line; turn cw.
+    d = choose_heading(memory, library, [0.05, 0.0], math.radians(15), LINE, 0.05, 3)
+    assert d.reason == "turn" and library[d.index].rotation == "cw"
+    # 3 deg off is under 0.6 of a turn: walk, with a translation (never a turn).
+    d = choose_heading(memory, library, [0.05, 0.0], math.radians(3), LINE, 0.05, 3)
+    assert d.reason == "advance" and library[d.index].rotation is None
+
+
+def test_heading_rule_turns_to_the_end_heading_at_the_end():
+    library = with_turns()
+    memory = Memory.initial(library)
+    path = PathSpec(LINE.points, 0.01, 50, end_heading_deg=30.0)
+    d = choose_heading(memory, library, [0.2, 0.0], 0.0, path, 0.2, 10)
+    assert d.reason == "turn" and library[d.index].rotation == "ccw"
+    assert choose_heading(memory, library, [0.2, 0.0], math.radians(26), path, 0.2, 12).reason == \
+        "reached"  # within half a turn
+    # Without rotations in the library the rule is the adaptive one.
+    plain = compass()
+    assert choose_heading(Memory.initial(plain), plain, [0.05, 0.012], 0.0, LINE, 0.05, 0) == \
+        choose_adaptive(Memory.initial(plain), [0.05, 0.012], 0.0, LINE, 0.05, 0)
+
+
+def test_heading_rule_walks_a_line_between_the_compass_directions_straight():
+    """A line at 20 deg: the paper's rule must zig-zag 0 and 45; the heading rule
+    turns twice and then walks with one translation."""
+    line20 = PathSpec(np.array([[0, 0], [0.3 * math.cos(0.349), 0.3 * math.sin(0.349)]]), 0.01, 60)
+    library = with_turns()
+    memory = Memory.initial(library)
+    xy, heading, s, chosen = np.zeros(2), 0.0, 0.0, []
+    for steps in range(60):
+        d = choose_heading(memory, library, xy, heading, line20, s, steps)
+        if d.index is None:
+            break
+        p = library[d.index]
+        xy, heading = predicted_pose(xy, heading, (p.dx_mm, p.dy_mm, p.yaw_deg))
+        s = line20.project(xy, near_s=s)[0]
+        chosen.append(p.name)
+    assert d.reason == "reached"
+    assert chosen[:2] == ["ccw", "ccw"] and set(chosen[2:]) == {"0"}
