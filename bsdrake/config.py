@@ -207,6 +207,10 @@ class GAConfig:
     min_weight: float = 1e-6
     # Best individuals copied unchanged into the next generation (0 in the paper).
     elitism: int = 0
+    # "ga": selection, crossover and mutation.  "random": a baseline that draws
+    # every generation afresh from the first generation's distribution (same
+    # population, generations, cache and run folders), for equal-cost comparisons.
+    search: str = "ga"
 
 
 def _default_plant_config() -> MultibodyPlantConfig:
@@ -430,6 +434,7 @@ def validate_scenario(s: Scenario, source: str) -> None:
         check(0.0 <= value <= 1.0, source, f"ga.{key}", value, "must be in [0, 1]")
     check(g.mutation_unit in ("bit", "chromosome"), source, "ga.mutation_unit", g.mutation_unit,
           "must be bit or chromosome")
+    check(g.search in ("ga", "random"), source, "ga.search", g.search, "must be ga or random")
     check(g.fitness_offset > 0, source, "ga.fitness_offset", g.fitness_offset, "must be > 0")
     check(g.min_weight > 0, source, "ga.min_weight", g.min_weight, "must be > 0")
     check(0 <= g.elitism < g.population, source, "ga.elitism", g.elitism,

@@ -127,8 +127,12 @@ def next_generation(
 ) -> list[Chromosome]:
     """Selection, crossover and two-fold mutation applied to the whole population.
 
-    `fitness` gives a failed simulation inf (or its large failure value)."""
+    `fitness` gives a failed simulation inf (or its large failure value).
+    With `ga.search` "random" it is a fresh draw from the first generation's
+    distribution instead (the random-search baseline)."""
     size = len(population)
+    if ga.search == "random":
+        return initial_population(rng, size, modules, n_min, n_max, levels)
     state_bits = modules * BITS_PER_MODULE
     elite = [population[k] for k in np.argsort(np.asarray(fitness), kind="stable")[: ga.elitism]]
     chosen = roulette_select(rng, fitness, size - len(elite), ga.fitness_offset, ga.min_weight,

@@ -71,3 +71,4 @@ ga:                           # Table 1 of the paper (the `paper` profile)
   windowing: false            # true: C = the generation's worst finite F
   min_weight: 1.0e-06
   elitism: 0
+  search: ga                  # or random: the random-search baseline

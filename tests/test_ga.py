@@ -188,3 +188,26 @@ def test_selection_drives_the_population_toward_low_fitness():
     for _ in range(40):
         pop = ga.next_generation(rng, pop, score(pop), cfg, MODULES, 1, 1)
     assert np.mean(score(pop)) < start - 10
+
+
+def test_random_search_draws_every_generation_from_the_first_generations_distribution():
+    """Pure logic: the `random` baseline's samples, with a fixed seed, pass a
+    chi-square test for uniform lengths in [N_min, N_max] and uniform levels,
+    and ignore the fitness (no selection)."""
+    config = GAConfig(population=55, search="random")
+    rng = np.random.default_rng(12)
+    population = ga.initial_population(rng, 55, MODULES, 1, 6)
+    lengths, levels = [], []
+    for _ in range(200):
+        population = ga.next_generation(rng, population, [1.0] + [500.0] * 54, config, MODULES, 1, 6)
+        lengths += [len(c) for c in population]
+        levels += [x for c in population[:5] for s in c for x in s]
+
+    def chi_square(values, categories):
+        counts = np.bincount(values, minlength=categories + 1)[-categories:]
+        expected = len(values) / categories
+        return float(((counts - expected) ** 2 / expected).sum())
+
+    assert chi_square(lengths, 6) < 20.5  # df 5, p = 0.001
+    assert chi_square(np.array(levels) + 1, 16) < 37.7  # df 15, p = 0.001
+    assert 3.3 < np.mean(lengths) < 3.7  # the mean of uniform 1..6 is 3.5, however good F = 1 was

@@ -1,0 +1,14 @@
+# Trials study: the paper profile with windowed selection, cut to 100 generations.
+fitness:
+  n_min: 1
+  n_max: 6
+ga:
+  population: 55
+  generations: 100
+  crossover_probability: 0.8
+  mutation_probability: 0.005
+  mutation_unit: bit
+  resize_probability: 0.005
+  min_weight: 1.0e-06
+  fitness_offset: 100.0       # unused with windowing
+  windowing: true             # C = each generation's worst finite F

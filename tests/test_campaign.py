@@ -1,0 +1,131 @@
+"""Campaigns on the real plant: 2 directions x 2 seeds of the quick profile,
+run concurrently, give the run folders of 4 separate `evolve` runs byte for
+byte, with the process pool, with a Dask LocalCluster, and after a SIGINT
+and --resume; and bad input is refused in one line with nothing written."""
+
+import json
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from bsdrake.cli import resolve_profile
+from bsdrake.config import load_scenario
+from bsdrake.executors import SerialBackend
+from bsdrake.goals import Translation
+from bsdrake.runs import CHECKPOINT, EvolutionRun
+
+GOALS, SEEDS = (0.0, 90.0), (1, 2)
+RUN_FILES = ("best.json", "history.csv", "evaluations.jsonl", CHECKPOINT, "config.yaml", "run.json")
+
+
+def bsdrake(*args, **kwargs):
+    return subprocess.run([sys.executable, "-m", "bsdrake", *args], capture_output=True, text=True,
+                          **kwargs)
+
+
+def campaign_args(out: Path, *extra: str) -> list[str]:
+    return ["campaign", "--profile", "quick", "--directions", "0", "90", "--seeds", "1", "2",
+            "--out", str(out), *extra]
+
+
+def folder(out: Path, direction: float, seed: int) -> Path:
+    return out / f"seed_{seed}" / Translation(direction).folder
+
+
+def files(run_dir: Path) -> dict[str, bytes]:
+    return {name: (run_dir / name).read_bytes() for name in RUN_FILES}
+
+
+@pytest.fixture(scope="module")
+def separate_runs(tmp_path_factory):
+    """The 4 runs one after another, as `bsdrake evolve` makes them."""
+    out = tmp_path_factory.mktemp("evolve")
+    scenario = load_scenario(resolve_profile("quick", None))
+    backend = SerialBackend(scenario)
+    refs = {}
+    for seed in SEEDS:
+        for d in GOALS:
+            run = EvolutionRun.create(out / f"{d:g}_{seed}", scenario, d, seed)
+            run.evolve(backend, progress=lambda line: None)
+            refs[(d, seed)] = files(out / f"{d:g}_{seed}")
+    return refs
+
+
+def assert_identical(out: Path, separate_runs):
+    for (d, seed), expected in separate_runs.items():
+        assert files(folder(out, d, seed)) == expected, (d, seed)
+
+
+def test_a_campaign_on_the_process_pool_equals_separate_runs(separate_runs, tmp_path):
+    result = bsdrake(*campaign_args(tmp_path / "c", "--workers", "2"))
+    assert result.returncode == 0, result.stderr
+    assert_identical(tmp_path / "c", separate_runs)
+    lines = result.stdout.splitlines()
+    assert any("[  0.0 deg seed 2] gen 6/6" in line for line in lines)
+    assert any(line.startswith("[campaign] 4/4 runs finished") and "eval/s" in line for line in lines)
+    trials = (tmp_path / "c" / "trials.csv").read_text().splitlines()
+    assert trials[0].startswith("goal,seeds,best_fitness,median_fitness,worst_fitness")
+    assert len(trials) == 3 and "1.32" in trials[2]  # the paper's F at 90 deg beside ours
+    library = (tmp_path / "c" / "primitives.yaml").read_text()
+    assert "run: seed_" in library  # each direction's primitive chosen over both seeds
+
+
+def test_a_campaign_on_a_dask_cluster_equals_separate_runs(separate_runs, tmp_path):
+    distributed = pytest.importorskip("distributed")
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                                  dashboard_address=None) as cluster:
+        result = bsdrake(*campaign_args(tmp_path / "c", "--dask-scheduler", cluster.scheduler_address))
+    assert result.returncode == 0, result.stderr
+    assert_identical(tmp_path / "c", separate_runs)
+
+
+def test_sigint_then_resume_equals_separate_runs(separate_runs, tmp_path):
+    out = tmp_path / "c"
+    process = subprocess.Popen([sys.executable, "-m", "bsdrake", *campaign_args(out, "--workers", "2")],
+                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+
+    def generations_done() -> int:
+        total = 0
+        for path in out.glob("seed_*/direction_*/" + CHECKPOINT):
+            try:
+                total += json.loads(path.read_text())["completed_generations"]
+            except (OSError, ValueError):
+                pass
+        return total
+
+    deadline = time.monotonic() + 300
+    while generations_done() < 5 and time.monotonic() < deadline:
+        time.sleep(0.2)
+    process.send_signal(signal.SIGINT)
+    _, stderr = process.communicate(timeout=120)
+    assert process.returncode == 130, stderr
+    assert f"Resume with: bsdrake campaign --resume {out}" in stderr and "Traceback" not in stderr
+    assert 5 <= generations_done() < 24
+    result = bsdrake("campaign", "--resume", "--out", str(out), "--workers", "2")
+    assert result.returncode == 0, result.stderr
+    assert_identical(out, separate_runs)
+
+
+@pytest.mark.parametrize("args, fragment", [
+    (["--directions", "90", "90", "--seeds", "1"], "direction 90 is given twice"),
+    (["--directions", "90", "--seeds", "1", "2", "1"], "seed 1 is given twice"),
+    (["--directions", "90", "--seeds", "one"], "argument --seeds: invalid int value: 'one'"),
+])
+def test_bad_campaigns_are_refused_with_nothing_written(tmp_path, args, fragment):
+    out = tmp_path / "c"
+    result = bsdrake("campaign", "--profile", "quick", "--out", str(out), *args)
+    assert result.returncode == 2, result.stderr
+    assert fragment in result.stderr and len(result.stderr.strip().splitlines()) == 1
+    assert not out.exists()
+
+
+def test_resume_on_a_folder_that_is_not_a_campaign_changes_nothing(tmp_path):
+    (tmp_path / "notes.txt").write_text("mine")
+    result = bsdrake("campaign", "--resume", "--out", str(tmp_path))
+    assert result.returncode == 2
+    assert "not a campaign folder (no campaign.json); nothing was changed" in result.stderr
+    assert [p.name for p in tmp_path.iterdir()] == ["notes.txt"]
