@@ -173,6 +173,7 @@ def cmd_evolve(args) -> int:
         out = Path(args.out)
     backend = make_backend(scenario, args.workers, args.dask_scheduler)
     try:
+        _announce(backend)
         _evolve_one(scenario, goal, args.seed, out, backend, resume=bool(args.resume))
     finally:
         backend.close()
@@ -205,6 +206,7 @@ def cmd_table2(args) -> int:
     backend = make_backend(scenario, args.workers, args.dask_scheduler)
     try:
         if not args.assemble_only:
+            _announce(backend)
             runs = prepare_runs(out, scenario, goals, [args.seed], flat_layout, resume=True)
             for goal in goals:
                 if all(run.goal != goal for run, _ in runs):
@@ -229,6 +231,15 @@ def cmd_table2(args) -> int:
 
 def _progress(line: str) -> None:
     print(line, flush=True)
+
+
+def _announce(backend) -> None:
+    """The first progress line: where evaluations run, and with which malloc."""
+    from bsdrake.allocator import active_allocator
+
+    kind = type(backend).__name__.removesuffix("Backend").lower()
+    print(f"evaluating on {backend.workers} worker(s) ({kind}); allocator: {active_allocator()}",
+          flush=True)
 
 
 def _interrupted(command: str):
@@ -264,8 +275,9 @@ def cmd_campaign(args) -> int:
     runs = prepare_runs(out, scenario, goals, info["seeds"], seed_layout, resume=True)
     backend = make_backend(scenario, args.workers, args.dask_scheduler)
     try:
-        print(f"campaign: {len(goals)} goals x {len(info['seeds'])} seeds, {len(runs)} runs to go, "
-              f"{backend.workers} workers", flush=True)
+        _announce(backend)
+        print(f"campaign: {len(goals)} goals x {len(info['seeds'])} seeds, {len(runs)} runs to go",
+              flush=True)
         try:
             run_all(runs, backend, _progress, label_seed=len(info["seeds"]) > 1)
         except KeyboardInterrupt:
@@ -604,6 +616,10 @@ def report_errors(command: Callable[[], int], prog: str = "bsdrake") -> int:
 
 
 def main(argv: list[str] | None = None) -> int:
+    if argv is None:  # the `bsdrake` command: with a faster malloc, when one is installed
+        from bsdrake.allocator import preload_and_reexec
+
+        preload_and_reexec(sys.argv[1:])
     args = build_parser().parse_args(argv)
     return report_errors(lambda: args.func(args))
 

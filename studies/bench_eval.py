@@ -14,6 +14,10 @@
   jam against each other (a chaotic, collision-dominated regime).
 - grouping: realtime factor and overhead ratio with the module machines as
   30 ("module"), 5 ("leg") or 1 ("robot") LeafSystems.
+- allocator_speedup: the realtime factor with the installed faster malloc
+  (tcmalloc or jemalloc, LD_PRELOAD) over glibc's, each measured in a fresh
+  process on the same chromosomes, alternating twice; the records are
+  checked bit-identical.  Skipped when neither library is installed.
 
 Usage: python studies/bench_eval.py [--config FILE] [--chromosomes N] [--json]
 """
@@ -110,14 +114,57 @@ def bare_plant_wall(scenario, evaluator: Evaluator, chromosomes: list) -> tuple[
     return wall, worst
 
 
+def realtime_only(scenario, chromosomes) -> dict:
+    """The realtime factor alone, and a digest of the records (one process)."""
+    import hashlib
+
+    wall, sim, records = time_evaluations(Evaluator(scenario), chromosomes)
+    digest = hashlib.sha256(json.dumps([r.to_json() for r in records], sort_keys=True).encode())
+    return {"realtime_factor": sim / wall, "records_sha256": digest.hexdigest()}
+
+
+def allocator_comparison(config, count: int) -> dict | None:
+    """allocator_speedup: fresh processes with and without the faster malloc."""
+    import os
+    import subprocess
+
+    from bsdrake.allocator import find_allocator
+
+    found = find_allocator()
+    if found is None:
+        return None
+    name, path = found
+    runs: dict[str, list[dict]] = {"glibc": [], name: []}
+    for _ in range(2):
+        for label in runs:
+            env = {k: v for k, v in os.environ.items() if k != "LD_PRELOAD"}
+            if label != "glibc":
+                env["LD_PRELOAD"] = path
+            argv = [sys.executable, __file__, "--realtime-only", "--json", "--chromosomes", str(count)]
+            if config:
+                argv += ["--config", str(config)]
+            out = subprocess.run(argv, env=env, capture_output=True, text=True, check=True).stdout
+            runs[label].append(json.loads(out))
+    digests = {r["records_sha256"] for rs in runs.values() for r in rs}
+    best = {label: max(r["realtime_factor"] for r in rs) for label, rs in runs.items()}
+    return {"allocator": f"{name} ({path})", "allocator_speedup": round(best[name] / best["glibc"], 3),
+            "realtime_factor_glibc": round(best["glibc"], 2),
+            "realtime_factor_with_allocator": round(best[name], 2),
+            "bit_identical": len(digests) == 1}
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--config", default=None)
     parser.add_argument("--chromosomes", type=int, default=12)
     parser.add_argument("--json", action="store_true")
+    parser.add_argument("--realtime-only", action="store_true", help=argparse.SUPPRESS)
     args = parser.parse_args(argv)
     scenario = load_scenario(args.config)
     chromosomes = fixed_chromosomes(args.chromosomes, scenario.module_count)
+    if args.realtime_only:
+        print(json.dumps(realtime_only(scenario, chromosomes)))
+        return 0
 
     evaluator = Evaluator(scenario, log_setpoints=True)
     wall, sim, records = time_evaluations(evaluator, chromosomes)
@@ -163,6 +210,7 @@ def main(argv: list[str] | None = None) -> int:
         "wall_seconds": round(wall, 2),
         "seconds_per_evaluation": round(wall / len(chromosomes), 3),
         "time_step": scenario.plant.time_step,
+        "allocator": allocator_comparison(args.config, args.chromosomes),
         "targets": {"realtime_factor": ">= 20", "overhead_ratio": "<= 1.15",
                     "timestep_halving_delta_mm": "< 0.2"},
     }
