@@ -468,6 +468,28 @@ def cmd_library(args) -> int:
     return 0
 
 
+def cmd_rescore(args) -> int:
+    """Other runs' most promising records, simulated again for a new goal."""
+    from bsdrake.config import load_scenario
+    from bsdrake.executors import make_backend
+    from bsdrake.rescore import rescore
+
+    goal = _goal(args)
+    scenario = load_scenario(args.config)
+    for folder in args.runs:
+        if not (folder / "evaluations.jsonl").exists():
+            raise UserError(f"{folder}: not a run folder (no evaluations.jsonl)")
+    backend = make_backend(scenario, args.workers, args.dask_scheduler)
+    try:
+        records = rescore(args.runs, goal, scenario, backend, args.top, Path(args.out))
+    finally:
+        backend.close()
+    best = min(records, key=lambda r: r.fitness)
+    print(f"rescored {len(records)} records for {goal.name}; best: {_format_record(best)}")
+    print(f"wrote {args.out}/ (run.json, config.yaml, evaluations.jsonl, best.json)")
+    return 0
+
+
 def _positive_float(text: str) -> float:
     value = _finite_float(text)
     if value <= 0:
@@ -581,6 +603,16 @@ def build_parser() -> argparse.ArgumentParser:
                      help="scenario YAML (its library: block sets the search)")
     add_engine(lib)
     lib.set_defaults(func=cmd_library)
+
+    res = sub.add_parser("rescore", help="simulate other runs' most promising records for a new goal")
+    res.add_argument("--runs", nargs="+", type=Path, required=True, metavar="RUN_DIR")
+    res.add_argument("--direction", type=_finite_float, default=None, help="degrees")
+    res.add_argument("--rotation", choices=ROTATIONS, default=None)
+    res.add_argument("--top", type=int, default=200, help="records to simulate (default 200)")
+    res.add_argument("--out", type=Path, required=True, help="candidate folder")
+    res.add_argument("--config", type=Path, default=None, help="scenario YAML")
+    add_engine(res)
+    res.set_defaults(func=cmd_rescore)
 
     sdf = sub.add_parser("sdf", help="write the robot's SDFormat model for a config")
     sdf.add_argument("--out", type=Path, default=Path("models/brittle_star.sdf"))

@@ -174,7 +174,8 @@ def path_suite_grid(runs: dict, library, stem: Path, title: str) -> list[Path]:
     rows = math.ceil(len(names) / columns)
     figure, axes = plt.subplots(rows, columns, figsize=(4.2 * columns, 4.0 * rows), squeeze=False)
     # The first rule broad and pale beneath, so that where both rules agree both show.
-    styles = {"paper": ("tab:blue", 2.6, 0.45), "adaptive": ("tab:orange", 1.0, 0.9)}
+    styles = {"paper": ("tab:blue", 2.6, 0.45), "adaptive": ("tab:orange", 1.0, 0.9),
+              "heading": ("tab:green", 1.0, 0.9)}
     for ax, name in zip(axes.flat, names, strict=False):
         path, by_rule = runs[name]
         ax.plot(path.points[:, 0] * 1000, path.points[:, 1] * 1000, "k--", linewidth=1.2,
@@ -201,4 +202,26 @@ def path_suite_grid(runs: dict, library, stem: Path, title: str) -> list[Path]:
     figure.legend(handles, labels, loc="lower center", ncol=len(labels))
     figure.suptitle(f"{title} (x, y in mm; dots: where each step landed; o: a recovery step)")
     figure.tight_layout(rect=(0, 0.04, 1, 0.97))
+    return _save(figure, stem)
+
+
+def heading_plot(runs: dict, stem: Path, title: str) -> list[Path]:
+    """The robot's heading [deg] against its x position, one line per rule,
+    with the decision points marked (a cross: a turn)."""
+    import math
+
+    figure, ax = plt.subplots(figsize=(8, 4.5))
+    for label, (trajectory, log) in runs.items():
+        ax.plot(trajectory.xy[:, 0] * 1000, [math.degrees(y) for y in trajectory.yaw], linewidth=1.2,
+                label=f"{label} rule", alpha=0.85)
+        turns = [row for row in log if row["reason"] == "turn"]
+        ax.plot([row["x_m"] * 1000 for row in turns], [math.degrees(row["heading_rad"]) for row in turns],
+                "kx", markersize=5, label=None if label != "heading" else "a turn starts")
+    ax.axhline(0.0, color="k", linestyle="--", linewidth=0.8)
+    ax.set_xlabel("x [mm] (the line runs along +x)")
+    ax.set_ylabel("heading [deg]")
+    ax.set_title(title, fontsize=10)
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=8)
+    figure.tight_layout()
     return _save(figure, stem)

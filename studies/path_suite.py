@@ -30,9 +30,9 @@ from bsdrake.plots import path_suite_grid
 from bsdrake.selection import RULES
 
 HERE = Path(__file__).resolve().parent
-COLUMNS = ["path", "rule", "reached", "stop_reason", "steps", "transitions", "recoveries",
+COLUMNS = ["path", "rule", "reached", "stop_reason", "steps", "transitions", "recoveries", "turns",
            "final_error_mm", "max_step_end_cross_track_mm", "max_cross_track_mm",
-           "rms_cross_track_mm", "faults", "path_length_mm"]
+           "rms_cross_track_mm", "faults", "path_length_mm", "final_heading_deg"]
 
 
 def suite_table(rows: list[dict]) -> str:
@@ -43,6 +43,8 @@ def suite_table(rows: list[dict]) -> str:
         reached = "yes" if r["reached"] else f"no ({r['stop_reason']})"
         if r["recoveries"]:
             reached += f", {r['recoveries']} recoveries"
+        if r["turns"]:
+            reached += f", {r['turns']} turns"
         lines.append(
             f"| {r['path']} ({r['path_length_mm']:.0f} mm) | {r['rule']} | {reached} | {r['steps']} | "
             f"{r['transitions']} | {r['final_error_mm']:.1f} | "
