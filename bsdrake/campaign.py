@@ -46,8 +46,10 @@ class CampaignInterrupted(Interrupted):
     """Ctrl-C or SIGTERM during a campaign; every run's last generation is on disk."""
 
     def __init__(self, command: str):
-        Exception.__init__(self, "interrupted; every run is checkpointed at its last finished "
-                                 f"generation. Resume with: {command}")
+        Exception.__init__(
+            self,
+            f"interrupted; every run is checkpointed at its last finished generation. Resume with: {command}",
+        )
 
 
 def seed_layout(out: Path, goal: Goal, seed: int) -> Path:
@@ -70,8 +72,12 @@ class _Active:
     generations_here: int = 0
 
 
-def run_all(runs: Sequence[tuple[EvolutionRun, bool]], backend, progress: Callable[[str], None],
-            label_seed: bool = False) -> None:
+def run_all(
+    runs: Sequence[tuple[EvolutionRun, bool]],
+    backend,
+    progress: Callable[[str], None],
+    label_seed: bool = False,
+) -> None:
     """Evolve every (run, resume) concurrently over the back end's task queue."""
     queue = backend.queue()
     active: dict[int, _Active] = {}
@@ -102,8 +108,11 @@ def run_all(runs: Sequence[tuple[EvolutionRun, bool]], backend, progress: Callab
         a.generations_here += 1
         elapsed = time.monotonic() - a.started
         remaining = a.run.scenario.ga.generations - a.state.completed
-        line = a.run.progress_line(row, len(fresh) / max(elapsed / a.generations_here, 1e-9),
-                                   elapsed / a.generations_here * remaining)
+        line = a.run.progress_line(
+            row,
+            len(fresh) / max(elapsed / a.generations_here, 1e-9),
+            elapsed / a.generations_here * remaining,
+        )
         if label_seed:
             line = line.replace("]", f" seed {a.run.seed}]", 1)
         progress(line)
@@ -111,8 +120,10 @@ def run_all(runs: Sequence[tuple[EvolutionRun, bool]], backend, progress: Callab
         rate = simulated / max(time.monotonic() - started, 1e-9)
         left = sum(x.run.scenario.ga.generations - x.state.completed for x in active.values())
         per_generation = simulated / max(sum(x.generations_here for x in active.values()), 1)
-        progress(f"[campaign] {finished}/{total} runs finished  {rate:.1f} eval/s  "
-                 f"ETA {_duration(left * per_generation / max(rate, 1e-9))}")
+        progress(
+            f"[campaign] {finished}/{total} runs finished  {rate:.1f} eval/s  "
+            f"ETA {_duration(left * per_generation / max(rate, 1e-9))}"
+        )
 
     with interrupts_as_keyboard_interrupt():
         try:
@@ -132,9 +143,14 @@ def run_all(runs: Sequence[tuple[EvolutionRun, bool]], backend, progress: Callab
             raise
 
 
-def prepare_runs(out: Path, scenario: Scenario, goals: Sequence[Goal], seeds: Sequence[int],
-                 layout: Callable[[Path, Goal, int], Path], resume: bool
-                 ) -> list[tuple[EvolutionRun, bool]]:
+def prepare_runs(
+    out: Path,
+    scenario: Scenario,
+    goals: Sequence[Goal],
+    seeds: Sequence[int],
+    layout: Callable[[Path, Goal, int], Path],
+    resume: bool,
+) -> list[tuple[EvolutionRun, bool]]:
     """The run folders of a campaign: created, reopened, or (finished) skipped."""
     runs = []
     for seed in seeds:
@@ -160,13 +176,15 @@ def _check_unique(values: Sequence, what: str) -> None:
     seen = set()
     for v in values:
         if v in seen:
-            raise UserError(f"{what} {v:g} is given twice" if isinstance(v, float)
-                            else f"{what} {v} is given twice")
+            raise UserError(
+                f"{what} {v:g} is given twice" if isinstance(v, float) else f"{what} {v} is given twice"
+            )
         seen.add(v)
 
 
-def start_campaign(out: Path, scenario: Scenario, directions: Sequence[float],
-                   rotations: Sequence[str], seeds: Sequence[int]) -> dict:
+def start_campaign(
+    out: Path, scenario: Scenario, directions: Sequence[float], rotations: Sequence[str], seeds: Sequence[int]
+) -> dict:
     """Write campaign.json and config.yaml of a new campaign (refusing to overwrite one)."""
     _check_unique([float(d) for d in directions], "direction")
     _check_unique(list(rotations), "rotation")
@@ -176,8 +194,12 @@ def start_campaign(out: Path, scenario: Scenario, directions: Sequence[float],
     out = Path(out)
     if (out / "campaign.json").exists():
         raise UserError(f"{out} already holds a campaign; continue it with --resume {out}")
-    info = {"format": CAMPAIGN_FORMAT, "directions_deg": [float(d) for d in directions],
-            "rotations": list(rotations), "seeds": [int(s) for s in seeds]}
+    info = {
+        "format": CAMPAIGN_FORMAT,
+        "directions_deg": [float(d) for d in directions],
+        "rotations": list(rotations),
+        "seeds": [int(s) for s in seeds],
+    }
     write_text_atomic(out / "config.yaml", yaml.safe_dump(scenario_to_dict(scenario), sort_keys=False))
     write_json_atomic(out / "campaign.json", info)
     return info
@@ -192,9 +214,11 @@ def open_campaign(out: Path) -> tuple[dict, Scenario]:
     if info.get("format") != CAMPAIGN_FORMAT:
         raise UserError(f"{path}: format is {info.get('format')!r}, expected {CAMPAIGN_FORMAT!r}")
     try:
-        info = {"directions_deg": [float(d) for d in info["directions_deg"]],
-                "rotations": [str(r) for r in info["rotations"]],
-                "seeds": [int(s) for s in info["seeds"]]}
+        info = {
+            "directions_deg": [float(d) for d in info["directions_deg"]],
+            "rotations": [str(r) for r in info["rotations"]],
+            "seeds": [int(s) for s in info["seeds"]],
+        }
     except (KeyError, TypeError, ValueError):
         raise UserError(f"{path}: corrupt (needs directions_deg, rotations, seeds)") from None
     return info, load_scenario(out / "config.yaml")
@@ -202,8 +226,15 @@ def open_campaign(out: Path) -> tuple[dict, Scenario]:
 
 # -- the trials table ---------------------------------------------------------
 
-TRIALS_COLUMNS = ["goal", "seeds", "best_fitness", "median_fitness", "worst_fitness",
-                  "fitness_by_seed", "paper_fitness"]
+TRIALS_COLUMNS = [
+    "goal",
+    "seeds",
+    "best_fitness",
+    "median_fitness",
+    "worst_fitness",
+    "fitness_by_seed",
+    "paper_fitness",
+]
 
 
 def trials_rows(out: Path, goals: Sequence[Goal], seeds: Sequence[int]) -> list[dict]:
@@ -211,28 +242,45 @@ def trials_rows(out: Path, goals: Sequence[Goal], seeds: Sequence[int]) -> list[
 
     rows = []
     for goal in goals:
-        by_seed = {s: read_best(seed_layout(out, goal, s))["record"]["fitness"] for s in seeds
-                   if (seed_layout(out, goal, s) / "best.json").exists()}
+        by_seed = {
+            s: read_best(seed_layout(out, goal, s))["record"]["fitness"]
+            for s in seeds
+            if (seed_layout(out, goal, s) / "best.json").exists()
+        }
         if not by_seed:
             continue
         values = list(by_seed.values())
         paper = PAPER_TABLE2.get(getattr(goal, "direction_deg", None), (float("nan"),))[0]
-        rows.append({"goal": goal.name, "seeds": len(values), "best_fitness": min(values),
-                     "median_fitness": statistics.median(values), "worst_fitness": max(values),
-                     "fitness_by_seed": ";".join(f"{s}:{v!r}" for s, v in by_seed.items()),
-                     "paper_fitness": paper})
+        rows.append(
+            {
+                "goal": goal.name,
+                "seeds": len(values),
+                "best_fitness": min(values),
+                "median_fitness": statistics.median(values),
+                "worst_fitness": max(values),
+                "fitness_by_seed": ";".join(f"{s}:{v!r}" for s, v in by_seed.items()),
+                "paper_fitness": paper,
+            }
+        )
     return rows
 
 
 def trials_markdown(rows: list[dict], title: str) -> str:
-    lines = [f"### {title}", "", "| goal | seeds | best F | median F | worst F | F by seed | "
-             "F (paper) |", "| --- | ---: | ---: | ---: | ---: | --- | ---: |"]
+    lines = [
+        f"### {title}",
+        "",
+        "| goal | seeds | best F | median F | worst F | F by seed | F (paper) |",
+        "| --- | ---: | ---: | ---: | ---: | --- | ---: |",
+    ]
     for r in rows:
-        by_seed = ", ".join(f"{s}: {float(v):.2f}" for s, v in
-                            (item.split(":") for item in r["fitness_by_seed"].split(";")))
-        lines.append(f"| {r['goal']} | {r['seeds']} | {r['best_fitness']:.2f} | "
-                     f"{r['median_fitness']:.2f} | {r['worst_fitness']:.2f} | {by_seed} | "
-                     f"{r['paper_fitness']:.2f} |")
+        by_seed = ", ".join(
+            f"{s}: {float(v):.2f}" for s, v in (item.split(":") for item in r["fitness_by_seed"].split(";"))
+        )
+        lines.append(
+            f"| {r['goal']} | {r['seeds']} | {r['best_fitness']:.2f} | "
+            f"{r['median_fitness']:.2f} | {r['worst_fitness']:.2f} | {by_seed} | "
+            f"{r['paper_fitness']:.2f} |"
+        )
     return "\n".join(lines) + "\n"
 
 

@@ -32,8 +32,10 @@ SECOND_PLAYS = 2  # how often j is played after i
 def chain_task(evaluator, programs: Sequence[Sequence[str]]) -> dict:
     """Play hex programs back to back on a worker's Evaluator; each move in its own frame."""
     s = evaluator.scenario
-    decoded = [chromosome_from_hex(list(p), s.module_count, s.fitness.n_min, s.fitness.n_max,
-                                   s.states.levels) for p in programs]
+    decoded = [
+        chromosome_from_hex(list(p), s.module_count, s.fitness.n_min, s.fitness.n_max, s.states.levels)
+        for p in programs
+    ]
     poses, faults = evaluator.play_chain(decoded)
     moves = [list(move_in_frame(a, b)) for a, b in zip(poses, poses[1:], strict=False)]
     return {"moves": moves, "faults": faults}
@@ -84,8 +86,9 @@ class ChainMatrix:
     names: list[str]
     pairs: dict[tuple[str, str], PairResult]
 
-    def summary(self, tolerance_mm: float = DEFAULT_TOLERANCE_MM,
-                tolerance_deg: float = DEFAULT_TOLERANCE_DEG) -> dict:
+    def summary(
+        self, tolerance_mm: float = DEFAULT_TOLERANCE_MM, tolerance_deg: float = DEFAULT_TOLERANCE_DEG
+    ) -> dict:
         errors = [p.error_mm for p in self.pairs.values()]
         bad = [p for p in self.pairs.values() if p.is_bad(tolerance_mm, tolerance_deg)]
         return {
@@ -99,9 +102,12 @@ class ChainMatrix:
         }
 
     def to_json(self, tolerance_mm: float, tolerance_deg: float) -> dict:
-        return {"format": CHAIN_FORMAT, "primitives": self.names,
-                "summary": self.summary(tolerance_mm, tolerance_deg),
-                "pairs": [self.pairs[(a, b)].to_json() for a in self.names for b in self.names]}
+        return {
+            "format": CHAIN_FORMAT,
+            "primitives": self.names,
+            "summary": self.summary(tolerance_mm, tolerance_deg),
+            "pairs": [self.pairs[(a, b)].to_json() for a in self.names for b in self.names],
+        }
 
 
 def chain_matrix(backend, library: Sequence[Primitive]) -> ChainMatrix:
@@ -110,9 +116,13 @@ def chain_matrix(backend, library: Sequence[Primitive]) -> ChainMatrix:
     return ChainMatrix([p.name for p in library], {(r.first, r.second): r for r in results})
 
 
-def write_chain(out: Path, matrix: ChainMatrix, title: str,
-                tolerance_mm: float = DEFAULT_TOLERANCE_MM,
-                tolerance_deg: float = DEFAULT_TOLERANCE_DEG) -> list[Path]:
+def write_chain(
+    out: Path,
+    matrix: ChainMatrix,
+    title: str,
+    tolerance_mm: float = DEFAULT_TOLERANCE_MM,
+    tolerance_deg: float = DEFAULT_TOLERANCE_DEG,
+) -> list[Path]:
     """chain.json (every pair) and the heat map chain.png/svg."""
     from bsdrake.atomic import write_json_atomic
     from bsdrake.plots import chain_heat_map

@@ -20,8 +20,20 @@ from bsdrake.errors import UserError
 from bsdrake.goals import ROTATIONS
 from bsdrake.selection import RULES
 
-RECORD_COLUMNS = ["direction_deg", "fitness", "d_path_mm", "d_target_mm", "n_excess",
-                  "n_off_home", "dx_mm", "dy_mm", "yaw_deg", "transitions", "sim_time_s", "faults"]
+RECORD_COLUMNS = [
+    "direction_deg",
+    "fitness",
+    "d_path_mm",
+    "d_target_mm",
+    "n_excess",
+    "n_off_home",
+    "dx_mm",
+    "dy_mm",
+    "yaw_deg",
+    "transitions",
+    "sim_time_s",
+    "faults",
+]
 
 
 def _finite_float(text: str) -> float:
@@ -43,14 +55,17 @@ class _Parser(argparse.ArgumentParser):
 
 def _format_record(record) -> str:
     faults = ", ".join(record.faults) if record.faults else "none"
-    goal = (f"rotation {record.rotation:>3}" if record.rotation
-            else f"direction {record.direction_deg:6.1f} deg")
-    return (f"{goal}: F = {record.fitness:8.3f}  "
-            f"D_path = {record.d_path_mm:7.3f} mm  D_target = {record.d_target_mm:7.3f} mm  "
-            f"N = {record.n_excess}  off HOME {record.n_off_home}  "
-            f"moved ({record.dx_mm:+.2f}, {record.dy_mm:+.2f}) mm  "
-            f"yaw {record.yaw_deg:+.2f} deg  {record.transitions} transitions  "
-            f"{record.sim_time_s:.2f} s sim  faults: {faults}")
+    goal = (
+        f"rotation {record.rotation:>3}" if record.rotation else f"direction {record.direction_deg:6.1f} deg"
+    )
+    return (
+        f"{goal}: F = {record.fitness:8.3f}  "
+        f"D_path = {record.d_path_mm:7.3f} mm  D_target = {record.d_target_mm:7.3f} mm  "
+        f"N = {record.n_excess}  off HOME {record.n_off_home}  "
+        f"moved ({record.dx_mm:+.2f}, {record.dy_mm:+.2f}) mm  "
+        f"yaw {record.yaw_deg:+.2f} deg  {record.transitions} transitions  "
+        f"{record.sim_time_s:.2f} s sim  faults: {faults}"
+    )
 
 
 def _records_csv(records) -> str:
@@ -69,8 +84,10 @@ def _goal(args, required: bool = True):
     from bsdrake.goals import Rotation, Translation
 
     if args.direction is not None and args.rotation is not None:
-        raise UserError(f"give --direction or --rotation, not both (got --direction "
-                        f"{args.direction:g} and --rotation {args.rotation})")
+        raise UserError(
+            f"give --direction or --rotation, not both (got --direction "
+            f"{args.direction:g} and --rotation {args.rotation})"
+        )
     if args.rotation is not None:
         return Rotation(args.rotation)
     if args.direction is not None:
@@ -87,8 +104,13 @@ def cmd_simulate(args) -> int:
 
     goal = _goal(args)
     scenario = load_scenario(args.config)
-    chromosome = chromosome_from_hex(args.chromosome, scenario.module_count, scenario.fitness.n_min,
-                                     scenario.fitness.n_max, scenario.states.levels)
+    chromosome = chromosome_from_hex(
+        args.chromosome,
+        scenario.module_count,
+        scenario.fitness.n_min,
+        scenario.fitness.n_max,
+        scenario.states.levels,
+    )
     replay = _replay(args)
     evaluator = Evaluator(scenario, meshcat=replay.meshcat if replay else None)
     if replay:
@@ -150,8 +172,10 @@ def _evolve_one(scenario, goal, seed: int, out: Path, backend, resume: bool) -> 
         run = EvolutionRun.create(out, scenario, goal, seed)
     best = run.evolve(backend, resume=resume)
     r = best["record"]
-    print(f"best for {run.goal.name}: F = {r['fitness']:.3f} (D_path {r['d_path_mm']:.3f} mm, "
-          f"D_target {r['d_target_mm']:.3f} mm, q = {r['n_states']}) -> {out}/best.json")
+    print(
+        f"best for {run.goal.name}: F = {r['fitness']:.3f} (D_path {r['d_path_mm']:.3f} mm, "
+        f"D_target {r['d_target_mm']:.3f} mm, q = {r['n_states']}) -> {out}/best.json"
+    )
     return best
 
 
@@ -167,8 +191,9 @@ def cmd_evolve(args) -> int:
         run.load_state()  # a corrupt checkpoint stops us before any worker starts
     else:
         if goal is None or args.out is None:
-            raise UserError("evolve needs --direction DEG or --rotation ccw|cw, and --out "
-                            "(or --resume RUN_DIR)")
+            raise UserError(
+                "evolve needs --direction DEG or --rotation ccw|cw, and --out (or --resume RUN_DIR)"
+            )
         scenario = load_scenario(resolve_profile(args.profile, args.config))
         out = Path(args.out)
     backend = make_backend(scenario, args.workers, args.dask_scheduler)
@@ -217,8 +242,13 @@ def cmd_table2(args) -> int:
                 raise _interrupted(f"bsdrake table2 {' '.join(sys.argv[2:])}") from None
         _write_run_diagrams(scenario, out)
         name = args.profile or (source.stem if source else "default")
-        written = assemble(out, f"Table 2 ({name} profile, seed {args.seed})", directions, rotations,
-                           scenario.rotation.target_deg)
+        written = assemble(
+            out,
+            f"Table 2 ({name} profile, seed {args.seed})",
+            directions,
+            rotations,
+            scenario.rotation.target_deg,
+        )
         written += build_library(out, directions, rotations, backend, scenario.library)
     finally:
         backend.close()
@@ -238,8 +268,7 @@ def _announce(backend) -> None:
     from bsdrake.allocator import active_allocator
 
     kind = type(backend).__name__.removesuffix("Backend").lower()
-    print(f"evaluating on {backend.workers} worker(s) ({kind}); allocator: {active_allocator()}",
-          flush=True)
+    print(f"evaluating on {backend.workers} worker(s) ({kind}); allocator: {active_allocator()}", flush=True)
 
 
 def _interrupted(command: str):
@@ -276,8 +305,9 @@ def cmd_campaign(args) -> int:
     backend = make_backend(scenario, args.workers, args.dask_scheduler)
     try:
         _announce(backend)
-        print(f"campaign: {len(goals)} goals x {len(info['seeds'])} seeds, {len(runs)} runs to go",
-              flush=True)
+        print(
+            f"campaign: {len(goals)} goals x {len(info['seeds'])} seeds, {len(runs)} runs to go", flush=True
+        )
         try:
             run_all(runs, backend, _progress, label_seed=len(info["seeds"]) > 1)
         except KeyboardInterrupt:
@@ -315,12 +345,15 @@ def cmd_run(args) -> int:
     path = dataclasses.replace(load_path(MAIN_JOB_PATH), selection="adaptive")
     library = load_library(MAIN_JOB_LIBRARY)
     out = Path(args.out) / "follow"
-    print(f"following {os.path.relpath(MAIN_JOB_PATH)} with {os.path.relpath(MAIN_JOB_LIBRARY)} ...",
-          flush=True)
+    print(
+        f"following {os.path.relpath(MAIN_JOB_PATH)} with {os.path.relpath(MAIN_JOB_LIBRARY)} ...", flush=True
+    )
     result, _ = follow_path(scenario, path, library, out, out / "replay.html")
     print(_follow_summary(path, result))
-    print(f"wrote {out}/ (result.json, trajectory.csv, decisions.json, follow.png/svg) and "
-          f"{out / 'replay.html'}: open it in a browser to see the robot walk")
+    print(
+        f"wrote {out}/ (result.json, trajectory.csv, decisions.json, follow.png/svg) and "
+        f"{out / 'replay.html'}: open it in a browser to see the robot walk"
+    )
     return 0
 
 
@@ -339,17 +372,23 @@ def cmd_demo(args) -> int:
     demo = scenario.demo
     source = str(args.config or "models/default.yaml")
     try:
-        chromosome = chromosome_from_hex(demo.chromosome, scenario.module_count,
-                                         scenario.fitness.n_min, scenario.fitness.n_max,
-                                         scenario.states.levels)
+        chromosome = chromosome_from_hex(
+            demo.chromosome,
+            scenario.module_count,
+            scenario.fitness.n_min,
+            scenario.fitness.n_max,
+            scenario.states.levels,
+        )
     except UserError as e:
         raise UserError(f"{source}: demo.chromosome: {e}") from None
     out = Path(args.out)
     write_text_atomic(out / "config.yaml", yaml.safe_dump(scenario_to_dict(scenario), sort_keys=False))
     write_text_atomic(out / "brittle_star.sdf", robot_sdf(scenario.robot, scenario.states))
     evaluator = Evaluator(scenario)
-    print(f"demo chromosome {' '.join(demo.chromosome)} on the Drake plant "
-          f"({scenario.plant.discrete_contact_approximation}, {scenario.plant.time_step * 1e3:g} ms):")
+    print(
+        f"demo chromosome {' '.join(demo.chromosome)} on the Drake plant "
+        f"({scenario.plant.discrete_contact_approximation}, {scenario.plant.time_step * 1e3:g} ms):"
+    )
     records = []
     for direction in demo.directions_deg:
         record = evaluator.evaluate(chromosome, direction)
@@ -391,13 +430,15 @@ def follow_path(scenario, path, library, out: Path, replay_file: Path | None = N
 
 
 def _follow_summary(path, result) -> str:
-    return (f"{path.name} ({path.selection} rule): "
-            f"{'reached' if result.reached else 'stopped: ' + result.stop_reason}, "
-            f"final error {result.final_error_mm:.1f} mm, cross-track max "
-            f"{result.max_cross_track_mm:.1f} mm / RMS {result.rms_cross_track_mm:.1f} mm "
-            f"(at step ends {result.max_step_end_cross_track_mm:.1f} mm), "
-            f"{result.steps} primitives, {result.transitions} transitions, "
-            f"{result.sim_time_s:.1f} s sim")
+    return (
+        f"{path.name} ({path.selection} rule): "
+        f"{'reached' if result.reached else 'stopped: ' + result.stop_reason}, "
+        f"final error {result.final_error_mm:.1f} mm, cross-track max "
+        f"{result.max_cross_track_mm:.1f} mm / RMS {result.rms_cross_track_mm:.1f} mm "
+        f"(at step ends {result.max_step_end_cross_track_mm:.1f} mm), "
+        f"{result.steps} primitives, {result.transitions} transitions, "
+        f"{result.sim_time_s:.1f} s sim"
+    )
 
 
 def cmd_follow(args) -> int:
@@ -409,8 +450,9 @@ def cmd_follow(args) -> int:
     path = load_path(args.path)
     if args.selection:
         path = dataclasses.replace(path, selection=args.selection)
-    library = load_library(args.library, scenario.module_count, scenario.fitness.n_max,
-                           scenario.states.levels)
+    library = load_library(
+        args.library, scenario.module_count, scenario.fitness.n_max, scenario.states.levels
+    )
     result, written = follow_path(scenario, path, library, Path(args.out), args.replay)
     if args.json:
         print(json.dumps(result.to_json(), sort_keys=True))
@@ -428,23 +470,27 @@ def cmd_chain(args) -> int:
     from bsdrake.library import load_library
 
     scenario = load_scenario(args.config)
-    library = load_library(args.library, scenario.module_count, scenario.fitness.n_max,
-                           scenario.states.levels)
+    library = load_library(
+        args.library, scenario.module_count, scenario.fitness.n_max, scenario.states.levels
+    )
     backend = make_backend(scenario, args.workers, args.dask_scheduler)
     try:
         matrix = chain_matrix(backend, library)
     finally:
         backend.close()
-    written = write_chain(Path(args.out), matrix, f"chaining matrix of {args.library}",
-                          args.tolerance_mm, args.tolerance_deg)
+    written = write_chain(
+        Path(args.out), matrix, f"chaining matrix of {args.library}", args.tolerance_mm, args.tolerance_deg
+    )
     summary = matrix.summary(args.tolerance_mm, args.tolerance_deg)
     if args.json:
         print(json.dumps(summary, sort_keys=True))
     else:
         bad = ", ".join(summary["bad_pairs"]) or "none"
-        print(f"{summary['pairs']} pairs: max error {summary['max_error_mm']:.2f} mm / "
-              f"{summary['max_error_deg']:.2f} deg, median {summary['median_error_mm']:.2f} mm; "
-              f"over {args.tolerance_mm:g} mm or {args.tolerance_deg:g} deg: {bad}")
+        print(
+            f"{summary['pairs']} pairs: max error {summary['max_error_mm']:.2f} mm / "
+            f"{summary['max_error_deg']:.2f} deg, median {summary['median_error_mm']:.2f} mm; "
+            f"over {args.tolerance_mm:g} mm or {args.tolerance_deg:g} deg: {bad}"
+        )
         print(f"wrote {', '.join(str(p) for p in written)}")
     return 0
 
@@ -510,18 +556,28 @@ def build_parser() -> argparse.ArgumentParser:
 
     def add_output_options(p):
         p.add_argument("--json", action="store_true", help="print one JSON object")
-        p.add_argument("--replay", type=Path, default=None, metavar="FILE.html",
-                       help="save a Meshcat replay as one self-contained HTML file")
+        p.add_argument(
+            "--replay",
+            type=Path,
+            default=None,
+            metavar="FILE.html",
+            help="save a Meshcat replay as one self-contained HTML file",
+        )
 
     def add_engine(p):
         p.add_argument("--workers", type=int, default=1, help="local worker processes")
-        p.add_argument("--dask-scheduler", default=None, metavar="ADDR",
-                       help="evaluate on a Dask cluster, e.g. tcp://127.0.0.1:8786")
+        p.add_argument(
+            "--dask-scheduler",
+            default=None,
+            metavar="ADDR",
+            help="evaluate on a Dask cluster, e.g. tcp://127.0.0.1:8786",
+        )
 
     evo = sub.add_parser("evolve", help="evolve one direction or rotation (resumable)")
     evo.add_argument("--direction", type=_finite_float, default=None, help="degrees")
-    evo.add_argument("--rotation", choices=ROTATIONS, default=None,
-                     help="evolve a turn on the spot instead of a direction")
+    evo.add_argument(
+        "--rotation", choices=ROTATIONS, default=None, help="evolve a turn on the spot instead of a direction"
+    )
     evo.add_argument("--profile", default=None, help="studies/profiles/NAME.yaml")
     evo.add_argument("--config", type=Path, default=None, help="scenario YAML")
     evo.add_argument("--seed", type=int, default=1)
@@ -535,12 +591,23 @@ def build_parser() -> argparse.ArgumentParser:
     t2.add_argument("--config", type=Path, default=None, help="scenario YAML")
     t2.add_argument("--seed", type=int, default=1)
     t2.add_argument("--out", type=Path, required=True, help="study folder")
-    t2.add_argument("--directions", nargs="+", type=_finite_float, default=None,
-                    help="a subset of the 8 directions (default: all)")
-    t2.add_argument("--rotations", action="store_true",
-                    help="also evolve the ccw and cw turns (rotation_ccw/, rotation_cw/)")
-    t2.add_argument("--assemble-only", action="store_true",
-                    help="only assemble the tables and libraries from finished runs")
+    t2.add_argument(
+        "--directions",
+        nargs="+",
+        type=_finite_float,
+        default=None,
+        help="a subset of the 8 directions (default: all)",
+    )
+    t2.add_argument(
+        "--rotations",
+        action="store_true",
+        help="also evolve the ccw and cw turns (rotation_ccw/, rotation_cw/)",
+    )
+    t2.add_argument(
+        "--assemble-only",
+        action="store_true",
+        help="only assemble the tables and libraries from finished runs",
+    )
     add_engine(t2)
     t2.set_defaults(func=cmd_table2)
 
@@ -552,8 +619,9 @@ def build_parser() -> argparse.ArgumentParser:
     sim = sub.add_parser("simulate", help="evaluate one chromosome for one direction or rotation")
     sim.add_argument("--direction", type=_finite_float, default=None, help="degrees")
     sim.add_argument("--rotation", choices=ROTATIONS, default=None, help="score it as a turn")
-    sim.add_argument("--chromosome", nargs="+", required=True, metavar="HEX",
-                     help="robot states, one hex digit per module")
+    sim.add_argument(
+        "--chromosome", nargs="+", required=True, metavar="HEX", help="robot states, one hex digit per module"
+    )
     sim.add_argument("--config", type=Path, default=None, help="scenario YAML")
     add_output_options(sim)
     sim.set_defaults(func=cmd_simulate)
@@ -568,8 +636,12 @@ def build_parser() -> argparse.ArgumentParser:
     fol.add_argument("--library", type=Path, required=True, help="primitives.yaml")
     fol.add_argument("--config", type=Path, default=None, help="scenario YAML")
     fol.add_argument("--out", type=Path, required=True, help="output folder")
-    fol.add_argument("--selection", choices=RULES, default=None,
-                     help="the selector's rule (default: the path file's, else paper)")
+    fol.add_argument(
+        "--selection",
+        choices=RULES,
+        default=None,
+        help="the selector's rule (default: the path file's, else paper)",
+    )
     add_output_options(fol)
     fol.set_defaults(func=cmd_follow)
 
@@ -588,10 +660,18 @@ def build_parser() -> argparse.ArgumentParser:
     chain.add_argument("--library", type=Path, required=True, help="primitives.yaml")
     chain.add_argument("--out", type=Path, required=True, help="output folder")
     chain.add_argument("--config", type=Path, default=None, help="scenario YAML")
-    chain.add_argument("--tolerance-mm", type=_positive_float, default=3.0,
-                       help="a pair is bad when a move is off by more than this (default 3)")
-    chain.add_argument("--tolerance-deg", type=_positive_float, default=2.0,
-                       help="... or its heading by more than this (default 2)")
+    chain.add_argument(
+        "--tolerance-mm",
+        type=_positive_float,
+        default=3.0,
+        help="a pair is bad when a move is off by more than this (default 3)",
+    )
+    chain.add_argument(
+        "--tolerance-deg",
+        type=_positive_float,
+        default=2.0,
+        help="... or its heading by more than this (default 2)",
+    )
     chain.add_argument("--json", action="store_true", help="print the summary as one JSON object")
     add_engine(chain)
     chain.set_defaults(func=cmd_chain)
@@ -599,8 +679,9 @@ def build_parser() -> argparse.ArgumentParser:
     lib = sub.add_parser("library", help="choose a chaining library from run folders' records")
     lib.add_argument("--runs", nargs="+", type=Path, required=True, metavar="RUN_DIR")
     lib.add_argument("--out", type=Path, required=True, help="library folder")
-    lib.add_argument("--config", type=Path, default=None,
-                     help="scenario YAML (its library: block sets the search)")
+    lib.add_argument(
+        "--config", type=Path, default=None, help="scenario YAML (its library: block sets the search)"
+    )
     add_engine(lib)
     lib.set_defaults(func=cmd_library)
 

@@ -171,9 +171,7 @@ class DemoConfig:
     """What `bsdrake run` evaluates before the GA exists: one chromosome."""
 
     # Robot states as 30-hex-digit strings (one digit per module).
-    chromosome: list[str] = dataclasses.field(
-        default_factory=lambda: ["f00000777777777777777777777777"]
-    )
+    chromosome: list[str] = dataclasses.field(default_factory=lambda: ["f00000777777777777777777777777"])
     # Directions to evaluate it for [deg].
     directions_deg: list[float] = dataclasses.field(
         default_factory=lambda: [0.0, 45.0, 90.0, 135.0, 180.0, 225.0, 270.0, 315.0]
@@ -272,9 +270,7 @@ def _fields(schema: Any) -> dict[str, Any]:
 
 
 def _is_struct(kind: Any) -> bool:
-    return isinstance(kind, type) and (
-        dataclasses.is_dataclass(kind) or hasattr(kind, "__fields__")
-    )
+    return isinstance(kind, type) and (dataclasses.is_dataclass(kind) or hasattr(kind, "__fields__"))
 
 
 def _convert(kind: Any, value: Any, key: str, source: str) -> Any:
@@ -396,66 +392,120 @@ def validate_scenario(s: Scenario, source: str) -> None:
         check(value > 0, source, key, value, "must be > 0")
     check(r.legs >= 1, source, "robot.legs", r.legs, "must be >= 1")
     check(r.modules_per_leg >= 1, source, "robot.modules_per_leg", r.modules_per_leg, "must be >= 1")
-    check(r.spheres_per_module >= 1, source, "robot.spheres_per_module", r.spheres_per_module,
-          "must be >= 1")
-    check(r.servo_reflected_inertia >= 0, source, "robot.servo_reflected_inertia",
-          r.servo_reflected_inertia, "must be >= 0")
+    check(r.spheres_per_module >= 1, source, "robot.spheres_per_module", r.spheres_per_module, "must be >= 1")
+    check(
+        r.servo_reflected_inertia >= 0,
+        source,
+        "robot.servo_reflected_inertia",
+        r.servo_reflected_inertia,
+        "must be >= 0",
+    )
     check(r.servo_kd >= 0, source, "robot.servo_kd", r.servo_kd, "must be >= 0")
     check(r.friction >= 0, source, "robot.friction", r.friction, "must be >= 0")
-    check(r.joint_limit_margin >= 0, source, "robot.joint_limit_margin", r.joint_limit_margin,
-          "must be >= 0")
-    check(2 * r.contact_sphere_radius <= r.body_thickness, source,
-          "robot.contact_sphere_radius", r.contact_sphere_radius,
-          "must be at most half of robot.body_thickness")
+    check(r.joint_limit_margin >= 0, source, "robot.joint_limit_margin", r.joint_limit_margin, "must be >= 0")
+    check(
+        2 * r.contact_sphere_radius <= r.body_thickness,
+        source,
+        "robot.contact_sphere_radius",
+        r.contact_sphere_radius,
+        "must be at most half of robot.body_thickness",
+    )
     st = s.states
-    check(2 <= st.levels <= 16, source, "states.levels", st.levels,
-          "must be in 2..16 (one hex digit per module)")
-    check(0 < st.angle_max < math.pi, source, "states.angle_max", st.angle_max,
-          "must be in (0, pi)")
-    check(abs(st.home_angle) <= st.angle_max, source, "states.home_angle", st.home_angle,
-          "must lie within [-angle_max, angle_max]")
-    check(s.plant.discrete_contact_approximation in ("lagged", "sap", "similar", "tamsi"),
-          source, "plant.discrete_contact_approximation",
-          s.plant.discrete_contact_approximation, "must be lagged, similar, sap or tamsi")
-    check(s.plant.contact_model in ("point", "hydroelastic_with_fallback", "hydroelastic"),
-          source, "plant.contact_model", s.plant.contact_model,
-          "must be point, hydroelastic or hydroelastic_with_fallback")
+    check(
+        2 <= st.levels <= 16,
+        source,
+        "states.levels",
+        st.levels,
+        "must be in 2..16 (one hex digit per module)",
+    )
+    check(0 < st.angle_max < math.pi, source, "states.angle_max", st.angle_max, "must be in (0, pi)")
+    check(
+        abs(st.home_angle) <= st.angle_max,
+        source,
+        "states.home_angle",
+        st.home_angle,
+        "must lie within [-angle_max, angle_max]",
+    )
+    check(
+        s.plant.discrete_contact_approximation in ("lagged", "sap", "similar", "tamsi"),
+        source,
+        "plant.discrete_contact_approximation",
+        s.plant.discrete_contact_approximation,
+        "must be lagged, similar, sap or tamsi",
+    )
+    check(
+        s.plant.contact_model in ("point", "hydroelastic_with_fallback", "hydroelastic"),
+        source,
+        "plant.contact_model",
+        s.plant.contact_model,
+        "must be point, hydroelastic or hydroelastic_with_fallback",
+    )
     c = s.controller
-    check(c.module_grouping in ("module", "leg", "robot"), source, "controller.module_grouping",
-          c.module_grouping, "must be module, leg or robot")
+    check(
+        c.module_grouping in ("module", "leg", "robot"),
+        source,
+        "controller.module_grouping",
+        c.module_grouping,
+        "must be module, leg or robot",
+    )
     check(c.rest_duration >= 0, source, "controller.rest_duration", c.rest_duration, "must be >= 0")
-    check(c.servo_frame_period >= s.plant.time_step, source, "controller.servo_frame_period",
-          c.servo_frame_period, "must be at least plant.time_step")
+    check(
+        c.servo_frame_period >= s.plant.time_step,
+        source,
+        "controller.servo_frame_period",
+        c.servo_frame_period,
+        "must be at least plant.time_step",
+    )
     g = s.ga
     check(g.population >= 2, source, "ga.population", g.population, "must be >= 2")
     check(g.generations >= 1, source, "ga.generations", g.generations, "must be >= 1")
     for key in ("crossover_probability", "mutation_probability", "resize_probability"):
         value = getattr(g, key)
         check(0.0 <= value <= 1.0, source, f"ga.{key}", value, "must be in [0, 1]")
-    check(g.mutation_unit in ("bit", "chromosome"), source, "ga.mutation_unit", g.mutation_unit,
-          "must be bit or chromosome")
+    check(
+        g.mutation_unit in ("bit", "chromosome"),
+        source,
+        "ga.mutation_unit",
+        g.mutation_unit,
+        "must be bit or chromosome",
+    )
     check(g.search in ("ga", "random"), source, "ga.search", g.search, "must be ga or random")
     check(g.fitness_offset > 0, source, "ga.fitness_offset", g.fitness_offset, "must be > 0")
     check(g.min_weight > 0, source, "ga.min_weight", g.min_weight, "must be > 0")
-    check(0 <= g.elitism < g.population, source, "ga.elitism", g.elitism,
-          f"must be in 0..ga.population - 1 ({g.population - 1})")
+    check(
+        0 <= g.elitism < g.population,
+        source,
+        "ga.elitism",
+        g.elitism,
+        f"must be in 0..ga.population - 1 ({g.population - 1})",
+    )
     f = s.fitness
-    check(f.off_home_penalty_mm >= 0, source, "fitness.off_home_penalty_mm",
-          f.off_home_penalty_mm, "must be >= 0")
+    check(
+        f.off_home_penalty_mm >= 0,
+        source,
+        "fitness.off_home_penalty_mm",
+        f.off_home_penalty_mm,
+        "must be >= 0",
+    )
     check(f.n_min >= 1, source, "fitness.n_min", f.n_min, "must be >= 1")
-    check(f.n_max >= f.n_min, source, "fitness.n_max", f.n_max,
-          f"must be >= fitness.n_min ({f.n_min})")
+    check(f.n_max >= f.n_min, source, "fitness.n_max", f.n_max, f"must be >= fitness.n_min ({f.n_min})")
     lib = s.library
     check(lib.tolerance_mm > 0, source, "library.tolerance_mm", lib.tolerance_mm, "must be > 0")
     check(lib.tolerance_deg > 0, source, "library.tolerance_deg", lib.tolerance_deg, "must be > 0")
     check(lib.candidates >= 1, source, "library.candidates", lib.candidates, "must be >= 1")
     check(lib.max_swaps >= 0, source, "library.max_swaps", lib.max_swaps, "must be >= 0")
     rot = s.rotation
-    check(0 < rot.target_deg <= 90, source, "rotation.target_deg", rot.target_deg,
-          "must be in (0, 90] degrees")
+    check(
+        0 < rot.target_deg <= 90, source, "rotation.target_deg", rot.target_deg, "must be in (0, 90] degrees"
+    )
     if rot.yaw_weight_mm_per_deg is not None:
-        check(rot.yaw_weight_mm_per_deg > 0, source, "rotation.yaw_weight_mm_per_deg",
-              rot.yaw_weight_mm_per_deg, "must be > 0")
+        check(
+            rot.yaw_weight_mm_per_deg > 0,
+            source,
+            "rotation.yaw_weight_mm_per_deg",
+            rot.yaw_weight_mm_per_deg,
+            "must be > 0",
+        )
 
 
 def load_scenario(path: Path | str | None = None, overrides: dict | None = None) -> Scenario:

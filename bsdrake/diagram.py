@@ -92,13 +92,13 @@ def _add_ground_and_obstacles(plant: MultibodyPlant, mu: float, obstacles: Seque
     ground = RigidTransform([0, 0, -GROUND_THICKNESS / 2])
     ground_box = Box(GROUND_SIZE, GROUND_SIZE, GROUND_THICKNESS)
     plant.RegisterCollisionGeometry(world, ground, ground_box, "ground", friction)
-    plant.RegisterVisualGeometry(world, ground, ground_box, "ground_visual",
-                                 np.array([0.75, 0.75, 0.7, 1.0]))
+    plant.RegisterVisualGeometry(world, ground, ground_box, "ground_visual", np.array([0.75, 0.75, 0.7, 1.0]))
     for o in obstacles:
         pose = RigidTransform(RotationMatrix.MakeZRotation(math.radians(o.yaw_deg)), o.xyz)
         plant.RegisterCollisionGeometry(world, pose, Box(*o.size), o.name, friction)
-        plant.RegisterVisualGeometry(world, pose, Box(*o.size), f"{o.name}_visual",
-                                     np.array([0.6, 0.2, 0.2, 1.0]))
+        plant.RegisterVisualGeometry(
+            world, pose, Box(*o.size), f"{o.name}_visual", np.array([0.6, 0.2, 0.2, 1.0])
+        )
 
 
 def _group_members(scenario: Scenario) -> list:
@@ -109,8 +109,9 @@ def _group_members(scenario: Scenario) -> list:
     if grouping == "robot":
         return [("modules", list(range(r.legs * per_leg)))]
     if grouping == "leg":
-        return [(f"leg{leg}_modules", list(range(leg * per_leg, (leg + 1) * per_leg)))
-                for leg in range(r.legs)]
+        return [
+            (f"leg{leg}_modules", list(range(leg * per_leg, (leg + 1) * per_leg))) for leg in range(r.legs)
+        ]
     return [
         (f"leg{leg}", [(f"leg{leg}_module{m}", [leg * per_leg + m]) for m in range(per_leg)])
         for leg in range(r.legs)
@@ -131,8 +132,10 @@ def _build_machines(name: str, members: list, make_machine, created: list):
     children = [_build_machines(child_name, sub, make_machine, created) for child_name, sub in members]
     sizes = [size for _, size in children]
     split = builder.AddNamedSystem("split_command", Demultiplexer(sizes))
-    joins = {port: builder.AddNamedSystem(f"join_{port}", Multiplexer(sizes))
-             for port in ("servo_setpoint", "mode", "target")}
+    joins = {
+        port: builder.AddNamedSystem(f"join_{port}", Multiplexer(sizes))
+        for port in ("servo_setpoint", "mode", "target")
+    }
     builder.ExportInput(split.get_input_port(), "command")
     for i, (child, _) in enumerate(children):
         builder.AddSystem(child)
@@ -151,7 +154,9 @@ def _build_machines(name: str, members: list, make_machine, created: list):
 
 
 def add_robot_plant(
-    builder: DiagramBuilder, scenario: Scenario, obstacles: Sequence[Obstacle] = (),
+    builder: DiagramBuilder,
+    scenario: Scenario,
+    obstacles: Sequence[Obstacle] = (),
     sdf_text: str | None = None,
 ) -> tuple[MultibodyPlant, SceneGraph]:
     """Add the finalized robot plant (from SDF), ground and obstacles to `builder`."""
@@ -200,24 +205,40 @@ def build_robot_diagram(
     home = np.full(count, st.home_angle)
 
     timing = fsm.SequencerTiming(c.step_timeout, c.rest_duration, c.rest_timeout)
-    sequencer = builder.AddNamedSystem("sequencer", Sequencer(
-        count, scenario.fitness.n_max, state_size, body_v, c.servo_frame_period, timing,
-        c.rest_linear_speed, c.rest_angular_speed, stop_when_done=follow is None,
-    ))
+    sequencer = builder.AddNamedSystem(
+        "sequencer",
+        Sequencer(
+            count,
+            scenario.fitness.n_max,
+            state_size,
+            body_v,
+            c.servo_frame_period,
+            timing,
+            c.rest_linear_speed,
+            c.rest_angular_speed,
+            stop_when_done=follow is None,
+        ),
+    )
 
     def make_machine(indices: list[int]) -> ModuleStateMachines:
         return ModuleStateMachines(
-            joint_q[indices], joint_v[indices], state_size, st.levels, st.angle_max,
-            st.home_angle, c.servo_frame_period, c.settle_angle_tolerance,
+            joint_q[indices],
+            joint_v[indices],
+            state_size,
+            st.levels,
+            st.angle_max,
+            st.home_angle,
+            c.servo_frame_period,
+            c.settle_angle_tolerance,
             c.settle_speed_tolerance,
         )
 
     created: list[ModuleStateMachines] = []
-    machines, _ = _build_machines(
-        "module_state_machines", _group_members(scenario), make_machine, created)
+    machines, _ = _build_machines("module_state_machines", _group_members(scenario), make_machine, created)
     builder.AddSystem(machines)
-    servo = builder.AddSystem(make_servo_references(
-        count, scenario.plant.time_step, r.servo_speed, "servo_references"))
+    servo = builder.AddSystem(
+        make_servo_references(count, scenario.plant.time_step, r.servo_speed, "servo_references")
+    )
     pads = [touch_pad_name(leg, m, side) for leg, m in order for side in TOUCH_SIDES]
     touch = builder.AddNamedSystem("touch_sensors", TouchSensors(scene_graph.model_inspector(), pads))
 
@@ -232,11 +253,20 @@ def build_robot_diagram(
     selector = None
     if follow is not None:
         path, library = follow
-        selector = builder.AddNamedSystem("direction_selector", DirectionSelector(
-            path, library, count, scenario.fitness.n_max, state_size, body.floating_positions_start(),
-            c.servo_frame_period, st.levels))
-        builder.Connect(selector.GetOutputPort("program_request"),
-                        sequencer.GetInputPort("program_request"))
+        selector = builder.AddNamedSystem(
+            "direction_selector",
+            DirectionSelector(
+                path,
+                library,
+                count,
+                scenario.fitness.n_max,
+                state_size,
+                body.floating_positions_start(),
+                c.servo_frame_period,
+                st.levels,
+            ),
+        )
+        builder.Connect(selector.GetOutputPort("program_request"), sequencer.GetInputPort("program_request"))
         builder.Connect(sequencer.GetOutputPort("status"), selector.GetInputPort("sequencer_status"))
         builder.Connect(plant.get_state_output_port(), selector.GetInputPort("plant_state"))
         builder.ExportOutput(selector.GetOutputPort("selector_status"), "selector_status")
@@ -248,30 +278,44 @@ def build_robot_diagram(
     builder.ExportOutput(touch.GetOutputPort("touch"), "touch")
     builder.ExportOutput(plant.get_body_poses_output_port(), "body_poses")
     if meshcat is not None:
-        MeshcatVisualizer.AddToBuilder(builder, scene_graph, meshcat,
-                                       MeshcatVisualizerParams(role=Role.kIllustration))
+        MeshcatVisualizer.AddToBuilder(
+            builder, scene_graph, meshcat, MeshcatVisualizerParams(role=Role.kIllustration)
+        )
     logger = None
     if log_state:
         logger = LogVectorOutput(plant.get_state_output_port(), builder, scenario.plant.time_step)
         logger.set_name("state_logger")
     trace_loggers = {}
     if log_trace:
-        for name, port in (("mode", machines.GetOutputPort("mode")),
-                           ("target", machines.GetOutputPort("target")),
-                           ("command", sequencer.GetOutputPort("command")),
-                           ("sequencer_status", sequencer.GetOutputPort("status"))):
+        for name, port in (
+            ("mode", machines.GetOutputPort("mode")),
+            ("target", machines.GetOutputPort("target")),
+            ("command", sequencer.GetOutputPort("command")),
+            ("sequencer_status", sequencer.GetOutputPort("status")),
+        ):
             trace_loggers[name] = LogVectorOutput(port, builder, c.servo_frame_period)
             trace_loggers[name].set_name(f"{name}_trace")
     if log_setpoints:  # the machines' servo set points at every plant step (benchmarks)
         trace_loggers["servo_setpoint"] = LogVectorOutput(
-            machines.GetOutputPort("servo_setpoint"), builder, scenario.plant.time_step)
+            machines.GetOutputPort("servo_setpoint"), builder, scenario.plant.time_step
+        )
         trace_loggers["servo_setpoint"].set_name("servo_setpoint_trace")
     diagram = builder.Build()
     diagram.set_name("brittle_star_robot")
     return RobotDiagram(
-        diagram=diagram, plant=plant, scene_graph=scene_graph, sequencer=sequencer,
-        module_machines=created, servo_references=servo, touch_sensors=touch,
+        diagram=diagram,
+        plant=plant,
+        scene_graph=scene_graph,
+        sequencer=sequencer,
+        module_machines=created,
+        servo_references=servo,
+        touch_sensors=touch,
         direction_selector=selector,
-        state_logger=logger, trace_loggers=trace_loggers, joint_q_indices=joint_q, joint_v_indices=joint_v,
-        body_q_start=body.floating_positions_start(), body_v_indices=body_v, home_angles=home,
+        state_logger=logger,
+        trace_loggers=trace_loggers,
+        joint_q_indices=joint_q,
+        joint_v_indices=joint_v,
+        body_q_start=body.floating_positions_start(),
+        body_v_indices=body_v,
+        home_angles=home,
     )

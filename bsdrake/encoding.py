@@ -31,14 +31,11 @@ def state_from_hex(text: str, module_count: int, levels: int = 16) -> tuple[int,
     state = []
     for position, digit in enumerate(digits):
         if digit not in HEX_DIGITS:
-            raise EncodingError(
-                f"robot state {text!r}: {digit!r} at position {position} is not a hex digit"
-            )
+            raise EncodingError(f"robot state {text!r}: {digit!r} at position {position} is not a hex digit")
         level = HEX_DIGITS.index(digit)
         if level >= levels:
             raise EncodingError(
-                f"robot state {text!r}: level {level} at position {position} is out of range "
-                f"0..{levels - 1}"
+                f"robot state {text!r}: level {level} at position {position} is out of range 0..{levels - 1}"
             )
         state.append(level)
     return tuple(state)
@@ -53,9 +50,7 @@ def chromosome_from_hex(
 ) -> tuple[tuple[int, ...], ...]:
     """Parse a chromosome of q robot states, N_min <= q <= N_max."""
     if not n_min <= len(texts) <= n_max:
-        raise EncodingError(
-            f"chromosome has {len(texts)} robot states, expected {n_min}..{n_max}"
-        )
+        raise EncodingError(f"chromosome has {len(texts)} robot states, expected {n_min}..{n_max}")
     return tuple(state_from_hex(t, module_count, levels) for t in texts)
 
 

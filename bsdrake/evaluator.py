@@ -98,8 +98,13 @@ class Evaluator:
     ):
         self.scenario = scenario
         self.robot: RobotDiagram = build_robot_diagram(
-            scenario, obstacles, log_trace=log_trace, log_setpoints=log_setpoints, follow=follow,
-            meshcat=meshcat)
+            scenario,
+            obstacles,
+            log_trace=log_trace,
+            log_setpoints=log_setpoints,
+            follow=follow,
+            meshcat=meshcat,
+        )
         self.simulator = Simulator(self.robot.diagram)
         self.context = self.simulator.get_mutable_context()
         self._initial = self._settled_initial_context()
@@ -117,14 +122,14 @@ class Evaluator:
         q[r.joint_q_indices] = r.home_angles
         plant.SetPositions(plant_context, q)
         body = plant.GetBodyByName("body")
-        plant.SetFreeBodyPose(plant_context, body,
-                              RigidTransform([0.0, 0.0, self.scenario.robot.body_thickness / 2]))
+        plant.SetFreeBodyPose(
+            plant_context, body, RigidTransform([0.0, 0.0, self.scenario.robot.body_thickness / 2])
+        )
         set_reference(r.servo_references, context, r.home_angles)
         self.simulator.Initialize()
         self.simulator.AdvanceTo(PREROLL_SECONDS)
         pose = plant.EvalBodyPoseInWorld(plant_context, body)
-        plant.SetFreeBodyPose(plant_context, body,
-                              RigidTransform([0.0, 0.0, pose.translation()[2]]))
+        plant.SetFreeBodyPose(plant_context, body, RigidTransform([0.0, 0.0, pose.translation()[2]]))
         initial = context.Clone()
         initial.SetTime(0.0)
         return initial
@@ -162,9 +167,7 @@ class Evaluator:
             self.simulator.AdvanceTo(self.max_duration(len(chromosome)))
         except RuntimeError as e:
             return [f"solver_failure: {str(e).splitlines()[0][:200]}"]
-        machine = self.robot.sequencer.machine(
-            self.robot.sequencer.GetMyContextFromRoot(self.context)
-        )
+        machine = self.robot.sequencer.machine(self.robot.sequencer.GetMyContextFromRoot(self.context))
         faults = list(machine.faults)
         if machine.phase is not fsm.SequencerPhase.DONE:
             faults.append("not_done")
@@ -177,8 +180,9 @@ class Evaluator:
         q = x[self.robot.body_q_start : self.robot.body_q_start + 7]
         return float(q[4]), float(q[5]), float(yaw_of_quaternion(q[:4]))
 
-    def play_chain(self, programs: Sequence[Sequence[fsm.RobotState]]
-                   ) -> tuple[list[tuple[float, float, float]], list[list[str]]]:
+    def play_chain(
+        self, programs: Sequence[Sequence[fsm.RobotState]]
+    ) -> tuple[list[tuple[float, float, float]], list[list[str]]]:
         """Reset, then play `programs` back to back in one simulation, never
         resetting between them, as path following does: each starts
         CHAIN_GAP_FRAMES servo frames after the previous one is DONE (the
@@ -202,8 +206,9 @@ class Evaluator:
                 faults.append([f"solver_failure: {str(e).splitlines()[0][:200]}"])
                 break
             machine = self.sequencer_state()
-            faults.append(list(machine.faults) + ([] if machine.phase is fsm.SequencerPhase.DONE
-                                                  else ["not_done"]))
+            faults.append(
+                list(machine.faults) + ([] if machine.phase is fsm.SequencerPhase.DONE else ["not_done"])
+            )
             poses.append(self.body_pose())
         return poses, faults
 
@@ -258,20 +263,38 @@ class Evaluator:
         if failed or len(trajectory.t) == 0 or not np.all(np.isfinite(trajectory.xy)):
             nan = float("nan")
             return EvaluationRecord(
-                fitness=float(f.failure_fitness), d_path_mm=nan, d_target_mm=nan,
-                n_off_home=self.module_count, dx_mm=nan, dy_mm=nan, yaw_deg=nan,
+                fitness=float(f.failure_fitness),
+                d_path_mm=nan,
+                d_target_mm=nan,
+                n_off_home=self.module_count,
+                dx_mm=nan,
+                dy_mm=nan,
+                yaw_deg=nan,
                 **{**common, "failed": True},
             )
         n_off_home = self.modules_off_home(trajectory.joint_q[-1])
         yaw_deg = float(math.degrees(trajectory.yaw[-1] - trajectory.yaw[0]))
         if rotation:
             terms = rotation_terms(
-                trajectory.xy, yaw_deg, goal.sign * self.scenario.rotation.target_deg,
-                self.scenario.yaw_weight_mm_per_deg, len(chromosome), f.n_min, n_off_home,
-                f.off_home_penalty_mm)
+                trajectory.xy,
+                yaw_deg,
+                goal.sign * self.scenario.rotation.target_deg,
+                self.scenario.yaw_weight_mm_per_deg,
+                len(chromosome),
+                f.n_min,
+                n_off_home,
+                f.off_home_penalty_mm,
+            )
         else:
-            terms = fitness_terms(trajectory.xy, goal.direction_deg, f.target_distance_mm,
-                                  len(chromosome), f.n_min, n_off_home, f.off_home_penalty_mm)
+            terms = fitness_terms(
+                trajectory.xy,
+                goal.direction_deg,
+                f.target_distance_mm,
+                len(chromosome),
+                f.n_min,
+                n_off_home,
+                f.off_home_penalty_mm,
+            )
         return EvaluationRecord(
             fitness=terms.fitness,
             d_path_mm=terms.d_path_mm,

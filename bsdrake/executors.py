@@ -115,8 +115,7 @@ class ProcessPoolBackend(Backend):
             try:
                 # A worker that died between calls breaks the pool at submit.
                 futures = {
-                    self._pool.submit(_run_task, self._scenario_data, task, arg_tuples[i]): i
-                    for i in pending
+                    self._pool.submit(_run_task, self._scenario_data, task, arg_tuples[i]): i for i in pending
                 }
                 for future in concurrent.futures.as_completed(futures):
                     results[futures[future]] = future.result()
@@ -144,16 +143,18 @@ class DaskBackend(Backend):
         except ImportError:
             from bsdrake.errors import UserError
 
-            raise UserError("--dask-scheduler needs the 'distributed' package: "
-                            "pip install -e '.[dask]'") from None
+            raise UserError(
+                "--dask-scheduler needs the 'distributed' package: pip install -e '.[dask]'"
+            ) from None
         self._scenario_data = scenario_to_dict(scenario)
         self._client = Client(address, timeout=30)
         self.workers = max(1, sum(self._client.nthreads().values()))
 
     def map(self, task: Callable, arg_tuples: Sequence[tuple]) -> list:
         count = len(arg_tuples)
-        futures = self._client.map(_run_task, [self._scenario_data] * count, [task] * count,
-                                   list(arg_tuples), pure=False)
+        futures = self._client.map(
+            _run_task, [self._scenario_data] * count, [task] * count, list(arg_tuples), pure=False
+        )
         return self._client.gather(futures)
 
     def close(self) -> None:
@@ -196,8 +197,9 @@ class EvaluationCache:
     def lookup(self, population: Sequence) -> list[EvaluationRecord]:
         return [self.records[chromosome_key(c)] for c in population]
 
-    def evaluate(self, backend, population: Sequence, goal: Goal
-                 ) -> tuple[list[EvaluationRecord], list[EvaluationRecord], int]:
+    def evaluate(
+        self, backend, population: Sequence, goal: Goal
+    ) -> tuple[list[EvaluationRecord], list[EvaluationRecord], int]:
         """Returns (records in population order, newly simulated records, cache hits)."""
         missing = self.missing(population)
         fresh = backend.evaluate_many(list(missing.values()), goal) if missing else []
@@ -237,8 +239,9 @@ class TaskQueue:
         b = self.backend
         if isinstance(b, ProcessPoolBackend):
             while True:
-                done, _ = concurrent.futures.wait(list(self.pending),
-                                                  return_when=concurrent.futures.FIRST_COMPLETED)
+                done, _ = concurrent.futures.wait(
+                    list(self.pending), return_when=concurrent.futures.FIRST_COMPLETED
+                )
                 handle = next(iter(done))
                 try:
                     result = handle.result()
@@ -246,8 +249,10 @@ class TaskQueue:
                     b.restarts += 1
                     b._pool.shutdown(wait=False, cancel_futures=True)
                     b._pool = b._new_pool()
-                    self.pending = {self._submit(task, args): (tag, task, args)
-                                    for tag, task, args in self.pending.values()}
+                    self.pending = {
+                        self._submit(task, args): (tag, task, args)
+                        for tag, task, args in self.pending.values()
+                    }
                     continue
                 tag, _, _ = self.pending.pop(handle)
                 return tag, result

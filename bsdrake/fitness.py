@@ -46,8 +46,13 @@ def target_point_m(direction_deg: float, distance_mm: float) -> np.ndarray:
 
 
 def fitness_terms(
-    xy_m: np.ndarray, direction_deg: float, distance_mm: float, n_states: int, n_min: int,
-    n_off_home: int = 0, off_home_penalty_mm: float = 0.0,
+    xy_m: np.ndarray,
+    direction_deg: float,
+    distance_mm: float,
+    n_states: int,
+    n_min: int,
+    n_off_home: int = 0,
+    off_home_penalty_mm: float = 0.0,
 ) -> FitnessTerms:
     """F = D_path + D_target + N (+ off_home_penalty_mm per module off HOME)
     for a centre trajectory starting at the origin.
@@ -64,8 +69,14 @@ def fitness_terms(
 
 
 def rotation_terms(
-    xy_m: np.ndarray, yaw_change_deg: float, target_yaw_deg: float, yaw_weight_mm_per_deg: float,
-    n_states: int, n_min: int, n_off_home: int = 0, off_home_penalty_mm: float = 0.0,
+    xy_m: np.ndarray,
+    yaw_change_deg: float,
+    target_yaw_deg: float,
+    yaw_weight_mm_per_deg: float,
+    n_states: int,
+    n_min: int,
+    n_off_home: int = 0,
+    off_home_penalty_mm: float = 0.0,
 ) -> FitnessTerms:
     """The fitness of a turn on the spot, in the shape of eq. (4).
 

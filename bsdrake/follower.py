@@ -88,18 +88,24 @@ class PathFollower:
             reached=finished and reason == "reached",
             stop_reason=reason if finished else "time_limit",
             selection=self.path.selection,
-            final_error_mm=final, max_cross_track_mm=max_dev, rms_cross_track_mm=rms_dev,
+            final_error_mm=final,
+            max_cross_track_mm=max_dev,
+            rms_cross_track_mm=rms_dev,
             max_step_end_cross_track_mm=float(
-                self.path.cross_track_mm(np.array([d[1:3] for d in decisions])).max()),
+                self.path.cross_track_mm(np.array([d[1:3] for d in decisions])).max()
+            ),
             transitions=int(ev.sequencer_state().transitions),
             primitives_used={p.name: counts.get(p.name, 0) for p in self.library},
-            steps=len(chosen), recoveries=sum(row["reason"] == "recover" for row in log),
+            steps=len(chosen),
+            recoveries=sum(row["reason"] == "recover" for row in log),
             turns=sum(row["reason"] == "turn" for row in log),
-            faults=int(faults), sim_time_s=float(ev.context.get_time()),
+            faults=int(faults),
+            sim_time_s=float(ev.context.get_time()),
             path_length_mm=self.path.length * 1000.0,
             final_heading_deg=heading,
-            final_heading_error_deg=None if self.path.end_heading_deg is None else
-            math.degrees(math.remainder(math.radians(heading - self.path.end_heading_deg), 2 * math.pi)),
+            final_heading_error_deg=None
+            if self.path.end_heading_deg is None
+            else math.degrees(math.remainder(math.radians(heading - self.path.end_heading_deg), 2 * math.pi)),
         )
         return result, trajectory, log
 
@@ -119,25 +125,35 @@ def plot_decisions(log: list[dict]) -> list[tuple[int, float, float, float]]:
     return [(row["index"], row["x_m"], row["y_m"], row["heading_rad"]) for row in log]
 
 
-def write_follow_outputs(out: Path, result: FollowResult, trajectory: Trajectory, log: list[dict],
-                         path: PathSpec, library: Sequence[Primitive]) -> list[Path]:
+def write_follow_outputs(
+    out: Path,
+    result: FollowResult,
+    trajectory: Trajectory,
+    log: list[dict],
+    path: PathSpec,
+    library: Sequence[Primitive],
+) -> list[Path]:
     from bsdrake.atomic import write_json_atomic, write_text_atomic
     from bsdrake.plots import follow_plot
 
     out = Path(out)
     write_json_atomic(out / "result.json", result.to_json())
     write_text_atomic(out / "trajectory.csv", trajectory_csv(trajectory, path))
-    decision_rows = [{"primitive": library[row["index"]].name if row["index"] >= 0 else None, **row}
-                     for row in log]
+    decision_rows = [
+        {"primitive": library[row["index"]].name if row["index"] >= 0 else None, **row} for row in log
+    ]
     write_json_atomic(out / "decisions.json", decision_rows)
-    plots = follow_plot({f"chained primitives ({path.selection} rule)":
-                         (trajectory.xy, plot_decisions(log))}, path, library,
-                        out / "follow", f"{path.name}: centre of the robot over the path")
+    plots = follow_plot(
+        {f"chained primitives ({path.selection} rule)": (trajectory.xy, plot_decisions(log))},
+        path,
+        library,
+        out / "follow",
+        f"{path.name}: centre of the robot over the path",
+    )
     return [out / "result.json", out / "trajectory.csv", out / "decisions.json", *plots]
 
 
-def follow_task(evaluator: Evaluator, path_file: str, library_file: str, selection: str | None
-                ) -> dict:
+def follow_task(evaluator: Evaluator, path_file: str, library_file: str, selection: str | None) -> dict:
     """One `bsdrake follow` as a back-end task (bsdrake.executors): the path
     and library are read in the worker, which builds the path's own diagram."""
     from bsdrake.library import load_library

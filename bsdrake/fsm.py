@@ -181,7 +181,10 @@ def sequencer_transition(
             faults += (f"timeout:{step_label(state.step, len(program))}",)
         if state.step + 1 < len(program):
             return dataclasses.replace(
-                state, step=state.step + 1, since=t, faults=faults,
+                state,
+                step=state.step + 1,
+                since=t,
+                faults=faults,
                 transitions=state.transitions + 1,
             )
         return SequencerState(SequencerPhase.RESTING, state.step, t, None, faults, state.transitions)
@@ -191,7 +194,9 @@ def sequencer_transition(
             return dataclasses.replace(state, phase=SequencerPhase.DONE, rest_since=rest_since)
         if t - state.since >= timing.rest_timeout - 1e-12:
             return dataclasses.replace(
-                state, phase=SequencerPhase.DONE, rest_since=rest_since,
+                state,
+                phase=SequencerPhase.DONE,
+                rest_since=rest_since,
                 faults=state.faults + ("rest_timeout",),
             )
         return dataclasses.replace(state, rest_since=rest_since)

@@ -21,20 +21,23 @@ from bsdrake.encoding import BITS_PER_MODULE, chromosome_from_bits, chromosome_t
 Chromosome = tuple[tuple[int, ...], ...]
 
 
-def random_chromosome(rng: np.random.Generator, modules: int, n_min: int, n_max: int,
-                      levels: int = 16) -> Chromosome:
+def random_chromosome(
+    rng: np.random.Generator, modules: int, n_min: int, n_max: int, levels: int = 16
+) -> Chromosome:
     """A chromosome of a uniformly random length in [n_min, n_max] and random levels."""
     q = int(rng.integers(n_min, n_max + 1))
     return tuple(tuple(int(x) for x in rng.integers(0, levels, modules)) for _ in range(q))
 
 
-def initial_population(rng: np.random.Generator, size: int, modules: int, n_min: int, n_max: int,
-                       levels: int = 16) -> list[Chromosome]:
+def initial_population(
+    rng: np.random.Generator, size: int, modules: int, n_min: int, n_max: int, levels: int = 16
+) -> list[Chromosome]:
     return [random_chromosome(rng, modules, n_min, n_max, levels) for _ in range(size)]
 
 
-def roulette_weights(fitness: Sequence[float], offset: float, min_weight: float,
-                     windowing: bool = False) -> np.ndarray:
+def roulette_weights(
+    fitness: Sequence[float], offset: float, min_weight: float, windowing: bool = False
+) -> np.ndarray:
     """F' = C - F (roulette wheel wants a maximisation); F' <= 0 gets min_weight.
 
     With `windowing`, C is the generation's worst finite F instead of the
@@ -52,8 +55,14 @@ def roulette_weights(fitness: Sequence[float], offset: float, min_weight: float,
     return np.maximum(weights, min_weight)
 
 
-def roulette_select(rng: np.random.Generator, fitness: Sequence[float], count: int,
-                    offset: float, min_weight: float, windowing: bool = False) -> np.ndarray:
+def roulette_select(
+    rng: np.random.Generator,
+    fitness: Sequence[float],
+    count: int,
+    offset: float,
+    min_weight: float,
+    windowing: bool = False,
+) -> np.ndarray:
     """Indices of `count` individuals drawn with probability proportional to F'."""
     weights = roulette_weights(fitness, offset, min_weight, windowing)
     return rng.choice(len(weights), size=count, replace=True, p=weights / math.fsum(weights))
@@ -93,8 +102,15 @@ def flip_bits(rng: np.random.Generator, bits: np.ndarray, probability: float, un
     return out
 
 
-def resize(rng: np.random.Generator, bits: np.ndarray, probability: float, state_bits: int,
-           n_min: int, n_max: int, levels: int) -> np.ndarray:
+def resize(
+    rng: np.random.Generator,
+    bits: np.ndarray,
+    probability: float,
+    state_bits: int,
+    n_min: int,
+    n_max: int,
+    levels: int,
+) -> np.ndarray:
     """Resizing mutation: with `probability`, delete a state at a random
     position or insert a random state at a random position (each half the
     time when both keep the length in [n_min, n_max])."""
@@ -135,8 +151,7 @@ def next_generation(
         return initial_population(rng, size, modules, n_min, n_max, levels)
     state_bits = modules * BITS_PER_MODULE
     elite = [population[k] for k in np.argsort(np.asarray(fitness), kind="stable")[: ga.elitism]]
-    chosen = roulette_select(rng, fitness, size - len(elite), ga.fitness_offset, ga.min_weight,
-                             ga.windowing)
+    chosen = roulette_select(rng, fitness, size - len(elite), ga.fitness_offset, ga.min_weight, ga.windowing)
     parents = [chromosome_to_bits(population[k]) for k in chosen]
     children: list[np.ndarray] = []
     for k in range(0, len(parents) - 1, 2):

@@ -71,29 +71,39 @@ class Primitive:
             entry["rotation"] = self.rotation
         else:
             entry["direction_deg"] = float(self.direction_deg)
-        entry |= {"chromosome": list(self.chromosome), "dx_mm": self.dx_mm, "dy_mm": self.dy_mm,
-                  "yaw_deg": self.yaw_deg}
+        entry |= {
+            "chromosome": list(self.chromosome),
+            "dx_mm": self.dx_mm,
+            "dy_mm": self.dy_mm,
+            "yaw_deg": self.yaw_deg,
+        }
         for key in ("fitness", "rank", "run"):
             if getattr(self, key) is not None:
                 entry[key] = getattr(self, key)
         if self.from_initial is not None:
-            entry["from_initial"] = dict(zip(("dx_mm", "dy_mm", "yaw_deg"), self.from_initial,
-                                             strict=True))
+            entry["from_initial"] = dict(zip(("dx_mm", "dy_mm", "yaw_deg"), self.from_initial, strict=True))
         return entry
 
 
-def primitive_from_record(record: dict, rank: int | None = None, run: str | None = None
-                          ) -> Primitive:
+def primitive_from_record(record: dict, rank: int | None = None, run: str | None = None) -> Primitive:
     """A library entry from an evaluation record (evaluations.jsonl, best.json)."""
     return Primitive(
-        direction_deg=record.get("direction_deg"), chromosome=tuple(record["chromosome"]),
-        dx_mm=record["dx_mm"], dy_mm=record["dy_mm"], yaw_deg=record["yaw_deg"],
-        rotation=record.get("rotation"), fitness=record["fitness"], rank=rank, run=run)
+        direction_deg=record.get("direction_deg"),
+        chromosome=tuple(record["chromosome"]),
+        dx_mm=record["dx_mm"],
+        dy_mm=record["dy_mm"],
+        yaw_deg=record["yaw_deg"],
+        rotation=record.get("rotation"),
+        fitness=record["fitness"],
+        rank=rank,
+        run=run,
+    )
 
 
 def library_yaml(primitives: Sequence[Primitive], header: dict | None = None) -> str:
-    return yaml.safe_dump({**(header or {}), "primitives": [p.to_yaml() for p in primitives]},
-                          sort_keys=False)
+    return yaml.safe_dump(
+        {**(header or {}), "primitives": [p.to_yaml() for p in primitives]}, sort_keys=False
+    )
 
 
 def _finite(item: dict, key: str, source: str, where: str) -> float:
@@ -108,12 +118,26 @@ def _finite(item: dict, key: str, source: str, where: str) -> float:
 def _entry(item, source: str, where: str) -> Primitive:
     if not isinstance(item, dict):
         raise ConfigError(source, where, item, "expected a mapping")
-    known = {"kind", "direction_deg", "rotation", "chromosome", "dx_mm", "dy_mm", "yaw_deg",
-             "fitness", "rank", "run", "from_initial", "transitions", "sim_time_s"}
+    known = {
+        "kind",
+        "direction_deg",
+        "rotation",
+        "chromosome",
+        "dx_mm",
+        "dy_mm",
+        "yaw_deg",
+        "fitness",
+        "rank",
+        "run",
+        "from_initial",
+        "transitions",
+        "sim_time_s",
+    }
     for key in item:
         if key not in known:
-            raise ConfigError(source, f"{where}.{key}", item[key],
-                              f"unknown key (known: {', '.join(sorted(known))})")
+            raise ConfigError(
+                source, f"{where}.{key}", item[key], f"unknown key (known: {', '.join(sorted(known))})"
+            )
     kind = item.get("kind", "rotation" if "rotation" in item else "translation")
     if kind not in KINDS:
         raise ConfigError(source, f"{where}.kind", kind, "must be translation or rotation")
@@ -127,10 +151,10 @@ def _entry(item, source: str, where: str) -> Primitive:
     chromosome = item.get("chromosome", MISSING)
     if isinstance(chromosome, str):
         chromosome = [chromosome]
-    if not isinstance(chromosome, list) or not chromosome or not all(
-            isinstance(h, str) for h in chromosome):
-        raise ConfigError(source, f"{where}.chromosome", chromosome,
-                          "expected a list of robot states (hex strings)")
+    if not isinstance(chromosome, list) or not chromosome or not all(isinstance(h, str) for h in chromosome):
+        raise ConfigError(
+            source, f"{where}.chromosome", chromosome, "expected a list of robot states (hex strings)"
+        )
     fitness = _finite(item, "fitness", source, where) if "fitness" in item else None
     rank = item.get("rank")
     if rank is not None and (isinstance(rank, bool) or not isinstance(rank, int) or rank < 0):
@@ -139,16 +163,26 @@ def _entry(item, source: str, where: str) -> Primitive:
     if initial is not None:
         if not isinstance(initial, dict):
             raise ConfigError(source, f"{where}.from_initial", initial, "expected a mapping")
-        initial = tuple(_finite(initial, k, source, f"{where}.from_initial")
-                        for k in ("dx_mm", "dy_mm", "yaw_deg"))
-    return Primitive(direction, tuple(chromosome), _finite(item, "dx_mm", source, where),
-                     _finite(item, "dy_mm", source, where), _finite(item, "yaw_deg", source, where),
-                     rotation, fitness, rank, None if item.get("run") is None else str(item["run"]),
-                     initial)
+        initial = tuple(
+            _finite(initial, k, source, f"{where}.from_initial") for k in ("dx_mm", "dy_mm", "yaw_deg")
+        )
+    return Primitive(
+        direction,
+        tuple(chromosome),
+        _finite(item, "dx_mm", source, where),
+        _finite(item, "dy_mm", source, where),
+        _finite(item, "yaw_deg", source, where),
+        rotation,
+        fitness,
+        rank,
+        None if item.get("run") is None else str(item["run"]),
+        initial,
+    )
 
 
-def load_library(path: Path | str, module_count: int = 30, n_max: int = 6, levels: int = 16
-                 ) -> list[Primitive]:
+def load_library(
+    path: Path | str, module_count: int = 30, n_max: int = 6, levels: int = 16
+) -> list[Primitive]:
     """Read and check a primitive library; errors name the file, key and value."""
     from bsdrake.encoding import chromosome_from_hex
     from bsdrake.errors import UserError
@@ -167,10 +201,12 @@ def load_library(path: Path | str, module_count: int = 30, n_max: int = 6, level
         try:
             chromosome_from_hex(list(primitive.chromosome), module_count, 1, n_max, levels)
         except UserError as e:
-            raise ConfigError(source, f"primitives[{i}].chromosome", list(primitive.chromosome),
-                              str(e)) from None
+            raise ConfigError(
+                source, f"primitives[{i}].chromosome", list(primitive.chromosome), str(e)
+            ) from None
         if primitive.goal in [p.goal for p in library]:
-            raise ConfigError(source, f"primitives[{i}]", primitive.name,
-                              "a second primitive for the same goal")
+            raise ConfigError(
+                source, f"primitives[{i}]", primitive.name, "a second primitive for the same goal"
+            )
         library.append(primitive)
     return library

@@ -69,8 +69,7 @@ def read_candidates(run_dir: Path, limit: int, label: str | None = None) -> list
         raise UserError(f"{path}: cannot read ({e.strerror})") from None
     ordered = sorted(seen.items(), key=lambda kv: (kv[1]["fitness"], kv[0]))[:limit]
     label = label or os.path.relpath(run_dir)
-    return [Candidate(primitive_from_record(r, rank=i, run=label), k)
-            for i, (k, r) in enumerate(ordered)]
+    return [Candidate(primitive_from_record(r, rank=i, run=label), k) for i, (k, r) in enumerate(ordered)]
 
 
 class PairStore:
@@ -89,22 +88,26 @@ class PairStore:
                     except (ValueError, KeyError, TypeError):
                         # A line cut short by a kill is the last one: drop it and what follows.
                         if line.endswith("\n"):
-                            raise UserError(f"{path}: corrupt pair log (line {number}); "
-                                            "delete it to measure again") from None
+                            raise UserError(
+                                f"{path}: corrupt pair log (line {number}); delete it to measure again"
+                            ) from None
                         break
 
     def measure(self, backend, pairs: Sequence[tuple[Candidate, Candidate]]) -> None:
         missing = [(a, b) for a, b in dict.fromkeys(pairs) if (a.key, b.key) not in self.measured]
         if not missing:
             return
-        programs = [([list(a.primitive.chromosome)] + [list(b.primitive.chromosome)] * SECOND_PLAYS,)
-                    for a, b in missing]
+        programs = [
+            ([list(a.primitive.chromosome)] + [list(b.primitive.chromosome)] * SECOND_PLAYS,)
+            for a, b in missing
+        ]
         results = backend.map(chain_task, programs)
         lines = []
         for (a, b), measured in zip(missing, results, strict=True):
             self.measured[(a.key, b.key)] = measured
-            lines.append(json.dumps({"first": a.key, "second": b.key, "measured": measured},
-                                    sort_keys=True) + "\n")
+            lines.append(
+                json.dumps({"first": a.key, "second": b.key, "measured": measured}, sort_keys=True) + "\n"
+            )
         if self.path is not None:
             self.path.parent.mkdir(parents=True, exist_ok=True)
             with open(self.path, "a") as f:
@@ -113,8 +116,9 @@ class PairStore:
                 os.fsync(f.fileno())
 
 
-def chained_move(second: Candidate, chosen: Sequence[Candidate], store: PairStore
-                 ) -> tuple[float, float, float]:
+def chained_move(
+    second: Candidate, chosen: Sequence[Candidate], store: PairStore
+) -> tuple[float, float, float]:
     """The median of `second`'s measured moves after every chosen primitive."""
     moves = [m for first in chosen for m in store.measured[(first.key, second.key)]["moves"][1:]]
     if not moves:
@@ -129,13 +133,15 @@ def calibrated(chosen: Sequence[Candidate], store: PairStore) -> list[Primitive]
     for c in chosen:
         dx, dy, yaw = chained_move(c, chosen, store)
         p = c.primitive
-        out.append(dataclasses.replace(p, dx_mm=dx, dy_mm=dy, yaw_deg=yaw,
-                                       from_initial=(p.dx_mm, p.dy_mm, p.yaw_deg)))
+        out.append(
+            dataclasses.replace(
+                p, dx_mm=dx, dy_mm=dy, yaw_deg=yaw, from_initial=(p.dx_mm, p.dy_mm, p.yaw_deg)
+            )
+        )
     return out
 
 
-def matrix_of(chosen: Sequence[Candidate], library: Sequence[Primitive], store: PairStore
-              ) -> ChainMatrix:
+def matrix_of(chosen: Sequence[Candidate], library: Sequence[Primitive], store: PairStore) -> ChainMatrix:
     pairs: dict[tuple[str, str], PairResult] = {}
     for a, pa in zip(chosen, library, strict=True):
         for b, pb in zip(chosen, library, strict=True):
@@ -154,8 +160,13 @@ class BuildResult:
 
 
 def build_chaining_library(
-    candidates: dict[str, list[Candidate]], backend, tolerance_mm: float, tolerance_deg: float,
-    max_swaps: int, pairs_file: Path | None = None, progress: Callable[[str], None] = print,
+    candidates: dict[str, list[Candidate]],
+    backend,
+    tolerance_mm: float,
+    tolerance_deg: float,
+    max_swaps: int,
+    pairs_file: Path | None = None,
+    progress: Callable[[str], None] = print,
 ) -> BuildResult:
     """Choose one candidate per goal (keys in library order) so that every
     pair chains; the best set found if none within `max_swaps` does."""
@@ -173,13 +184,18 @@ def build_chaining_library(
         matrix = matrix_of(chosen, library, store)
         bad = [p for p in matrix.pairs.values() if p.is_bad(tolerance_mm, tolerance_deg)]
         cost = sum(c.fitness for c in chosen)
-        entry = {"round": round_number, "ranks": {p.name: choice[g] for g, p in zip(goals, library,
-                                                                                    strict=True)},
-                 "bad_pairs": [f"{p.first}->{p.second}" for p in bad], "total_fitness": cost}
+        entry = {
+            "round": round_number,
+            "ranks": {p.name: choice[g] for g, p in zip(goals, library, strict=True)},
+            "bad_pairs": [f"{p.first}->{p.second}" for p in bad],
+            "total_fitness": cost,
+        }
         log.append(entry)
-        progress(f"chaining library, round {round_number}: ranks "
-                 f"{' '.join(f'{k}:{v}' for k, v in entry['ranks'].items())}; "
-                 f"{len(bad)} bad pairs{': ' + ', '.join(entry['bad_pairs']) if bad else ''}")
+        progress(
+            f"chaining library, round {round_number}: ranks "
+            f"{' '.join(f'{k}:{v}' for k, v in entry['ranks'].items())}; "
+            f"{len(bad)} bad pairs{': ' + ', '.join(entry['bad_pairs']) if bad else ''}"
+        )
         if best is None or (len(bad), cost) < (len(best[2]), best[3]):
             best = (library, matrix, bad, cost)
         if not bad:
@@ -193,8 +209,13 @@ def build_chaining_library(
     return BuildResult(library, matrix, not bad, log, [candidates[g][0] for g in goals], store)
 
 
-def _blame(bad: Sequence[PairResult], goals: list[str], library: Sequence[Primitive],
-           choice: dict[str, int], candidates: dict[str, list[Candidate]]) -> str | None:
+def _blame(
+    bad: Sequence[PairResult],
+    goals: list[str],
+    library: Sequence[Primitive],
+    choice: dict[str, int],
+    candidates: dict[str, list[Candidate]],
+) -> str | None:
     """The goal to give its next candidate: the one in most bad pairs (ties:
     the larger summed error, then the smaller F), if it has one left."""
     by_name = {p.name: g for g, p in zip(goals, library, strict=True)}
@@ -204,8 +225,10 @@ def _blame(bad: Sequence[PairResult], goals: list[str], library: Sequence[Primit
         for name in {pair.first, pair.second}:
             count[by_name[name]] += 1
             error[by_name[name]] += min(pair.error_mm, 1e6)
-    ranked = sorted((g for g in goals if count[g]),
-                    key=lambda g: (-count[g], -error[g], candidates[g][choice[g]].fitness, g))
+    ranked = sorted(
+        (g for g in goals if count[g]),
+        key=lambda g: (-count[g], -error[g], candidates[g][choice[g]].fitness, g),
+    )
     for g in ranked:
         if choice[g] + 1 < len(candidates[g]):
             return g
@@ -225,16 +248,19 @@ def candidates_by_goal(out: Path, run_dirs: Sequence[Path], limit: int) -> dict[
         try:
             goal = goal_from_run_info(info)
         except (KeyError, TypeError, ValueError, UserError):
-            raise UserError(f"{Path(folder) / 'run.json'}: corrupt (needs direction_deg or "
-                            "rotation)") from None
+            raise UserError(
+                f"{Path(folder) / 'run.json'}: corrupt (needs direction_deg or rotation)"
+            ) from None
         label = Path(os.path.relpath(folder, out)).as_posix()
         pooled.setdefault(goal.folder, []).extend(read_candidates(folder, limit, label))
     merged = {}
     for name, items in pooled.items():
-        items = sorted(dict((c.key, c) for c in reversed(items)).values(),
-                       key=lambda c: (c.fitness, c.key))[:limit]
-        merged[name] = [Candidate(dataclasses.replace(c.primitive, rank=i), c.key)
-                        for i, c in enumerate(items)]
+        items = sorted(dict((c.key, c) for c in reversed(items)).values(), key=lambda c: (c.fitness, c.key))[
+            :limit
+        ]
+        merged[name] = [
+            Candidate(dataclasses.replace(c.primitive, rank=i), c.key) for i, c in enumerate(items)
+        ]
     return merged
 
 
@@ -249,23 +275,37 @@ def write_library(out: Path, run_dirs: Sequence[Path], backend, settings) -> lis
 
     out = Path(out)
     candidates = candidates_by_goal(out, run_dirs, settings.candidates)
-    result = build_chaining_library(candidates, backend, settings.tolerance_mm,
-                                    settings.tolerance_deg, settings.max_swaps,
-                                    out / "chain" / PAIRS_FILE)
+    result = build_chaining_library(
+        candidates,
+        backend,
+        settings.tolerance_mm,
+        settings.tolerance_deg,
+        settings.max_swaps,
+        out / "chain" / PAIRS_FILE,
+    )
     tol = (settings.tolerance_mm, settings.tolerance_deg)
     summary = result.matrix.summary(*tol)
-    header = {"source": f"chosen to chain (bsdrake.library_builder): every pair within "
-                        f"{tol[0]:g} mm and {tol[1]:g} deg; moves measured chained",
-              "chain": {"chains": result.chains, "bad_pairs": summary["bad_pairs"],
-                        "max_error_mm": summary["max_error_mm"],
-                        "max_error_deg": summary["max_error_deg"], "rounds": len(result.log)}}
+    header = {
+        "source": f"chosen to chain (bsdrake.library_builder): every pair within "
+        f"{tol[0]:g} mm and {tol[1]:g} deg; moves measured chained",
+        "chain": {
+            "chains": result.chains,
+            "bad_pairs": summary["bad_pairs"],
+            "max_error_mm": summary["max_error_mm"],
+            "max_error_deg": summary["max_error_deg"],
+            "rounds": len(result.log),
+        },
+    }
     write_text_atomic(out / "primitives.yaml", library_yaml(result.library, header))
     written = [out / "primitives.yaml"]
-    written += write_chain(out / "chain", result.matrix, "chaining library (moves measured chained)",
-                           *tol)
+    written += write_chain(out / "chain", result.matrix, "chaining library (moves measured chained)", *tol)
     write_json_atomic(out / "chain" / "search.json", result.log)
     written.append(out / "chain" / "search.json")
     best_f = [c.primitive for c in result.best_f]
-    written += write_chain(out / "chain_best_f", matrix_of(result.best_f, best_f, result.store),
-                           "best-F library (moves from the initial posture)", *tol)
+    written += write_chain(
+        out / "chain_best_f",
+        matrix_of(result.best_f, best_f, result.store),
+        "best-F library (moves from the initial posture)",
+        *tol,
+    )
     return written

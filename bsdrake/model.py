@@ -89,8 +89,7 @@ def pentagon_vertices(robot: RobotConfig) -> list[tuple[float, float]]:
     """Body outline: vertex i lies on leg i's azimuth."""
     r = robot.body_circumradius
     return [
-        (r * math.cos(leg_azimuth(robot, i)), r * math.sin(leg_azimuth(robot, i)))
-        for i in range(robot.legs)
+        (r * math.cos(leg_azimuth(robot, i)), r * math.sin(leg_azimuth(robot, i))) for i in range(robot.legs)
     ]
 
 
@@ -109,14 +108,22 @@ def _body_link(robot: RobotConfig) -> str:
         <material><diffuse>0.85 0.55 0.2 1</diffuse></material>
       </visual>""")
     dark = "<material><diffuse>0.2 0.2 0.2 1</diffuse></material>"
-    parts.append(_box("heading_marker", "visual", _fmt(inscribed * 0.6, 0, t / 2, 0, 0, 0),
-                      (inscribed * 0.5, 0.01, 0.004), dark))
+    parts.append(
+        _box(
+            "heading_marker",
+            "visual",
+            _fmt(inscribed * 0.6, 0, t / 2, 0, 0, 0),
+            (inscribed * 0.5, 0.01, 0.004),
+            dark,
+        )
+    )
     sr = robot.contact_sphere_radius
     z = -t / 2 + sr
     for i, (x, y) in enumerate(pentagon_vertices(robot)):
         scale = (r - sr) / r
-        parts.append(_sphere_collision(f"body_contact{i}", _fmt(x * scale, y * scale, z, 0, 0, 0),
-                                       sr, robot.friction))
+        parts.append(
+            _sphere_collision(f"body_contact{i}", _fmt(x * scale, y * scale, z, 0, 0, 0), sr, robot.friction)
+        )
     parts.append("    </link>")
     return "\n".join(parts)
 
@@ -133,15 +140,21 @@ def _module_link(robot: RobotConfig, leg: int, module: int) -> str:
         f'    <link name="{name}">',
         f"      <pose>{pose}</pose>",
         _inertial(robot.module_mass, ixx, iyy, izz, _fmt(length / 2, 0, 0, 0, 0, 0)),
-        _box("shell", "visual", _fmt(length / 2, 0, 0, 0, 0, 0), (length * 0.96, width, height),
-             "<material><diffuse>0.3 0.45 0.8 1</diffuse></material>"),
+        _box(
+            "shell",
+            "visual",
+            _fmt(length / 2, 0, 0, 0, 0, 0),
+            (length * 0.96, width, height),
+            "<material><diffuse>0.3 0.45 0.8 1</diffuse></material>",
+        ),
     ]
     sr = robot.contact_sphere_radius
     count = robot.spheres_per_module
     for k in range(count):
         x = length * (k + 0.5) / count
-        parts.append(_sphere_collision(f"{name}_contact{k}", _fmt(x, 0, -height / 2 + sr, 0, 0, 0),
-                                       sr, robot.friction))
+        parts.append(
+            _sphere_collision(f"{name}_contact{k}", _fmt(x, 0, -height / 2 + sr, 0, 0, 0), sr, robot.friction)
+        )
     # Touch pads: thin boxes on the left (+y) and right (-y) faces, raised
     # off the ground and inset from the ends so that neighbours in the same
     # leg do not touch them when the joint between them bends.
@@ -150,10 +163,24 @@ def _module_link(robot: RobotConfig, leg: int, module: int) -> str:
     pad_height = height * 0.5
     for side, sign in (("left", 1.0), ("right", -1.0)):
         pose_pad = _fmt(length / 2, sign * (width / 2 + pad / 2), 0, 0, 0, 0)
-        parts.append(_box(touch_pad_name(leg, module, side), "collision", pose_pad,
-                          (pad_length, pad, pad_height), _friction(robot.friction)))
-        parts.append(_box(f"{name}_pad_{side}", "visual", pose_pad, (pad_length, pad, pad_height),
-                          "<material><diffuse>0.9 0.9 0.9 1</diffuse></material>"))
+        parts.append(
+            _box(
+                touch_pad_name(leg, module, side),
+                "collision",
+                pose_pad,
+                (pad_length, pad, pad_height),
+                _friction(robot.friction),
+            )
+        )
+        parts.append(
+            _box(
+                f"{name}_pad_{side}",
+                "visual",
+                pose_pad,
+                (pad_length, pad, pad_height),
+                "<material><diffuse>0.9 0.9 0.9 1</diffuse></material>",
+            )
+        )
     parts.append("    </link>")
     return "\n".join(parts)
 

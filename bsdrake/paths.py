@@ -108,8 +108,10 @@ class PathSpec:
     def is_reached(self, xy, s: float) -> bool:
         """At the end: within end_tolerance of the end point, having come
         (along the path) to within end_tolerance of its length."""
-        return (s >= self.length - self.end_tolerance_m
-                and portable_math.norm2(np.asarray(xy) - self.end) <= self.end_tolerance_m)
+        return (
+            s >= self.length - self.end_tolerance_m
+            and portable_math.norm2(np.asarray(xy) - self.end) <= self.end_tolerance_m
+        )
 
     @property
     def closed(self) -> bool:
@@ -161,8 +163,12 @@ def path_from_data(data: dict, source: str) -> PathSpec:
     if not isinstance(spec, dict):
         raise ConfigError(source, "path", spec, "expected a mapping with a type")
     kind = spec.get("type")
-    fields = {"line": {"length", "heading_deg"}, "polyline": {"points"}, "arc": {"radius", "sweep_deg"},
-              "samples": {"points"}}
+    fields = {
+        "line": {"length", "heading_deg"},
+        "polyline": {"points"},
+        "arc": {"radius", "sweep_deg"},
+        "samples": {"points"},
+    }
     if kind not in fields:
         raise ConfigError(source, "path.type", kind, "must be line, polyline, arc or samples")
     for key in spec:
@@ -187,8 +193,9 @@ def path_from_data(data: dict, source: str) -> PathSpec:
         n = max(2, int(abs(sweep) * ARC_SAMPLES_PER_RADIAN) + 1)
         angles = np.linspace(0.0, sweep, n)
         sign = 1.0 if sweep > 0 else -1.0  # left (counter-clockwise) for positive sweeps
-        points = np.array([[radius * math.sin(abs(a)), sign * radius * (1.0 - math.cos(a))]
-                           for a in angles.tolist()])
+        points = np.array(
+            [[radius * math.sin(abs(a)), sign * radius * (1.0 - math.cos(a))] for a in angles.tolist()]
+        )
     else:
         points = _points(spec["points"], source, "path.points")
     tolerance = _number(data.get("end_tolerance_mm", 10.0), source, "end_tolerance_mm")
@@ -203,8 +210,9 @@ def path_from_data(data: dict, source: str) -> PathSpec:
     end_heading = data.get("end_heading_deg")
     if end_heading is not None:
         end_heading = _number(end_heading, source, "end_heading_deg")
-    spec_out = PathSpec(points, tolerance / 1000.0, max_primitives, FilePath(source).stem,
-                        selection, end_heading)
+    spec_out = PathSpec(
+        points, tolerance / 1000.0, max_primitives, FilePath(source).stem, selection, end_heading
+    )
     if spec_out.length <= 1e-9:
         raise ConfigError(source, "path", spec, "has zero length")
     return spec_out

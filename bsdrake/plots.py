@@ -21,8 +21,9 @@ def _save(figure, stem: Path) -> list[Path]:
     for suffix in ("png", "svg"):
         buffer = io.BytesIO()
         with matplotlib.rc_context({"svg.hashsalt": "bsdrake"}):
-            figure.savefig(buffer, format=suffix, dpi=120,
-                           metadata={"Date": None} if suffix == "svg" else None)
+            figure.savefig(
+                buffer, format=suffix, dpi=120, metadata={"Date": None} if suffix == "svg" else None
+            )
         path = Path(f"{stem}.{suffix}")
         write_bytes_atomic(path, buffer.getvalue())
         paths.append(path)
@@ -34,16 +35,30 @@ F_LABEL = "F = D_path + D_target + N + off-HOME penalty [mm]"
 Q_LABEL = "mean chromosome length q"
 
 
-def _draw(ax, history: list[dict], name: str, left_label: str | None = F_LABEL,
-          right_label: str | None = Q_LABEL):
+def _draw(
+    ax, history: list[dict], name: str, left_label: str | None = F_LABEL, right_label: str | None = Q_LABEL
+):
     """Draw one run's convergence on ax; return the twin axis that holds mean q."""
     generations = [row["generation"] + 1 for row in history]
-    ax.plot(generations, [row["best_so_far"] for row in history], color="tab:green",
-            linewidth=3, alpha=0.5, label="best so far")
-    ax.plot(generations, [row["best_fitness"] for row in history], color="tab:blue",
-            linestyle=":", marker=".", label="best of generation")
-    ax.plot(generations, [row["mean_fitness"] for row in history], color="tab:orange",
-            label="mean", alpha=0.7)
+    ax.plot(
+        generations,
+        [row["best_so_far"] for row in history],
+        color="tab:green",
+        linewidth=3,
+        alpha=0.5,
+        label="best so far",
+    )
+    ax.plot(
+        generations,
+        [row["best_fitness"] for row in history],
+        color="tab:blue",
+        linestyle=":",
+        marker=".",
+        label="best of generation",
+    )
+    ax.plot(
+        generations, [row["mean_fitness"] for row in history], color="tab:orange", label="mean", alpha=0.7
+    )
     ax.set_yscale("log")
     ax.set_xlabel("generation")
     if left_label:
@@ -51,8 +66,9 @@ def _draw(ax, history: list[dict], name: str, left_label: str | None = F_LABEL,
     ax.set_title(name)
     ax.grid(True, which="both", alpha=0.3)
     twin = ax.twinx()
-    twin.plot(generations, [row["mean_q"] for row in history], color="tab:gray", linestyle="--",
-              label="mean q")
+    twin.plot(
+        generations, [row["mean_q"] for row in history], color="tab:gray", linestyle="--", label="mean q"
+    )
     if right_label:
         twin.set_ylabel(right_label)
     twin.set_ylim(0, 7)
@@ -75,13 +91,16 @@ def convergence_overview(histories: dict[float, list[dict]], stem: Path) -> list
     figure, axes = plt.subplots(2, 4, figsize=(18, 8), sharey=True)
     twin = None
     columns = axes.shape[1]
-    for index, (ax, (direction, history)) in enumerate(
-            zip(axes.flat, histories.items(), strict=False)):
+    for index, (ax, (direction, history)) in enumerate(zip(axes.flat, histories.items(), strict=False)):
         # Short labels on the outer columns only: the full ones overlap the neighbours.
-        twin = _draw(ax, history, f"{direction:.0f}°",
-                     left_label="F [mm]" if index % columns == 0 else None,
-                     right_label="mean q" if index % columns == columns - 1 else None)
-    for ax in axes.flat[len(histories):]:
+        twin = _draw(
+            ax,
+            history,
+            f"{direction:.0f}°",
+            left_label="F [mm]" if index % columns == 0 else None,
+            right_label="mean q" if index % columns == columns - 1 else None,
+        )
+    for ax in axes.flat[len(histories) :]:
         ax.set_axis_off()
     lines = axes.flat[0].get_lines() + (twin.get_lines() if twin else [])
     figure.suptitle(f"GA convergence per direction: {F_LABEL}, and {Q_LABEL}")
@@ -102,8 +121,7 @@ def follow_plot(runs: dict, path, library, stem: Path, title: str) -> list[Path]
     primitive chosen there is marked, coloured by its direction.
     """
     figure, ax = plt.subplots(figsize=(8, 6))
-    ax.plot(path.points[:, 0] * 1000, path.points[:, 1] * 1000, "k--", linewidth=1.5,
-            label="desired path")
+    ax.plot(path.points[:, 0] * 1000, path.points[:, 1] * 1000, "k--", linewidth=1.5, label="desired path")
     colours = matplotlib.colormaps["tab10"]
     styles = ["-", "-.", ":"]
     shown = set()
@@ -113,8 +131,14 @@ def follow_plot(runs: dict, path, library, stem: Path, title: str) -> list[Path]
             if index < 0:
                 continue
             name = f"{_primitive_label(library[index])} primitive"
-            ax.plot(x * 1000, y * 1000, "o", markersize=5, color=colours((index + 3) % 10),
-                    label=None if name in shown else name)
+            ax.plot(
+                x * 1000,
+                y * 1000,
+                "o",
+                markersize=5,
+                color=colours((index + 3) % 10),
+                label=None if name in shown else name,
+            )
             shown.add(name)
     ax.plot(0, 0, "ks", label="start")
     ax.plot(path.end[0] * 1000, path.end[1] * 1000, "k*", markersize=12, label="end")
@@ -128,8 +152,7 @@ def follow_plot(runs: dict, path, library, stem: Path, title: str) -> list[Path]
     return _save(figure, stem)
 
 
-def chain_heat_map(matrix, tolerance_mm: float, tolerance_deg: float, stem: Path, title: str
-                   ) -> list[Path]:
+def chain_heat_map(matrix, tolerance_mm: float, tolerance_deg: float, stem: Path, title: str) -> list[Path]:
     """Rows: the primitive played first; columns: the one played after it.
     Colour and number: the second's worst position error [mm] against its
     library move; a red frame marks a pair over either tolerance."""
@@ -146,19 +169,30 @@ def chain_heat_map(matrix, tolerance_mm: float, tolerance_deg: float, stem: Path
         for j, b in enumerate(names):
             pair = matrix.pairs[(a, b)]
             text = "fail" if not np.isfinite(errors[i, j]) else f"{errors[i, j]:.1f}"
-            ax.text(j, i, text, ha="center", va="center", fontsize=8,
-                    color="white" if np.isfinite(errors[i, j]) and errors[i, j] > vmax / 2 else "black")
+            ax.text(
+                j,
+                i,
+                text,
+                ha="center",
+                va="center",
+                fontsize=8,
+                color="white" if np.isfinite(errors[i, j]) and errors[i, j] > vmax / 2 else "black",
+            )
             if pair.is_bad(tolerance_mm, tolerance_deg):
-                ax.add_patch(matplotlib.patches.Rectangle((j - 0.5, i - 0.5), 1, 1, fill=False,
-                                                          edgecolor="red", linewidth=2))
+                ax.add_patch(
+                    matplotlib.patches.Rectangle(
+                        (j - 0.5, i - 0.5), 1, 1, fill=False, edgecolor="red", linewidth=2
+                    )
+                )
     labels = [f"{name}°" if name not in ("ccw", "cw") else name for name in names]
     ax.set_xticks(range(n), labels)
     ax.set_yticks(range(n), labels)
     ax.set_xlabel("played second (twice)")
     ax.set_ylabel("played first")
     bad = sum(p.is_bad(tolerance_mm, tolerance_deg) for p in matrix.pairs.values())
-    ax.set_title(f"{title}\n{bad} of {n * n} pairs over {tolerance_mm:g} mm or {tolerance_deg:g}° "
-                 "(red)", fontsize=9)
+    ax.set_title(
+        f"{title}\n{bad} of {n * n} pairs over {tolerance_mm:g} mm or {tolerance_deg:g}° (red)", fontsize=9
+    )
     figure.colorbar(image, ax=ax, label="error of the second's move [mm]", shrink=0.8)
     figure.tight_layout()
     return _save(figure, stem)
@@ -174,29 +208,46 @@ def path_suite_grid(runs: dict, library, stem: Path, title: str) -> list[Path]:
     rows = math.ceil(len(names) / columns)
     figure, axes = plt.subplots(rows, columns, figsize=(4.2 * columns, 4.0 * rows), squeeze=False)
     # The first rule broad and pale beneath, so that where both rules agree both show.
-    styles = {"paper": ("tab:blue", 2.6, 0.45), "adaptive": ("tab:orange", 1.0, 0.9),
-              "heading": ("tab:green", 1.0, 0.9)}
+    styles = {
+        "paper": ("tab:blue", 2.6, 0.45),
+        "adaptive": ("tab:orange", 1.0, 0.9),
+        "heading": ("tab:green", 1.0, 0.9),
+    }
     for ax, name in zip(axes.flat, names, strict=False):
         path, by_rule = runs[name]
-        ax.plot(path.points[:, 0] * 1000, path.points[:, 1] * 1000, "k--", linewidth=1.2,
-                label="desired path")
+        ax.plot(
+            path.points[:, 0] * 1000, path.points[:, 1] * 1000, "k--", linewidth=1.2, label="desired path"
+        )
         for rule, (xy, log) in by_rule.items():
             colour, width, alpha = styles.get(rule, ("tab:green", 1.0, 0.9))
-            ax.plot(xy[:, 0] * 1000, xy[:, 1] * 1000, "-", color=colour, linewidth=width, alpha=alpha,
-                    label=f"{rule} rule")
+            ax.plot(
+                xy[:, 0] * 1000,
+                xy[:, 1] * 1000,
+                "-",
+                color=colour,
+                linewidth=width,
+                alpha=alpha,
+                label=f"{rule} rule",
+            )
             ends = [(row["x_m"] * 1000, row["y_m"] * 1000, row["reason"]) for row in log]
             ax.plot([e[0] for e in ends], [e[1] for e in ends], ".", color=colour, markersize=4)
             recovered = [e for e in ends if e[2] == "recover"]
             if recovered:
-                ax.plot([e[0] for e in recovered], [e[1] for e in recovered], "o", color=colour,
-                        markerfacecolor="none", markersize=7)
+                ax.plot(
+                    [e[0] for e in recovered],
+                    [e[1] for e in recovered],
+                    "o",
+                    color=colour,
+                    markerfacecolor="none",
+                    markersize=7,
+                )
         ax.plot(0, 0, "ks", markersize=4)
         ax.plot(path.end[0] * 1000, path.end[1] * 1000, "k*", markersize=9)
         ax.set_title(name, fontsize=10)
         ax.set_aspect("equal", adjustable="datalim")
         ax.grid(True, alpha=0.3)
         ax.tick_params(labelsize=7)
-    for ax in axes.flat[len(names):]:
+    for ax in axes.flat[len(names) :]:
         ax.set_axis_off()
     handles, labels = axes.flat[0].get_legend_handles_labels()
     figure.legend(handles, labels, loc="lower center", ncol=len(labels))
@@ -212,11 +263,21 @@ def heading_plot(runs: dict, stem: Path, title: str) -> list[Path]:
 
     figure, ax = plt.subplots(figsize=(8, 4.5))
     for label, (trajectory, log) in runs.items():
-        ax.plot(trajectory.xy[:, 0] * 1000, [math.degrees(y) for y in trajectory.yaw], linewidth=1.2,
-                label=f"{label} rule", alpha=0.85)
+        ax.plot(
+            trajectory.xy[:, 0] * 1000,
+            [math.degrees(y) for y in trajectory.yaw],
+            linewidth=1.2,
+            label=f"{label} rule",
+            alpha=0.85,
+        )
         turns = [row for row in log if row["reason"] == "turn"]
-        ax.plot([row["x_m"] * 1000 for row in turns], [math.degrees(row["heading_rad"]) for row in turns],
-                "kx", markersize=5, label=None if label != "heading" else "a turn starts")
+        ax.plot(
+            [row["x_m"] * 1000 for row in turns],
+            [math.degrees(row["heading_rad"]) for row in turns],
+            "kx",
+            markersize=5,
+            label=None if label != "heading" else "a turn starts",
+        )
     ax.axhline(0.0, color="k", linestyle="--", linewidth=0.8)
     ax.set_xlabel("x [mm] (the line runs along +x)")
     ax.set_ylabel("heading [deg]")

@@ -46,5 +46,6 @@ def mean(values: Iterable[float]) -> float:
 def atan2(y: np.ndarray, x: np.ndarray) -> np.ndarray:
     """Element-wise atan2 through libm, not numpy's SIMD kernels."""
     y, x = np.broadcast_arrays(np.asarray(y, dtype=float), np.asarray(x, dtype=float))
-    return np.array([math.atan2(a, b) for a, b in zip(y.ravel(), x.ravel(), strict=True)],
-                    dtype=float).reshape(y.shape)
+    return np.array(
+        [math.atan2(a, b) for a, b in zip(y.ravel(), x.ravel(), strict=True)], dtype=float
+    ).reshape(y.shape)

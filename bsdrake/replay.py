@@ -53,13 +53,15 @@ class Replay:
             d = b - a
             length = math.hypot(d[0], d[1])
             centre = (a + b) / 2
-            pose = RigidTransform(RotationMatrix.MakeZRotation(math.atan2(d[1], d[0])),
-                                  [centre[0], centre[1], 0.001])
+            pose = RigidTransform(
+                RotationMatrix.MakeZRotation(math.atan2(d[1], d[0])), [centre[0], centre[1], 0.001]
+            )
             self.meshcat.SetObject(f"desired_path/{k:04d}", Box(length + 0.002, 0.02, 0.002), red)
             self.meshcat.SetTransform(f"desired_path/{k:04d}", pose)
         xy = np.asarray(path.points)
         low, high = xy.min(axis=0), xy.max(axis=0)
         centre = (low + high) / 2
         span = float(max(high - low)) + ROBOT_SPAN_M
-        self.meshcat.SetCameraPose([centre[0] - 0.15 * span, centre[1] - 0.45 * span, 0.7 * span],
-                                   [centre[0], centre[1], 0.0])
+        self.meshcat.SetCameraPose(
+            [centre[0] - 0.15 * span, centre[1] - 0.45 * span, 0.7 * span], [centre[0], centre[1], 0.0]
+        )

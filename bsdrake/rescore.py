@@ -39,14 +39,16 @@ def lower_bound(record: dict, goal: Goal, scenario: Scenario) -> float:
     if isinstance(goal, Rotation):
         moved = math.hypot(dx, dy)
         yaw_error = scenario.yaw_weight_mm_per_deg * (
-            record["yaw_deg"] - goal.sign * scenario.rotation.target_deg)
+            record["yaw_deg"] - goal.sign * scenario.rotation.target_deg
+        )
         return moved + math.hypot(moved, yaw_error) + n
     target = target_point_m(goal.direction_deg, scenario.fitness.target_distance_mm) * 1000.0
     return math.hypot(dx - target[0], dy - target[1]) + n
 
 
-def rescore(run_dirs: Sequence[Path], goal: Goal, scenario: Scenario, backend, top: int,
-            out: Path) -> list[EvaluationRecord]:
+def rescore(
+    run_dirs: Sequence[Path], goal: Goal, scenario: Scenario, backend, top: int, out: Path
+) -> list[EvaluationRecord]:
     """Simulate the `top` most promising records of the runs for `goal`; write `out`."""
     ranked: dict[str, tuple[float, list[str]]] = {}
     for folder in run_dirs:
@@ -68,17 +70,32 @@ def rescore(run_dirs: Sequence[Path], goal: Goal, scenario: Scenario, backend, t
             raise UserError(f"{path}: cannot read ({e.strerror})") from None
     chosen = sorted(ranked.items(), key=lambda kv: (kv[1][0], kv[0]))[:top]
     s = scenario
-    chromosomes = [chromosome_from_hex(c, s.module_count, s.fitness.n_min, s.fitness.n_max,
-                                       s.states.levels) for _, (_, c) in chosen]
+    chromosomes = [
+        chromosome_from_hex(c, s.module_count, s.fitness.n_min, s.fitness.n_max, s.states.levels)
+        for _, (_, c) in chosen
+    ]
     records = backend.evaluate_many(chromosomes, goal)
     out = Path(out)
     write_text_atomic(out / "config.yaml", yaml.safe_dump(scenario_to_dict(scenario), sort_keys=False))
-    write_json_atomic(out / "run.json", {**goal.run_info(), "seed": None, "rescored_from": [
-        Path(os.path.relpath(d, out)).as_posix() for d in run_dirs], "top": top})
-    write_text_atomic(out / "evaluations.jsonl", "".join(
-        json.dumps({"key": hex_key(r.chromosome), "record": r.to_json()}, sort_keys=True) + "\n"
-        for r in records))
+    write_json_atomic(
+        out / "run.json",
+        {
+            **goal.run_info(),
+            "seed": None,
+            "rescored_from": [Path(os.path.relpath(d, out)).as_posix() for d in run_dirs],
+            "top": top,
+        },
+    )
+    write_text_atomic(
+        out / "evaluations.jsonl",
+        "".join(
+            json.dumps({"key": hex_key(r.chromosome), "record": r.to_json()}, sort_keys=True) + "\n"
+            for r in records
+        ),
+    )
     best = min(records, key=lambda r: (r.fitness, hex_key(r.chromosome)))
-    write_json_atomic(out / "best.json", {**goal.run_info(), "seed": None, "generations": 0,
-                                          "generation": None, "record": best.to_json()})
+    write_json_atomic(
+        out / "best.json",
+        {**goal.run_info(), "seed": None, "generations": 0, "generation": None, "record": best.to_json()},
+    )
     return records

@@ -39,8 +39,16 @@ from bsdrake.goals import Goal, goal_from_run_info, goal_of
 
 CHECKPOINT = "checkpoint.json"
 CHECKPOINT_FORMAT = "bsdrake-checkpoint/1"
-HISTORY_COLUMNS = ["generation", "best_fitness", "mean_fitness", "worst_fitness", "mean_q",
-                   "evaluations", "cache_hits", "best_so_far"]
+HISTORY_COLUMNS = [
+    "generation",
+    "best_fitness",
+    "mean_fitness",
+    "worst_fitness",
+    "mean_q",
+    "evaluations",
+    "cache_hits",
+    "best_so_far",
+]
 
 
 class Interrupted(Exception):
@@ -50,7 +58,8 @@ class Interrupted(Exception):
         self.run_dir, self.generation = run_dir, generation
         super().__init__(
             f"interrupted; generation {generation} is checkpointed in {run_dir}/{CHECKPOINT}. "
-            f"Resume with: bsdrake evolve --resume {run_dir}")
+            f"Resume with: bsdrake evolve --resume {run_dir}"
+        )
 
 
 def run_rng(seed: int, goal: float | Goal) -> np.random.Generator:
@@ -97,11 +106,14 @@ class EvolutionRun:
     def create(cls, run_dir: Path, scenario: Scenario, goal: float | Goal, seed: int) -> EvolutionRun:
         run_dir = Path(run_dir)
         if (run_dir / CHECKPOINT).exists():
-            raise UserError(f"{run_dir} already holds a run ({CHECKPOINT}); "
-                            f"continue it with --resume {run_dir} or choose another --out")
+            raise UserError(
+                f"{run_dir} already holds a run ({CHECKPOINT}); "
+                f"continue it with --resume {run_dir} or choose another --out"
+            )
         run = cls(run_dir, scenario, goal, seed)
-        write_text_atomic(run_dir / "config.yaml",
-                          yaml.safe_dump(scenario_to_dict(scenario), sort_keys=False))
+        write_text_atomic(
+            run_dir / "config.yaml", yaml.safe_dump(scenario_to_dict(scenario), sort_keys=False)
+        )
         write_json_atomic(run_dir / "run.json", {**run.goal.run_info(), "seed": run.seed})
         return run
 
@@ -115,8 +127,9 @@ class EvolutionRun:
         try:
             goal, seed = goal_from_run_info(info), int(info["seed"])
         except (KeyError, TypeError, ValueError, UserError):
-            raise UserError(f"{run_dir / 'run.json'}: corrupt (needs direction_deg or rotation, "
-                            "and seed)") from None
+            raise UserError(
+                f"{run_dir / 'run.json'}: corrupt (needs direction_deg or rotation, and seed)"
+            ) from None
         return cls(run_dir, load_scenario(run_dir / "config.yaml"), goal, seed)
 
     # -- state on disk ------------------------------------------------------
@@ -124,8 +137,9 @@ class EvolutionRun:
     def _fresh_state(self) -> RunState:
         s, f = self.scenario, self.scenario.fitness
         rng = run_rng(self.seed, self.goal)
-        population = ga.initial_population(rng, s.ga.population, s.module_count, f.n_min, f.n_max,
-                                           s.states.levels)
+        population = ga.initial_population(
+            rng, s.ga.population, s.module_count, f.n_min, f.n_max, s.states.levels
+        )
         return RunState(0, rng, population, [], None, 0)
 
     def load_state(self) -> tuple[RunState, EvaluationCache]:
@@ -138,10 +152,18 @@ class EvolutionRun:
                 raise ValueError(f"format is {data.get('format')!r}, expected {CHECKPOINT_FORMAT!r}")
             rng = np.random.default_rng()
             rng.bit_generator.state = data["rng_state"]
-            population = [chromosome_from_hex(c, s.module_count, f.n_min, f.n_max, s.states.levels)
-                          for c in data["population"]]
-            state = RunState(int(data["completed_generations"]), rng, population,
-                             list(data["history"]), data["best"], int(data["evaluations_logged"]))
+            population = [
+                chromosome_from_hex(c, s.module_count, f.n_min, f.n_max, s.states.levels)
+                for c in data["population"]
+            ]
+            state = RunState(
+                int(data["completed_generations"]),
+                rng,
+                population,
+                list(data["history"]),
+                data["best"],
+                int(data["evaluations_logged"]),
+            )
             if len(state.history) != state.completed or len(population) != s.ga.population:
                 raise ValueError("history or population size does not match the generation count")
         except (KeyError, TypeError, ValueError, UserError) as e:
@@ -162,8 +184,9 @@ class EvolutionRun:
                     item = json.loads(line)
                     records[item["key"]] = EvaluationRecord.from_json(item["record"])
         except (OSError, ValueError, KeyError, TypeError):
-            raise UserError(f"{path}: corrupt or short evaluation log (line {number + 1}); "
-                            "left untouched") from None
+            raise UserError(
+                f"{path}: corrupt or short evaluation log (line {number + 1}); left untouched"
+            ) from None
         return records
 
     def _append_log(self, records: list[EvaluationRecord], state: RunState) -> None:
@@ -176,30 +199,39 @@ class EvolutionRun:
                 f.truncate()
         with open(path, "a") as f:
             for r in records:
-                f.write(json.dumps({"key": hex_key(r.chromosome), "record": r.to_json()},
-                                   sort_keys=True) + "\n")
+                f.write(
+                    json.dumps({"key": hex_key(r.chromosome), "record": r.to_json()}, sort_keys=True) + "\n"
+                )
             f.flush()
             os.fsync(f.fileno())
         state.logged += len(records)
 
     def _save(self, state: RunState) -> None:
-        write_json_atomic(self.dir / CHECKPOINT, {
-            "format": CHECKPOINT_FORMAT,
-            **self.goal.run_info(),
-            "seed": self.seed,
-            "completed_generations": state.completed,
-            "rng_state": state.rng.bit_generator.state,
-            "population": [chromosome_to_hex(c) for c in state.population],
-            "history": state.history,
-            "best": state.best,
-            "evaluations_logged": state.logged,
-        })
+        write_json_atomic(
+            self.dir / CHECKPOINT,
+            {
+                "format": CHECKPOINT_FORMAT,
+                **self.goal.run_info(),
+                "seed": self.seed,
+                "completed_generations": state.completed,
+                "rng_state": state.rng.bit_generator.state,
+                "population": [chromosome_to_hex(c) for c in state.population],
+                "history": state.history,
+                "best": state.best,
+                "evaluations_logged": state.logged,
+            },
+        )
         write_text_atomic(self.dir / "history.csv", _history_csv(state.history))
         if state.best is not None:
-            write_json_atomic(self.dir / "best.json", {
-                **self.goal.run_info(), "seed": self.seed,
-                "generations": state.completed, **state.best,
-            })
+            write_json_atomic(
+                self.dir / "best.json",
+                {
+                    **self.goal.run_info(),
+                    "seed": self.seed,
+                    "generations": state.completed,
+                    **state.best,
+                },
+            )
 
     # -- the loop -----------------------------------------------------------
 
@@ -211,16 +243,18 @@ class EvolutionRun:
         try:
             completed = int(_read_json(path)["completed_generations"])
         except (KeyError, TypeError, ValueError):
-            raise UserError(f"{path}: corrupt checkpoint (no completed_generations); "
-                            "left untouched") from None
+            raise UserError(
+                f"{path}: corrupt checkpoint (no completed_generations); left untouched"
+            ) from None
         return completed >= self.scenario.ga.generations
 
     def begin(self, resume: bool) -> tuple[RunState, EvaluationCache]:
         """The state to continue from: the checkpoint's, or a fresh one."""
         return self.load_state() if resume else (self._fresh_state(), EvaluationCache())
 
-    def end_generation(self, state: RunState, records: list[EvaluationRecord],
-                       fresh: list[EvaluationRecord], hits: int) -> dict:
+    def end_generation(
+        self, state: RunState, records: list[EvaluationRecord], fresh: list[EvaluationRecord], hits: int
+    ) -> dict:
         """Score a fully evaluated generation, breed the next one, and write the
         log and the checkpoint; returns the generation's history row."""
         s, f = self.scenario, self.scenario.fitness
@@ -230,23 +264,32 @@ class EvolutionRun:
         best_index = int(np.argmin(fitness))
         if state.best is None or fitness[best_index] < state.best["record"]["fitness"]:
             state.best = {"generation": g, "record": records[best_index].to_json()}
-        state.history.append({
-            "generation": g,
-            "best_fitness": float(min(fitness)),
-            "mean_fitness": portable_math.mean(fitness),
-            "worst_fitness": float(max(fitness)),
-            "mean_q": portable_math.mean(len(c) for c in state.population),
-            "evaluations": len(fresh),
-            "cache_hits": hits,
-            "best_so_far": float(state.best["record"]["fitness"]),
-        })
+        state.history.append(
+            {
+                "generation": g,
+                "best_fitness": float(min(fitness)),
+                "mean_fitness": portable_math.mean(fitness),
+                "worst_fitness": float(max(fitness)),
+                "mean_q": portable_math.mean(len(c) for c in state.population),
+                "evaluations": len(fresh),
+                "cache_hits": hits,
+                "best_so_far": float(state.best["record"]["fitness"]),
+            }
+        )
         if g + 1 < generations:
             # A failed simulation is infinitely bad for selection (windowing
             # must not take its failure value as the generation's worst).
             selection = [math.inf if r.failed else r.fitness for r in records]
             state.population = ga.next_generation(
-                state.rng, state.population, selection, s.ga, s.module_count,
-                f.n_min, f.n_max, s.states.levels)
+                state.rng,
+                state.population,
+                selection,
+                s.ga,
+                s.module_count,
+                f.n_min,
+                f.n_max,
+                s.states.levels,
+            )
         self._append_log(fresh, state)
         state.completed = g + 1
         self._save(state)
@@ -254,19 +297,22 @@ class EvolutionRun:
 
     def progress_line(self, row: dict, evaluations_per_s: float, eta_s: float) -> str:
         size = self.scenario.ga.population
-        return (f"[{self.goal.label}] gen {row['generation'] + 1}/{self.scenario.ga.generations}  "
-                f"best {row['best_fitness']:.3f}  mean {row['mean_fitness']:.3f}  "
-                f"best-so-far {row['best_so_far']:.3f}  q {row['mean_q']:.2f}  "
-                f"{evaluations_per_s:.1f} eval/s  "
-                f"cache {row['cache_hits']}/{size} ({100.0 * row['cache_hits'] / size:.0f}%)  "
-                f"ETA {_duration(eta_s)}")
+        return (
+            f"[{self.goal.label}] gen {row['generation'] + 1}/{self.scenario.ga.generations}  "
+            f"best {row['best_fitness']:.3f}  mean {row['mean_fitness']:.3f}  "
+            f"best-so-far {row['best_so_far']:.3f}  q {row['mean_q']:.2f}  "
+            f"{evaluations_per_s:.1f} eval/s  "
+            f"cache {row['cache_hits']}/{size} ({100.0 * row['cache_hits'] / size:.0f}%)  "
+            f"ETA {_duration(eta_s)}"
+        )
 
-    def evolve(self, backend, progress: Callable[[str], None] | None = None, resume: bool = False
-               ) -> dict:
+    def evolve(self, backend, progress: Callable[[str], None] | None = None, resume: bool = False) -> dict:
         """Run (or continue) the GA to the configured number of generations."""
         if progress is None:
+
             def progress(line: str) -> None:  # flushed, so logs of background runs keep up
                 print(line, flush=True)
+
         state, cache = self.begin(resume)
         generations = self.scenario.ga.generations
         started = time.monotonic()
@@ -279,8 +325,13 @@ class EvolutionRun:
                     row = self.end_generation(state, records, fresh, hits)
                     done_here += 1
                     per_gen = (time.monotonic() - started) / done_here
-                    progress(self.progress_line(row, len(fresh) / max(time.monotonic() - t0, 1e-9),
-                                                per_gen * (generations - state.completed)))
+                    progress(
+                        self.progress_line(
+                            row,
+                            len(fresh) / max(time.monotonic() - t0, 1e-9),
+                            per_gen * (generations - state.completed),
+                        )
+                    )
             except KeyboardInterrupt:
                 raise Interrupted(self.dir, state.completed) from None
         return state.best
@@ -311,8 +362,9 @@ def _read_json(path: Path) -> dict:
     except UnicodeDecodeError:
         raise UserError(f"{path}: corrupt, not UTF-8 text; left untouched") from None
     except json.JSONDecodeError as e:
-        raise UserError(f"{path}: corrupt, not valid JSON ({e.msg} at line {e.lineno}); "
-                        "left untouched") from None
+        raise UserError(
+            f"{path}: corrupt, not valid JSON ({e.msg} at line {e.lineno}); left untouched"
+        ) from None
     if not isinstance(data, dict):
         raise UserError(f"{path}: corrupt, expected a JSON object; left untouched")
     return data

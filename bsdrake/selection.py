@@ -105,7 +105,11 @@ def _progress(xy, path: PathSpec, s_now: float | None) -> float:
 
 
 def choose_primitive(
-    xy, heading_rad: float, path: PathSpec, primitives: Sequence[Primitive], steps_taken: int = 0,
+    xy,
+    heading_rad: float,
+    path: PathSpec,
+    primitives: Sequence[Primitive],
+    steps_taken: int = 0,
     s_now: float | None = None,
 ) -> Decision:
     """The paper's rule (Fig. 5): the next primitive, or why the robot stops.
@@ -151,8 +155,11 @@ class Memory:
     @classmethod
     def from_vector(cls, v: np.ndarray, n: int) -> Memory:
         v = np.asarray(v, dtype=float)
-        return cls(v[: 3 * n].reshape(n, 3).copy(), v[3 * n : 4 * n].copy(),
-                   v[4 * n : 4 * n + n * n].reshape(n, n).copy())
+        return cls(
+            v[: 3 * n].reshape(n, 3).copy(),
+            v[3 * n : 4 * n].copy(),
+            v[4 * n : 4 * n + n * n].reshape(n, n).copy(),
+        )
 
     @staticmethod
     def size(n: int) -> int:
@@ -161,12 +168,10 @@ class Memory:
 
 def move_error(expected: Sequence[float], observed: Sequence[float]) -> tuple[float, float]:
     """(position error [mm], heading error [deg]) of an observed move."""
-    return math.hypot(observed[0] - expected[0], observed[1] - expected[1]), abs(
-        observed[2] - expected[2])
+    return math.hypot(observed[0] - expected[0], observed[1] - expected[1]), abs(observed[2] - expected[2])
 
 
-def observe(memory: Memory, previous: int | None, index: int, observed: Sequence[float],
-            step: int) -> Memory:
+def observe(memory: Memory, previous: int | None, index: int, observed: Sequence[float], step: int) -> Memory:
     """Learn from primitive `index` having moved `observed` (robot frame) at
     `step`, after primitive `previous` (None for the first step)."""
     moves, counts, failed = memory.moves.copy(), memory.counts.copy(), memory.pair_failed_at.copy()
@@ -180,8 +185,14 @@ def observe(memory: Memory, previous: int | None, index: int, observed: Sequence
 
 
 def choose_adaptive(
-    memory: Memory, xy, heading_rad: float, path: PathSpec, s_now: float, steps_taken: int,
-    previous: int | None = None, recent_s: Sequence[float] = (),
+    memory: Memory,
+    xy,
+    heading_rad: float,
+    path: PathSpec,
+    s_now: float,
+    steps_taken: int,
+    previous: int | None = None,
+    recent_s: Sequence[float] = (),
     allowed: Sequence[int] | None = None,
 ) -> Decision:
     """The adaptive rule: the next primitive, or why the robot stops.
@@ -197,17 +208,20 @@ def choose_adaptive(
     for i in range(len(memory.moves)) if allowed is None else allowed:
         p, _ = predicted_pose(xy, heading_rad, memory.moves[i])
         s_next, deviation = path.project(p, near_s=s_now)
-        avoided = previous is not None and memory.pair_failed_at[previous, i] >= 0 and (
-            steps_taken - memory.pair_failed_at[previous, i] <= AVOID_STEPS)
+        avoided = (
+            previous is not None
+            and memory.pair_failed_at[previous, i] >= 0
+            and (steps_taken - memory.pair_failed_at[previous, i] <= AVOID_STEPS)
+        )
         predictions.append((i, p, s_next - s_now, deviation, avoided))
-    stuck = len(recent_s) > STUCK_STEPS and (
-        recent_s[-1] - recent_s[-1 - STUCK_STEPS] < STUCK_PROGRESS_M)
+    stuck = len(recent_s) > STUCK_STEPS and (recent_s[-1] - recent_s[-1 - STUCK_STEPS] < STUCK_PROGRESS_M)
     if not stuck:
         for allow_avoided in (False, True):
             advancing = [x for x in predictions if x[2] >= MIN_ADVANCE_M and (allow_avoided or not x[4])]
             if advancing:
                 i, p, _, deviation, _ = min(
-                    advancing, key=lambda x: (x[3] + max(0.0, GOOD_ADVANCE_M - x[2]), x[0]))
+                    advancing, key=lambda x: (x[3] + max(0.0, GOOD_ADVANCE_M - x[2]), x[0])
+                )
                 return Decision(i, "advance", (float(p[0]), float(p[1])), deviation)
     # Recover: land as close as possible to a point a step ahead on the path,
     # trying something other than the primitive that just failed to progress.
@@ -243,8 +257,15 @@ def _best_turn(memory: Memory, rotations: Sequence[int], error_rad: float) -> tu
 
 
 def choose_heading(
-    memory: Memory, primitives: Sequence[Primitive], xy, heading_rad: float, path: PathSpec,
-    s_now: float, steps_taken: int, previous: int | None = None, recent_s: Sequence[float] = (),
+    memory: Memory,
+    primitives: Sequence[Primitive],
+    xy,
+    heading_rad: float,
+    path: PathSpec,
+    s_now: float,
+    steps_taken: int,
+    previous: int | None = None,
+    recent_s: Sequence[float] = (),
 ) -> Decision:
     """The heading rule: turn when that aligns a translation with the path
     (or, at the end, the robot with `path.end_heading_deg`); else adapt."""
@@ -260,13 +281,16 @@ def choose_heading(
     if steps_taken >= path.max_primitives:
         return Decision(None, "max_primitives")
     direction = path_direction(path, s_now)
-    errors = [_wrap(direction - heading_rad - math.atan2(memory.moves[i][1], memory.moves[i][0]))
-              for i in translations]
+    errors = [
+        _wrap(direction - heading_rad - math.atan2(memory.moves[i][1], memory.moves[i][0]))
+        for i in translations
+    ]
     if errors:
         error = min(errors, key=abs)
         limit = TURN_FRACTION * min(abs(math.radians(memory.moves[i][2])) for i in rotations)
         turn = _best_turn(memory, rotations, error) if abs(error) > limit else None
         if turn is not None:
             return Decision(turn[0], "turn", (float(xy[0]), float(xy[1])))
-    return choose_adaptive(memory, xy, heading_rad, path, s_now, steps_taken, previous, recent_s,
-                           allowed=translations or None)
+    return choose_adaptive(
+        memory, xy, heading_rad, path, s_now, steps_taken, previous, recent_s, allowed=translations or None
+    )

@@ -50,8 +50,13 @@ def systems_dot(diagram) -> str:
 
 
 def _dot_graph(name: str, title: str, nodes: list[tuple[str, str]], edges: dict) -> str:
-    lines = [f"digraph {name} {{", "rankdir=LR", 'node [shape=ellipse, fontname="Helvetica"]',
-             'edge [fontname="Helvetica", fontsize=10]', f'labelloc="t"; label="{title}"']
+    lines = [
+        f"digraph {name} {{",
+        "rankdir=LR",
+        'node [shape=ellipse, fontname="Helvetica"]',
+        'edge [fontname="Helvetica", fontsize=10]',
+        f'labelloc="t"; label="{title}"',
+    ]
     for node, attrs in nodes:
         lines.append(f'"{node}" [{attrs}]')
     for (a, b), labels in edges.items():
@@ -83,10 +88,11 @@ def module_fsm_dot(levels_drawn: int = 2) -> str:
                 else:
                     label = f"cmd {command_name(c)}, {guard}"
                 edges.setdefault((str(s), str(t)), set()).add(label)
-    nodes = [(str(s), 'shape=doublecircle' if s == fsm.MODULE_INITIAL_STATE else "")
-             for s in states]
-    title = (f"Module state machine (fsm.module_transition), drawn for {levels_drawn} "
-             "of the levels; at target = |q - angle| and |v| under tolerance")
+    nodes = [(str(s), "shape=doublecircle" if s == fsm.MODULE_INITIAL_STATE else "") for s in states]
+    title = (
+        f"Module state machine (fsm.module_transition), drawn for {levels_drawn} "
+        "of the levels; at target = |q - angle| and |v| under tolerance"
+    )
     return _dot_graph("module_fsm", title, nodes, edges)
 
 
@@ -111,11 +117,15 @@ def sequencer_fsm_dot(program_length: int = 2) -> str:
             continue
         seen.add(name(s))
         if s.phase is fsm.SequencerPhase.STEPPING:
-            cases = [("all settled", True, False, s.since + 0.02),
-                     ("step timeout (fault)", False, False, s.since + timing.step_timeout)]
+            cases = [
+                ("all settled", True, False, s.since + 0.02),
+                ("step timeout (fault)", False, False, s.since + timing.step_timeout),
+            ]
         else:
-            cases = [("at rest for rest_duration", False, True, s.since + timing.rest_duration),
-                     ("rest timeout (fault)", False, False, s.since + timing.rest_timeout)]
+            cases = [
+                ("at rest for rest_duration", False, True, s.since + timing.rest_duration),
+                ("rest timeout (fault)", False, False, s.since + timing.rest_timeout),
+            ]
         for label, settled, at_rest, t in cases:
             probe = s
             if at_rest:  # the rest streak starts at s.since
@@ -126,8 +136,7 @@ def sequencer_fsm_dot(program_length: int = 2) -> str:
                 frontier.append(t_next)
     edges[("DONE", name(start))] = {"load next program (chaining)"}
     nodes = [("IDLE", "shape=doublecircle")] + [(n, "") for n in sorted(seen) if n != "IDLE"]
-    title = (f"Robot state machine (fsm.sequencer_transition) for q = {q}: "
-             "R0 = HOME, R1..Rq, HOME, then rest")
+    title = f"Robot state machine (fsm.sequencer_transition) for q = {q}: R0 = HOME, R1..Rq, HOME, then rest"
     return _dot_graph("sequencer_fsm", title, nodes, edges)
 
 
@@ -141,8 +150,7 @@ def dot_executable() -> str:
 
 
 def render_svg(dot: str, path: Path) -> Path:
-    result = subprocess.run([dot_executable(), "-Tsvg"], input=dot.encode(), capture_output=True,
-                            check=False)
+    result = subprocess.run([dot_executable(), "-Tsvg"], input=dot.encode(), capture_output=True, check=False)
     if result.returncode != 0:
         raise RuntimeError(f"dot failed: {result.stderr.decode()[:500]}")
     write_text_atomic(Path(path), result.stdout.decode())

@@ -45,16 +45,18 @@ from bsdrake.model import MODEL_NAME
 from bsdrake.systems.servo_references import make_servo_references, set_reference
 
 # Collision-free one-state chromosomes (every module settles, no faults).
-FAULT_FREE = ["f00000777777777777777777777777", "777777b8b8b8777777777777484848",
-              "c77777777777777777777777777777"]
+FAULT_FREE = [
+    "f00000777777777777777777777777",
+    "777777b8b8b8777777777777484848",
+    "c77777777777777777777777777777",
+]
 
 
 def fixed_chromosomes(count: int, modules: int, seed: int = 2024) -> list:
     """Seeded chromosomes of 1-3 states: the same workload every run."""
     rng = np.random.default_rng(seed)
     return [
-        [tuple(int(x) for x in rng.integers(0, 16, modules)) for _ in range(1 + i % 3)]
-        for i in range(count)
+        [tuple(int(x) for x in rng.integers(0, 16, modules)) for _ in range(1 + i % 3)] for i in range(count)
     ]
 
 
@@ -99,8 +101,11 @@ def bare_plant_wall(scenario, evaluator: Evaluator, chromosomes: list) -> tuple[
         times, values = log.sample_times(), log.data()
         applied = np.hstack([values[:, 1:], values[:, -1:]])
         final_xy = evaluator.trajectory().xy[-1]
-        source.UpdateTrajectory(PiecewisePolynomial.ZeroOrderHold(
-            np.append(times, times[-1] + h), np.hstack([applied, applied[:, -1:]])))
+        source.UpdateTrajectory(
+            PiecewisePolynomial.ZeroOrderHold(
+                np.append(times, times[-1] + h), np.hstack([applied, applied[:, -1:]])
+            )
+        )
         context.SetTime(0.0)
         plant.SetPositionsAndVelocities(plant_context, x0)
         set_reference(ramps, context, evaluator.robot.home_angles)
@@ -147,10 +152,13 @@ def allocator_comparison(config, count: int) -> dict | None:
             runs[label].append(json.loads(out))
     digests = {r["records_sha256"] for rs in runs.values() for r in rs}
     best = {label: max(r["realtime_factor"] for r in rs) for label, rs in runs.items()}
-    return {"allocator": f"{name} ({path})", "allocator_speedup": round(best[name] / best["glibc"], 3),
-            "realtime_factor_glibc": round(best["glibc"], 2),
-            "realtime_factor_with_allocator": round(best[name], 2),
-            "bit_identical": len(digests) == 1}
+    return {
+        "allocator": f"{name} ({path})",
+        "allocator_speedup": round(best[name] / best["glibc"], 3),
+        "realtime_factor_glibc": round(best["glibc"], 2),
+        "realtime_factor_with_allocator": round(best[name], 2),
+        "bit_identical": len(digests) == 1,
+    }
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -175,25 +183,27 @@ def main(argv: list[str] | None = None) -> int:
     plain_wall, _, _ = time_evaluations(plain, chromosomes)
     overhead_ratio = plain_wall / bare_wall
 
-    halved = load_scenario(args.config, overrides={"plant": {
-        "time_step": scenario.plant.time_step / 2}})
+    halved = load_scenario(args.config, overrides={"plant": {"time_step": scenario.plant.time_step / 2}})
     fine_evaluator = Evaluator(halved)
     _, _, fine = time_evaluations(fine_evaluator, chromosomes)
-    deltas = [max(abs(a.d_path_mm - b.d_path_mm), abs(a.d_target_mm - b.d_target_mm))
-              for a, b in zip(records, fine, strict=True)]
+    deltas = [
+        max(abs(a.d_path_mm - b.d_path_mm), abs(a.d_target_mm - b.d_target_mm))
+        for a, b in zip(records, fine, strict=True)
+    ]
     clean = [[state_from_hex(h, scenario.module_count)] for h in FAULT_FREE]
     clean_deltas = []
     for chromosome in clean:
         a, b = plain.evaluate(chromosome, 0.0), fine_evaluator.evaluate(chromosome, 0.0)
-        clean_deltas.append(max(abs(a.d_path_mm - b.d_path_mm),
-                                abs(a.d_target_mm - b.d_target_mm)))
+        clean_deltas.append(max(abs(a.d_path_mm - b.d_path_mm), abs(a.d_target_mm - b.d_target_mm)))
 
     grouping = {}
     for mode in ("module", "leg", "robot"):
         grouped = load_scenario(args.config, overrides={"controller": {"module_grouping": mode}})
         g_wall, g_sim, _ = time_evaluations(Evaluator(grouped), chromosomes)
-        grouping[mode] = {"realtime_factor": round(g_sim / g_wall, 2),
-                          "overhead_ratio": round(g_wall / bare_wall, 3)}
+        grouping[mode] = {
+            "realtime_factor": round(g_sim / g_wall, 2),
+            "overhead_ratio": round(g_wall / bare_wall, 3),
+        }
 
     result = {
         "realtime_factor": round(realtime_factor, 2),
@@ -211,8 +221,11 @@ def main(argv: list[str] | None = None) -> int:
         "seconds_per_evaluation": round(wall / len(chromosomes), 3),
         "time_step": scenario.plant.time_step,
         "allocator": allocator_comparison(args.config, args.chromosomes),
-        "targets": {"realtime_factor": ">= 20", "overhead_ratio": "<= 1.15",
-                    "timestep_halving_delta_mm": "< 0.2"},
+        "targets": {
+            "realtime_factor": ">= 20",
+            "overhead_ratio": "<= 1.15",
+            "timestep_halving_delta_mm": "< 0.2",
+        },
     }
     if args.json:
         print(json.dumps(result, sort_keys=True))

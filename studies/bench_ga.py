@@ -155,15 +155,17 @@ def campaign_benchmark(scenario, tmp: Path) -> dict:
         measured_runs.append(run_generations(run.dir, timed.durations[offset : offset + count]))
         offset += count
     walls = {}
-    for label, campaign, dask in (("sequential_2", False, False), ("campaign_2", True, False),
-                                  ("campaign_dask_2", True, True)):
+    for label, campaign, dask in (
+        ("sequential_2", False, False),
+        ("campaign_2", True, False),
+        ("campaign_dask_2", True, True),
+    ):
         out = tmp / label
         cluster = None
         if dask:
             from distributed import LocalCluster
 
-            cluster = LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
-                                   dashboard_address=None)
+            cluster = LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None)
         backend = make_backend(scenario, 2, cluster.scheduler_address if cluster else None)
         backend.evaluate_many([], 0.0)
         try:
@@ -180,24 +182,33 @@ def campaign_benchmark(scenario, tmp: Path) -> dict:
             if cluster:
                 cluster.close()
         for goal in goals:
-            if (out / goal.folder / "best.json").read_bytes() != \
-                    (tmp / "seq1" / goal.folder / "best.json").read_bytes():
+            if (out / goal.folder / "best.json").read_bytes() != (
+                tmp / "seq1" / goal.folder / "best.json"
+            ).read_bytes():
                 raise SystemExit(f"{label} gave a different result for {goal.name}")
-    model = {"sequential_1": schedule_wall(measured_runs, 1, False),
-             "sequential_2": schedule_wall(measured_runs, 2, False),
-             "campaign_2": schedule_wall(measured_runs, 2, True)}
+    model = {
+        "sequential_1": schedule_wall(measured_runs, 1, False),
+        "sequential_2": schedule_wall(measured_runs, 2, False),
+        "campaign_2": schedule_wall(measured_runs, 2, True),
+    }
     return {
         "campaign_speedup": round(walls["sequential_2"] / walls["campaign_2"], 3),
         "campaign_speedup_dask": round(walls["sequential_2"] / walls["campaign_dask_2"], 3),
-        "walls_s": {"sequential_1": round(wall_1, 1),
-                    **{k: round(v, 1) for k, v in walls.items()}},
-        "model_check": {k: {"measured_s": round(walls.get(k, wall_1), 1),
-                            "model_s": round(v, 1),
-                            "measured_over_model": round(walls.get(k, wall_1) / v, 3)}
-                        for k, v in model.items()},
+        "walls_s": {"sequential_1": round(wall_1, 1), **{k: round(v, 1) for k, v in walls.items()}},
+        "model_check": {
+            k: {
+                "measured_s": round(walls.get(k, wall_1), 1),
+                "model_s": round(v, 1),
+                "measured_over_model": round(walls.get(k, wall_1) / v, 3),
+            }
+            for k, v in model.items()
+        },
         "model_check_dask_campaign_over_model": round(walls["campaign_dask_2"] / model["campaign_2"], 3),
-        "wall_per_simulated_s": round(sum(timed.durations) / max(
-            sum(r.sim_time_s for run, _ in runs_1 for r in _records(run.dir)), 1e-9), 5),
+        "wall_per_simulated_s": round(
+            sum(timed.durations)
+            / max(sum(r.sim_time_s for run, _ in runs_1 for r in _records(run.dir)), 1e-9),
+            5,
+        ),
     }
 
 
@@ -213,14 +224,15 @@ def projection(wall_per_simulated_s: float) -> dict | None:
     folders = sorted(PAPER_RESULTS.glob("direction_*"))
     if len(folders) < 8:
         return None
-    runs = [run_generations(f, [r.sim_time_s * wall_per_simulated_s for r in _records(f)])
-            for f in folders]
+    runs = [run_generations(f, [r.sim_time_s * wall_per_simulated_s for r in _records(f)]) for f in folders]
     out = {}
     for seeds in (1, 3):
         for workers in (8, 64, 512):
             key = f"{seeds}_seed{'s' if seeds > 1 else ''}_{workers}_workers"
-            out[key] = {"sequential_h": round(schedule_wall(runs * seeds, workers, False) / 3600, 2),
-                        "campaign_h": round(schedule_wall(runs * seeds, workers, True) / 3600, 2)}
+            out[key] = {
+                "sequential_h": round(schedule_wall(runs * seeds, workers, False) / 3600, 2),
+                "campaign_h": round(schedule_wall(runs * seeds, workers, True) / 3600, 2),
+            }
     return out
 
 
@@ -231,13 +243,16 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--campaign-generations", type=int, default=5)
     parser.add_argument("--json", action="store_true")
     args = parser.parse_args(argv)
-    scenario = load_scenario(PAPER_PROFILE, overrides={"ga": {
-        "population": args.population, "generations": args.generations}})
+    scenario = load_scenario(
+        PAPER_PROFILE, overrides={"ga": {"population": args.population, "generations": args.generations}}
+    )
     with tempfile.TemporaryDirectory() as tmp:
         wall_1, run_1 = timed_run(scenario, 1, Path(tmp) / "w1")
         wall_2, run_2 = timed_run(scenario, 2, Path(tmp) / "w2")
-        short = load_scenario(PAPER_PROFILE, overrides={"ga": {"population": args.population,
-                                                               "generations": args.campaign_generations}})
+        short = load_scenario(
+            PAPER_PROFILE,
+            overrides={"ga": {"population": args.population, "generations": args.campaign_generations}},
+        )
         campaign = campaign_benchmark(short, Path(tmp))
     if run_1["best"] != run_2["best"]:
         raise SystemExit("1 and 2 workers gave different results")
@@ -253,15 +268,23 @@ def main(argv: list[str] | None = None) -> int:
         "evals_per_s_1_worker": round(run_1["evaluations"] / wall_1, 2),
         "paper_run_hours": round(paper_individuals * (1 - hit_rate) / evals_per_s / 3600, 2),
         "paper_run_hit_rate_used": round(hit_rate, 3),
-        "paper_run_hit_rate_source": (f"{measured[1]} finished paper direction(s)" if measured
-                                      else "this run"),
+        "paper_run_hit_rate_source": (
+            f"{measured[1]} finished paper direction(s)" if measured else "this run"
+        ),
         **campaign,
         "projection_hours": projection(campaign["wall_per_simulated_s"]),
-        "run": {"population": args.population, "generations": args.generations,
-                "simulations": run_2["evaluations"], "wall_1_worker_s": round(wall_1, 1),
-                "wall_2_workers_s": round(wall_2, 1)},
-        "targets": {"parallel_speedup_2": ">= 1.8", "paper_run_hours": "< 1",
-                    "projection_hours 1 seed 64 workers campaign": "< 1"},
+        "run": {
+            "population": args.population,
+            "generations": args.generations,
+            "simulations": run_2["evaluations"],
+            "wall_1_worker_s": round(wall_1, 1),
+            "wall_2_workers_s": round(wall_2, 1),
+        },
+        "targets": {
+            "parallel_speedup_2": ">= 1.8",
+            "paper_run_hours": "< 1",
+            "projection_hours 1 seed 64 workers campaign": "< 1",
+        },
     }
     if args.json:
         print(json.dumps(result, sort_keys=True))

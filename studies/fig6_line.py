@@ -45,8 +45,9 @@ def evolved_for_the_line(profile: str, seed: int, workers: int, out: Path) -> di
             backend.close()
     best = json.loads((run_dir / "best.json").read_text())
     evaluator = Evaluator(run.scenario)
-    chromosome = chromosome_from_hex(best["record"]["chromosome"], scenario.module_count,
-                                     scenario.fitness.n_min, scenario.fitness.n_max)
+    chromosome = chromosome_from_hex(
+        best["record"]["chromosome"], scenario.module_count, scenario.fitness.n_min, scenario.fitness.n_max
+    )
     record = evaluator.evaluate(chromosome, 0.0)
     return {"record": record, "trajectory": evaluator.trajectory()}
 
@@ -68,31 +69,49 @@ def main(argv: list[str] | None = None) -> int:
     summary = {
         "chained_primitives": chained.to_json(),
         "evolved_for_200mm": {
-            "chromosome": record.chromosome, "states": record.n_states,
-            "transitions": record.transitions, "final_error_mm": final,
-            "max_cross_track_mm": max_dev, "rms_cross_track_mm": rms_dev,
-            "sim_time_s": record.sim_time_s, "faults": len(record.faults), "fitness": record.fitness,
+            "chromosome": record.chromosome,
+            "states": record.n_states,
+            "transitions": record.transitions,
+            "final_error_mm": final,
+            "max_cross_track_mm": max_dev,
+            "rms_cross_track_mm": rms_dev,
+            "sim_time_s": record.sim_time_s,
+            "faults": len(record.faults),
+            "fitness": record.fitness,
         },
         "library": str(args.library),
     }
     write_json_atomic(args.out / "fig6.json", summary)
     e = summary["evolved_for_200mm"]
     c = summary["chained_primitives"]
-    table = "\n".join([
-        "| 20 cm line | transitions | final error mm | max dev mm | RMS dev mm "
-        "| max dev at step ends mm | sim s | faults |",
-        "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |",
-        f"| chained primitives ({c['steps']} steps, {c['stop_reason']}) | {c['transitions']} | "
-        f"{c['final_error_mm']:.1f} | {c['max_cross_track_mm']:.1f} | {c['rms_cross_track_mm']:.1f} | "
-        f"{c['max_step_end_cross_track_mm']:.1f} | {c['sim_time_s']:.1f} | {c['faults']} |",
-        f"| evolved for 200 mm (q = {e['states']}) | {e['transitions']} | {e['final_error_mm']:.1f} | "
-        f"{e['max_cross_track_mm']:.1f} | {e['rms_cross_track_mm']:.1f} | no steps | {e['sim_time_s']:.1f} | "
-        f"{e['faults']} |",
-    ]) + "\n"
+    table = (
+        "\n".join(
+            [
+                "| 20 cm line | transitions | final error mm | max dev mm | RMS dev mm "
+                "| max dev at step ends mm | sim s | faults |",
+                "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |",
+                f"| chained primitives ({c['steps']} steps, {c['stop_reason']}) | "
+                f"{c['transitions']} | {c['final_error_mm']:.1f} | {c['max_cross_track_mm']:.1f} | "
+                f"{c['rms_cross_track_mm']:.1f} | {c['max_step_end_cross_track_mm']:.1f} | "
+                f"{c['sim_time_s']:.1f} | {c['faults']} |",
+                f"| evolved for 200 mm (q = {e['states']}) | {e['transitions']} | "
+                f"{e['final_error_mm']:.1f} | {e['max_cross_track_mm']:.1f} | "
+                f"{e['rms_cross_track_mm']:.1f} | no steps | {e['sim_time_s']:.1f} | {e['faults']} |",
+            ]
+        )
+        + "\n"
+    )
     write_text_atomic(args.out / "fig6.md", table)
-    follow_plot({"chained primitives": (chained_traj.xy, plot_decisions(decisions)),
-                 f"evolved for 200 mm (q = {e['states']})": (evolved["trajectory"].xy, [])},
-                path, library, args.out / "fig6", "Fig. 6: centre of the robot, 20 cm line")
+    follow_plot(
+        {
+            "chained primitives": (chained_traj.xy, plot_decisions(decisions)),
+            f"evolved for 200 mm (q = {e['states']})": (evolved["trajectory"].xy, []),
+        },
+        path,
+        library,
+        args.out / "fig6",
+        "Fig. 6: centre of the robot, 20 cm line",
+    )
     print(table)
     return 0
 

@@ -31,22 +31,34 @@ def main(argv: list[str] | None = None) -> int:
     path, library = load_path(args.path), load_library(args.library)
     result, trajectory, decisions = PathFollower(load_scenario(), path, library).run()
     r = result.to_json()
-    write_json_atomic(args.out / "fig7.json", {**r, "library": str(args.library),
-                                               "path": os.path.relpath(args.path)})
+    write_json_atomic(
+        args.out / "fig7.json", {**r, "library": str(args.library), "path": os.path.relpath(args.path)}
+    )
     used = ", ".join(f"{k}°: {v}" for k, v in r["primitives_used"].items() if v)
-    table = "\n".join([
-        "| path | reached | steps | transitions | final error mm | max dev mm | RMS dev mm "
-        "| max dev at step ends mm | sim s |",
-        "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |",
-        f"| {path.name} ({path.length * 1000:.0f} mm) | {r['reached']} ({r['stop_reason']}) | "
-        f"{r['steps']} | {r['transitions']} | {r['final_error_mm']:.1f} | "
-        f"{r['max_cross_track_mm']:.1f} | {r['rms_cross_track_mm']:.1f} | "
-        f"{r['max_step_end_cross_track_mm']:.1f} | {r['sim_time_s']:.1f} |",
-        "", f"Primitives used: {used}.",
-    ]) + "\n"
+    table = (
+        "\n".join(
+            [
+                "| path | reached | steps | transitions | final error mm | max dev mm | RMS dev mm "
+                "| max dev at step ends mm | sim s |",
+                "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |",
+                f"| {path.name} ({path.length * 1000:.0f} mm) | {r['reached']} ({r['stop_reason']}) | "
+                f"{r['steps']} | {r['transitions']} | {r['final_error_mm']:.1f} | "
+                f"{r['max_cross_track_mm']:.1f} | {r['rms_cross_track_mm']:.1f} | "
+                f"{r['max_step_end_cross_track_mm']:.1f} | {r['sim_time_s']:.1f} |",
+                "",
+                f"Primitives used: {used}.",
+            ]
+        )
+        + "\n"
+    )
     write_text_atomic(args.out / "fig7.md", table)
-    follow_plot({"chained primitives": (trajectory.xy, plot_decisions(decisions))}, path, library,
-                args.out / "fig7", f"Fig. 7: centre of the robot, {path.name}")
+    follow_plot(
+        {"chained primitives": (trajectory.xy, plot_decisions(decisions))},
+        path,
+        library,
+        args.out / "fig7",
+        f"Fig. 7: centre of the robot, {path.name}",
+    )
     print(table)
     return 0
 

@@ -30,15 +30,31 @@ from bsdrake.plots import path_suite_grid
 from bsdrake.selection import RULES
 
 HERE = Path(__file__).resolve().parent
-COLUMNS = ["path", "rule", "reached", "stop_reason", "steps", "transitions", "recoveries", "turns",
-           "final_error_mm", "max_step_end_cross_track_mm", "max_cross_track_mm",
-           "rms_cross_track_mm", "faults", "path_length_mm", "final_heading_deg"]
+COLUMNS = [
+    "path",
+    "rule",
+    "reached",
+    "stop_reason",
+    "steps",
+    "transitions",
+    "recoveries",
+    "turns",
+    "final_error_mm",
+    "max_step_end_cross_track_mm",
+    "max_cross_track_mm",
+    "rms_cross_track_mm",
+    "faults",
+    "path_length_mm",
+    "final_heading_deg",
+]
 
 
 def suite_table(rows: list[dict]) -> str:
-    lines = ["| path | rule | reached | steps | transitions | final error mm | max dev at step "
-             "ends mm | max dev mm | RMS dev mm | faults |",
-             "| --- | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"]
+    lines = [
+        "| path | rule | reached | steps | transitions | final error mm | max dev at step "
+        "ends mm | max dev mm | RMS dev mm | faults |",
+        "| --- | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |",
+    ]
     for r in rows:
         reached = "yes" if r["reached"] else f"no ({r['stop_reason']})"
         if r["recoveries"]:
@@ -49,7 +65,8 @@ def suite_table(rows: list[dict]) -> str:
             f"| {r['path']} ({r['path_length_mm']:.0f} mm) | {r['rule']} | {reached} | {r['steps']} | "
             f"{r['transitions']} | {r['final_error_mm']:.1f} | "
             f"{r['max_step_end_cross_track_mm']:.1f} | {r['max_cross_track_mm']:.1f} | "
-            f"{r['rms_cross_track_mm']:.1f} | {r['faults']} |")
+            f"{r['rms_cross_track_mm']:.1f} | {r['faults']} |"
+        )
     return "\n".join(lines) + "\n"
 
 
@@ -58,8 +75,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--library", type=Path, required=True)
     parser.add_argument("--out", type=Path, required=True)
     parser.add_argument("--rules", nargs="+", choices=RULES, default=list(RULES))
-    parser.add_argument("--paths", nargs="+", type=Path, default=None,
-                        help="path files (default: every studies/paths/*.yaml)")
+    parser.add_argument(
+        "--paths", nargs="+", type=Path, default=None, help="path files (default: every studies/paths/*.yaml)"
+    )
     parser.add_argument("--workers", type=int, default=min(2, os.cpu_count() or 1))
     args = parser.parse_args(argv)
     files = args.paths or sorted((HERE / "paths").glob("*.yaml"))
@@ -73,12 +91,11 @@ def main(argv: list[str] | None = None) -> int:
     finally:
         backend.close()
     rows, runs = [], {}
-    for (_, _, rule), outcome, path in zip(tasks, outcomes,
-                                           [p for p in paths for _ in args.rules], strict=True):
-        rows.append({"path": path.name, "rule": rule,
-                     **{k: outcome["result"][k] for k in COLUMNS[2:]}})
-        runs.setdefault(path.name, (path, {}))[1][rule] = (np.array(outcome["xy"]),
-                                                          outcome["decisions"])
+    for (_, _, rule), outcome, path in zip(
+        tasks, outcomes, [p for p in paths for _ in args.rules], strict=True
+    ):
+        rows.append({"path": path.name, "rule": rule, **{k: outcome["result"][k] for k in COLUMNS[2:]}})
+        runs.setdefault(path.name, (path, {}))[1][rule] = (np.array(outcome["xy"]), outcome["decisions"])
     buffer = io.StringIO()
     writer = csv.DictWriter(buffer, fieldnames=COLUMNS, lineterminator="\n")
     writer.writeheader()
@@ -86,14 +103,21 @@ def main(argv: list[str] | None = None) -> int:
     table = suite_table(rows)
     write_text_atomic(args.out / "suite.csv", buffer.getvalue())
     write_text_atomic(args.out / "suite.md", table)
-    write_json_atomic(args.out / "suite.json", {
-        "library": os.path.relpath(args.library), "rules": args.rules,
-        "runs": [{"path": os.path.relpath(f), "rule": rule, **{k: o[k] for k in ("result", "decisions")}}
-                 for (f, _, rule), o in zip(tasks, outcomes, strict=True)]})
-    library = load_library(args.library, scenario.module_count, scenario.fitness.n_max,
-                           scenario.states.levels)
-    path_suite_grid(runs, library, args.out / "suite",
-                    f"Path suite with {os.path.relpath(args.library)}")
+    write_json_atomic(
+        args.out / "suite.json",
+        {
+            "library": os.path.relpath(args.library),
+            "rules": args.rules,
+            "runs": [
+                {"path": os.path.relpath(f), "rule": rule, **{k: o[k] for k in ("result", "decisions")}}
+                for (f, _, rule), o in zip(tasks, outcomes, strict=True)
+            ],
+        },
+    )
+    library = load_library(
+        args.library, scenario.module_count, scenario.fitness.n_max, scenario.states.levels
+    )
+    path_suite_grid(runs, library, args.out / "suite", f"Path suite with {os.path.relpath(args.library)}")
     print(table)
     return 0
 

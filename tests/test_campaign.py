@@ -23,13 +23,24 @@ RUN_FILES = ("best.json", "history.csv", "evaluations.jsonl", CHECKPOINT, "confi
 
 
 def bsdrake(*args, **kwargs):
-    return subprocess.run([sys.executable, "-m", "bsdrake", *args], capture_output=True, text=True,
-                          **kwargs)
+    return subprocess.run([sys.executable, "-m", "bsdrake", *args], capture_output=True, text=True, **kwargs)
 
 
 def campaign_args(out: Path, *extra: str) -> list[str]:
-    return ["campaign", "--profile", "quick", "--directions", "0", "90", "--seeds", "1", "2",
-            "--out", str(out), *extra]
+    return [
+        "campaign",
+        "--profile",
+        "quick",
+        "--directions",
+        "0",
+        "90",
+        "--seeds",
+        "1",
+        "2",
+        "--out",
+        str(out),
+        *extra,
+    ]
 
 
 def folder(out: Path, direction: float, seed: int) -> Path:
@@ -76,8 +87,9 @@ def test_a_campaign_on_the_process_pool_equals_separate_runs(separate_runs, tmp_
 
 def test_a_campaign_on_a_dask_cluster_equals_separate_runs(separate_runs, tmp_path):
     distributed = pytest.importorskip("distributed")
-    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
-                                  dashboard_address=None) as cluster:
+    with distributed.LocalCluster(
+        n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None
+    ) as cluster:
         result = bsdrake(*campaign_args(tmp_path / "c", "--dask-scheduler", cluster.scheduler_address))
     assert result.returncode == 0, result.stderr
     assert_identical(tmp_path / "c", separate_runs)
@@ -85,8 +97,12 @@ def test_a_campaign_on_a_dask_cluster_equals_separate_runs(separate_runs, tmp_pa
 
 def test_sigint_then_resume_equals_separate_runs(separate_runs, tmp_path):
     out = tmp_path / "c"
-    process = subprocess.Popen([sys.executable, "-m", "bsdrake", *campaign_args(out, "--workers", "2")],
-                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    process = subprocess.Popen(
+        [sys.executable, "-m", "bsdrake", *campaign_args(out, "--workers", "2")],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
 
     def generations_done() -> int:
         total = 0
@@ -110,11 +126,14 @@ def test_sigint_then_resume_equals_separate_runs(separate_runs, tmp_path):
     assert_identical(out, separate_runs)
 
 
-@pytest.mark.parametrize("args, fragment", [
-    (["--directions", "90", "90", "--seeds", "1"], "direction 90 is given twice"),
-    (["--directions", "90", "--seeds", "1", "2", "1"], "seed 1 is given twice"),
-    (["--directions", "90", "--seeds", "one"], "argument --seeds: invalid int value: 'one'"),
-])
+@pytest.mark.parametrize(
+    "args, fragment",
+    [
+        (["--directions", "90", "90", "--seeds", "1"], "direction 90 is given twice"),
+        (["--directions", "90", "--seeds", "1", "2", "1"], "seed 1 is given twice"),
+        (["--directions", "90", "--seeds", "one"], "argument --seeds: invalid int value: 'one'"),
+    ],
+)
 def test_bad_campaigns_are_refused_with_nothing_written(tmp_path, args, fragment):
     out = tmp_path / "c"
     result = bsdrake("campaign", "--profile", "quick", "--out", str(out), *args)

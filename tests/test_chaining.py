@@ -32,8 +32,12 @@ class MovesBackend:
         for (programs,) in arg_tuples:
             self.calls += 1
             first, second = programs[0][0], programs[1][0]
-            out.append({"moves": [[20.0, 0.0, 0.0]] + [list(self.moves(first, second))] * SECOND_PLAYS,
-                        "faults": [[]] * (1 + SECOND_PLAYS)})
+            out.append(
+                {
+                    "moves": [[20.0, 0.0, 0.0]] + [list(self.moves(first, second))] * SECOND_PLAYS,
+                    "faults": [[]] * (1 + SECOND_PLAYS),
+                }
+            )
         return out
 
 
@@ -58,8 +62,7 @@ def test_a_synthetic_matrix_flags_the_pair_that_breaks(tmp_path):
     assert data["primitives"] == ["0", "90"] and len(data["pairs"]) == 4
     assert all(p.stat().st_size > 2000 for p in written if p.suffix in (".png", ".svg"))
     # A heading error alone makes a pair bad too.
-    assert pair_result(a, a, {"moves": [[20, 0, 0], [20, 0, 2.5], [20, 0, 0]], "faults": []}
-                       ).is_bad(3.0, 2.0)
+    assert pair_result(a, a, {"moves": [[20, 0, 0], [20, 0, 2.5], [20, 0, 0]], "faults": []}).is_bad(3.0, 2.0)
 
 
 def test_the_builder_prefers_a_chaining_candidate_over_a_better_f_one(tmp_path):
@@ -75,9 +78,15 @@ def test_the_builder_prefers_a_chaining_candidate_over_a_better_f_one(tmp_path):
         return {"a": (20.0, 0.0, 0.0), "b": (0.0, 20.0, 0.0), "c": (0.0, 20.0, 0.0)}[then[0]]
 
     backend = MovesBackend(moves)
-    result = build_chaining_library({"0": [zero], "90": [best, second]}, backend, 3.0, 2.0,
-                                    max_swaps=5, pairs_file=tmp_path / "pairs.jsonl",
-                                    progress=lambda line: None)
+    result = build_chaining_library(
+        {"0": [zero], "90": [best, second]},
+        backend,
+        3.0,
+        2.0,
+        max_swaps=5,
+        pairs_file=tmp_path / "pairs.jsonl",
+        progress=lambda line: None,
+    )
     assert result.chains
     assert [p.chromosome[0] for p in result.library] == ["a" * 30, "c" * 30]
     assert [p.rank for p in result.library] == [None, None]  # ranks come from read_candidates
@@ -85,8 +94,15 @@ def test_the_builder_prefers_a_chaining_candidate_over_a_better_f_one(tmp_path):
     assert result.log[-1]["bad_pairs"] == []
     # The pair log makes a second build simulate nothing.
     again = MovesBackend(moves)
-    build_chaining_library({"0": [zero], "90": [best, second]}, again, 3.0, 2.0, 5,
-                           tmp_path / "pairs.jsonl", progress=lambda line: None)
+    build_chaining_library(
+        {"0": [zero], "90": [best, second]},
+        again,
+        3.0,
+        2.0,
+        5,
+        tmp_path / "pairs.jsonl",
+        progress=lambda line: None,
+    )
     assert backend.calls == 7 and again.calls == 0
 
 
@@ -123,16 +139,50 @@ def test_a_real_primitive_repeats_its_move_when_chained(scenario):
 
 
 def test_chain_command_prints_the_summary(tmp_path):
-    result = subprocess.run([sys.executable, "-m", "bsdrake", "simulate", "--direction", "0",
-                             "--chromosome", *PRIMITIVE, "--json"], capture_output=True, text=True)
+    result = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "bsdrake",
+            "simulate",
+            "--direction",
+            "0",
+            "--chromosome",
+            *PRIMITIVE,
+            "--json",
+        ],
+        capture_output=True,
+        text=True,
+    )
     record = json.loads(result.stdout)
-    library = {"primitives": [{"kind": "translation", "direction_deg": 0.0, "chromosome": PRIMITIVE,
-                               "dx_mm": record["dx_mm"], "dy_mm": record["dy_mm"],
-                               "yaw_deg": record["yaw_deg"]}]}
+    library = {
+        "primitives": [
+            {
+                "kind": "translation",
+                "direction_deg": 0.0,
+                "chromosome": PRIMITIVE,
+                "dx_mm": record["dx_mm"],
+                "dy_mm": record["dy_mm"],
+                "yaw_deg": record["yaw_deg"],
+            }
+        ]
+    }
     (tmp_path / "lib.yaml").write_text(yaml.safe_dump(library))
-    chain = subprocess.run([sys.executable, "-m", "bsdrake", "chain", "--library",
-                            str(tmp_path / "lib.yaml"), "--out", str(tmp_path / "out"), "--json"],
-                           capture_output=True, text=True)
+    chain = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "bsdrake",
+            "chain",
+            "--library",
+            str(tmp_path / "lib.yaml"),
+            "--out",
+            str(tmp_path / "out"),
+            "--json",
+        ],
+        capture_output=True,
+        text=True,
+    )
     assert chain.returncode == 0, chain.stderr
     summary = json.loads(chain.stdout)
     assert summary["pairs"] == 1 and summary["bad_pairs"] == []

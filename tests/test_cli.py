@@ -14,8 +14,7 @@ STUDIES = Path(__file__).resolve().parents[1] / "studies"
 
 
 def bsdrake(*args, cwd=None):
-    return subprocess.run([sys.executable, "-m", "bsdrake", *args], capture_output=True,
-                          text=True, cwd=cwd)
+    return subprocess.run([sys.executable, "-m", "bsdrake", *args], capture_output=True, text=True, cwd=cwd)
 
 
 def assert_user_error(result, *fragments):
@@ -27,57 +26,77 @@ def assert_user_error(result, *fragments):
         assert fragment in lines[0]
 
 
-@pytest.mark.parametrize("chromosome, fragment", [
-    ([DEMO_STATE[:-1] + "g"], "'g' at position 29 is not a hex digit"),
-    ([DEMO_STATE[:-2]], "has 28 digits, expected 30"),
-    ([DEMO_STATE] * 7, "has 7 robot states, expected 1..6"),
-])
+@pytest.mark.parametrize(
+    "chromosome, fragment",
+    [
+        ([DEMO_STATE[:-1] + "g"], "'g' at position 29 is not a hex digit"),
+        ([DEMO_STATE[:-2]], "has 28 digits, expected 30"),
+        ([DEMO_STATE] * 7, "has 7 robot states, expected 1..6"),
+    ],
+)
 def test_bad_chromosomes(chromosome, fragment):
-    assert_user_error(bsdrake("simulate", "--direction", "0", "--chromosome", *chromosome),
-                      fragment)
+    assert_user_error(bsdrake("simulate", "--direction", "0", "--chromosome", *chromosome), fragment)
 
 
 def test_bad_config_key_and_value(tmp_path):
     bad_key = tmp_path / "key.yaml"
     bad_key.write_text("robot:\n  mass: 2\n")
-    assert_user_error(bsdrake("simulate", "--direction", "0", "--chromosome", DEMO_STATE,
-                              "--config", str(bad_key)), str(bad_key), "robot.mass = 2",
-                      "unknown key")
+    assert_user_error(
+        bsdrake("simulate", "--direction", "0", "--chromosome", DEMO_STATE, "--config", str(bad_key)),
+        str(bad_key),
+        "robot.mass = 2",
+        "unknown key",
+    )
     bad_value = tmp_path / "value.yaml"
     bad_value.write_text("controller:\n  step_timeout: -1\n")
-    assert_user_error(bsdrake("diagram", "--out", str(tmp_path), "--config", str(bad_value)),
-                      "controller.step_timeout = -1.0", "must be > 0")
+    assert_user_error(
+        bsdrake("diagram", "--out", str(tmp_path), "--config", str(bad_value)),
+        "controller.step_timeout = -1.0",
+        "must be > 0",
+    )
 
 
 def test_bad_demo_chromosome_in_the_config(tmp_path):
     cfg = tmp_path / "demo.yaml"
     cfg.write_text("demo:\n  chromosome: ['12']\n")
-    assert_user_error(bsdrake("demo", "--config", str(cfg), "--out", str(tmp_path / "o")),
-                      "demo.chromosome", "has 2 digits")
+    assert_user_error(
+        bsdrake("demo", "--config", str(cfg), "--out", str(tmp_path / "o")), "demo.chromosome", "has 2 digits"
+    )
 
 
 def test_bad_direction_is_a_usage_error():
-    assert_user_error(bsdrake("simulate", "--direction", "north", "--chromosome", DEMO_STATE),
-                      "not a number")
+    assert_user_error(bsdrake("simulate", "--direction", "north", "--chromosome", DEMO_STATE), "not a number")
 
 
 def test_rotation_and_direction_together_are_refused(tmp_path):
-    for command in (["simulate", "--chromosome", DEMO_STATE],
-                    ["evolve", "--profile", "quick", "--out", str(tmp_path / "run")]):
-        assert_user_error(bsdrake(*command, "--direction", "90", "--rotation", "ccw"),
-                          "give --direction or --rotation, not both")
+    for command in (
+        ["simulate", "--chromosome", DEMO_STATE],
+        ["evolve", "--profile", "quick", "--out", str(tmp_path / "run")],
+    ):
+        assert_user_error(
+            bsdrake(*command, "--direction", "90", "--rotation", "ccw"),
+            "give --direction or --rotation, not both",
+        )
     assert not (tmp_path / "run").exists()
 
 
 def test_unknown_rotation_and_bad_target_are_one_line_errors(tmp_path):
-    assert_user_error(bsdrake("simulate", "--rotation", "left", "--chromosome", DEMO_STATE),
-                      "--rotation", "'left'")
-    for value, problem in (("120", "must be in (0, 90] degrees"), ("0", "must be in (0, 90]"),
-                           ("'ten'", "expected a number")):
+    assert_user_error(
+        bsdrake("simulate", "--rotation", "left", "--chromosome", DEMO_STATE), "--rotation", "'left'"
+    )
+    for value, problem in (
+        ("120", "must be in (0, 90] degrees"),
+        ("0", "must be in (0, 90]"),
+        ("'ten'", "expected a number"),
+    ):
         cfg = tmp_path / "rot.yaml"
         cfg.write_text(f"rotation:\n  target_deg: {value}\n")
-        assert_user_error(bsdrake("simulate", "--rotation", "cw", "--chromosome", DEMO_STATE,
-                                  "--config", str(cfg)), str(cfg), "rotation.target_deg", problem)
+        assert_user_error(
+            bsdrake("simulate", "--rotation", "cw", "--chromosome", DEMO_STATE, "--config", str(cfg)),
+            str(cfg),
+            "rotation.target_deg",
+            problem,
+        )
 
 
 def test_simulate_scores_a_rotation_as_a_turn():
@@ -96,12 +115,24 @@ def test_simulate_json_has_the_documented_keys():
     result = bsdrake("simulate", "--direction", "90", "--chromosome", DEMO_STATE, "--json")
     assert result.returncode == 0, result.stderr
     record = json.loads(result.stdout)
-    for key in ("fitness", "d_path_mm", "d_target_mm", "n_excess", "n_off_home", "dx_mm", "dy_mm",
-                "yaw_deg", "transitions", "sim_time_s", "faults"):
+    for key in (
+        "fitness",
+        "d_path_mm",
+        "d_target_mm",
+        "n_excess",
+        "n_off_home",
+        "dx_mm",
+        "dy_mm",
+        "yaw_deg",
+        "transitions",
+        "sim_time_s",
+        "faults",
+    ):
         assert key in record
     assert record["n_off_home"] == 0
     assert record["fitness"] == pytest.approx(
-        record["d_path_mm"] + record["d_target_mm"] + record["n_excess"])
+        record["d_path_mm"] + record["d_target_mm"] + record["n_excess"]
+    )
 
 
 def test_sdf_command_writes_the_default_model(tmp_path):
@@ -114,8 +145,9 @@ def test_sdf_command_writes_the_default_model(tmp_path):
 
 def test_replay_is_one_self_contained_html_file(tmp_path):
     page = tmp_path / "replay.html"
-    result = bsdrake("simulate", "--direction", "0", "--chromosome", DEMO_STATE, "--json",
-                     "--replay", str(page))
+    result = bsdrake(
+        "simulate", "--direction", "0", "--chromosome", DEMO_STATE, "--json", "--replay", str(page)
+    )
     assert result.returncode == 0, result.stderr
     html = page.read_text()
     assert html.startswith("<!DOCTYPE html>") or html.lstrip().lower().startswith("<!doctype html")
@@ -130,7 +162,10 @@ def test_replay_is_one_self_contained_html_file(tmp_path):
 def test_study_scripts_report_a_bad_library_in_one_line(tmp_path, script):
     library = tmp_path / "library.yaml"
     library.write_text("primitives: [{direction_deg: 0, chromosome: zz}]\n")
-    study = subprocess.run([sys.executable, str(STUDIES / script), "--library", str(library),
-                            "--out", str(tmp_path / "out")], capture_output=True, text=True)
+    study = subprocess.run(
+        [sys.executable, str(STUDIES / script), "--library", str(library), "--out", str(tmp_path / "out")],
+        capture_output=True,
+        text=True,
+    )
     assert_user_error(study, script, str(library), "primitives[0]")
     assert not (tmp_path / "out").exists()

@@ -25,21 +25,26 @@ def test_default_file_lists_every_key():
     assert keys(scenario_to_dict(Scenario())) - written == set()
 
 
-@pytest.mark.parametrize("text, message", [
-    ("robot:\n  legz: 5\n", "bad.yaml: robot.legz = 5: unknown key"),
-    ("plant:\n  time_stepp: 0.001\n", "bad.yaml: plant.time_stepp = 0.001: unknown key"),
-    ("robot:\n  legs: five\n", "bad.yaml: robot.legs = 'five': expected an integer"),
-    ("robot:\n  friction: -0.1\n", "bad.yaml: robot.friction = -0.1: must be >= 0"),
-    ("plant:\n  time_step: 0\n", "bad.yaml: plant.time_step = 0.0: must be > 0"),
-    ("states:\n  levels: 17\n", "bad.yaml: states.levels = 17: must be in 2..16"),
-    ("fitness:\n  off_home_penalty_mm: -1\n",
-     "bad.yaml: fitness.off_home_penalty_mm = -1.0: must be >= 0"),
-    ("fitness:\n  n_min: 3\n  n_max: 2\n", "bad.yaml: fitness.n_max = 2: must be >= fitness.n_min"),
-    ("controller:\n  module_grouping: legs\n", "module_grouping = 'legs': must be module, leg or robot"),
-    ("robot: [1, 2]\n", "bad.yaml: robot = [1, 2]: expected a mapping"),
-    ("robot:\n  legs: 5\n   x: 1\n", "bad.yaml: not valid YAML at line"),
-    ("- 1\n", "bad.yaml: expected a mapping at the top level"),
-])
+@pytest.mark.parametrize(
+    "text, message",
+    [
+        ("robot:\n  legz: 5\n", "bad.yaml: robot.legz = 5: unknown key"),
+        ("plant:\n  time_stepp: 0.001\n", "bad.yaml: plant.time_stepp = 0.001: unknown key"),
+        ("robot:\n  legs: five\n", "bad.yaml: robot.legs = 'five': expected an integer"),
+        ("robot:\n  friction: -0.1\n", "bad.yaml: robot.friction = -0.1: must be >= 0"),
+        ("plant:\n  time_step: 0\n", "bad.yaml: plant.time_step = 0.0: must be > 0"),
+        ("states:\n  levels: 17\n", "bad.yaml: states.levels = 17: must be in 2..16"),
+        (
+            "fitness:\n  off_home_penalty_mm: -1\n",
+            "bad.yaml: fitness.off_home_penalty_mm = -1.0: must be >= 0",
+        ),
+        ("fitness:\n  n_min: 3\n  n_max: 2\n", "bad.yaml: fitness.n_max = 2: must be >= fitness.n_min"),
+        ("controller:\n  module_grouping: legs\n", "module_grouping = 'legs': must be module, leg or robot"),
+        ("robot: [1, 2]\n", "bad.yaml: robot = [1, 2]: expected a mapping"),
+        ("robot:\n  legs: 5\n   x: 1\n", "bad.yaml: not valid YAML at line"),
+        ("- 1\n", "bad.yaml: expected a mapping at the top level"),
+    ],
+)
 def test_bad_values_name_file_key_and_value(tmp_path, text, message):
     path = tmp_path / "bad.yaml"
     path.write_text(text)

@@ -21,10 +21,21 @@ def test_committed_dot_files_are_current():
 
 def test_systems_diagram_shows_the_parts_with_named_ports():
     dot = current_dots()["systems"]
-    for name in ("name=plant", "name=scene_graph", "name=sequencer", "name=touch_sensors",
-                 "name=module_state_machines", "name=modules",
-                 "name=servo_references", "contact_results", "module_modes", "servo_setpoint",
-                 "brittle_star_desired_state", ">touch<", ">command<"):
+    for name in (
+        "name=plant",
+        "name=scene_graph",
+        "name=sequencer",
+        "name=touch_sensors",
+        "name=module_state_machines",
+        "name=modules",
+        "name=servo_references",
+        "contact_results",
+        "module_modes",
+        "servo_setpoint",
+        "brittle_star_desired_state",
+        ">touch<",
+        ">command<",
+    ):
         assert name in dot, name
 
 

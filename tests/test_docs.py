@@ -56,8 +56,12 @@ def test_every_link_resolves_to_a_file_in_the_repository(page):
 
 
 def test_nothing_refers_to_a_document_that_is_not_here():
-    files = [p for p in ROOT.rglob("*") if p.suffix in (".py", ".md", ".yaml", ".toml", ".sdf")
-             and not any(part in (".venv", "results", ".git") for part in p.parts)]
+    files = [
+        p
+        for p in ROOT.rglob("*")
+        if p.suffix in (".py", ".md", ".yaml", ".toml", ".sdf")
+        and not any(part in (".venv", "results", ".git") for part in p.parts)
+    ]
     for path in files:
         text = path.read_text()
         forbidden = "DESIGN" + ".md"  # the starting spec, which is not in the repository
@@ -72,7 +76,8 @@ def test_there_are_examples_to_check():
 def test_console_examples_print_what_the_page_shows(page, command, expected, tmp_path):
     argv = shlex.split(command)
     assert argv[0] == "bsdrake", f"{page}: only bsdrake commands are run"
-    result = subprocess.run([sys.executable, "-m", "bsdrake", *argv[1:]], capture_output=True,
-                            text=True, cwd=ROOT)
+    result = subprocess.run(
+        [sys.executable, "-m", "bsdrake", *argv[1:]], capture_output=True, text=True, cwd=ROOT
+    )
     shown = (result.stdout + result.stderr).replace("INFO:drake:Meshcat listening", "").strip()
     assert shown == expected.strip(), f"{page}: {command}"

@@ -30,12 +30,15 @@ def test_bits_and_hex_round_trip():
         assert chromosome_from_hex(chromosome_to_hex(chromosome), 30, 1, 6) == chromosome
 
 
-@pytest.mark.parametrize("text, fragment", [
-    ("0123456789abcdef0123456789abcg", "'g' at position 29 is not a hex digit"),
-    ("0123456789abcdef0123456789abc", "has 29 digits, expected 30"),
-    ("0123456789abcdef0123456789abcde", "has 31 digits, expected 30"),
-    ("", "has 0 digits"),
-])
+@pytest.mark.parametrize(
+    "text, fragment",
+    [
+        ("0123456789abcdef0123456789abcg", "'g' at position 29 is not a hex digit"),
+        ("0123456789abcdef0123456789abc", "has 29 digits, expected 30"),
+        ("0123456789abcdef0123456789abcde", "has 31 digits, expected 30"),
+        ("", "has 0 digits"),
+    ],
+)
 def test_bad_robot_states_are_errors(text, fragment):
     with pytest.raises(EncodingError, match=fragment):
         state_from_hex(text, 30)

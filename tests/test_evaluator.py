@@ -58,15 +58,18 @@ def test_legs_that_stay_hooked_are_counted_off_home_and_penalised(traced_evaluat
     assert off[1].any() and off[2].any() and not off[[0, 3, 4]].any()  # only legs 1 and 2
     assert record.n_off_home == int(off.sum()) >= 4
     assert record.fitness == pytest.approx(
-        record.d_path_mm + record.d_target_mm + f.off_home_penalty_mm * record.n_off_home)
+        record.d_path_mm + record.d_target_mm + f.off_home_penalty_mm * record.n_off_home
+    )
 
 
 def test_module_and_sequencer_traces_follow_the_formal_model(traced_evaluator):
     rng = np.random.default_rng(7)
     chromosome = [tuple(int(x) for x in rng.integers(0, 16, 30)) for _ in range(3)]
     traced_evaluator.evaluate(chromosome, 0.0)
-    logs = {k: v.FindLog(traced_evaluator.context).data().T
-            for k, v in traced_evaluator.robot.trace_loggers.items()}
+    logs = {
+        k: v.FindLog(traced_evaluator.context).data().T
+        for k, v in traced_evaluator.robot.trace_loggers.items()
+    }
     modes, targets, commands = logs["mode"], logs["target"], logs["command"]
     status = logs["sequencer_status"]
     assert len(modes) > 10
@@ -97,8 +100,21 @@ def test_same_chromosome_gives_a_bit_identical_record(traced_evaluator, demo_chr
     again = traced_evaluator.evaluate(demo_chromosome, 45.0).to_json()
     assert json.dumps(first, sort_keys=True) == json.dumps(again, sort_keys=True)
     out = subprocess.run(
-        [sys.executable, "-m", "bsdrake", "simulate", "--direction", "45", "--chromosome",
-         DEMO_STATE, "--json"], capture_output=True, text=True, check=True)
+        [
+            sys.executable,
+            "-m",
+            "bsdrake",
+            "simulate",
+            "--direction",
+            "45",
+            "--chromosome",
+            DEMO_STATE,
+            "--json",
+        ],
+        capture_output=True,
+        text=True,
+        check=True,
+    )
     fresh = json.loads(out.stdout)
     # The new process built its own diagram with the trace loggers off: same physics.
     assert json.dumps(fresh, sort_keys=True) == json.dumps(first, sort_keys=True)

@@ -28,13 +28,13 @@ RESULT_FILES = ("best.json", "history.csv")
 
 
 def bsdrake(*args, **kwargs):
-    return subprocess.run([sys.executable, "-m", "bsdrake", *args], capture_output=True, text=True,
-                          **kwargs)
+    return subprocess.run([sys.executable, "-m", "bsdrake", *args], capture_output=True, text=True, **kwargs)
 
 
 def start(*args):
-    return subprocess.Popen([sys.executable, "-m", "bsdrake", *args], stdout=subprocess.PIPE,
-                            stderr=subprocess.PIPE, text=True)
+    return subprocess.Popen(
+        [sys.executable, "-m", "bsdrake", *args], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True
+    )
 
 
 def results(run_dir: Path) -> dict[str, bytes]:
@@ -82,8 +82,16 @@ def test_two_workers_give_the_serial_result(tiny_profile, reference, tmp_path):
         backend.close()
     assert results(tmp_path) == reference
     history = (tmp_path / "history.csv").read_text().splitlines()
-    assert history[0].split(",") == ["generation", "best_fitness", "mean_fitness", "worst_fitness",
-                                     "mean_q", "evaluations", "cache_hits", "best_so_far"]
+    assert history[0].split(",") == [
+        "generation",
+        "best_fitness",
+        "mean_fitness",
+        "worst_fitness",
+        "mean_q",
+        "evaluations",
+        "cache_hits",
+        "best_so_far",
+    ]
     assert len(history) == 4
     best = json.loads(reference["best.json"])
     assert set(best["record"]) >= {"fitness", "d_path_mm", "d_target_mm", "chromosome", "faults"}
@@ -91,11 +99,13 @@ def test_two_workers_give_the_serial_result(tiny_profile, reference, tmp_path):
 
 
 @pytest.mark.parametrize("signum", [signal.SIGINT, signal.SIGTERM])
-def test_interrupt_writes_the_checkpoint_and_resume_is_bit_identical(tiny_profile, reference,
-                                                                    tmp_path, signum):
+def test_interrupt_writes_the_checkpoint_and_resume_is_bit_identical(
+    tiny_profile, reference, tmp_path, signum
+):
     out = tmp_path / "run"
-    proc = start("evolve", "--direction", "90", "--config", str(tiny_profile), "--seed", "5",
-                 "--out", str(out))
+    proc = start(
+        "evolve", "--direction", "90", "--config", str(tiny_profile), "--seed", "5", "--out", str(out)
+    )
     assert wait_for(lambda: completed(out) >= 1), "no checkpoint appeared"
     proc.send_signal(signum)
     _, stderr = proc.communicate(timeout=120)
@@ -111,17 +121,31 @@ def test_interrupt_writes_the_checkpoint_and_resume_is_bit_identical(tiny_profil
 
 def test_a_killed_worker_is_replaced_and_the_result_is_unchanged(tiny_profile, reference, tmp_path):
     out = tmp_path / "run"
-    proc = start("evolve", "--direction", "90", "--config", str(tiny_profile), "--seed", "5",
-                 "--out", str(out), "--workers", "2")
+    proc = start(
+        "evolve",
+        "--direction",
+        "90",
+        "--config",
+        str(tiny_profile),
+        "--seed",
+        "5",
+        "--out",
+        str(out),
+        "--workers",
+        "2",
+    )
 
     def workers():
         try:
             children = Path(f"/proc/{proc.pid}/task/{proc.pid}/children").read_text().split()
         except OSError:
             return []
-        return [int(pid) for pid in children
-                if "multiprocessing" in Path(f"/proc/{pid}/cmdline").read_text(errors="ignore")
-                and "resource_tracker" not in Path(f"/proc/{pid}/cmdline").read_text(errors="ignore")]
+        return [
+            int(pid)
+            for pid in children
+            if "multiprocessing" in Path(f"/proc/{pid}/cmdline").read_text(errors="ignore")
+            and "resource_tracker" not in Path(f"/proc/{pid}/cmdline").read_text(errors="ignore")
+        ]
 
     assert wait_for(lambda: len(workers()) >= 2 and completed(out) >= 1)
     os.kill(workers()[0], signal.SIGKILL)
@@ -146,10 +170,22 @@ def test_a_worker_killed_between_generations_is_replaced(scenario, demo_chromoso
 
 def test_dask_cluster_gives_the_local_result(tiny_profile, reference, tmp_path):
     distributed = pytest.importorskip("distributed")
-    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
-                                  host="127.0.0.1", dashboard_address=None) as cluster:
-        result = bsdrake("evolve", "--direction", "90", "--config", str(tiny_profile), "--seed", "5",
-                         "--out", str(tmp_path / "run"), "--dask-scheduler", cluster.scheduler_address)
+    with distributed.LocalCluster(
+        n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1", dashboard_address=None
+    ) as cluster:
+        result = bsdrake(
+            "evolve",
+            "--direction",
+            "90",
+            "--config",
+            str(tiny_profile),
+            "--seed",
+            "5",
+            "--out",
+            str(tmp_path / "run"),
+            "--dask-scheduler",
+            cluster.scheduler_address,
+        )
     assert result.returncode == 0, result.stderr
     assert results(tmp_path / "run") == reference
 
@@ -158,8 +194,11 @@ def test_a_corrupt_checkpoint_is_an_error_and_left_untouched(tiny_profile, tmp_p
     out = tmp_path / "run"
     ok = bsdrake("evolve", "--direction", "0", "--config", str(tiny_profile), "--out", str(out))
     assert ok.returncode == 0, ok.stderr
-    for garbage in (b'{"format": "bsdrake-checkpoint/1", "completed_generations": "x"', b"\x00\xff",
-                    b'{"format": "bsdrake-checkpoint/1", "population": [["zz"]]}'):
+    for garbage in (
+        b'{"format": "bsdrake-checkpoint/1", "completed_generations": "x"',
+        b"\x00\xff",
+        b'{"format": "bsdrake-checkpoint/1", "population": [["zz"]]}',
+    ):
         (out / CHECKPOINT).write_bytes(garbage)
         result = bsdrake("evolve", "--resume", str(out))
         assert result.returncode == 2
@@ -175,21 +214,26 @@ def test_resume_of_a_folder_without_a_run_is_an_error(tmp_path):
 
 def test_a_new_run_never_overwrites_an_existing_one(tiny_profile, tmp_path):
     out = tmp_path / "run"
-    assert bsdrake("evolve", "--direction", "0", "--config", str(tiny_profile), "--out",
-                   str(out)).returncode == 0
+    assert (
+        bsdrake("evolve", "--direction", "0", "--config", str(tiny_profile), "--out", str(out)).returncode
+        == 0
+    )
     before = (out / CHECKPOINT).read_bytes()
     again = bsdrake("evolve", "--direction", "0", "--config", str(tiny_profile), "--out", str(out))
     assert again.returncode == 2 and "--resume" in again.stderr
     assert (out / CHECKPOINT).read_bytes() == before
 
 
-@pytest.mark.parametrize("text, fragment", [
-    ("fitness:\n  n_min: 4\n  n_max: 2\n", "fitness.n_max = 2: must be >= fitness.n_min (4)"),
-    ("ga:\n  crossover_probability: 1.5\n", "ga.crossover_probability = 1.5: must be in [0, 1]"),
-    ("ga:\n  mutation_probability: -0.1\n", "ga.mutation_probability = -0.1: must be in [0, 1]"),
-    ("ga:\n  population: 1\n", "ga.population = 1: must be >= 2"),
-    ("ga:\n  popsize: 10\n", "ga.popsize = 10: unknown key"),
-])
+@pytest.mark.parametrize(
+    "text, fragment",
+    [
+        ("fitness:\n  n_min: 4\n  n_max: 2\n", "fitness.n_max = 2: must be >= fitness.n_min (4)"),
+        ("ga:\n  crossover_probability: 1.5\n", "ga.crossover_probability = 1.5: must be in [0, 1]"),
+        ("ga:\n  mutation_probability: -0.1\n", "ga.mutation_probability = -0.1: must be in [0, 1]"),
+        ("ga:\n  population: 1\n", "ga.population = 1: must be >= 2"),
+        ("ga:\n  popsize: 10\n", "ga.popsize = 10: unknown key"),
+    ],
+)
 def test_bad_profiles_are_one_line_errors(tmp_path, text, fragment):
     path = tmp_path / "bad.yaml"
     path.write_text(text)

@@ -34,8 +34,7 @@ def test_each_module_off_home_adds_the_penalty():
 
 
 def test_cross_track_is_unsigned_distance_from_the_line():
-    assert cross_track_mm(np.array([[0.0, -0.004], [0.0, 0.002]]), 0.0).tolist() == pytest.approx(
-        [4.0, 2.0])
+    assert cross_track_mm(np.array([[0.0, -0.004], [0.0, 0.002]]), 0.0).tolist() == pytest.approx([4.0, 2.0])
 
 
 # -- the rotation fitness (turning on the spot), on hand-made trajectories ----

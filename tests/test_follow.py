@@ -20,16 +20,40 @@ def test_follows_a_short_line_to_its_end(traced_evaluator, tmp_path):
     record = traced_evaluator.evaluate(chromosome_from_hex(PRIMITIVE, 30, 1, 6), 0.0)
     step = math.hypot(record.dx_mm, record.dy_mm)
     assert step > 10.0
-    library = {"primitives": [{"direction_deg": 0.0, "chromosome": PRIMITIVE, "dx_mm": record.dx_mm,
-                               "dy_mm": record.dy_mm, "yaw_deg": record.yaw_deg}]}
+    library = {
+        "primitives": [
+            {
+                "direction_deg": 0.0,
+                "chromosome": PRIMITIVE,
+                "dx_mm": record.dx_mm,
+                "dy_mm": record.dy_mm,
+                "yaw_deg": record.yaw_deg,
+            }
+        ]
+    }
     (tmp_path / "lib.yaml").write_text(yaml.safe_dump(library))
     heading = math.degrees(math.atan2(record.dy_mm, record.dx_mm))
     (tmp_path / "line.yaml").write_text(
         f"path: {{type: line, length: {3 * step / 1000:.4f}, heading_deg: {heading:.3f}}}\n"
-        "end_tolerance_mm: 10\nmax_primitives: 8\n")
-    result = subprocess.run([sys.executable, "-m", "bsdrake", "follow", "--path",
-                             str(tmp_path / "line.yaml"), "--library", str(tmp_path / "lib.yaml"),
-                             "--out", str(tmp_path / "out"), "--json"], capture_output=True, text=True)
+        "end_tolerance_mm: 10\nmax_primitives: 8\n"
+    )
+    result = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "bsdrake",
+            "follow",
+            "--path",
+            str(tmp_path / "line.yaml"),
+            "--library",
+            str(tmp_path / "lib.yaml"),
+            "--out",
+            str(tmp_path / "out"),
+            "--json",
+        ],
+        capture_output=True,
+        text=True,
+    )
     assert result.returncode == 0, result.stderr
     out = json.loads(result.stdout)
     assert out["reached"] and out["stop_reason"] == "reached"
@@ -59,8 +83,9 @@ def _chained_step_errors_mm(evaluator, hex_states: list[str], steps: int) -> lis
 
     record = evaluator.evaluate(chromosome_from_hex(hex_states, 30, 1, 6), 0.0)
     primitive = Primitive(0.0, tuple(hex_states), record.dx_mm, record.dy_mm, record.yaw_deg)
-    path = path_from_data({"path": {"type": "line", "length": 1.0, "heading_deg": 0},
-                           "max_primitives": steps}, "<test>")
+    path = path_from_data(
+        {"path": {"type": "line", "length": 1.0, "heading_deg": 0}, "max_primitives": steps}, "<test>"
+    )
     _, _, log = PathFollower(evaluator.scenario, path, [primitive]).run()
     decisions = plot_decisions(log)
     errors = []

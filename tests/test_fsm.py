@@ -36,13 +36,16 @@ def test_module_transitions_stay_in_the_state_space_and_follow_the_rules():
                 elif s.mode is not fsm.ModuleMode.MOVING:
                     assert t == s  # settled modules hold
                 else:
-                    assert t.mode is (fsm.ModuleMode.MOVING if not g else
-                                      (fsm.ModuleMode.HOME if c == fsm.HOME_TARGET
-                                       else fsm.ModuleMode.SETTLED))
+                    assert t.mode is (
+                        fsm.ModuleMode.MOVING
+                        if not g
+                        else (fsm.ModuleMode.HOME if c == fsm.HOME_TARGET else fsm.ModuleMode.SETTLED)
+                    )
 
 
 def test_level_angles_span_the_range_in_16_states():
     import math
+
     angles = [fsm.level_angle(k, LEVELS, math.pi / 3) for k in range(LEVELS)]
     assert angles[0] == pytest.approx(-math.pi / 3) and angles[-1] == pytest.approx(math.pi / 3)
     assert all(b > a for a, b in zip(angles, angles[1:], strict=False))
@@ -55,8 +58,14 @@ def _run_sequencer(q: int, settle_pattern, rest_pattern):
     phases = [s.phase]
     for i in range(10_000):
         t = round(t + FRAME, 10)
-        s2 = fsm.sequencer_transition(s, program, settle_pattern[i % len(settle_pattern)],
-                                      rest_pattern[i % len(rest_pattern)], t, TIMING)
+        s2 = fsm.sequencer_transition(
+            s,
+            program,
+            settle_pattern[i % len(settle_pattern)],
+            rest_pattern[i % len(rest_pattern)],
+            t,
+            TIMING,
+        )
         # Legal moves only: the step index never goes back, phases only advance.
         assert s2.phase >= s.phase and (s2.step >= s.step)
         s = s2
@@ -78,7 +87,8 @@ def test_every_sequence_ends_at_home_and_done(q):
         assert s.transitions == q + 1
         if not any(settle):
             assert [f for f in s.faults if f.startswith("timeout")] == (
-                [f"timeout:R{i + 1}" for i in range(q)] + ["timeout:HOME"])
+                [f"timeout:R{i + 1}" for i in range(q)] + ["timeout:HOME"]
+            )
         if all(settle):
             assert not any(f.startswith("timeout") for f in s.faults)
         if not any(rest):

@@ -105,8 +105,9 @@ def test_bit_flip_rate_per_bit():
 
 def test_bit_flip_rate_per_chromosome():
     rng = np.random.default_rng(5)
-    changed = [int(ga.flip_bits(rng, np.zeros(240, dtype=np.uint8), 0.3, "chromosome").sum())
-               for _ in range(20_000)]
+    changed = [
+        int(ga.flip_bits(rng, np.zeros(240, dtype=np.uint8), 0.3, "chromosome").sum()) for _ in range(20_000)
+    ]
     assert set(changed) <= {0, 1}
     assert np.mean(changed) == pytest.approx(0.3, abs=0.01)
 
@@ -135,22 +136,22 @@ def test_resize_deletes_a_state_or_inserts_one_without_touching_the_rest():
         rows = [tuple(r) for r in out]
         originals = [tuple(r) for r in states]
         if len(rows) == 2:
-            assert any(rows == originals[:k] + originals[k + 1:] for k in range(3))
+            assert any(rows == originals[:k] + originals[k + 1 :] for k in range(3))
         else:
-            assert any(rows[:k] + rows[k + 1:] == originals for k in range(4))
+            assert any(rows[:k] + rows[k + 1 :] == originals for k in range(4))
 
 
 def test_resize_rate():
     rng = np.random.default_rng(8)
     bits = random_bits(rng, 3)
-    changed = sum(ga.resize(rng, bits, 0.2, STATE_BITS, 1, 6, 16).size != bits.size
-                  for _ in range(20_000))
+    changed = sum(ga.resize(rng, bits, 0.2, STATE_BITS, 1, 6, 16).size != bits.size for _ in range(20_000))
     assert changed / 20_000 == pytest.approx(0.2, abs=0.01)
 
 
 def test_next_generation_keeps_size_and_bounds_and_is_seeded():
-    cfg = GAConfig(population=11, crossover_probability=0.8, mutation_probability=0.02,
-                   resize_probability=0.3)
+    cfg = GAConfig(
+        population=11, crossover_probability=0.8, mutation_probability=0.02, resize_probability=0.3
+    )
     pop = ga.initial_population(np.random.default_rng(9), 11, MODULES, 1, 6)
     fitness = list(np.linspace(5, 80, 11))
     runs = []
@@ -169,8 +170,7 @@ def test_next_generation_keeps_size_and_bounds_and_is_seeded():
 def test_elitism_copies_the_best_and_none_by_default():
     pop = ga.initial_population(np.random.default_rng(11), 8, MODULES, 1, 6)
     fitness = [50, 40, 3, 60, 70, 80, 90, 99]
-    elite = ga.next_generation(np.random.default_rng(12), pop, fitness, GAConfig(elitism=2),
-                               MODULES, 1, 6)
+    elite = ga.next_generation(np.random.default_rng(12), pop, fitness, GAConfig(elitism=2), MODULES, 1, 6)
     assert elite[0] == pop[2] and elite[1] == pop[1]
     paper = GAConfig()
     assert paper.elitism == 0
@@ -178,12 +178,13 @@ def test_elitism_copies_the_best_and_none_by_default():
 
 def test_selection_drives_the_population_toward_low_fitness():
     """A toy objective (number of set bits) minimised by the real operators."""
-    cfg = GAConfig(population=30, mutation_probability=0.002, resize_probability=0.0,
-                   fitness_offset=75.0)
+    cfg = GAConfig(population=30, mutation_probability=0.002, resize_probability=0.0, fitness_offset=75.0)
     rng = np.random.default_rng(13)
     pop = ga.initial_population(rng, 30, MODULES, 1, 1)
+
     def score(p):
         return [float(chromosome_to_bits(c).sum()) for c in p]
+
     start = np.mean(score(pop))
     for _ in range(40):
         pop = ga.next_generation(rng, pop, score(pop), cfg, MODULES, 1, 1)

@@ -13,7 +13,8 @@ from bsdrake.model import DEFAULT_SDF_PATH, robot_sdf
 def test_checked_in_sdf_is_the_generator_output_for_the_default_config():
     s = Scenario()
     assert DEFAULT_SDF_PATH.read_text() == robot_sdf(s.robot, s.states), (
-        "models/brittle_star.sdf is stale: regenerate it with `bsdrake sdf`")
+        "models/brittle_star.sdf is stale: regenerate it with `bsdrake sdf`"
+    )
 
 
 def test_plant_has_the_papers_robot():
@@ -46,4 +47,3 @@ def test_legs_point_along_72_degree_azimuths():
         tip = plant.GetBodyByName(f"leg{leg}_module5")
         p = plant.EvalBodyPoseInWorld(context, tip).translation()
         assert math.degrees(math.atan2(p[1], p[0])) % 360 == pytest.approx(72 * leg, abs=1e-6)
-

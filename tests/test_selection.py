@@ -94,25 +94,46 @@ def test_ideal_primitives_follow_a_polyline_to_its_end():
     assert d.reason == "reached"
 
 
-@pytest.mark.parametrize("text, fragment", [
-    ("path: {type: polyline, points: [[0, 0]]}\n",
-     "path.points = [[0, 0]]: a path needs at least 2 points"),
-    ("path: {type: polyline, points: [[0, 0], [0, 0]]}\n", "has zero length"),
-    ("path: {type: polyline, points: [[0, 0], [a, 1]]}\n",
-     "path.points[1][0] = 'a': expected a finite number"),
-    ("path: {type: line, length: 0}\n", "path.length = 0.0: must be > 0"),
-    ("path: {type: spiral}\n", "path.type = 'spiral': must be line, polyline, arc or samples"),
-    ("path: {type: arc, radius: 0.1}\n", "path.sweep_deg: missing"),
-    ("path: {type: line, length: 0.1}\nspeed: 3\n", "speed = 3: unknown key"),
-])
+@pytest.mark.parametrize(
+    "text, fragment",
+    [
+        (
+            "path: {type: polyline, points: [[0, 0]]}\n",
+            "path.points = [[0, 0]]: a path needs at least 2 points",
+        ),
+        ("path: {type: polyline, points: [[0, 0], [0, 0]]}\n", "has zero length"),
+        (
+            "path: {type: polyline, points: [[0, 0], [a, 1]]}\n",
+            "path.points[1][0] = 'a': expected a finite number",
+        ),
+        ("path: {type: line, length: 0}\n", "path.length = 0.0: must be > 0"),
+        ("path: {type: spiral}\n", "path.type = 'spiral': must be line, polyline, arc or samples"),
+        ("path: {type: arc, radius: 0.1}\n", "path.sweep_deg: missing"),
+        ("path: {type: line, length: 0.1}\nspeed: 3\n", "speed = 3: unknown key"),
+    ],
+)
 def test_bad_paths_are_one_line_errors(tmp_path, text, fragment):
     f = tmp_path / "p.yaml"
     f.write_text(text)
     with pytest.raises(ConfigError) as info:
         load_path(f)
     assert fragment in str(info.value) and str(f) in str(info.value)
-    result = subprocess.run([sys.executable, "-m", "bsdrake", "follow", "--path", str(f), "--library",
-                             str(f), "--out", str(tmp_path / "o")], capture_output=True, text=True)
+    result = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "bsdrake",
+            "follow",
+            "--path",
+            str(f),
+            "--library",
+            str(f),
+            "--out",
+            str(tmp_path / "o"),
+        ],
+        capture_output=True,
+        text=True,
+    )
     assert result.returncode == 2 and fragment in result.stderr and "Traceback" not in result.stderr
 
 
@@ -122,6 +143,7 @@ def test_path_types():
     import yaml
 
     from bsdrake.paths import path_from_data
+
     quarter = path_from_data(yaml.safe_load("path: {type: arc, radius: 0.1, sweep_deg: 90}"), "x")
     assert quarter.end == pytest.approx([0.1, 0.1], abs=1e-9)
     assert quarter.length == pytest.approx(math.pi * 0.1 / 2, rel=1e-3)
@@ -140,8 +162,12 @@ def test_nothing_advances_past_the_end_of_the_path():
 
 # -- progress along the path, closed paths, and the adaptive rule (pure) -------
 
-CIRCLE = PathSpec(np.array([[0.1 * math.sin(a), 0.1 * (1 - math.cos(a))]
-                            for a in np.linspace(0, 2 * math.pi, 120)]), 0.01, 100, "circle")
+CIRCLE = PathSpec(
+    np.array([[0.1 * math.sin(a), 0.1 * (1 - math.cos(a))] for a in np.linspace(0, 2 * math.pi, 120)]),
+    0.01,
+    100,
+    "circle",
+)
 
 
 def test_a_closed_path_is_walked_round_not_reached_at_the_start():
@@ -166,8 +192,10 @@ def test_a_closed_path_is_walked_round_not_reached_at_the_start():
 
 
 def test_progress_is_tracked_along_a_spiral_not_jumping_between_turns():
-    turns = [[(0.03 + 0.02 * u) * math.cos(6 * math.pi * u), (0.03 + 0.02 * u) * math.sin(6 * math.pi * u)]
-             for u in np.linspace(0, 1, 600)]
+    turns = [
+        [(0.03 + 0.02 * u) * math.cos(6 * math.pi * u), (0.03 + 0.02 * u) * math.sin(6 * math.pi * u)]
+        for u in np.linspace(0, 1, 600)
+    ]
     spiral = PathSpec(np.array(turns), 0.005, 100)
     # A point on the second turn: tracked from the first turn's end it is found
     # there, while the global projection may pick another turn.
@@ -223,43 +251,73 @@ def test_adaptive_recovers_when_stuck_instead_of_stopping():
     d = choose_adaptive(memory, [0.25, 0.05], 0.0, LINE, 0.2, 10, previous=0)
     assert d.reason == "recover" and library[d.index].direction_deg == 225.0  # toward the end
     # No progress over the last STUCK_STEPS steps: recover, not the primitive just played.
-    d = choose_adaptive(memory, [0.05, 0.0], 0.0, LINE, 0.05, 8, previous=0,
-                        recent_s=[0.050, 0.050, 0.051, 0.051, 0.05])
+    d = choose_adaptive(
+        memory, [0.05, 0.0], 0.0, LINE, 0.05, 8, previous=0, recent_s=[0.050, 0.050, 0.051, 0.051, 0.05]
+    )
     assert d.reason == "recover" and d.index != 0
 
 
 def test_bad_selection_and_heading_in_a_path_file(tmp_path):
-    for text, fragment in (("selection: greedy\n", "selection = 'greedy': must be paper or adaptive"),
-                           ("end_heading_deg: north\n",
-                            "end_heading_deg = 'north': expected a finite number")):
+    for text, fragment in (
+        ("selection: greedy\n", "selection = 'greedy': must be paper or adaptive"),
+        ("end_heading_deg: north\n", "end_heading_deg = 'north': expected a finite number"),
+    ):
         f = tmp_path / "p.yaml"
         f.write_text("path: {type: line, length: 0.1}\n" + text)
-        result = subprocess.run([sys.executable, "-m", "bsdrake", "follow", "--path", str(f),
-                                 "--library", str(f), "--out", str(tmp_path / "o")],
-                                capture_output=True, text=True)
+        result = subprocess.run(
+            [
+                sys.executable,
+                "-m",
+                "bsdrake",
+                "follow",
+                "--path",
+                str(f),
+                "--library",
+                str(f),
+                "--out",
+                str(tmp_path / "o"),
+            ],
+            capture_output=True,
+            text=True,
+        )
         assert result.returncode == 2 and fragment in result.stderr and str(f) in result.stderr
         assert len(result.stderr.strip().splitlines()) == 1 and "Traceback" not in result.stderr
 
 
-GOOD = {"kind": "translation", "direction_deg": 0.0, "chromosome": ["0" * 30], "dx_mm": 20.0,
-        "dy_mm": 0.0, "yaw_deg": 0.0}
+GOOD = {
+    "kind": "translation",
+    "direction_deg": 0.0,
+    "chromosome": ["0" * 30],
+    "dx_mm": 20.0,
+    "dy_mm": 0.0,
+    "yaw_deg": 0.0,
+}
 
 
-@pytest.mark.parametrize("entry, fragment", [
-    ({k: v for k, v in GOOD.items() if k != "direction_deg"}, "primitives[1].direction_deg: missing"),
-    (GOOD | {"dx_mm": float("nan")}, "primitives[1].dx_mm = nan: expected a finite number"),
-    (GOOD | {"yaw_deg": float("inf")}, "primitives[1].yaw_deg = inf: expected a finite number"),
-    (GOOD | {"kind": "rotation", "rotation": "left"}, "primitives[1].rotation = 'left': must be ccw or cw"),
-    (GOOD | {"chromosome": ["0" * 29]}, "primitives[1].chromosome"),
-    (GOOD | {"speed": 2}, "primitives[1].speed = 2: unknown key"),
-])
+@pytest.mark.parametrize(
+    "entry, fragment",
+    [
+        ({k: v for k, v in GOOD.items() if k != "direction_deg"}, "primitives[1].direction_deg: missing"),
+        (GOOD | {"dx_mm": float("nan")}, "primitives[1].dx_mm = nan: expected a finite number"),
+        (GOOD | {"yaw_deg": float("inf")}, "primitives[1].yaw_deg = inf: expected a finite number"),
+        (
+            GOOD | {"kind": "rotation", "rotation": "left"},
+            "primitives[1].rotation = 'left': must be ccw or cw",
+        ),
+        (GOOD | {"chromosome": ["0" * 29]}, "primitives[1].chromosome"),
+        (GOOD | {"speed": 2}, "primitives[1].speed = 2: unknown key"),
+    ],
+)
 def test_bad_library_entries_are_one_line_errors(tmp_path, entry, fragment):
     import yaml
 
     f = tmp_path / "lib.yaml"
     f.write_text(yaml.safe_dump({"primitives": [GOOD | {"direction_deg": 90.0}, entry]}))
-    result = subprocess.run([sys.executable, "-m", "bsdrake", "chain", "--library", str(f), "--out",
-                             str(tmp_path / "o")], capture_output=True, text=True)
+    result = subprocess.run(
+        [sys.executable, "-m", "bsdrake", "chain", "--library", str(f), "--out", str(tmp_path / "o")],
+        capture_output=True,
+        text=True,
+    )
     assert result.returncode == 2, result.stderr
     assert fragment in result.stderr and str(f) in result.stderr, result.stderr
     assert len(result.stderr.strip().splitlines()) == 1 and "Traceback" not in result.stderr
@@ -278,9 +336,12 @@ def test_a_library_of_some_directions_is_fine(tmp_path):
 
 # -- the heading rule (pure: ideal translations and two ideal 10-degree turns) --
 
+
 def with_turns(step_mm=20.0):
-    return compass(step_mm) + [Primitive(None, ("0" * 30,), 0.0, 0.0, 10.0, rotation="ccw"),
-                               Primitive(None, ("0" * 30,), 0.0, 0.0, -10.0, rotation="cw")]
+    return compass(step_mm) + [
+        Primitive(None, ("0" * 30,), 0.0, 0.0, 10.0, rotation="ccw"),
+        Primitive(None, ("0" * 30,), 0.0, 0.0, -10.0, rotation="cw"),
+    ]
 
 
 def test_heading_rule_turns_back_when_the_drift_builds_up_and_walks_otherwise():
@@ -300,12 +361,14 @@ def test_heading_rule_turns_to_the_end_heading_at_the_end():
     path = PathSpec(LINE.points, 0.01, 50, end_heading_deg=30.0)
     d = choose_heading(memory, library, [0.2, 0.0], 0.0, path, 0.2, 10)
     assert d.reason == "turn" and library[d.index].rotation == "ccw"
-    assert choose_heading(memory, library, [0.2, 0.0], math.radians(26), path, 0.2, 12).reason == \
-        "reached"  # within half a turn
+    assert (
+        choose_heading(memory, library, [0.2, 0.0], math.radians(26), path, 0.2, 12).reason == "reached"
+    )  # within half a turn
     # Without rotations in the library the rule is the adaptive one.
     plain = compass()
-    assert choose_heading(Memory.initial(plain), plain, [0.05, 0.012], 0.0, LINE, 0.05, 0) == \
-        choose_adaptive(Memory.initial(plain), [0.05, 0.012], 0.0, LINE, 0.05, 0)
+    assert choose_heading(Memory.initial(plain), plain, [0.05, 0.012], 0.0, LINE, 0.05, 0) == choose_adaptive(
+        Memory.initial(plain), [0.05, 0.012], 0.0, LINE, 0.05, 0
+    )
 
 
 def test_heading_rule_walks_a_line_between_the_compass_directions_straight():

@@ -16,9 +16,24 @@ from bsdrake.table2 import DIRECTIONS_DEG, PAPER_TABLE2, direction_dir
 @pytest.fixture(scope="module")
 def quick_table(tmp_path_factory):
     out = tmp_path_factory.mktemp("table2")
-    result = subprocess.run([sys.executable, "-m", "bsdrake", "table2", "--profile", "quick",
-                             "--seed", "1", "--out", str(out), "--workers", "2"],
-                            capture_output=True, text=True)
+    result = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "bsdrake",
+            "table2",
+            "--profile",
+            "quick",
+            "--seed",
+            "1",
+            "--out",
+            str(out),
+            "--workers",
+            "2",
+        ],
+        capture_output=True,
+        text=True,
+    )
     assert result.returncode == 0, result.stderr
     return out, result.stdout
 
@@ -72,11 +87,17 @@ def test_plots_exist_for_every_direction_and_the_overview(quick_table):
 
 def test_finished_runs_are_reused_and_assembly_is_reproducible(quick_table):
     out, _ = quick_table
-    outputs = [out / "table2.csv", out / "plots" / "convergence_000.svg",
-               out / "plots" / "convergence_overview.svg"]
+    outputs = [
+        out / "table2.csv",
+        out / "plots" / "convergence_000.svg",
+        out / "plots" / "convergence_overview.svg",
+    ]
     before = [path.read_bytes() for path in outputs]
-    again = subprocess.run([sys.executable, "-m", "bsdrake", "table2", "--profile", "quick",
-                            "--seed", "1", "--out", str(out)], capture_output=True, text=True)
+    again = subprocess.run(
+        [sys.executable, "-m", "bsdrake", "table2", "--profile", "quick", "--seed", "1", "--out", str(out)],
+        capture_output=True,
+        text=True,
+    )
     assert again.returncode == 0, again.stderr
     assert again.stdout.count("reused") == 8
     assert [path.read_bytes() for path in outputs] == before

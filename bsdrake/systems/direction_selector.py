@@ -62,20 +62,22 @@ class DirectionSelector(LeafSystem):
         super().__init__()
         self._path, self._library = path, list(library)
         self._count, self._max_steps = module_count, max_states + 1
-        self._programs = [chromosome_from_hex(list(p.chromosome), module_count, 1, max_states, levels)
-                          for p in self._library]
+        self._programs = [
+            chromosome_from_hex(list(p.chromosome), module_count, 1, max_states, levels)
+            for p in self._library
+        ]
         self._q0 = body_q_start
         self.DeclareVectorInputPort(name="sequencer_status", size=4)
         self.DeclareVectorInputPort(name="plant_state", size=plant_state_size)
         self._request = self.DeclareDiscreteState(np.zeros(2 + self._max_steps * module_count))
         self._status = self.DeclareDiscreteState(np.zeros(6))
         self._memory = self.DeclareDiscreteState(Memory.initial(self._library).to_vector())
-        self._log = self.DeclareDiscreteState(
-            np.full(len(LOG_COLUMNS) * (path.max_primitives + 1), np.nan))
+        self._log = self.DeclareDiscreteState(np.full(len(LOG_COLUMNS) * (path.max_primitives + 1), np.nan))
         self.DeclareStateOutputPort("program_request", self._request)
         self.DeclareStateOutputPort("selector_status", self._status)
         self.DeclarePeriodicUnrestrictedUpdateEvent(
-            period_sec=frame_period, offset_sec=0.0, update=self._update)
+            period_sec=frame_period, offset_sec=0.0, update=self._update
+        )
 
     def enable(self, context: Context) -> None:
         status = context.get_discrete_state(self._status).value().copy()
@@ -91,8 +93,7 @@ class DirectionSelector(LeafSystem):
 
     def decisions(self, context: Context) -> list[tuple[int, float, float, float]]:
         """(primitive index, x, y, heading) at each decision point (-1: stopped)."""
-        return [(int(r[0]), *map(float, r[1:4])) for r in self._log_rows(context)
-                if not math.isnan(r[0])]
+        return [(int(r[0]), *map(float, r[1:4])) for r in self._log_rows(context) if not math.isnan(r[0])]
 
     def decision_log(self, context: Context) -> list[dict]:
         """Every decision point: what was chosen and why, where, with what progress."""
@@ -136,25 +137,30 @@ class DirectionSelector(LeafSystem):
                 state.get_mutable_discrete_state(self._memory).set_value(memory.to_vector())
             recent = [*log[:steps, 4], s_now]
             if self._path.selection == "heading":
-                decision: Decision = choose_heading(memory, self._library, xy, heading, self._path,
-                                                    s_now, steps, previous, recent)
+                decision: Decision = choose_heading(
+                    memory, self._library, xy, heading, self._path, s_now, steps, previous, recent
+                )
             else:
-                decision = choose_adaptive(memory, xy, heading, self._path, s_now, steps, previous,
-                                           recent)
+                decision = choose_adaptive(memory, xy, heading, self._path, s_now, steps, previous, recent)
         else:
             decision = choose_primitive(xy, heading, self._path, self._library, steps, s_now)
         status[_FAULTS] = faults if steps == 0 else status[_FAULTS] + faults
         status[_PROGRESS] = s_now
-        log[steps] = [-1 if decision.index is None else decision.index, xy[0], xy[1], heading, s_now,
-                      STOP_REASONS.index(decision.reason)]
+        log[steps] = [
+            -1 if decision.index is None else decision.index,
+            xy[0],
+            xy[1],
+            heading,
+            s_now,
+            STOP_REASONS.index(decision.reason),
+        ]
         state.get_mutable_discrete_state(self._log).set_value(log.reshape(-1))
         if decision.index is None:
             status[_FINISHED], status[_REASON] = 1.0, STOP_REASONS.index(decision.reason)
             state.get_mutable_discrete_state(self._status).set_value(status)
             return EventStatus.ReachedTermination(self, f"path following: {decision.reason}")
         program = program_vector(self._programs[decision.index], self._max_steps, self._count)
-        state.get_mutable_discrete_state(self._request).set_value(
-            np.concatenate([[request[0] + 1], program]))
+        state.get_mutable_discrete_state(self._request).set_value(np.concatenate([[request[0] + 1], program]))
         status[_STEPS] = steps + 1
         state.get_mutable_discrete_state(self._status).set_value(status)
         return EventStatus.Succeeded()

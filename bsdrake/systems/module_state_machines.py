@@ -80,16 +80,13 @@ class ModuleStateMachines(LeafSystem):
         state.get_mutable_discrete_state(self._setpoint).set_value(
             np.array([self._goal(m.target) for m in updated])
         )
-        state.get_mutable_discrete_state(self._mode).set_value(
-            np.array([float(m.mode) for m in updated])
-        )
-        state.get_mutable_discrete_state(self._target).set_value(
-            np.array([float(m.target) for m in updated])
-        )
+        state.get_mutable_discrete_state(self._mode).set_value(np.array([float(m.mode) for m in updated]))
+        state.get_mutable_discrete_state(self._target).set_value(np.array([float(m.target) for m in updated]))
         return EventStatus.Succeeded()
 
     def machines(self, context: Context) -> tuple[fsm.ModuleState, ...]:
         modes = context.get_discrete_state(self._mode).value()
         targets = context.get_discrete_state(self._target).value()
-        return tuple(fsm.ModuleState(fsm.ModuleMode(int(m)), int(t))
-                     for m, t in zip(modes, targets, strict=True))
+        return tuple(
+            fsm.ModuleState(fsm.ModuleMode(int(m)), int(t)) for m, t in zip(modes, targets, strict=True)
+        )

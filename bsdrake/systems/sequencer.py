@@ -75,7 +75,8 @@ class Sequencer(LeafSystem):
         self.DeclareVectorInputPort(name="module_targets", size=module_count)
         self.DeclareVectorInputPort(name="plant_state", size=plant_state_size)
         self._request_port = self.DeclareVectorInputPort(
-            name="program_request", size=2 + self._max_steps * module_count)
+            name="program_request", size=2 + self._max_steps * module_count
+        )
         home = fsm.home_robot_state(module_count)
         self._machine = self.DeclareDiscreteState(self._machine_vector(fsm.SequencerState(), 0))
         self._faults = self.DeclareDiscreteState(np.zeros(self._max_steps + 1))
@@ -100,8 +101,9 @@ class Sequencer(LeafSystem):
     @staticmethod
     def _machine_vector(machine: fsm.SequencerState, started: int) -> np.ndarray:
         rest = math.nan if machine.rest_since is None else machine.rest_since
-        return np.array([machine.phase, machine.step, machine.since, rest, machine.transitions,
-                         started], dtype=float)
+        return np.array(
+            [machine.phase, machine.step, machine.since, rest, machine.transitions, started], dtype=float
+        )
 
     def _fault_flags(self, faults: Sequence[str], program_length: int) -> np.ndarray:
         flags = np.zeros(self._max_steps + 1)
@@ -114,8 +116,9 @@ class Sequencer(LeafSystem):
         return flags
 
     def _faults_of(self, flags: np.ndarray, program_length: int) -> tuple[str, ...]:
-        faults = tuple(f"timeout:{fsm.step_label(i, program_length)}"
-                       for i in range(program_length) if flags[i])
+        faults = tuple(
+            f"timeout:{fsm.step_label(i, program_length)}" for i in range(program_length) if flags[i]
+        )
         return faults + (("rest_timeout",) if flags[-1] else ())
 
     def _read(self, context: Context) -> tuple[fsm.SequencerState, tuple[fsm.RobotState, ...]]:
@@ -123,22 +126,27 @@ class Sequencer(LeafSystem):
         m = context.get_discrete_state(self._machine).value()
         faults = self._faults_of(context.get_discrete_state(self._faults).value(), len(program))
         machine = fsm.SequencerState(
-            phase=fsm.SequencerPhase(int(m[_PHASE])), step=int(m[_STEP]), since=float(m[_SINCE]),
+            phase=fsm.SequencerPhase(int(m[_PHASE])),
+            step=int(m[_STEP]),
+            since=float(m[_SINCE]),
             rest_since=None if math.isnan(m[_REST_SINCE]) else float(m[_REST_SINCE]),
-            faults=faults, transitions=int(m[_TRANSITIONS]),
+            faults=faults,
+            transitions=int(m[_TRANSITIONS]),
         )
         return machine, program
 
     def _write(self, state: State, machine: fsm.SequencerState, program, started: int) -> None:
-        state.get_mutable_discrete_state(self._machine).set_value(
-            self._machine_vector(machine, started))
+        state.get_mutable_discrete_state(self._machine).set_value(self._machine_vector(machine, started))
         state.get_mutable_discrete_state(self._faults).set_value(
-            self._fault_flags(machine.faults, len(program)))
+            self._fault_flags(machine.faults, len(program))
+        )
         command = fsm.sequencer_command(machine, program)
         state.get_mutable_discrete_state(self._command).set_value(np.asarray(command, dtype=float))
         state.get_mutable_discrete_state(self._status).set_value(
-            np.array([float(machine.phase), float(machine.transitions), float(len(machine.faults)),
-                      float(started)]))
+            np.array(
+                [float(machine.phase), float(machine.transitions), float(len(machine.faults)), float(started)]
+            )
+        )
 
     # -- used by the evaluator between runs ---------------------------------
 
@@ -185,9 +193,7 @@ class Sequencer(LeafSystem):
             for i in range(self._count)
         )
         v = self.get_input_port(2).Eval(context)[self._body_v]
-        at_rest = bool(
-            math.hypot(v[3], v[4]) < self._rest_linear and abs(v[2]) < self._rest_angular
-        )
+        at_rest = bool(math.hypot(v[3], v[4]) < self._rest_linear and abs(v[2]) < self._rest_angular)
         updated = fsm.sequencer_transition(
             machine, program, all_settled, at_rest, context.get_time(), self._timing
         )
