@@ -206,7 +206,7 @@ def path_from_data(data: dict, source: str) -> PathSpec:
         raise ConfigError(source, "max_primitives", max_primitives, "must be an integer >= 1")
     selection = data.get("selection", "paper")
     if selection not in RULES:
-        raise ConfigError(source, "selection", selection, f"must be {' or '.join(RULES)}")
+        raise ConfigError(source, "selection", selection, f"must be {', '.join(RULES[:-1])} or {RULES[-1]}")
     end_heading = data.get("end_heading_deg")
     if end_heading is not None:
         end_heading = _number(end_heading, source, "end_heading_deg")

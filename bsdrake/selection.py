@@ -27,11 +27,12 @@ advances.
 
 `heading` (needs rotation primitives; without them it is `adaptive`): the
 adaptive rule for the translations, plus heading control with the
-rotations.  Before each step it finds the translation whose direction is
-closest to the path's direction LOOKAHEAD_M ahead; if the robot would have
-to turn by more than TURN_FRACTION of a rotation's expected yaw to align
-it, it turns (the rotation that leaves the smallest error) instead of
-stepping.  So the drift of the translations is corrected as it builds up,
+rotations.  Where the path runs straight ahead, before each step it finds
+the translation whose direction is closest to the path's direction; if the
+robot would have to turn by more than HEADING_DEADBAND_DEG (and more than
+TURN_FRACTION of a rotation's expected yaw) to align it, it turns (the rotation that leaves the smallest
+error) instead of stepping.  On a bend it does not turn: that would only
+chase the path's own curvature.  So the drift of the translations is corrected as it builds up,
 and a path between the 8 directions is walked straight instead of in a
 zig-zag.  At the end, if the path sets `end_heading_deg`, it turns until
 the heading is within half a turn of it.
@@ -75,8 +76,15 @@ class Decision:
 
 
 STOP_REASONS = ("advance", "reached", "no_primitive_advances", "max_primitives", "recover", "turn")
-# The heading rule turns when the heading error exceeds this fraction of a turn.
+# The heading rule turns when the heading error exceeds this fraction of a turn,
+# and only where the path runs straight: its direction STRAIGHT_AHEAD_M ahead
+# within STRAIGHT_TOLERANCE_DEG of its direction here.
 TURN_FRACTION = 0.6
+# ... and never for less than this: smaller errors cost fewer steps to walk
+# with than to turn away (each turn also moves the robot a little).
+HEADING_DEADBAND_DEG = 8.0
+STRAIGHT_AHEAD_M = 0.06
+STRAIGHT_TOLERANCE_DEG = 15.0
 
 
 def predicted_pose(xy, heading_rad: float, move: Sequence[float]) -> tuple[np.ndarray, float]:
@@ -115,7 +123,10 @@ def choose_primitive(
     """The paper's rule (Fig. 5): the next primitive, or why the robot stops.
 
     `s_now` is the robot's progress along the path [m] (default: the
-    closest point of the whole path, as for an open path at the start)."""
+    closest point of the whole path, as for an open path at the start).
+    Only translations are candidates: the paper's rule chooses among its 8
+    directions (a turn's small drift would otherwise "advance" with almost
+    no deviation)."""
     s_now = _progress(xy, path, s_now)
     if path.is_reached(xy, s_now):
         return Decision(None, "reached")
@@ -123,6 +134,8 @@ def choose_primitive(
         return Decision(None, "max_primitives")
     best: Decision | None = None
     for i, primitive in enumerate(primitives):
+        if primitive.rotation:
+            continue
         p = predicted_position(xy, heading_rad, primitive)
         s_next, deviation = path.project(p, near_s=s_now)
         if s_next - s_now < MIN_ADVANCE_M:
@@ -281,13 +294,30 @@ def choose_heading(
     if steps_taken >= path.max_primitives:
         return Decision(None, "max_primitives")
     direction = path_direction(path, s_now)
+    ahead = path_direction(path, s_now + STRAIGHT_AHEAD_M)
+    if abs(_wrap(ahead - direction)) > math.radians(STRAIGHT_TOLERANCE_DEG):
+        # On a bend turning would chase the path's own curvature: walk it.
+        return choose_adaptive(
+            memory,
+            xy,
+            heading_rad,
+            path,
+            s_now,
+            steps_taken,
+            previous,
+            recent_s,
+            allowed=translations or None,
+        )
     errors = [
         _wrap(direction - heading_rad - math.atan2(memory.moves[i][1], memory.moves[i][0]))
         for i in translations
     ]
     if errors:
         error = min(errors, key=abs)
-        limit = TURN_FRACTION * min(abs(math.radians(memory.moves[i][2])) for i in rotations)
+        limit = max(
+            math.radians(HEADING_DEADBAND_DEG),
+            TURN_FRACTION * min(abs(math.radians(memory.moves[i][2])) for i in rotations),
+        )
         turn = _best_turn(memory, rotations, error) if abs(error) > limit else None
         if turn is not None:
             return Decision(turn[0], "turn", (float(xy[0]), float(xy[1])))

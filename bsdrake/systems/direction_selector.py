@@ -67,6 +67,8 @@ class DirectionSelector(LeafSystem):
             for p in self._library
         ]
         self._q0 = body_q_start
+        # The adaptive rule steps with translations only (turns are the heading rule's).
+        self._translations = [i for i, p in enumerate(self._library) if not p.rotation]
         self.DeclareVectorInputPort(name="sequencer_status", size=4)
         self.DeclareVectorInputPort(name="plant_state", size=plant_state_size)
         self._request = self.DeclareDiscreteState(np.zeros(2 + self._max_steps * module_count))
@@ -141,7 +143,9 @@ class DirectionSelector(LeafSystem):
                     memory, self._library, xy, heading, self._path, s_now, steps, previous, recent
                 )
             else:
-                decision = choose_adaptive(memory, xy, heading, self._path, s_now, steps, previous, recent)
+                decision = choose_adaptive(
+                    memory, xy, heading, self._path, s_now, steps, previous, recent, self._translations
+                )
         else:
             decision = choose_primitive(xy, heading, self._path, self._library, steps, s_now)
         status[_FAULTS] = faults if steps == 0 else status[_FAULTS] + faults
