@@ -16,8 +16,9 @@
   30 ("module"), 5 ("leg") or 1 ("robot") LeafSystems.
 - allocator_speedup: the realtime factor with the installed faster malloc
   (tcmalloc or jemalloc, LD_PRELOAD) over glibc's, each measured in a fresh
-  process on the same chromosomes, alternating twice; the records are
-  checked bit-identical.  Skipped when neither library is installed.
+  process on the same chromosomes, alternating for ALLOCATOR_ROUNDS rounds
+  (the median of the rounds' ratios); the records are checked bit-identical.
+  Skipped when neither library is installed.
 
 Usage: python studies/bench_eval.py [--config FILE] [--chromosomes N] [--json]
 """
@@ -26,6 +27,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import statistics
 import sys
 import time
 
@@ -44,6 +46,7 @@ from bsdrake.evaluator import Evaluator
 from bsdrake.model import MODEL_NAME
 from bsdrake.systems.servo_references import make_servo_references, set_reference
 
+ALLOCATOR_ROUNDS = 5
 # Collision-free one-state chromosomes (every module settles, no faults).
 FAULT_FREE = [
     "f00000777777777777777777777777",
@@ -140,7 +143,7 @@ def allocator_comparison(config, count: int) -> dict | None:
         return None
     name, path = found
     runs: dict[str, list[dict]] = {"glibc": [], name: []}
-    for _ in range(2):
+    for _ in range(ALLOCATOR_ROUNDS):
         for label in runs:
             env = {k: v for k, v in os.environ.items() if k != "LD_PRELOAD"}
             if label != "glibc":
@@ -151,12 +154,16 @@ def allocator_comparison(config, count: int) -> dict | None:
             out = subprocess.run(argv, env=env, capture_output=True, text=True, check=True).stdout
             runs[label].append(json.loads(out))
     digests = {r["records_sha256"] for rs in runs.values() for r in rs}
-    best = {label: max(r["realtime_factor"] for r in rs) for label, rs in runs.items()}
+    ratios = sorted(
+        b["realtime_factor"] / a["realtime_factor"] for a, b in zip(runs["glibc"], runs[name], strict=True)
+    )
+    median = statistics.median
     return {
         "allocator": f"{name} ({path})",
-        "allocator_speedup": round(best[name] / best["glibc"], 3),
-        "realtime_factor_glibc": round(best["glibc"], 2),
-        "realtime_factor_with_allocator": round(best[name], 2),
+        "allocator_speedup": round(median(ratios), 3),
+        "allocator_speedup_each_round": [round(r, 3) for r in ratios],
+        "realtime_factor_glibc": round(median(r["realtime_factor"] for r in runs["glibc"]), 2),
+        "realtime_factor_with_allocator": round(median(r["realtime_factor"] for r in runs[name]), 2),
         "bit_identical": len(digests) == 1,
     }
 
