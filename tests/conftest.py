@@ -1,4 +1,8 @@
-"""Shared fixtures: one real Evaluator (Drake plant with contact) per session."""
+"""Shared fixtures: one real Evaluator (Drake plant with contact) per session,
+and the one way tests run the `bsdrake` command."""
+
+import subprocess
+import sys
 
 import pytest
 
@@ -24,3 +28,10 @@ def traced_evaluator(scenario):
 @pytest.fixture(scope="session")
 def demo_chromosome():
     return [state_from_hex(DEMO_STATE, 30)]
+
+
+def run_bsdrake(*args, **kwargs) -> subprocess.CompletedProcess:
+    """`python -m bsdrake ARGS` as a user runs it, output captured as text."""
+    return subprocess.run(
+        [sys.executable, "-m", "bsdrake", *map(str, args)], capture_output=True, text=True, **kwargs
+    )

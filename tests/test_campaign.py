@@ -17,13 +17,14 @@ from bsdrake.config import load_scenario
 from bsdrake.executors import SerialBackend
 from bsdrake.goals import Translation
 from bsdrake.runs import CHECKPOINT, EvolutionRun
+from tests.conftest import run_bsdrake
 
 GOALS, SEEDS = (0.0, 90.0), (1, 2)
 RUN_FILES = ("best.json", "history.csv", "evaluations.jsonl", CHECKPOINT, "config.yaml", "run.json")
 
 
 def bsdrake(*args, **kwargs):
-    return subprocess.run([sys.executable, "-m", "bsdrake", *args], capture_output=True, text=True, **kwargs)
+    return run_bsdrake(*args, **kwargs)
 
 
 def campaign_args(out: Path, *extra: str) -> list[str]:

@@ -6,8 +6,6 @@ scoring pairs and choosing candidates (no plant there, by design)."""
 
 import json
 import math
-import subprocess
-import sys
 
 import pytest
 import yaml
@@ -17,6 +15,7 @@ from bsdrake.encoding import chromosome_from_hex
 from bsdrake.executors import SerialBackend
 from bsdrake.library import Primitive
 from bsdrake.library_builder import Candidate, build_chaining_library, read_candidates
+from tests.conftest import run_bsdrake
 from tests.test_follow import PRIMITIVE
 
 
@@ -139,21 +138,7 @@ def test_a_real_primitive_repeats_its_move_when_chained(scenario):
 
 
 def test_chain_command_prints_the_summary(tmp_path):
-    result = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "bsdrake",
-            "simulate",
-            "--direction",
-            "0",
-            "--chromosome",
-            *PRIMITIVE,
-            "--json",
-        ],
-        capture_output=True,
-        text=True,
-    )
+    result = run_bsdrake("simulate", "--direction", "0", "--chromosome", *PRIMITIVE, "--json")
     record = json.loads(result.stdout)
     library = {
         "primitives": [
@@ -168,20 +153,8 @@ def test_chain_command_prints_the_summary(tmp_path):
         ]
     }
     (tmp_path / "lib.yaml").write_text(yaml.safe_dump(library))
-    chain = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "bsdrake",
-            "chain",
-            "--library",
-            str(tmp_path / "lib.yaml"),
-            "--out",
-            str(tmp_path / "out"),
-            "--json",
-        ],
-        capture_output=True,
-        text=True,
+    chain = run_bsdrake(
+        "chain", "--library", str(tmp_path / "lib.yaml"), "--out", str(tmp_path / "out"), "--json"
     )
     assert chain.returncode == 0, chain.stderr
     summary = json.loads(chain.stdout)

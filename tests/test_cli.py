@@ -8,13 +8,13 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from tests.conftest import DEMO_STATE
+from tests.conftest import DEMO_STATE, run_bsdrake
 
 STUDIES = Path(__file__).resolve().parents[1] / "studies"
 
 
 def bsdrake(*args, cwd=None):
-    return subprocess.run([sys.executable, "-m", "bsdrake", *args], capture_output=True, text=True, cwd=cwd)
+    return run_bsdrake(*args, cwd=cwd)
 
 
 def assert_user_error(result, *fragments):

@@ -14,6 +14,7 @@ import pytest
 from bsdrake.config import load_scenario
 from bsdrake.executors import ProcessPoolBackend, SerialBackend
 from bsdrake.runs import CHECKPOINT, EvolutionRun
+from tests.conftest import run_bsdrake
 
 TINY = """\
 ga:
@@ -28,7 +29,7 @@ RESULT_FILES = ("best.json", "history.csv")
 
 
 def bsdrake(*args, **kwargs):
-    return subprocess.run([sys.executable, "-m", "bsdrake", *args], capture_output=True, text=True, **kwargs)
+    return run_bsdrake(*args, **kwargs)
 
 
 def start(*args):

@@ -3,12 +3,11 @@ simulation, chained primitives, the end of a short line reached."""
 
 import json
 import math
-import subprocess
-import sys
 
 import yaml
 
 from bsdrake.encoding import chromosome_from_hex
+from tests.conftest import run_bsdrake
 
 # A one-state chromosome evolved by the paper-profile GA for 0 deg (generation
 # 53 of seed 1).  Only the chromosome is taken from there: what it does is
@@ -37,22 +36,15 @@ def test_follows_a_short_line_to_its_end(traced_evaluator, tmp_path):
         f"path: {{type: line, length: {3 * step / 1000:.4f}, heading_deg: {heading:.3f}}}\n"
         "end_tolerance_mm: 10\nmax_primitives: 8\n"
     )
-    result = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "bsdrake",
-            "follow",
-            "--path",
-            str(tmp_path / "line.yaml"),
-            "--library",
-            str(tmp_path / "lib.yaml"),
-            "--out",
-            str(tmp_path / "out"),
-            "--json",
-        ],
-        capture_output=True,
-        text=True,
+    result = run_bsdrake(
+        "follow",
+        "--path",
+        str(tmp_path / "line.yaml"),
+        "--library",
+        str(tmp_path / "lib.yaml"),
+        "--out",
+        str(tmp_path / "out"),
+        "--json",
     )
     assert result.returncode == 0, result.stderr
     out = json.loads(result.stdout)

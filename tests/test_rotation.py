@@ -4,8 +4,6 @@ library's real turning primitives."""
 
 import json
 import math
-import subprocess
-import sys
 from pathlib import Path
 
 import yaml
@@ -14,6 +12,7 @@ from bsdrake.config import load_scenario
 from bsdrake.executors import SerialBackend
 from bsdrake.goals import Rotation
 from bsdrake.runs import EvolutionRun
+from tests.conftest import run_bsdrake
 
 ROOT = Path(__file__).resolve().parents[1]
 LIBRARY_WITH_TURNS = ROOT / "studies" / "results" / "library-with-turns" / "primitives.yaml"
@@ -48,24 +47,17 @@ def test_a_path_with_an_end_heading_ends_within_10_degrees_of_it(tmp_path):
         "path: {type: line, length: 0.05, heading_deg: 0}\n"
         "end_heading_deg: 20\nend_tolerance_mm: 10\nmax_primitives: 30\n"
     )
-    result = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "bsdrake",
-            "follow",
-            "--path",
-            str(path),
-            "--library",
-            str(LIBRARY_WITH_TURNS),
-            "--selection",
-            "heading",
-            "--out",
-            str(tmp_path / "out"),
-            "--json",
-        ],
-        capture_output=True,
-        text=True,
+    result = run_bsdrake(
+        "follow",
+        "--path",
+        str(path),
+        "--library",
+        str(LIBRARY_WITH_TURNS),
+        "--selection",
+        "heading",
+        "--out",
+        str(tmp_path / "out"),
+        "--json",
     )
     assert result.returncode == 0, result.stderr
     out = json.loads(result.stdout)

@@ -2,8 +2,6 @@
 primitives (pure logic: no plant)."""
 
 import math
-import subprocess
-import sys
 
 import numpy as np
 import pytest
@@ -21,6 +19,7 @@ from bsdrake.selection import (
     predicted_pose,
     predicted_position,
 )
+from tests.conftest import run_bsdrake
 
 
 def compass(step_mm=20.0, skew_deg=0.0):
@@ -118,22 +117,7 @@ def test_bad_paths_are_one_line_errors(tmp_path, text, fragment):
     with pytest.raises(ConfigError) as info:
         load_path(f)
     assert fragment in str(info.value) and str(f) in str(info.value)
-    result = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "bsdrake",
-            "follow",
-            "--path",
-            str(f),
-            "--library",
-            str(f),
-            "--out",
-            str(tmp_path / "o"),
-        ],
-        capture_output=True,
-        text=True,
-    )
+    result = run_bsdrake("follow", "--path", str(f), "--library", str(f), "--out", str(tmp_path / "o"))
     assert result.returncode == 2 and fragment in result.stderr and "Traceback" not in result.stderr
 
 
@@ -264,22 +248,7 @@ def test_bad_selection_and_heading_in_a_path_file(tmp_path):
     ):
         f = tmp_path / "p.yaml"
         f.write_text("path: {type: line, length: 0.1}\n" + text)
-        result = subprocess.run(
-            [
-                sys.executable,
-                "-m",
-                "bsdrake",
-                "follow",
-                "--path",
-                str(f),
-                "--library",
-                str(f),
-                "--out",
-                str(tmp_path / "o"),
-            ],
-            capture_output=True,
-            text=True,
-        )
+        result = run_bsdrake("follow", "--path", str(f), "--library", str(f), "--out", str(tmp_path / "o"))
         assert result.returncode == 2 and fragment in result.stderr and str(f) in result.stderr
         assert len(result.stderr.strip().splitlines()) == 1 and "Traceback" not in result.stderr
 
@@ -313,11 +282,7 @@ def test_bad_library_entries_are_one_line_errors(tmp_path, entry, fragment):
 
     f = tmp_path / "lib.yaml"
     f.write_text(yaml.safe_dump({"primitives": [GOOD | {"direction_deg": 90.0}, entry]}))
-    result = subprocess.run(
-        [sys.executable, "-m", "bsdrake", "chain", "--library", str(f), "--out", str(tmp_path / "o")],
-        capture_output=True,
-        text=True,
-    )
+    result = run_bsdrake("chain", "--library", str(f), "--out", str(tmp_path / "o"))
     assert result.returncode == 2, result.stderr
     assert fragment in result.stderr and str(f) in result.stderr, result.stderr
     assert len(result.stderr.strip().splitlines()) == 1 and "Traceback" not in result.stderr

@@ -3,37 +3,19 @@ direction, and the table, plots and primitive library say what they claim."""
 
 import csv
 import json
-import subprocess
-import sys
 
 import pytest
 import yaml
 
 from bsdrake.encoding import chromosome_from_hex
 from bsdrake.table2 import DIRECTIONS_DEG, PAPER_TABLE2, direction_dir
+from tests.conftest import run_bsdrake
 
 
 @pytest.fixture(scope="module")
 def quick_table(tmp_path_factory):
     out = tmp_path_factory.mktemp("table2")
-    result = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "bsdrake",
-            "table2",
-            "--profile",
-            "quick",
-            "--seed",
-            "1",
-            "--out",
-            str(out),
-            "--workers",
-            "2",
-        ],
-        capture_output=True,
-        text=True,
-    )
+    result = run_bsdrake("table2", "--profile", "quick", "--seed", "1", "--out", str(out), "--workers", "2")
     assert result.returncode == 0, result.stderr
     return out, result.stdout
 
@@ -93,11 +75,7 @@ def test_finished_runs_are_reused_and_assembly_is_reproducible(quick_table):
         out / "plots" / "convergence_overview.svg",
     ]
     before = [path.read_bytes() for path in outputs]
-    again = subprocess.run(
-        [sys.executable, "-m", "bsdrake", "table2", "--profile", "quick", "--seed", "1", "--out", str(out)],
-        capture_output=True,
-        text=True,
-    )
+    again = run_bsdrake("table2", "--profile", "quick", "--seed", "1", "--out", str(out))
     assert again.returncode == 0, again.stderr
     assert again.stdout.count("reused") == 8
     assert [path.read_bytes() for path in outputs] == before

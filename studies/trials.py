@@ -1,0 +1,99 @@
+"""The trials study: does the GA beat random sampling at the same cost, how
+much does C matter, is the paper's no-elitism choice costly?
+
+Reads the committed campaigns under studies/results/trials/VARIANT/ (90
+deg, seeds 1-3, 100 generations; made by the commands in that folder's
+README) and draws best-so-far F against the number of simulations (the
+cost), the median over seeds as a line and their range as a band, one per
+variant. Unfinished runs are drawn as far as they got and marked so.
+
+Usage: python studies/trials.py [--results DIR] [--out DIR]
+Writes trials_study.md, trials_study.png/svg.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import statistics
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from bsdrake.atomic import write_text_atomic
+from bsdrake.cli import report_errors
+
+HERE = Path(__file__).resolve().parent
+VARIANTS = {
+    "c100": "paper GA, C = 100",
+    "c30": "paper GA, C = 30",
+    "window": "paper GA, windowing",
+    "elitist": "paper GA + 2 elites",
+    "random": "random search",
+}
+
+
+def curve(history: Path) -> tuple[np.ndarray, np.ndarray, int]:
+    """(cumulative simulations, best-so-far F, generations) of one run."""
+    with open(history) as f:
+        rows = list(csv.DictReader(f))
+    sims = np.cumsum([int(r["evaluations"]) for r in rows])
+    return sims, np.array([float(r["best_so_far"]) for r in rows]), len(rows)
+
+
+def main(argv: list[str] | None = None) -> int:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from bsdrake.plots import _save
+
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--results", type=Path, default=HERE / "results" / "trials")
+    parser.add_argument("--out", type=Path, default=HERE / "results" / "trials")
+    args = parser.parse_args(argv)
+    figure, ax = plt.subplots(figsize=(8, 5))
+    lines = [
+        "| variant | seeds done | generations | simulations (median) | best F by seed | median best F |",
+        "| --- | ---: | --- | ---: | --- | ---: |",
+    ]
+    for variant, label in VARIANTS.items():
+        runs = sorted((args.results / variant).glob("seed_*/direction_090/history.csv"))
+        curves = [curve(h) for h in runs]
+        if not curves:
+            lines.append(f"| {label} | 0 | not run yet | | | |")
+            continue
+        # Best so far at common costs: each run's step curve sampled on one grid.
+        top = min(c[0][-1] for c in curves)
+        grid = np.linspace(0, top, 200)
+        # (before its first generation is done a run is drawn at that generation's best)
+        sampled = np.array(
+            [[c[1][max(int(np.searchsorted(c[0], x, side="right")) - 1, 0)] for x in grid] for c in curves]
+        )
+        (line,) = ax.plot(grid, np.median(sampled, axis=0), label=f"{label} ({len(curves)} seeds)")
+        ax.fill_between(grid, sampled.min(axis=0), sampled.max(axis=0), color=line.get_color(), alpha=0.15)
+        finals = [c[1][-1] for c in curves]
+        gens = ", ".join(str(c[2]) for c in curves)
+        lines.append(
+            f"| {label} | {len(curves)} | {gens} | "
+            f"{statistics.median(int(c[0][-1]) for c in curves)} | "
+            f"{', '.join(f'{v:.2f}' for v in finals)} | {statistics.median(finals):.2f} |"
+        )
+    ax.set_yscale("log")
+    ax.set_xlabel("simulations (the cost)")
+    ax.set_ylabel("best F so far [mm] (median over seeds; band: range)")
+    ax.set_title("90°: best-so-far F against simulations, per variant")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8)
+    figure.tight_layout()
+    _save(figure, args.out / "trials_study")
+    text = "\n".join(lines) + "\n"
+    write_text_atomic(args.out / "trials_study.md", text)
+    print(text)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(report_errors(main, "trials.py"))
