@@ -66,6 +66,7 @@ ga:
   windowing: false
   min_weight: 1.0e-06
   elitism: 1
+  search: ga
 demo:
   chromosome:
   - f00000777777777777777777777777
