@@ -88,5 +88,26 @@ def test_committed_quick_results_are_what_this_code_produces(quick_table):
 
     committed = Path(__file__).resolve().parent.parent / "studies" / "results" / "table2-quick"
     out, _ = quick_table
-    for name in ("table2.csv", "primitives.yaml"):
+    names = [
+        "table2.csv",
+        "table2.md",
+        "primitives.yaml",
+        "primitives_best_f.yaml",
+        "chain/chain.json",
+        "chain/search.json",
+        "chain_best_f/chain.json",
+    ]
+    for folder in sorted(committed.glob("direction_*")):
+        names += [
+            f"{folder.name}/{f}"
+            for f in (
+                "config.yaml",
+                "run.json",
+                "checkpoint.json",
+                "evaluations.jsonl",
+                "history.csv",
+                "best.json",
+            )
+        ]
+    for name in names:
         assert (out / name).read_bytes() == (committed / name).read_bytes(), name
