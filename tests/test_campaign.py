@@ -149,3 +149,29 @@ def test_resume_on_a_folder_that_is_not_a_campaign_changes_nothing(tmp_path):
     assert result.returncode == 2
     assert "not a campaign folder (no campaign.json); nothing was changed" in result.stderr
     assert [p.name for p in tmp_path.iterdir()] == ["notes.txt"]
+
+
+def test_a_killed_worker_is_replaced_and_the_runs_do_not_change(separate_runs, tmp_path):
+    import os
+
+    out = tmp_path / "c"
+    process = subprocess.Popen(
+        [sys.executable, "-m", "bsdrake", *campaign_args(out, "--workers", "2")],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+
+    def workers() -> list[int]:
+        children = Path(f"/proc/{process.pid}/task/{process.pid}/children").read_text().split()
+        return [int(c) for c in children if "spawn_main" in Path(f"/proc/{c}/cmdline").read_text()]
+
+    deadline = time.monotonic() + 120
+    while not list(out.glob("seed_*/direction_*/" + CHECKPOINT)) and time.monotonic() < deadline:
+        time.sleep(0.2)
+    victims = workers()
+    assert victims, "no worker process to kill"
+    os.kill(victims[0], signal.SIGKILL)
+    _, stderr = process.communicate(timeout=600)
+    assert process.returncode == 0, stderr
+    assert_identical(out, separate_runs)
