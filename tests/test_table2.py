@@ -111,3 +111,33 @@ def test_committed_quick_results_are_what_this_code_produces(quick_table):
         ]
     for name in names:
         assert (out / name).read_bytes() == (committed / name).read_bytes(), name
+
+
+def test_table2_with_rotations_adds_their_own_table(tmp_path):
+    """A tiny run (1 direction and both turns, real plant): the rotation rows
+    get their own table and the library says which entries turn."""
+    profile = tmp_path / "tiny.yaml"
+    profile.write_text(
+        "ga: {population: 4, generations: 2, fitness_offset: 60.0}\nlibrary: {candidates: 2, max_swaps: 1}\n"
+    )
+    result = run_bsdrake(
+        "table2",
+        "--config",
+        profile,
+        "--directions",
+        "0",
+        "--rotations",
+        "--out",
+        tmp_path / "t",
+        "--workers",
+        "2",
+    )
+    assert result.returncode == 0, result.stderr
+    table = (tmp_path / "t" / "rotations.md").read_text()
+    assert "| ccw |" in table and "| cw |" in table and "+10°" in table and "-10°" in table
+    rows = (tmp_path / "t" / "rotations.csv").read_text().splitlines()
+    assert rows[0].startswith("rotation,fitness,yaw_deg,target_yaw_deg,displacement_mm")
+    library = yaml.safe_load((tmp_path / "t" / "primitives.yaml").read_text())["primitives"]
+    assert [p["kind"] for p in library] == ["translation", "rotation", "rotation"]
+    assert [p.get("rotation") for p in library] == [None, "ccw", "cw"]
+    assert (tmp_path / "t" / "plots" / "convergence_ccw.png").exists()
