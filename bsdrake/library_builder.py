@@ -8,9 +8,11 @@ instead, in order of F, such that the chosen set chains: every ordered pair
 (i, j) moves j within the tolerances of its library move.
 
 The search is a deterministic greedy repair.  Start from the best-F
-candidate of every goal; measure all pairs; while some pair is bad, give
-the primitive involved in most bad pairs (ties: the larger error, then the
-smaller F) its next candidate, and measure only the pairs that changed.
+candidate of every goal; measure all pairs; while some pair is bad (or a
+primitive's chained move has drifted off the move it was chosen for, by
+more than the tolerances), give the primitive involved in most bad pairs
+(ties: the larger error, then the smaller F) its next candidate, and
+measure only the pairs that changed.
 Pair measurements are cached by chromosome in `chain/pairs.jsonl`, so a
 repeated or interrupted build simulates nothing twice.
 
@@ -183,18 +185,24 @@ def build_chaining_library(
         library = calibrated(chosen, store)
         matrix = matrix_of(chosen, library, store)
         bad = [p for p in matrix.pairs.values() if p.is_bad(tolerance_mm, tolerance_deg)]
+        # A primitive must still do its move when chained: its chained move
+        # within the tolerances of the move it was evolved (and scored) for.
+        drifted = [_drift(p) for p in library if _drift(p).is_bad(tolerance_mm, tolerance_deg)]
+        bad += drifted
         cost = sum(c.fitness for c in chosen)
         entry = {
             "round": round_number,
             "ranks": {p.name: choice[g] for g, p in zip(goals, library, strict=True)},
-            "bad_pairs": [f"{p.first}->{p.second}" for p in bad],
+            "bad_pairs": [f"{p.first}->{p.second}" for p in bad if p.moves],
+            "drifted": [p.first for p in drifted],
             "total_fitness": cost,
         }
         log.append(entry)
         progress(
             f"chaining library, round {round_number}: ranks "
             f"{' '.join(f'{k}:{v}' for k, v in entry['ranks'].items())}; "
-            f"{len(bad)} bad pairs{': ' + ', '.join(entry['bad_pairs']) if bad else ''}"
+            f"{len(entry['bad_pairs'])} bad pairs{_listed(entry['bad_pairs'])}"
+            f"{'; chained move off its own: ' + ', '.join(entry['drifted']) if drifted else ''}"
         )
         if best is None or (len(bad), cost) < (len(best[2]), best[3]):
             best = (library, matrix, bad, cost)
@@ -207,6 +215,20 @@ def build_chaining_library(
         choice[swap] += 1
     library, matrix, bad, _ = best
     return BuildResult(library, matrix, not bad, log, [candidates[g][0] for g in goals], store)
+
+
+def _listed(names: list[str]) -> str:
+    return ": " + ", ".join(names) if names else ""
+
+
+def _drift(primitive: Primitive) -> PairResult:
+    """The primitive's chained move against its move from the initial posture,
+    as a pseudo-pair (no moves): bad when it no longer does what it was chosen for."""
+    from bsdrake.selection import move_error
+
+    chained = (primitive.dx_mm, primitive.dy_mm, primitive.yaw_deg)
+    error_mm, error_deg = move_error(primitive.from_initial, chained)
+    return PairResult(primitive.name, primitive.name, [], error_mm, error_deg, [])
 
 
 def _blame(

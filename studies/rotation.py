@@ -86,7 +86,7 @@ def main(argv: list[str] | None = None) -> int:
     ]
     rows = rotation_rows()
     for r in rows:
-        note = "" if r["complete"] else f" (generation {r['generations']} of 400, running)"
+        note = "" if r["complete"] else f" (generation {r['generations']} of 400, paused)"
         lines.append(
             f"| {r['source']}{note} | {r['rotation']} | {r['fitness']:.2f} | "
             f"{r['yaw_deg']:+.2f}° | {r['moved_mm']:.2f} | {r['d_path_mm']:.2f} | "
