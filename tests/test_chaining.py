@@ -162,3 +162,25 @@ def test_chain_command_prints_the_summary(tmp_path):
     assert summary["max_error_mm"] == summary["median_error_mm"] < 3.0
     assert (tmp_path / "out" / "chain.png").stat().st_size > 5000
     assert (tmp_path / "out" / "chain.svg").exists()
+
+
+def test_the_builder_rejects_a_primitive_that_consistently_does_less_when_chained(tmp_path):
+    """Pure logic: 90's best-F candidate repeats itself consistently once chained,
+    but 6 mm short of the move it was evolved for; the builder takes the next one."""
+    zero = Candidate(primitive(0, 20, 0, 1.0, "a" * 30), "a" * 30)
+    short = Candidate(primitive(90, 0, 20, 2.0, "b" * 30), "b" * 30)
+    full = Candidate(primitive(90, 0, 20, 3.0, "c" * 30), "c" * 30)
+
+    def moves(first, then):
+        return {"a": (20.0, 0.0, 0.0), "b": (0.0, 14.0, 0.0), "c": (0.0, 20.0, 0.0)}[then[0]]
+
+    result = build_chaining_library(
+        {"0": [zero], "90": [short, full]},
+        MovesBackend(moves),
+        3.0,
+        2.0,
+        max_swaps=3,
+        progress=lambda line: None,
+    )
+    assert result.log[0]["bad_pairs"] == [] and result.log[0]["drifted"] == ["90"]
+    assert result.chains and result.library[1].chromosome[0] == "c" * 30
