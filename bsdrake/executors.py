@@ -11,6 +11,7 @@ a module-level function `task(evaluator, *args)` returning plain data.
 from __future__ import annotations
 
 import concurrent.futures
+import dataclasses
 import multiprocessing
 import signal
 from collections.abc import Callable, Sequence
@@ -63,6 +64,16 @@ class Backend:
     def queue(self) -> TaskQueue:
         return TaskQueue(self)
 
+    # The three hooks a TaskQueue uses: start a task, wait for one, get its result.
+    def submit(self, task: Callable, args: tuple):
+        raise NotImplementedError
+
+    def first_done(self, handles: list):
+        raise NotImplementedError
+
+    def result(self, handle):
+        raise NotImplementedError
+
     def evaluate_many(self, chromosomes: Sequence, goal: Goal) -> list[EvaluationRecord]:
         results = self.map(evaluate_task, [(c, goal) for c in chromosomes])
         return [EvaluationRecord.from_json(r) for r in results]
@@ -81,6 +92,21 @@ class SerialBackend(Backend):
 
     def map(self, task: Callable, arg_tuples: Sequence[tuple]) -> list:
         return [task(self._evaluator, *args) for args in arg_tuples]
+
+    def submit(self, task: Callable, args: tuple):
+        return _Deferred(task, args)  # run when its result is asked for
+
+    def first_done(self, handles: list):
+        return handles[0]
+
+    def result(self, handle):
+        return handle.task(self._evaluator, *handle.args)
+
+
+@dataclasses.dataclass(eq=False)
+class _Deferred:
+    task: Callable
+    args: tuple
 
 
 class ProcessPoolBackend(Backend):
@@ -126,6 +152,22 @@ class ProcessPoolBackend(Backend):
             pending = [i for i in range(len(arg_tuples)) if i not in results]
         return [results[i] for i in range(len(arg_tuples))]
 
+    def submit(self, task: Callable, args: tuple):
+        return self._pool.submit(_run_task, self._scenario_data, task, args)
+
+    def first_done(self, handles: list):
+        done, _ = concurrent.futures.wait(handles, return_when=concurrent.futures.FIRST_COMPLETED)
+        return next(iter(done))
+
+    def result(self, handle):
+        try:
+            return handle.result()
+        except concurrent.futures.process.BrokenProcessPool:
+            self.restarts += 1
+            self._pool.shutdown(wait=False, cancel_futures=True)
+            self._pool = self._new_pool()
+            raise PoolRestarted from None
+
     def close(self) -> None:
         self._pool.shutdown(wait=True, cancel_futures=True)
 
@@ -156,6 +198,17 @@ class DaskBackend(Backend):
             _run_task, [self._scenario_data] * count, [task] * count, list(arg_tuples), pure=False
         )
         return self._client.gather(futures)
+
+    def submit(self, task: Callable, args: tuple):
+        return self._client.submit(_run_task, self._scenario_data, task, args, pure=False)
+
+    def first_done(self, handles: list):
+        from distributed import wait
+
+        return next(iter(wait(handles, return_when="FIRST_COMPLETED").done))
+
+    def result(self, handle):
+        return handle.result()
 
     def close(self) -> None:
         self._client.close()
@@ -207,6 +260,10 @@ class EvaluationCache:
         return self.lookup(population), fresh, len(population) - len(fresh)
 
 
+class PoolRestarted(Exception):
+    """A worker died and its pool was replaced: every pending task must be submitted again."""
+
+
 class TaskQueue:
     """Tasks put in with a tag, results got back as they finish, in any order.
 
@@ -221,51 +278,25 @@ class TaskQueue:
         self.pending: dict[object, tuple] = {}  # handle -> (tag, task, args)
 
     def put(self, tag, task: Callable, args: tuple) -> None:
-        self.pending[self._submit(task, args)] = (tag, task, args)
-
-    def _submit(self, task: Callable, args: tuple):
-        b = self.backend
-        if isinstance(b, ProcessPoolBackend):
-            return b._pool.submit(_run_task, b._scenario_data, task, args)
-        if isinstance(b, DaskBackend):
-            return b._client.submit(_run_task, b._scenario_data, task, args, pure=False)
-        return object()  # serial: run when asked for
+        self.pending[self.backend.submit(task, args)] = (tag, task, args)
 
     def __len__(self) -> int:
         return len(self.pending)
 
     def get(self) -> tuple[object, object]:
         """(tag, result) of a finished task; blocks until one finishes."""
-        b = self.backend
-        if isinstance(b, ProcessPoolBackend):
-            while True:
-                done, _ = concurrent.futures.wait(
-                    list(self.pending), return_when=concurrent.futures.FIRST_COMPLETED
-                )
-                handle = next(iter(done))
-                try:
-                    result = handle.result()
-                except concurrent.futures.process.BrokenProcessPool:
-                    b.restarts += 1
-                    b._pool.shutdown(wait=False, cancel_futures=True)
-                    b._pool = b._new_pool()
-                    self.pending = {
-                        self._submit(task, args): (tag, task, args)
-                        for tag, task, args in self.pending.values()
-                    }
-                    continue
-                tag, _, _ = self.pending.pop(handle)
-                return tag, result
-        if isinstance(b, DaskBackend):
-            from distributed import wait
-
-            done = wait(list(self.pending), return_when="FIRST_COMPLETED").done
-            handle = next(iter(done))
+        while True:
+            handle = self.backend.first_done(list(self.pending))
+            try:
+                result = self.backend.result(handle)
+            except PoolRestarted:
+                self.pending = {
+                    self.backend.submit(task, args): (tag, task, args)
+                    for tag, task, args in self.pending.values()
+                }
+                continue
             tag, _, _ = self.pending.pop(handle)
-            return tag, handle.result()
-        handle = next(iter(self.pending))
-        tag, task, args = self.pending.pop(handle)
-        return tag, task(b._evaluator, *args)
+            return tag, result
 
     def cancel(self) -> None:
         for handle in self.pending:
