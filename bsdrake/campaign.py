@@ -52,6 +52,9 @@ class CampaignInterrupted(Interrupted):
         )
 
 
+Layout = Callable[[Path, Goal, int], Path]
+
+
 def seed_layout(out: Path, goal: Goal, seed: int) -> Path:
     return Path(out) / f"seed_{seed}" / goal.folder
 
@@ -59,6 +62,16 @@ def seed_layout(out: Path, goal: Goal, seed: int) -> Path:
 def flat_layout(out: Path, goal: Goal, seed: int) -> Path:
     """One seed: the run folders side by side (a Table 2 folder)."""
     return Path(out) / goal.folder
+
+
+def table2_layout(first_seed: int) -> Layout:
+    """A Table 2 folder: the first seed's runs side by side, further trial
+    seeds in seed_S/ (so a one-seed Table 2 folder keeps its shape)."""
+
+    def layout(out: Path, goal: Goal, seed: int) -> Path:
+        return flat_layout(out, goal, seed) if seed == first_seed else seed_layout(out, goal, seed)
+
+    return layout
 
 
 @dataclasses.dataclass
@@ -148,7 +161,7 @@ def prepare_runs(
     scenario: Scenario,
     goals: Sequence[Goal],
     seeds: Sequence[int],
-    layout: Callable[[Path, Goal, int], Path],
+    layout: Layout,
     resume: bool,
 ) -> list[tuple[EvolutionRun, bool]]:
     """The run folders of a campaign: created, reopened, or (finished) skipped."""
@@ -237,15 +250,17 @@ TRIALS_COLUMNS = [
 ]
 
 
-def trials_rows(out: Path, goals: Sequence[Goal], seeds: Sequence[int]) -> list[dict]:
+def trials_rows(
+    out: Path, goals: Sequence[Goal], seeds: Sequence[int], layout: Layout = seed_layout
+) -> list[dict]:
     from bsdrake.table2 import PAPER_TABLE2, read_best
 
     rows = []
     for goal in goals:
         by_seed = {
-            s: read_best(seed_layout(out, goal, s))["record"]["fitness"]
+            s: read_best(layout(out, goal, s))["record"]["fitness"]
             for s in seeds
-            if (seed_layout(out, goal, s) / "best.json").exists()
+            if (layout(out, goal, s) / "best.json").exists()
         }
         if not by_seed:
             continue
@@ -284,11 +299,13 @@ def trials_markdown(rows: list[dict], title: str) -> str:
     return "\n".join(lines) + "\n"
 
 
-def write_trials(out: Path, goals: Sequence[Goal], seeds: Sequence[int], title: str) -> list[Path]:
+def write_trials(
+    out: Path, goals: Sequence[Goal], seeds: Sequence[int], title: str, layout: Layout = seed_layout
+) -> list[Path]:
     import csv
     import io
 
-    rows = trials_rows(out, goals, seeds)
+    rows = trials_rows(out, goals, seeds, layout)
     buffer = io.StringIO()
     writer = csv.DictWriter(buffer, fieldnames=TRIALS_COLUMNS, lineterminator="\n")
     writer.writeheader()

@@ -215,9 +215,10 @@ def _write_run_diagrams(scenario, out: Path) -> None:
 
 
 def cmd_table2(args) -> int:
-    """Table 2: the 8 directions (and, with --rotations, the turns) as one
-    campaign of one seed, then the tables, plots and libraries."""
-    from bsdrake.campaign import flat_layout, goals_of, prepare_runs, run_all
+    """Table 2: the 8 directions (and, with --rotations, the turns) of one
+    seed, plus any trial seeds of some directions, as one campaign; then the
+    tables, plots and libraries."""
+    from bsdrake.campaign import goals_of, prepare_runs, run_all, table2_layout, write_trials
     from bsdrake.config import load_scenario
     from bsdrake.executors import make_backend
     from bsdrake.table2 import DIRECTIONS_DEG, assemble, build_library
@@ -228,16 +229,19 @@ def cmd_table2(args) -> int:
     directions = [float(d) for d in args.directions] if args.directions else list(DIRECTIONS_DEG)
     rotations = list(ROTATIONS) if args.rotations else []
     goals = goals_of(directions, rotations)
+    trial_seeds, trial_goals = _table2_trials(args, directions)
+    layout = table2_layout(args.seed)
     backend = make_backend(scenario, args.workers, args.dask_scheduler)
     try:
         if not args.assemble_only:
             _announce(backend)
-            runs = prepare_runs(out, scenario, goals, [args.seed], flat_layout, resume=True)
+            runs = prepare_runs(out, scenario, goals, [args.seed], layout, resume=True)
+            runs += prepare_runs(out, scenario, trial_goals, trial_seeds, layout, resume=True)
             for goal in goals:
                 if all(run.goal != goal for run, _ in runs):
                     print(f"{goal.name}: finished run in {out / goal.folder}, reused")
             try:
-                run_all(runs, backend, _progress)
+                run_all(runs, backend, _progress, label_seed=bool(trial_seeds))
             except KeyboardInterrupt:
                 raise _interrupted(f"bsdrake table2 {' '.join(sys.argv[2:])}") from None
         _write_run_diagrams(scenario, out)
@@ -249,14 +253,42 @@ def cmd_table2(args) -> int:
             rotations,
             scenario.rotation.target_deg,
         )
-        written += build_library(out, directions, rotations, backend, scenario.library)
+        trial_folders = [layout(out, g, s) for s in trial_seeds for g in trial_goals]
+        if trial_seeds:
+            seeds = [args.seed, *trial_seeds]
+            written += write_trials(
+                out, trial_goals, seeds, f"Trials ({name} profile, seeds {_listed(seeds)})", layout
+            )
+        written += build_library(out, directions, rotations, backend, scenario.library, trial_folders)
     finally:
         backend.close()
     print((out / "table2.md").read_text())
     if rotations:
         print((out / "rotations.md").read_text())
+    if trial_seeds:
+        print((out / "trials.md").read_text())
     print(f"wrote {', '.join(str(p) for p in written if p.suffix not in ('.svg', '.png'))}")
     return 0
+
+
+def _table2_trials(args, directions: list[float]) -> tuple[list[int], list]:
+    """--trial-seeds and --trial-directions, checked against the table's seed and directions."""
+    from bsdrake.campaign import goals_of
+
+    seeds = list(args.trial_seeds or [])
+    if len(set(seeds)) != len(seeds):
+        raise UserError(f"--trial-seeds: a seed is given twice ({_listed(seeds)})")
+    if args.seed in seeds:
+        raise UserError(f"--trial-seeds: {args.seed} is the table's own --seed")
+    trial_directions = [float(d) for d in (args.trial_directions or [90.0])]
+    for d in trial_directions:
+        if d not in directions:
+            raise UserError(f"--trial-directions: {d:g} is not one of the table's directions")
+    return seeds, goals_of(trial_directions if seeds else [], [])
+
+
+def _listed(values) -> str:
+    return ", ".join(str(v) for v in values)
 
 
 def _progress(line: str) -> None:
@@ -339,7 +371,7 @@ def cmd_run(args) -> int:
     args.profile, args.config = args.profile or "quick", None
     args.workers = args.workers or min(2, os.cpu_count() or 1)
     args.dask_scheduler, args.directions, args.assemble_only = None, None, False
-    args.rotations = False
+    args.rotations, args.trial_seeds, args.trial_directions = False, None, None
     cmd_table2(args)
     scenario = load_scenario()
     path = dataclasses.replace(load_path(MAIN_JOB_PATH), selection="adaptive")
@@ -607,6 +639,22 @@ def build_parser() -> argparse.ArgumentParser:
         "--assemble-only",
         action="store_true",
         help="only assemble the tables and libraries from finished runs",
+    )
+    t2.add_argument(
+        "--trial-seeds",
+        nargs="+",
+        type=int,
+        default=None,
+        metavar="N",
+        help="further seeds of --trial-directions, in seed_N/, with a trials table",
+    )
+    t2.add_argument(
+        "--trial-directions",
+        nargs="+",
+        type=_finite_float,
+        default=None,
+        metavar="DEG",
+        help="the directions the trial seeds run (default: 90)",
     )
     add_engine(t2)
     t2.set_defaults(func=cmd_table2)

@@ -242,9 +242,16 @@ def assemble(
 
 
 def build_library(
-    out: Path, directions: Sequence[float], rotations: Sequence[str], backend, settings: LibraryConfig
+    out: Path,
+    directions: Sequence[float],
+    rotations: Sequence[str],
+    backend,
+    settings: LibraryConfig,
+    trial_folders: Sequence[Path] = (),
 ) -> list[Path]:
-    """The chaining library of a Table 2 folder's runs (bsdrake.library_builder.write_library)."""
+    """The chaining library of a Table 2 folder's runs, trial seeds pooled
+    with the first seed's run of the same goal (bsdrake.library_builder.write_library)."""
     from bsdrake.library_builder import write_library
 
-    return write_library(out, run_folders(out, directions, rotations), backend, settings)
+    folders = run_folders(out, directions, rotations) + list(trial_folders)
+    return write_library(out, folders, backend, settings)

@@ -127,6 +127,41 @@ def test_sigint_then_resume_equals_separate_runs(separate_runs, tmp_path):
     assert_identical(out, separate_runs)
 
 
+def test_table2_with_trial_seeds_is_one_campaign_of_the_same_runs(separate_runs, tmp_path):
+    """The first seed's runs side by side (a Table 2 folder), the trial seed's in seed_2/."""
+    out = tmp_path / "t"
+    result = bsdrake(
+        "table2", "--profile", "quick", "--directions", "0", "90", "--trial-seeds", "2",
+        "--trial-directions", "0", "90", "--out", str(out), "--workers", "2",
+    )  # fmt: skip
+    assert result.returncode == 0, result.stderr
+    for (d, seed), expected in separate_runs.items():
+        run_dir = out / Translation(d).folder if seed == 1 else folder(out, d, seed)
+        assert files(run_dir) == expected, (d, seed)
+    trials = (out / "trials.md").read_text()
+    for d in GOALS:
+        fitness = [json.loads((f / "best.json").read_text())["record"]["fitness"]
+                   for f in (out / Translation(d).folder, folder(out, d, 2))]  # fmt: skip
+        assert f"| {d:g} deg | 2 | {min(fitness):.2f} |" in trials
+    assert "Table 2 (quick profile, seed 1)" in (out / "table2.md").read_text()
+
+
+@pytest.mark.parametrize(
+    "args, fragment",
+    [
+        (["--trial-seeds", "1"], "--trial-seeds: 1 is the table's own --seed"),
+        (["--trial-seeds", "2", "3", "2"], "--trial-seeds: a seed is given twice (2, 3, 2)"),
+        (["--trial-seeds", "2", "--trial-directions", "45"], "--trial-directions: 45 is not one of"),
+    ],
+)
+def test_bad_table2_trials_are_refused_with_nothing_written(tmp_path, args, fragment):
+    out = tmp_path / "t"
+    result = bsdrake("table2", "--profile", "quick", "--directions", "0", "90", "--out", str(out), *args)
+    assert result.returncode == 2, result.stderr
+    assert fragment in result.stderr and len(result.stderr.strip().splitlines()) == 1
+    assert not out.exists()
+
+
 @pytest.mark.parametrize(
     "args, fragment",
     [
