@@ -23,6 +23,8 @@ import numpy as np
 
 from bsdrake.atomic import write_text_atomic
 from bsdrake.cli import report_errors
+from bsdrake.config import load_scenario
+from bsdrake.table2 import PAPER_TABLE2
 
 HERE = Path(__file__).resolve().parent
 VARIANTS = {
@@ -72,7 +74,9 @@ def main(argv: list[str] | None = None) -> int:
         sampled = np.array(
             [[c[1][max(int(np.searchsorted(c[0], x, side="right")) - 1, 0)] for x in grid] for c in curves]
         )
-        (line,) = ax.plot(grid, np.median(sampled, axis=0), label=f"{label} ({len(curves)} seeds)")
+        planned = load_scenario(args.results / variant / "config.yaml").ga.generations
+        status = "" if all(c[2] >= planned for c in curves) else ", unfinished"
+        (line,) = ax.plot(grid, np.median(sampled, axis=0), label=f"{label} ({len(curves)} seeds{status})")
         ax.fill_between(grid, sampled.min(axis=0), sampled.max(axis=0), color=line.get_color(), alpha=0.15)
         finals = [c[1][-1] for c in curves]
         gens = ", ".join(str(c[2]) for c in curves)
@@ -81,6 +85,7 @@ def main(argv: list[str] | None = None) -> int:
             f"{statistics.median(int(c[0][-1]) for c in curves)} | "
             f"{', '.join(f'{v:.2f}' for v in finals)} | {statistics.median(finals):.2f} |"
         )
+    ax.axhline(PAPER_TABLE2[90.0][0], color="black", linestyle="--", linewidth=1, label="paper, Table 2")
     ax.set_yscale("log")
     ax.set_xlabel("simulations (the cost)")
     ax.set_ylabel("best F so far [mm] (median over seeds; band: range)")
