@@ -1,5 +1,5 @@
 """The README and docs stay true: every link resolves to a file in the
-repository, nothing points to a document that is not here, and every
+repository (and a `#section` to a heading of that page), nothing points to a document that is not here, and every
 ```console example (a `$ ` command, then exactly what it prints) is run and
 its output compared with what the page shows."""
 
@@ -14,6 +14,12 @@ import pytest
 ROOT = Path(__file__).resolve().parents[1]
 PAGES = [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md"))]
 LINK = re.compile(r"\[[^\]]*\]\(([^)\s]+)\)")
+
+
+def anchors(page: Path) -> set[str]:
+    """GitHub's anchors of a Markdown page's headings."""
+    headings = re.findall(r"^#+ (.+)$", page.read_text(), flags=re.M)
+    return {re.sub(r"[^\w\- ]", "", h.strip().lower()).replace(" ", "-") for h in headings}
 
 
 def console_examples(page: Path) -> list[tuple[str, str]]:
@@ -50,9 +56,12 @@ def test_every_link_resolves_to_a_file_in_the_repository(page):
     for target in LINK.findall(page.read_text()):
         if target.startswith(("http://", "https://", "#")):
             continue
-        path = (page.parent / target.split("#")[0]).resolve()
+        file, _, anchor = target.partition("#")
+        path = (page.parent / file).resolve()
         assert path.exists(), f"{page.name}: {target}"
         assert ROOT in path.parents or path == ROOT
+        if anchor and path.suffix == ".md":
+            assert anchor in anchors(path), f"{page.name}: {target}: no such heading"
 
 
 def test_nothing_refers_to_a_document_that_is_not_here():
