@@ -280,11 +280,15 @@ def _table2_trials(args, directions: list[float]) -> tuple[list[int], list]:
         raise UserError(f"--trial-seeds: a seed is given twice ({_listed(seeds)})")
     if args.seed in seeds:
         raise UserError(f"--trial-seeds: {args.seed} is the table's own --seed")
+    if not seeds:
+        if args.trial_directions:
+            raise UserError("--trial-directions: needs --trial-seeds")
+        return [], []
     trial_directions = [float(d) for d in (args.trial_directions or [90.0])]
     for d in trial_directions:
         if d not in directions:
             raise UserError(f"--trial-directions: {d:g} is not one of the table's directions")
-    return seeds, goals_of(trial_directions if seeds else [], [])
+    return seeds, goals_of(trial_directions, [])
 
 
 def _listed(values) -> str:
