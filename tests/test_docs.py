@@ -1,5 +1,6 @@
 """The README and docs stay true: every link resolves to a file in the
-repository (and a `#section` to a heading of that page), nothing points to a document that is not here, and every
+repository (and a `#section` to a heading of that page), nothing points to
+a document that is not here, and every
 ```console example (a `$ ` command, then exactly what it prints) is run and
 its output compared with what the page shows."""
 
