@@ -44,6 +44,13 @@ def curve(history: Path) -> tuple[np.ndarray, np.ndarray, int]:
     return sims, np.array([float(r["best_so_far"]) for r in rows]), len(rows)
 
 
+def best_at(run: tuple[np.ndarray, np.ndarray, int], simulations: float) -> float:
+    """A run's best F so far once it had spent this many simulations (before
+    its first generation is done, that generation's best)."""
+    sims, best, _ = run
+    return float(best[max(int(np.searchsorted(sims, simulations, side="right")) - 1, 0)])
+
+
 def main(argv: list[str] | None = None) -> int:
     import matplotlib
 
@@ -57,23 +64,27 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--out", type=Path, default=HERE / "results" / "trials")
     args = parser.parse_args(argv)
     figure, ax = plt.subplots(figsize=(8, 5))
+    curves_of = {
+        variant: [curve(h) for h in sorted((args.results / variant).glob("seed_*/direction_090/history.csv"))]
+        for variant in VARIANTS
+    }
+    # The common budget: the fewest simulations any run has spent, so that
+    # every variant is compared at the same cost, finished or not.
+    budget = min((int(c[0][-1]) for curves in curves_of.values() for c in curves), default=0)
     lines = [
-        "| variant | seeds done | generations | simulations (median) | best F by seed | median best F |",
-        "| --- | ---: | --- | ---: | --- | ---: |",
+        "| variant | seeds done | generations | simulations (median) | best F by seed | median best F | "
+        f"median best F at {budget} simulations |",
+        "| --- | ---: | --- | ---: | --- | ---: | ---: |",
     ]
     for variant, label in VARIANTS.items():
-        runs = sorted((args.results / variant).glob("seed_*/direction_090/history.csv"))
-        curves = [curve(h) for h in runs]
+        curves = curves_of[variant]
         if not curves:
-            lines.append(f"| {label} | 0 | not run yet | | | |")
+            lines.append(f"| {label} | 0 | not run yet | | | | |")
             continue
         # Best so far at common costs: each run's step curve sampled on one grid.
         top = min(c[0][-1] for c in curves)
         grid = np.linspace(0, top, 200)
-        # (before its first generation is done a run is drawn at that generation's best)
-        sampled = np.array(
-            [[c[1][max(int(np.searchsorted(c[0], x, side="right")) - 1, 0)] for x in grid] for c in curves]
-        )
+        sampled = np.array([[best_at(c, x) for x in grid] for c in curves])
         planned = load_scenario(args.results / variant / "config.yaml").ga.generations
         status = "" if all(c[2] >= planned for c in curves) else ", unfinished"
         (line,) = ax.plot(grid, np.median(sampled, axis=0), label=f"{label} ({len(curves)} seeds{status})")
@@ -83,7 +94,8 @@ def main(argv: list[str] | None = None) -> int:
         lines.append(
             f"| {label} | {len(curves)} | {gens} | "
             f"{statistics.median(int(c[0][-1]) for c in curves)} | "
-            f"{', '.join(f'{v:.2f}' for v in finals)} | {statistics.median(finals):.2f} |"
+            f"{', '.join(f'{v:.2f}' for v in finals)} | {statistics.median(finals):.2f} | "
+            f"{statistics.median(best_at(c, budget) for c in curves):.2f} |"
         )
     ax.axhline(PAPER_TABLE2[90.0][0], color="black", linestyle="--", linewidth=1, label="paper, Table 2")
     ax.set_yscale("log")
