@@ -185,7 +185,7 @@ def goals_of(directions: Sequence[float], rotations: Sequence[str]) -> list[Goal
     return [Translation(float(d)) for d in directions] + [Rotation(r) for r in rotations]
 
 
-def _check_unique(values: Sequence, what: str) -> None:
+def check_unique(values: Sequence, what: str) -> None:
     seen = set()
     for v in values:
         if v in seen:
@@ -199,9 +199,9 @@ def start_campaign(
     out: Path, scenario: Scenario, directions: Sequence[float], rotations: Sequence[str], seeds: Sequence[int]
 ) -> dict:
     """Write campaign.json and config.yaml of a new campaign (refusing to overwrite one)."""
-    _check_unique([float(d) for d in directions], "direction")
-    _check_unique(list(rotations), "rotation")
-    _check_unique(list(seeds), "seed")
+    check_unique([float(d) for d in directions], "direction")
+    check_unique(list(rotations), "rotation")
+    check_unique(list(seeds), "seed")
     if not directions and not rotations:
         raise UserError("a campaign needs --directions or --rotations")
     out = Path(out)

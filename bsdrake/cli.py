@@ -273,11 +273,10 @@ def cmd_table2(args) -> int:
 
 def _table2_trials(args, directions: list[float]) -> tuple[list[int], list]:
     """--trial-seeds and --trial-directions, checked against the table's seed and directions."""
-    from bsdrake.campaign import goals_of
+    from bsdrake.campaign import check_unique, goals_of
 
     seeds = list(args.trial_seeds or [])
-    if len(set(seeds)) != len(seeds):
-        raise UserError(f"--trial-seeds: a seed is given twice ({_listed(seeds)})")
+    check_unique(seeds, "--trial-seeds: seed")
     if args.seed in seeds:
         raise UserError(f"--trial-seeds: {args.seed} is the table's own --seed")
     if not seeds:

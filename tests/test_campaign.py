@@ -150,7 +150,7 @@ def test_table2_with_trial_seeds_is_one_campaign_of_the_same_runs(separate_runs,
     "args, fragment",
     [
         (["--trial-seeds", "1"], "--trial-seeds: 1 is the table's own --seed"),
-        (["--trial-seeds", "2", "3", "2"], "--trial-seeds: a seed is given twice (2, 3, 2)"),
+        (["--trial-seeds", "2", "3", "2"], "--trial-seeds: seed 2 is given twice"),
         (["--trial-seeds", "2", "--trial-directions", "45"], "--trial-directions: 45 is not one of"),
         (["--trial-directions", "90"], "--trial-directions: needs --trial-seeds"),
     ],
