@@ -206,6 +206,22 @@ def cmd_evolve(args) -> int:
     return 0
 
 
+def cmd_extend(args) -> int:
+    """More generations for run folders, finished or not; nothing is simulated."""
+    from bsdrake.runs import EvolutionRun
+
+    if args.generations < 1:
+        raise UserError(f"--generations {args.generations}: must be >= 1")
+    runs = [EvolutionRun.open(folder) for folder in args.runs]
+    for run in runs:
+        run.load_state(extending=True)  # every folder is checked before any is changed
+    for run in runs:
+        before = run.scenario.ga.generations
+        run.extend(args.generations)
+        print(f"{run.dir}: {before} -> {args.generations} generations; continue with --resume")
+    return 0
+
+
 def _write_run_diagrams(scenario, out: Path) -> None:
     """Every run folder carries the diagrams of the scenario it ran."""
     from bsdrake.visualize import write_diagrams
@@ -620,6 +636,13 @@ def build_parser() -> argparse.ArgumentParser:
     evo.add_argument("--resume", type=Path, default=None, metavar="RUN_DIR")
     add_engine(evo)
     evo.set_defaults(func=cmd_evolve)
+
+    ext = sub.add_parser(
+        "extend", help="give run folders more generations (they then continue like longer runs)"
+    )
+    ext.add_argument("runs", nargs="+", type=Path, metavar="RUN_DIR")
+    ext.add_argument("--generations", type=int, required=True, help="generations in all")
+    ext.set_defaults(func=cmd_extend)
 
     t2 = sub.add_parser("table2", help="evolve all 8 directions and write Table 2")
     t2.add_argument("--profile", default=None, help="studies/profiles/NAME.yaml")

@@ -39,6 +39,7 @@ from bsdrake.goals import Goal, goal_from_run_info, goal_of
 
 CHECKPOINT = "checkpoint.json"
 CHECKPOINT_FORMAT = "bsdrake-checkpoint/1"
+EXTENDING = "extending_to"  # in a checkpoint only while `extend` writes
 HISTORY_COLUMNS = [
     "generation",
     "best_fitness",
@@ -142,10 +143,18 @@ class EvolutionRun:
         )
         return RunState(0, rng, population, [], None, 0)
 
-    def load_state(self) -> tuple[RunState, EvaluationCache]:
+    def load_state(self, extending: bool = False) -> tuple[RunState, EvaluationCache]:
         """Read and check the checkpoint and the evaluation log (never writes)."""
         path = self.dir / CHECKPOINT
         data = _read_json(path)
+        if (
+            not extending
+            and data.get(EXTENDING, self.scenario.ga.generations) != self.scenario.ga.generations
+        ):
+            raise UserError(
+                f"{path}: an extension to {data[EXTENDING]} generations was cut short; "
+                f"finish it with: bsdrake extend --generations {data[EXTENDING]} {self.dir}"
+            )
         s, f = self.scenario, self.scenario.fitness
         try:
             if data.get("format") != CHECKPOINT_FORMAT:
@@ -206,10 +215,12 @@ class EvolutionRun:
             os.fsync(f.fileno())
         state.logged += len(records)
 
-    def _save(self, state: RunState) -> None:
+    def _save(self, state: RunState, extending: int | None = None) -> None:
+        marker = {} if extending is None else {EXTENDING: extending}
         write_json_atomic(
             self.dir / CHECKPOINT,
             {
+                **marker,
                 "format": CHECKPOINT_FORMAT,
                 **self.goal.run_info(),
                 "seed": self.seed,
@@ -257,8 +268,7 @@ class EvolutionRun:
     ) -> dict:
         """Score a fully evaluated generation, breed the next one, and write the
         log and the checkpoint; returns the generation's history row."""
-        s, f = self.scenario, self.scenario.fitness
-        generations = s.ga.generations
+        generations = self.scenario.ga.generations
         fitness = [r.fitness for r in records]
         g = state.completed
         best_index = int(np.argmin(fitness))
@@ -277,23 +287,54 @@ class EvolutionRun:
             }
         )
         if g + 1 < generations:
-            # A failed simulation is infinitely bad for selection (windowing
-            # must not take its failure value as the generation's worst).
-            selection = [math.inf if r.failed else r.fitness for r in records]
-            state.population = ga.next_generation(
-                state.rng,
-                state.population,
-                selection,
-                s.ga,
-                s.module_count,
-                f.n_min,
-                f.n_max,
-                s.states.levels,
-            )
+            self._breed(state, records)
         self._append_log(fresh, state)
         state.completed = g + 1
         self._save(state)
         return state.history[-1]
+
+    def _breed(self, state: RunState, records: list[EvaluationRecord]) -> None:
+        """Replace the evaluated population by the next generation's."""
+        s, f = self.scenario, self.scenario.fitness
+        # A failed simulation is infinitely bad for selection (windowing
+        # must not take its failure value as the generation's worst).
+        selection = [math.inf if r.failed else r.fitness for r in records]
+        state.population = ga.next_generation(
+            state.rng, state.population, selection, s.ga, s.module_count, f.n_min, f.n_max, s.states.levels
+        )
+
+    def extend(self, generations: int) -> None:
+        """Give the run `generations` generations in all; it then ends
+        byte-identical to a run started with that many.  A finished run did
+        not breed after its last generation, so that is done here, from the
+        records in its log (nothing is simulated).  The checkpoint is written
+        first, marked, so an extension cut short is finished by running it again."""
+        path = self.dir / CHECKPOINT
+        state, cache = self.load_state(extending=True)
+        marked = _read_json(path).get(EXTENDING)
+        if marked is None and generations == self.scenario.ga.generations:
+            return
+        if generations <= state.completed and marked is None:
+            raise UserError(
+                f"--generations {generations}: must be more than the {state.completed} "
+                f"generations {self.dir} has completed"
+            )
+        if marked is not None and marked != generations:
+            raise UserError(
+                f"{path}: an extension to {marked} generations was cut short; "
+                f"finish it with --generations {marked}"
+            )
+        if marked is None:
+            if state.completed >= self.scenario.ga.generations and generations > state.completed:
+                self._breed(state, cache.lookup(state.population))
+            self._save(state, extending=generations)
+        self.scenario = dataclasses.replace(
+            self.scenario, ga=dataclasses.replace(self.scenario.ga, generations=generations)
+        )
+        write_text_atomic(
+            self.dir / "config.yaml", yaml.safe_dump(scenario_to_dict(self.scenario), sort_keys=False)
+        )
+        self._save(state)
 
     def progress_line(self, row: dict, evaluations_per_s: float, eta_s: float) -> str:
         size = self.scenario.ga.population

@@ -249,3 +249,90 @@ def test_unknown_profile_lists_the_known_ones(tmp_path):
     assert result.returncode == 2
     assert "unknown profile 'fast' (available: " in result.stderr
     assert all(name in result.stderr for name in ("paper", "quick", "line200"))
+
+
+RUN_FILES = ("config.yaml", "run.json", CHECKPOINT, "evaluations.jsonl", "history.csv", "best.json")
+
+
+def every_file(run_dir: Path) -> dict[str, bytes]:
+    return {name: (run_dir / name).read_bytes() for name in RUN_FILES}
+
+
+@pytest.fixture(scope="module")
+def longer_run(tmp_path_factory):
+    """The tiny profile run for 5 generations instead of 3, uninterrupted."""
+    path = tmp_path_factory.mktemp("profile5") / "tiny5.yaml"
+    path.write_text(TINY.replace("generations: 3", "generations: 5"))
+    scenario = load_scenario(path)
+    out = tmp_path_factory.mktemp("longer") / "run"
+    EvolutionRun.create(out, scenario, 90.0, 5).evolve(SerialBackend(scenario), progress=lambda s: None)
+    return every_file(out)
+
+
+def finished_tiny_run(tiny_profile, out: Path) -> Path:
+    scenario = load_scenario(tiny_profile)
+    EvolutionRun.create(out, scenario, 90.0, 5).evolve(SerialBackend(scenario), progress=lambda s: None)
+    return out
+
+
+def test_a_finished_run_extended_ends_byte_identical_to_a_longer_run(tiny_profile, longer_run, tmp_path):
+    out = finished_tiny_run(tiny_profile, tmp_path / "run")
+    logged = (out / "evaluations.jsonl").read_bytes()
+    extended = bsdrake("extend", "--generations", "5", str(out))
+    assert extended.returncode == 0, extended.stderr
+    assert "3 -> 5 generations" in extended.stdout
+    assert (out / "evaluations.jsonl").read_bytes() == logged  # nothing was simulated
+    resumed = bsdrake("evolve", "--resume", str(out))
+    assert resumed.returncode == 0, resumed.stderr
+    assert every_file(out) == longer_run
+
+
+def test_an_extension_cut_short_is_refused_by_resume_and_finished_by_extend(
+    tiny_profile, longer_run, tmp_path, monkeypatch
+):
+    from bsdrake import runs
+
+    out = finished_tiny_run(tiny_profile, tmp_path / "run")
+    real_write = runs.write_text_atomic
+
+    def killed_before_the_config(path, text):
+        if Path(path).name == "config.yaml":
+            raise KeyboardInterrupt
+        real_write(path, text)
+
+    monkeypatch.setattr(runs, "write_text_atomic", killed_before_the_config)
+    with pytest.raises(KeyboardInterrupt):
+        EvolutionRun.open(out).extend(5)
+    monkeypatch.undo()
+    refused = bsdrake("evolve", "--resume", str(out))
+    assert refused.returncode == 2 and "Traceback" not in refused.stderr
+    assert "cut short" in refused.stderr and f"bsdrake extend --generations 5 {out}" in refused.stderr
+    other = bsdrake("extend", "--generations", "7", str(out))
+    assert other.returncode == 2 and "finish it with --generations 5" in other.stderr
+    assert bsdrake("extend", "--generations", "5", str(out)).returncode == 0
+    assert bsdrake("evolve", "--resume", str(out)).returncode == 0
+    assert every_file(out) == longer_run
+
+
+@pytest.mark.parametrize("generations, fragment", [("3", "must be more than the 3"), ("0", "must be >= 1")])
+def test_extend_to_no_more_generations_is_an_error_and_changes_nothing(
+    tiny_profile, tmp_path, generations, fragment
+):
+    out = finished_tiny_run(tiny_profile, tmp_path / "run")
+    before = every_file(out)
+    result = bsdrake("extend", "--generations", generations, str(out))
+    if generations == "3":  # the run already has 3: nothing to do, said as no error
+        assert result.returncode == 0 and every_file(out) == before
+        result = bsdrake("extend", "--generations", "2", str(out))
+        fragment = "--generations 2: must be more than the 3 generations"
+    assert result.returncode == 2 and fragment in result.stderr, result.stderr
+    assert len(result.stderr.strip().splitlines()) == 1 and "Traceback" not in result.stderr
+    assert every_file(out) == before
+
+
+def test_extend_checks_every_folder_before_changing_any(tiny_profile, tmp_path):
+    out = finished_tiny_run(tiny_profile, tmp_path / "run")
+    before = every_file(out)
+    result = bsdrake("extend", "--generations", "5", str(out), str(tmp_path / "nothing"))
+    assert result.returncode == 2 and str(tmp_path / "nothing") in result.stderr
+    assert every_file(out) == before
