@@ -141,3 +141,32 @@ def test_table2_with_rotations_adds_their_own_table(tmp_path):
     assert [p["kind"] for p in library] == ["translation", "rotation", "rotation"]
     assert [p.get("rotation") for p in library] == [None, "ccw", "cw"]
     assert (tmp_path / "t" / "plots" / "convergence_ccw.png").exists()
+
+
+def test_the_selection_comparison_reads_what_the_runs_hold(quick_table, tmp_path):
+    """studies/table2_selection.py on a folder against itself: at the same
+    generation the two agree, and each row ends at the Table 2 F."""
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    script = Path(__file__).resolve().parent.parent / "studies" / "table2_selection.py"
+    out, _ = quick_table
+    args = [sys.executable, str(script), "--c100", str(out), "--c30", str(out), "--out", str(tmp_path)]
+    result = subprocess.run(args, capture_output=True, text=True)
+    assert result.returncode == 0, result.stderr
+    with open(out / "table2.csv") as f:
+        table = {float(r["direction_deg"]): float(r["fitness"]) for r in csv.DictReader(f)}
+    rows = [
+        line.split("|")[1:-1] for line in (tmp_path / "table2_selection.md").read_text().splitlines()[2:10]
+    ]
+    for d, row in zip(DIRECTIONS_DEG, rows, strict=True):
+        label, generations, same, own, end, paper = (cell.strip() for cell in row)
+        assert label == f"{d:.0f}°" and generations == "6 / 6"
+        assert same == own == end == f"{table[d]:.2f}"
+        assert paper == f"{PAPER_TABLE2[d][0]:.2f}"
+    assert "median over 8 directions: 1.00 (range 1.00-1.00)" in result.stdout
+    assert (tmp_path / "table2_selection.png").stat().st_size > 0
+    empty = subprocess.run(args[:3] + [str(tmp_path)] + args[4:], capture_output=True, text=True)
+    assert empty.returncode == 2 and "no run folder with a history.csv" in empty.stderr
+    assert "Traceback" not in empty.stderr
