@@ -84,7 +84,7 @@ def selection_markdown(c100: dict, c30: dict) -> str:
 
 def selection_plot(c100: dict, c30: dict, stem: Path) -> None:
     import matplotlib.pyplot as plt
-    from matplotlib.ticker import ScalarFormatter
+    from matplotlib.ticker import FormatStrFormatter
 
     from bsdrake.plots import _save
 
@@ -106,7 +106,8 @@ def selection_plot(c100: dict, c30: dict, stem: Path) -> None:
                 )
         ax.axhline(PAPER_TABLE2[d][0], color="black", linestyle="--", linewidth=1, label="paper")
         ax.set_yscale("log")
-        ax.yaxis.set_major_formatter(ScalarFormatter())
+        ax.yaxis.set_major_formatter(FormatStrFormatter("%g"))
+        ax.yaxis.set_minor_formatter(FormatStrFormatter("%g"))
         ax.set_title(label)
         ax.set_xlabel("generation")
         ax.grid(True, which="both", alpha=0.3)
