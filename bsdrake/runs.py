@@ -112,9 +112,7 @@ class EvolutionRun:
                 f"continue it with --resume {run_dir} or choose another --out"
             )
         run = cls(run_dir, scenario, goal, seed)
-        write_text_atomic(
-            run_dir / "config.yaml", yaml.safe_dump(scenario_to_dict(scenario), sort_keys=False)
-        )
+        run._write_config()
         write_json_atomic(run_dir / "run.json", {**run.goal.run_info(), "seed": run.seed})
         return run
 
@@ -134,6 +132,11 @@ class EvolutionRun:
         return cls(run_dir, load_scenario(run_dir / "config.yaml"), goal, seed)
 
     # -- state on disk ------------------------------------------------------
+
+    def _write_config(self) -> None:
+        write_text_atomic(
+            self.dir / "config.yaml", yaml.safe_dump(scenario_to_dict(self.scenario), sort_keys=False)
+        )
 
     def _fresh_state(self) -> RunState:
         s, f = self.scenario, self.scenario.fitness
@@ -331,9 +334,7 @@ class EvolutionRun:
         self.scenario = dataclasses.replace(
             self.scenario, ga=dataclasses.replace(self.scenario.ga, generations=generations)
         )
-        write_text_atomic(
-            self.dir / "config.yaml", yaml.safe_dump(scenario_to_dict(self.scenario), sort_keys=False)
-        )
+        self._write_config()
         self._save(state)
 
     def progress_line(self, row: dict, evaluations_per_s: float, eta_s: float) -> str:
