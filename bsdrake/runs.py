@@ -329,7 +329,13 @@ class EvolutionRun:
             )
         if marked is None:
             if state.completed >= self.scenario.ga.generations and generations > state.completed:
-                self._breed(state, cache.lookup(state.population))
+                try:
+                    records = cache.lookup(state.population)
+                except KeyError:
+                    raise UserError(
+                        f"{path}: its last population is not in evaluations.jsonl; left untouched"
+                    ) from None
+                self._breed(state, records)
             self._save(state, extending=generations)
         self.scenario = dataclasses.replace(
             self.scenario, ga=dataclasses.replace(self.scenario.ga, generations=generations)
