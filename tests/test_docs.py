@@ -91,3 +91,32 @@ def test_console_examples_print_what_the_page_shows(page, command, expected, tmp
     )
     shown = (result.stdout + result.stderr).replace("INFO:drake:Meshcat listening", "").strip()
     assert shown == expected.strip(), f"{page}: {command}"
+
+
+def readme_table_row(text: str, label: str) -> list[str]:
+    """The cells after the label of the README table row that starts with it."""
+    (line,) = [line for line in text.splitlines() if line.startswith(f"| {label} |")]
+    return [cell.strip() for cell in line.split("|")[2:-1]]
+
+
+def test_the_readme_table2_is_what_the_committed_results_hold():
+    """The headline numbers are copied by hand; they must match the files."""
+    import csv
+
+    import yaml
+
+    from bsdrake.table2 import DIRECTIONS_DEG, PAPER_TABLE2
+
+    text = (ROOT / "README.md").read_text()
+    results = ROOT / "studies" / "results" / "table2-paper"
+    with open(results / "table2.csv") as f:
+        best = {float(r["direction_deg"]): float(r["fitness"]) for r in csv.DictReader(f)}
+    library = yaml.safe_load((results / "primitives.yaml").read_text())["primitives"]
+    chained = {p["direction_deg"]: p["fitness"] for p in library if p["kind"] == "translation"}
+    expected = {
+        "F, ours (best of the run)": best,
+        "F, ours (library that chains)": chained,
+        "F, paper": {d: PAPER_TABLE2[d][0] for d in DIRECTIONS_DEG},
+    }
+    for label, values in expected.items():
+        assert readme_table_row(text, label) == [f"{values[d]:.2f}" for d in DIRECTIONS_DEG], label
