@@ -120,3 +120,6 @@ def test_the_readme_table2_is_what_the_committed_results_hold():
     }
     for label, values in expected.items():
         assert readme_table_row(text, label) == [f"{values[d]:.2f}" for d in DIRECTIONS_DEG], label
+    results_page = (ROOT / "docs" / "results.md").read_text()
+    rows = [line for line in (results / "table2.md").read_text().splitlines() if "°" in line]
+    assert len(rows) == 8 and all(row in results_page for row in rows)
