@@ -123,3 +123,13 @@ def test_the_readme_table2_is_what_the_committed_results_hold():
     results_page = (ROOT / "docs" / "results.md").read_text()
     rows = [line for line in (results / "table2.md").read_text().splitlines() if "°" in line]
     assert len(rows) == 8 and all(row in results_page for row in rows)
+
+
+def test_the_readme_trials_numbers_are_the_committed_study():
+    """The median best F of each variant, in the study table's order."""
+    text = (ROOT / "README.md").read_text()
+    paragraph = re.search(r"\*\*Trials\*\* .*?\n\n", text, flags=re.S).group(0)
+    study = (ROOT / "studies" / "results" / "trials" / "trials_study.md").read_text()
+    medians = [line.split("|")[6].strip() for line in study.splitlines()[2:]]
+    assert len(medians) == 5
+    assert re.findall(r"\d+\.\d\d", paragraph) == medians
