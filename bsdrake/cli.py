@@ -213,11 +213,12 @@ def cmd_extend(args) -> int:
     if args.generations < 1:
         raise UserError(f"--generations {args.generations}: must be >= 1")
     runs = [EvolutionRun.open(folder) for folder in args.runs]
-    for run in runs:
-        run.load_state(extending=True)  # every folder is checked before any is changed
-    for run in runs:
+    # Every folder is checked, and its extension planned, before any is changed.
+    plans = [(run, run.plan_extension(args.generations)) for run in runs]
+    for run, state in plans:
         before = run.scenario.ga.generations
-        run.extend(args.generations)
+        if state is not None:
+            run.extend(args.generations, state)
         print(f"{run.dir}: {before} -> {args.generations} generations; continue with --resume")
     return 0
 

@@ -78,6 +78,7 @@ class RunState:
     history: list[dict]
     best: dict | None  # {"generation": g, "record": {...}}
     logged: int  # lines of evaluations.jsonl that belong to this state
+    extending_to: int | None = None  # set only while `extend` writes
 
 
 def _history_csv(history: list[dict]) -> str:
@@ -175,6 +176,7 @@ class EvolutionRun:
                 list(data["history"]),
                 data["best"],
                 int(data["evaluations_logged"]),
+                data.get(EXTENDING),
             )
             if len(state.history) != state.completed or len(population) != s.ga.population:
                 raise ValueError("history or population size does not match the generation count")
@@ -218,8 +220,8 @@ class EvolutionRun:
             os.fsync(f.fileno())
         state.logged += len(records)
 
-    def _save(self, state: RunState, extending: int | None = None) -> None:
-        marker = {} if extending is None else {EXTENDING: extending}
+    def _save(self, state: RunState) -> None:
+        marker = {} if state.extending_to is None else {EXTENDING: state.extending_to}
         write_json_atomic(
             self.dir / CHECKPOINT,
             {
@@ -306,18 +308,17 @@ class EvolutionRun:
             state.rng, state.population, selection, s.ga, s.module_count, f.n_min, f.n_max, s.states.levels
         )
 
-    def extend(self, generations: int) -> None:
-        """Give the run `generations` generations in all; it then ends
-        byte-identical to a run started with that many.  A finished run did
-        not breed after its last generation, so that is done here, from the
-        records in its log (nothing is simulated).  The checkpoint is written
-        first, marked, so an extension cut short is finished by running it again."""
+    def plan_extension(self, generations: int) -> RunState | None:
+        """Check an extension to `generations` generations in all and breed,
+        in memory, what it needs; None if the run has that many already.  A
+        finished run did not breed after its last generation, so that is done
+        here, from the records in its log (nothing is simulated)."""
         path = self.dir / CHECKPOINT
         state, cache = self.load_state(extending=True)
-        marked = _read_json(path).get(EXTENDING)
+        marked = state.extending_to
         if marked is None and generations == self.scenario.ga.generations:
-            return
-        if generations <= state.completed and marked is None:
+            return None
+        if marked is None and generations <= state.completed:
             raise UserError(
                 f"--generations {generations}: must be more than the {state.completed} "
                 f"generations {self.dir} has completed"
@@ -327,20 +328,32 @@ class EvolutionRun:
                 f"{path}: an extension to {marked} generations was cut short; "
                 f"finish it with --generations {marked}"
             )
-        if marked is None:
-            if state.completed >= self.scenario.ga.generations and generations > state.completed:
-                try:
-                    records = cache.lookup(state.population)
-                except KeyError:
-                    raise UserError(
-                        f"{path}: its last population is not in evaluations.jsonl; left untouched"
-                    ) from None
-                self._breed(state, records)
-            self._save(state, extending=generations)
+        if marked is None and state.completed >= self.scenario.ga.generations:
+            try:
+                records = cache.lookup(state.population)
+            except KeyError:
+                raise UserError(
+                    f"{path}: its last population is not in evaluations.jsonl; left untouched"
+                ) from None
+            self._breed(state, records)
+        return state
+
+    def extend(self, generations: int, state: RunState | None = None) -> None:
+        """Give the run `generations` generations in all (planned by
+        `plan_extension`, unless its plan is given); it then ends byte-identical
+        to a run started with that many.  The checkpoint is written first,
+        marked, so an extension cut short is finished by running it again."""
+        if state is None:
+            state = self.plan_extension(generations)
+        if state is None:
+            return
+        state.extending_to = generations
+        self._save(state)
         self.scenario = dataclasses.replace(
             self.scenario, ga=dataclasses.replace(self.scenario.ga, generations=generations)
         )
         self._write_config()
+        state.extending_to = None
         self._save(state)
 
     def progress_line(self, row: dict, evaluations_per_s: float, eta_s: float) -> str:

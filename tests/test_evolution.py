@@ -336,3 +336,10 @@ def test_extend_checks_every_folder_before_changing_any(tiny_profile, tmp_path):
     result = bsdrake("extend", "--generations", "5", str(out), str(tmp_path / "nothing"))
     assert result.returncode == 2 and str(tmp_path / "nothing") in result.stderr
     assert every_file(out) == before
+    # A run that already has 5 generations cannot take 4, and the first is not changed either.
+    longer = finished_tiny_run(tiny_profile, tmp_path / "longer")
+    EvolutionRun.open(longer).extend(5)
+    assert bsdrake("evolve", "--resume", str(longer)).returncode == 0
+    result = bsdrake("extend", "--generations", "4", str(out), str(longer))
+    assert result.returncode == 2 and "must be more than the 5 generations" in result.stderr
+    assert every_file(out) == before
