@@ -30,23 +30,18 @@ HERE = Path(__file__).resolve().parent
 RESULTS = HERE / "results"
 
 
-def best_so_far(history: list[dict], generations: int) -> float:
-    """Best F found in the first `generations` generations."""
-    return history[min(generations, len(history)) - 1]["best_so_far"]
-
-
-def runs_of(folder: Path) -> dict[str, tuple[list[dict], int]]:
-    """Label -> (history, planned generations) of every started run in a
-    Table 2 folder: the directions of its first seed, then further seeds'."""
+def runs_of(folder: Path) -> dict[tuple[float, str], tuple[list[dict], int]]:
+    """(direction, further seed or "") -> (history, planned generations) of
+    every started run in a Table 2 folder."""
     runs = {}
-    for prefix, parent in [("", folder)] + [
-        (f" {s.name.replace('_', ' ')}", s) for s in sorted(folder.glob("seed_*"))
+    for seed, parent in [("", folder)] + [
+        (s.name.replace("_", " "), s) for s in sorted(folder.glob("seed_*"))
     ]:
         for d in DIRECTIONS_DEG:
             run = direction_dir(parent, d)
             if (run / "history.csv").exists():
                 planned = load_scenario(run / "config.yaml").ga.generations
-                runs[f"{d:.0f}°{prefix}"] = (read_history(run), planned)
+                runs[d, seed] = (read_history(run), planned)
     if not runs:
         raise UserError(f"{folder}: no run folder with a history.csv (has the campaign started?)")
     return runs
@@ -59,15 +54,17 @@ def selection_markdown(c100: dict, c30: dict) -> str:
         "| --- | ---: | ---: | ---: | ---: | ---: |",
     ]
     ratios = []
-    for label, (history, planned) in c30.items():
-        paper = PAPER_TABLE2[float(label.split("°")[0])][0]
+    for (d, seed), (history, planned) in c30.items():
+        label, paper = f"{d:.0f}° {seed}".strip(), PAPER_TABLE2[d][0]
         gen = len(history)
         done = "" if gen >= planned else " (running)"
         own = history[-1]["best_so_far"]
-        if label in c100:
-            other = c100[label][0]
-            same = best_so_far(other, gen) if len(other) >= gen else float("nan")
-            ratios.append(own / same)
+        if (d, seed) in c100:
+            other = c100[d, seed][0]
+            same = float("nan")  # C = 100 has not got this far
+            if len(other) >= gen:
+                same = other[gen - 1]["best_so_far"]
+                ratios.append(own / same)
             lines.append(
                 f"| {label} | {len(other)} / {gen}{done} | {same:.2f} | {own:.2f} | "
                 f"{other[-1]['best_so_far']:.2f} | {paper:.2f} |"
@@ -90,25 +87,23 @@ def selection_plot(c100: dict, c30: dict, stem: Path) -> None:
 
     figure, axes = plt.subplots(2, 4, figsize=(18, 8), sharey=True)
     for ax, d in zip(axes.flat, DIRECTIONS_DEG, strict=True):
-        label = f"{d:.0f}°"
         for runs, name, color in ((c100, "C = 100", "tab:blue"), (c30, "C = 30", "tab:red")):
-            for key, (history, _) in runs.items():
-                if key.split(" ")[0] != label:
+            for (direction, seed), (history, _) in runs.items():
+                if direction != d:
                     continue
-                further = key != label
                 ax.plot(
                     [row["generation"] + 1 for row in history],
                     [row["best_so_far"] for row in history],
                     color=color,
-                    linewidth=1 if further else 2,
-                    linestyle=":" if further else "-",
-                    label=f"{name}, {key.partition(' ')[2] or 'seed 1'}",
+                    linewidth=1 if seed else 2,
+                    linestyle=":" if seed else "-",
+                    label=f"{name}, {seed or 'seed 1'}",
                 )
         ax.axhline(PAPER_TABLE2[d][0], color="black", linestyle="--", linewidth=1, label="paper")
         ax.set_yscale("log")
         ax.yaxis.set_major_formatter(FormatStrFormatter("%g"))
         ax.yaxis.set_minor_formatter(FormatStrFormatter("%g"))
-        ax.set_title(label)
+        ax.set_title(f"{d:.0f}°")
         ax.set_xlabel("generation")
         ax.grid(True, which="both", alpha=0.3)
         ax.legend(fontsize=7, loc="upper right")
