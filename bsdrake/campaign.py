@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import dataclasses
 import statistics
+import sys
 import time
 from collections.abc import Callable, Sequence
 from pathlib import Path
@@ -25,7 +26,7 @@ from pathlib import Path
 import yaml
 
 from bsdrake.atomic import write_json_atomic, write_text_atomic
-from bsdrake.config import Scenario, load_scenario, scenario_to_dict
+from bsdrake.config import Scenario, load_scenario, scenario_differences, scenario_to_dict
 from bsdrake.errors import UserError
 from bsdrake.evaluator import EvaluationRecord
 from bsdrake.executors import evaluate_task
@@ -174,11 +175,24 @@ def prepare_runs(
                     raise UserError(f"{folder} already holds a run; continue with --resume")
                 run = EvolutionRun.open(folder)
                 run.load_state()  # a corrupt checkpoint stops us before any simulation
+                warn_if_config_differs(run, scenario)
                 if not run.is_complete():
                     runs.append((run, True))
             else:
                 runs.append((EvolutionRun.create(folder, scenario, goal, seed), False))
     return runs
+
+
+def warn_if_config_differs(run: EvolutionRun, scenario: Scenario) -> None:
+    """A reopened run keeps its own config.yaml, so that it ends as it began;
+    say so when the config given now is another one."""
+    changes = scenario_differences(run.scenario, scenario)
+    if changes:
+        shown = "; ".join(changes[:3]) + (f"; and {len(changes) - 3} more" if len(changes) > 3 else "")
+        print(
+            f"bsdrake: note: {run.dir / 'config.yaml'} is kept, not the config given now ({shown})",
+            file=sys.stderr,
+        )
 
 
 def goals_of(directions: Sequence[float], rotations: Sequence[str]) -> list[Goal]:

@@ -537,3 +537,12 @@ def scenario_to_dict(scenario: Any) -> Any:
     if isinstance(scenario, list):
         return [scenario_to_dict(v) for v in scenario]
     return scenario
+
+
+def scenario_differences(ours: Any, given: Any, prefix: str = "") -> list[str]:
+    """`key: ours -> given` for every leaf where two resolved scenarios differ
+    (dotted keys; lists compared whole)."""
+    a, b = scenario_to_dict(ours), scenario_to_dict(given)
+    if isinstance(a, dict) and isinstance(b, dict):
+        return [line for name in a for line in scenario_differences(a[name], b.get(name), f"{prefix}{name}.")]
+    return [] if a == b else [f"{prefix.rstrip('.')}: {a!r} -> {b!r}"]

@@ -20,6 +20,7 @@ from bsdrake.runs import CHECKPOINT, EvolutionRun
 from tests.conftest import run_bsdrake
 
 GOALS, SEEDS = (0.0, 90.0), (1, 2)
+PROFILE = resolve_profile("quick", None)
 RUN_FILES = ("best.json", "history.csv", "evaluations.jsonl", CHECKPOINT, "config.yaml", "run.json")
 
 
@@ -56,7 +57,7 @@ def files(run_dir: Path) -> dict[str, bytes]:
 def separate_runs(tmp_path_factory):
     """The 4 runs one after another, as `bsdrake evolve` makes them."""
     out = tmp_path_factory.mktemp("evolve")
-    scenario = load_scenario(resolve_profile("quick", None))
+    scenario = load_scenario(PROFILE)
     backend = SerialBackend(scenario)
     refs = {}
     for seed in SEEDS:
@@ -144,6 +145,20 @@ def test_table2_with_trial_seeds_is_one_campaign_of_the_same_runs(separate_runs,
                    for f in (out / Translation(d).folder, folder(out, d, 2))]  # fmt: skip
         assert f"| {d:g} deg | 2 | {min(fitness):.2f} |" in trials
     assert "Table 2 (quick profile, seed 1)" in (out / "table2.md").read_text()
+
+    # The same command with another config: the runs keep their own config.yaml, and say so.
+    edited = tmp_path / "edited.yaml"
+    edited.write_text(PROFILE.read_text().replace("probability: 0.005", "probability: 0.01"))
+    again = bsdrake(
+        "table2", "--config", str(edited), "--directions", "0", "90", "--trial-seeds", "2",
+        "--trial-directions", "0", "90", "--out", str(out), "--workers", "2",
+    )  # fmt: skip
+    assert again.returncode == 0, again.stderr
+    notes = [line for line in again.stderr.splitlines() if line.startswith("bsdrake: note:")]
+    assert len(notes) == 4 and "ga.mutation_probability: 0.005 -> 0.01" in notes[0], again.stderr
+    for (d, seed), expected in separate_runs.items():
+        run_dir = out / Translation(d).folder if seed == 1 else folder(out, d, seed)
+        assert files(run_dir) == expected, (d, seed)
 
 
 @pytest.mark.parametrize(
