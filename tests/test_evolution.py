@@ -49,13 +49,17 @@ def tiny_profile(tmp_path_factory):
     return path
 
 
+def tiny_run(profile: Path, out: Path) -> Path:
+    """A profile's run at 90 deg, seed 5, serial and uninterrupted."""
+    scenario = load_scenario(profile)
+    EvolutionRun.create(out, scenario, 90.0, 5).evolve(SerialBackend(scenario), progress=lambda s: None)
+    return out
+
+
 @pytest.fixture(scope="module")
 def reference(tiny_profile, tmp_path_factory):
     """The uninterrupted serial run every other run must reproduce byte for byte."""
-    out = tmp_path_factory.mktemp("reference") / "run"
-    scenario = load_scenario(tiny_profile)
-    EvolutionRun.create(out, scenario, 90.0, 5).evolve(SerialBackend(scenario), progress=lambda s: None)
-    return results(out)
+    return results(tiny_run(tiny_profile, tmp_path_factory.mktemp("reference") / "run"))
 
 
 def wait_for(predicate, timeout=240.0):
@@ -263,20 +267,11 @@ def longer_run(tmp_path_factory):
     """The tiny profile run for 5 generations instead of 3, uninterrupted."""
     path = tmp_path_factory.mktemp("profile5") / "tiny5.yaml"
     path.write_text(TINY.replace("generations: 3", "generations: 5"))
-    scenario = load_scenario(path)
-    out = tmp_path_factory.mktemp("longer") / "run"
-    EvolutionRun.create(out, scenario, 90.0, 5).evolve(SerialBackend(scenario), progress=lambda s: None)
-    return every_file(out)
-
-
-def finished_tiny_run(tiny_profile, out: Path) -> Path:
-    scenario = load_scenario(tiny_profile)
-    EvolutionRun.create(out, scenario, 90.0, 5).evolve(SerialBackend(scenario), progress=lambda s: None)
-    return out
+    return every_file(tiny_run(path, tmp_path_factory.mktemp("longer") / "run"))
 
 
 def test_a_finished_run_extended_ends_byte_identical_to_a_longer_run(tiny_profile, longer_run, tmp_path):
-    out = finished_tiny_run(tiny_profile, tmp_path / "run")
+    out = tiny_run(tiny_profile, tmp_path / "run")
     logged = (out / "evaluations.jsonl").read_bytes()
     extended = bsdrake("extend", "--generations", "5", str(out))
     assert extended.returncode == 0, extended.stderr
@@ -292,7 +287,7 @@ def test_an_extension_cut_short_is_refused_by_resume_and_finished_by_extend(
 ):
     from bsdrake import runs
 
-    out = finished_tiny_run(tiny_profile, tmp_path / "run")
+    out = tiny_run(tiny_profile, tmp_path / "run")
     real_write = runs.write_text_atomic
 
     def killed_before_the_config(path, text):
@@ -318,7 +313,7 @@ def test_an_extension_cut_short_is_refused_by_resume_and_finished_by_extend(
 def test_extend_to_no_more_generations_is_an_error_and_changes_nothing(
     tiny_profile, tmp_path, generations, fragment
 ):
-    out = finished_tiny_run(tiny_profile, tmp_path / "run")
+    out = tiny_run(tiny_profile, tmp_path / "run")
     before = every_file(out)
     result = bsdrake("extend", "--generations", generations, str(out))
     if generations == "3":  # the run already has 3: nothing to do, said as no error
@@ -331,13 +326,13 @@ def test_extend_to_no_more_generations_is_an_error_and_changes_nothing(
 
 
 def test_extend_checks_every_folder_before_changing_any(tiny_profile, tmp_path):
-    out = finished_tiny_run(tiny_profile, tmp_path / "run")
+    out = tiny_run(tiny_profile, tmp_path / "run")
     before = every_file(out)
     result = bsdrake("extend", "--generations", "5", str(out), str(tmp_path / "nothing"))
     assert result.returncode == 2 and str(tmp_path / "nothing") in result.stderr
     assert every_file(out) == before
     # A run that already has 5 generations cannot take 4, and the first is not changed either.
-    longer = finished_tiny_run(tiny_profile, tmp_path / "longer")
+    longer = tiny_run(tiny_profile, tmp_path / "longer")
     EvolutionRun.open(longer).extend(5)
     assert bsdrake("evolve", "--resume", str(longer)).returncode == 0
     result = bsdrake("extend", "--generations", "4", str(out), str(longer))
