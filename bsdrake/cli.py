@@ -375,7 +375,7 @@ def cmd_campaign(args) -> int:
 
 
 MAIN_JOB_PATH = PROFILES_DIR.parent / "paths" / "s_curve.yaml"
-MAIN_JOB_LIBRARY = PROFILES_DIR.parent / "results" / "table2-paper" / "primitives.yaml"
+MAIN_JOB_LIBRARY = PROFILES_DIR.parent / "results" / "table2-paper-c30" / "primitives.yaml"
 
 
 def cmd_run(args) -> int:
