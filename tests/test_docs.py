@@ -99,30 +99,36 @@ def readme_table_row(text: str, label: str) -> list[str]:
     return [cell.strip() for cell in line.split("|")[2:-1]]
 
 
-def test_the_readme_table2_is_what_the_committed_results_hold():
-    """The headline numbers are copied by hand; they must match the files."""
+def table2_fitness(results: Path) -> tuple[dict[float, float], dict[float, float]]:
+    """A Table 2 folder's best F per direction and its chaining library's F."""
     import csv
 
     import yaml
 
-    from bsdrake.table2 import DIRECTIONS_DEG, PAPER_TABLE2
-
-    text = (ROOT / "README.md").read_text()
-    results = ROOT / "studies" / "results" / "table2-paper"
     with open(results / "table2.csv") as f:
         best = {float(r["direction_deg"]): float(r["fitness"]) for r in csv.DictReader(f)}
     library = yaml.safe_load((results / "primitives.yaml").read_text())["primitives"]
     chained = {p["direction_deg"]: p["fitness"] for p in library if p["kind"] == "translation"}
-    expected = {
-        "F, ours (best of the run)": best,
-        "F, ours (library that chains)": chained,
-        "F, paper": {d: PAPER_TABLE2[d][0] for d in DIRECTIONS_DEG},
-    }
+    return best, chained
+
+
+def test_the_readme_table2_is_what_the_committed_results_hold():
+    """The headline numbers are copied by hand; they must match the files."""
+    from bsdrake.table2 import DIRECTIONS_DEG, PAPER_TABLE2
+
+    text = (ROOT / "README.md").read_text()
+    results = ROOT / "studies" / "results"
+    expected = {"F, paper": {d: PAPER_TABLE2[d][0] for d in DIRECTIONS_DEG}}
+    for c, folder in (("100", "table2-paper"), ("30", "table2-paper-c30")):
+        best, chained = table2_fitness(results / folder)
+        expected[f"F, C = {c} (best of the run)"] = best
+        expected[f"F, C = {c} (library that chains)"] = chained
     for label, values in expected.items():
         assert readme_table_row(text, label) == [f"{values[d]:.2f}" for d in DIRECTIONS_DEG], label
     results_page = (ROOT / "docs" / "results.md").read_text()
-    rows = [line for line in (results / "table2.md").read_text().splitlines() if "°" in line]
-    assert len(rows) == 8 and all(row in results_page for row in rows)
+    for folder in ("table2-paper", "table2-paper-c30"):
+        rows = [line for line in (results / folder / "table2.md").read_text().splitlines() if "°" in line]
+        assert len(rows) == 8 and all(row in results_page for row in rows), folder
 
 
 def test_the_readme_trials_numbers_are_the_committed_study():
