@@ -2,6 +2,6 @@
 
 import sys
 
-from bsdrake.cli import main
+from bsdrake.cli.main import main
 
 sys.exit(main())

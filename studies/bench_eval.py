@@ -37,14 +37,14 @@ from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import LogVectorOutput, TrajectorySource
 from pydrake.trajectories import PiecewisePolynomial
 
-from bsdrake import portable_math
-from bsdrake.cli import report_errors
-from bsdrake.config import load_scenario
-from bsdrake.diagram import add_robot_plant
-from bsdrake.encoding import state_from_hex
-from bsdrake.evaluator import Evaluator
-from bsdrake.model import MODEL_NAME
-from bsdrake.systems.servo_references import make_servo_references, set_reference
+from bsdrake.cli.main import report_errors
+from bsdrake.core import portable_math
+from bsdrake.core.scenario import load_scenario
+from bsdrake.evaluation.evaluator import Evaluator
+from bsdrake.robot.diagram import add_robot_plant
+from bsdrake.robot.encoding import state_from_hex
+from bsdrake.robot.sdf import MODEL_NAME
+from bsdrake.robot.systems.servo_references import make_servo_references, set_reference
 
 ALLOCATOR_ROUNDS = 5
 # Collision-free one-state chromosomes (every module settles, no faults).
@@ -136,7 +136,7 @@ def allocator_comparison(config, count: int) -> dict | None:
     import os
     import subprocess
 
-    from bsdrake.allocator import find_allocator
+    from bsdrake.cli.allocator import find_allocator
 
     found = find_allocator()
     if found is None:

@@ -37,11 +37,11 @@ import tempfile
 import time
 from pathlib import Path
 
-from bsdrake.campaign import flat_layout, goals_of, prepare_runs, run_all
-from bsdrake.cli import report_errors
-from bsdrake.config import load_scenario
-from bsdrake.executors import SerialBackend, make_backend
-from bsdrake.runs import EvolutionRun
+from bsdrake.cli.main import report_errors
+from bsdrake.core.scenario import load_scenario
+from bsdrake.search.campaign import flat_layout, goals_of, prepare_runs, run_all
+from bsdrake.search.executors import SerialBackend, make_backend
+from bsdrake.search.runs import EvolutionRun
 
 PAPER_RESULTS = Path(__file__).resolve().parent / "results" / "table2-paper"
 PAPER_PROFILE = Path(__file__).resolve().parent / "profiles" / "paper.yaml"
@@ -213,7 +213,7 @@ def campaign_benchmark(scenario, tmp: Path) -> dict:
 
 
 def _records(run_dir: Path):
-    from bsdrake.evaluator import EvaluationRecord
+    from bsdrake.evaluation.record import EvaluationRecord
 
     with open(run_dir / "evaluations.jsonl") as f:
         return [EvaluationRecord.from_json(json.loads(line)["record"]) for line in f]

@@ -13,17 +13,17 @@ import json
 import sys
 from pathlib import Path
 
-from bsdrake.atomic import write_json_atomic, write_text_atomic
-from bsdrake.cli import report_errors, resolve_profile
-from bsdrake.config import load_scenario
-from bsdrake.encoding import chromosome_from_hex
-from bsdrake.evaluator import Evaluator
-from bsdrake.executors import make_backend
-from bsdrake.follower import PathFollower, path_metrics, plot_decisions
-from bsdrake.library import load_library
-from bsdrake.paths import load_path
-from bsdrake.plots import follow_plot
-from bsdrake.runs import EvolutionRun
+from bsdrake.cli.main import report_errors
+from bsdrake.core.atomic import write_json_atomic, write_text_atomic
+from bsdrake.core.scenario import load_scenario, profile_path
+from bsdrake.evaluation.evaluator import Evaluator
+from bsdrake.following.follower import PathFollower, path_metrics, plot_decisions
+from bsdrake.following.paths import load_path
+from bsdrake.library.primitives import load_library
+from bsdrake.output.plots import follow_plot
+from bsdrake.robot.encoding import chromosome_from_hex
+from bsdrake.search.executors import make_backend
+from bsdrake.search.runs import EvolutionRun
 
 HERE = Path(__file__).resolve().parent
 LINE = HERE / "paths" / "line_200mm.yaml"
@@ -31,7 +31,7 @@ LINE = HERE / "paths" / "line_200mm.yaml"
 
 def evolved_for_the_line(profile: str, seed: int, workers: int, out: Path) -> dict:
     """Evolve (or finish evolving) the 200 mm sequence; resumable in out."""
-    scenario = load_scenario(resolve_profile(profile, None))
+    scenario = load_scenario(profile_path(profile))
     run_dir = out / "evolved_200mm"
     if (run_dir / "checkpoint.json").exists():
         run, resume = EvolutionRun.open(run_dir), True

@@ -11,13 +11,13 @@ import os
 import sys
 from pathlib import Path
 
-from bsdrake.atomic import write_json_atomic, write_text_atomic
-from bsdrake.cli import report_errors
-from bsdrake.config import load_scenario
-from bsdrake.follower import PathFollower, plot_decisions
-from bsdrake.library import load_library
-from bsdrake.paths import load_path
-from bsdrake.plots import follow_plot
+from bsdrake.cli.main import report_errors
+from bsdrake.core.atomic import write_json_atomic, write_text_atomic
+from bsdrake.core.scenario import load_scenario
+from bsdrake.following.follower import PathFollower, plot_decisions
+from bsdrake.following.paths import load_path
+from bsdrake.library.primitives import load_library
+from bsdrake.output.plots import follow_plot
 
 HERE = Path(__file__).resolve().parent
 

@@ -19,15 +19,14 @@ from pathlib import Path
 
 import numpy as np
 
-from bsdrake.atomic import write_json_atomic, write_text_atomic
-from bsdrake.cli import report_errors
-from bsdrake.config import load_scenario
-from bsdrake.executors import make_backend
-from bsdrake.follower import follow_task
-from bsdrake.library import load_library
-from bsdrake.paths import load_path
-from bsdrake.plots import path_suite_grid
-from bsdrake.selection import RULES
+from bsdrake.cli.main import report_errors
+from bsdrake.core.atomic import write_json_atomic, write_text_atomic
+from bsdrake.core.scenario import load_scenario
+from bsdrake.following.follower import follow_task
+from bsdrake.following.paths import RULES, load_path
+from bsdrake.library.primitives import load_library
+from bsdrake.output.plots import path_suite_grid
+from bsdrake.search.executors import make_backend
 
 HERE = Path(__file__).resolve().parent
 COLUMNS = [

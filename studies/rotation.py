@@ -19,14 +19,14 @@ import math
 import sys
 from pathlib import Path
 
-from bsdrake.atomic import write_json_atomic, write_text_atomic
-from bsdrake.cli import report_errors
-from bsdrake.config import load_scenario
-from bsdrake.follower import PathFollower
-from bsdrake.library import load_library
-from bsdrake.paths import load_path
-from bsdrake.plots import heading_plot
-from bsdrake.table2 import read_best
+from bsdrake.cli.main import report_errors
+from bsdrake.core.atomic import write_json_atomic, write_text_atomic
+from bsdrake.core.scenario import load_scenario
+from bsdrake.following.follower import PathFollower
+from bsdrake.following.paths import load_path
+from bsdrake.library.primitives import load_library
+from bsdrake.output.plots import heading_plot
+from bsdrake.search.table2 import read_best
 
 HERE = Path(__file__).resolve().parent
 RESULTS = HERE / "results"

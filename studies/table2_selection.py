@@ -20,11 +20,11 @@ import statistics
 import sys
 from pathlib import Path
 
-from bsdrake.atomic import write_text_atomic
-from bsdrake.cli import report_errors
-from bsdrake.config import load_scenario
-from bsdrake.errors import UserError
-from bsdrake.table2 import DIRECTIONS_DEG, PAPER_TABLE2, direction_dir, read_history
+from bsdrake.cli.main import report_errors
+from bsdrake.core.atomic import write_text_atomic
+from bsdrake.core.errors import UserError
+from bsdrake.core.scenario import load_scenario
+from bsdrake.search.table2 import DIRECTIONS_DEG, PAPER_TABLE2, direction_dir, read_history
 
 HERE = Path(__file__).resolve().parent
 RESULTS = HERE / "results"
@@ -83,7 +83,7 @@ def selection_plot(c100: dict, c30: dict, stem: Path) -> None:
     import matplotlib.pyplot as plt
     from matplotlib.ticker import FormatStrFormatter
 
-    from bsdrake.plots import _save
+    from bsdrake.output.plots import save_figure
 
     figure, axes = plt.subplots(2, 4, figsize=(18, 8), sharey=True)
     for ax, d in zip(axes.flat, DIRECTIONS_DEG, strict=True):
@@ -111,7 +111,7 @@ def selection_plot(c100: dict, c30: dict, stem: Path) -> None:
         ax.set_ylabel("best F so far [mm]")
     figure.suptitle("Table 2 at paper scale: best-so-far F per direction, C = 100 against C = 30")
     figure.tight_layout()
-    _save(figure, stem)
+    save_figure(figure, stem)
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -21,10 +21,10 @@ from pathlib import Path
 
 import numpy as np
 
-from bsdrake.atomic import write_text_atomic
-from bsdrake.cli import report_errors
-from bsdrake.config import load_scenario
-from bsdrake.table2 import PAPER_TABLE2
+from bsdrake.cli.main import report_errors
+from bsdrake.core.atomic import write_text_atomic
+from bsdrake.core.scenario import load_scenario
+from bsdrake.search.table2 import PAPER_TABLE2
 
 HERE = Path(__file__).resolve().parent
 VARIANTS = {
@@ -57,7 +57,7 @@ def main(argv: list[str] | None = None) -> int:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from bsdrake.plots import _save
+    from bsdrake.output.plots import save_figure
 
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--results", type=Path, default=HERE / "results" / "trials")
@@ -105,7 +105,7 @@ def main(argv: list[str] | None = None) -> int:
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=8)
     figure.tight_layout()
-    _save(figure, args.out / "trials_study")
+    save_figure(figure, args.out / "trials_study")
     text = "\n".join(lines) + "\n"
     write_text_atomic(args.out / "trials_study.md", text)
     print(text)

@@ -6,9 +6,9 @@ import sys
 
 import pytest
 
-from bsdrake.config import load_scenario
-from bsdrake.encoding import state_from_hex
-from bsdrake.evaluator import Evaluator
+from bsdrake.core.scenario import load_scenario
+from bsdrake.evaluation.evaluator import Evaluator
+from bsdrake.robot.encoding import state_from_hex
 
 # A one-state chromosome that moves the robot without legs colliding:
 # leg 0's base module to +pi/3, leg 0's outer modules to -pi/3, legs 1-4 slightly bent.

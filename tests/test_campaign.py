@@ -12,15 +12,14 @@ from pathlib import Path
 
 import pytest
 
-from bsdrake.cli import resolve_profile
-from bsdrake.config import load_scenario
-from bsdrake.executors import SerialBackend
-from bsdrake.goals import Translation
-from bsdrake.runs import CHECKPOINT, EvolutionRun
+from bsdrake.core.scenario import load_scenario, profile_path
+from bsdrake.evaluation.goals import Translation
+from bsdrake.search.executors import SerialBackend
+from bsdrake.search.runs import CHECKPOINT, EvolutionRun
 from tests.conftest import run_bsdrake
 
 GOALS, SEEDS = (0.0, 90.0), (1, 2)
-PROFILE = resolve_profile("quick", None)
+PROFILE = profile_path("quick")
 RUN_FILES = ("best.json", "history.csv", "evaluations.jsonl", CHECKPOINT, "config.yaml", "run.json")
 
 

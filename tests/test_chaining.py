@@ -10,11 +10,11 @@ import math
 import pytest
 import yaml
 
-from bsdrake.chaining import SECOND_PLAYS, chain_matrix, pair_result, write_chain
-from bsdrake.encoding import chromosome_from_hex
-from bsdrake.executors import SerialBackend
-from bsdrake.library import Primitive
-from bsdrake.library_builder import Candidate, build_chaining_library, read_candidates
+from bsdrake.library.builder import Candidate, build_chaining_library, read_candidates
+from bsdrake.library.chaining import SECOND_PLAYS, chain_matrix, pair_result, write_chain
+from bsdrake.library.primitives import Primitive
+from bsdrake.robot.encoding import chromosome_from_hex
+from bsdrake.search.executors import SerialBackend
 from tests.conftest import run_bsdrake
 from tests.test_follow import PRIMITIVE
 
@@ -123,7 +123,7 @@ def test_candidates_are_the_runs_records_in_order_of_f(tmp_path):
 
 def test_a_real_primitive_repeats_its_move_when_chained(scenario):
     """On the plant: the one-primitive library's matrix (the primitive after itself)."""
-    from bsdrake.evaluator import Evaluator
+    from bsdrake.evaluation.evaluator import Evaluator
 
     evaluator = Evaluator(scenario)
     record = evaluator.evaluate(chromosome_from_hex(PRIMITIVE, 30, 1, 6), 0.0)

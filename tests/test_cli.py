@@ -136,7 +136,7 @@ def test_simulate_json_has_the_documented_keys():
 
 
 def test_sdf_command_writes_the_default_model(tmp_path):
-    from bsdrake.model import DEFAULT_SDF_PATH
+    from bsdrake.robot.sdf import DEFAULT_SDF_PATH
 
     result = bsdrake("sdf", "--out", str(tmp_path / "robot.sdf"))
     assert result.returncode == 0, result.stderr
@@ -169,3 +169,24 @@ def test_study_scripts_report_a_bad_library_in_one_line(tmp_path, script):
     )
     assert_user_error(study, script, str(library), "primitives[0]")
     assert not (tmp_path / "out").exists()
+
+
+def test_config_and_profile_combine_in_the_order_given(tmp_path):
+    """A robot from one file, the GA from a profile, a last file over both;
+    the run folder records the merged scenario."""
+    import yaml
+
+    robot, tiny = tmp_path / "slippery.yaml", tmp_path / "tiny.yaml"
+    robot.write_text("robot:\n  friction: 0.5\nga:\n  population: 40\n  resize_probability: 0.9\n")
+    tiny.write_text("ga:\n  population: 2\n  generations: 1\n")
+    out = tmp_path / "run"
+    result = bsdrake(
+        "evolve", "--config", str(robot), "--profile", "quick", "--config", str(tiny),
+        "--direction", "0", "--out", str(out),
+    )  # fmt: skip
+    assert result.returncode == 0, result.stderr
+    merged = yaml.safe_load((out / "config.yaml").read_text())
+    assert merged["robot"]["friction"] == 0.5  # only the robot file sets it
+    assert merged["ga"]["resize_probability"] == 0.05  # the profile, after the robot file
+    assert merged["ga"]["elitism"] == 1  # the profile's
+    assert (merged["ga"]["population"], merged["ga"]["generations"]) == (2, 1)  # the last file

@@ -2,8 +2,8 @@
 
 import pytest
 
-from bsdrake.config import DEFAULT_CONFIG_PATH, Scenario, load_scenario, scenario_to_dict
-from bsdrake.errors import ConfigError
+from bsdrake.core.errors import ConfigError
+from bsdrake.core.scenario import DEFAULT_CONFIG_PATH, Scenario, load_scenario, scenario_to_dict
 
 
 def test_default_file_matches_the_dataclass_defaults():
@@ -65,3 +65,28 @@ def test_partial_file_keeps_other_defaults(tmp_path):
     s = load_scenario(path)
     assert s.robot.friction == 0.5 and s.plant.time_step == 0.0025
     assert s.robot.legs == 5 and s.plant.discrete_contact_approximation == "lagged"
+
+
+def test_files_overlay_key_by_key_in_order(tmp_path):
+    robot, ga, late = tmp_path / "four_legs.yaml", tmp_path / "ga.yaml", tmp_path / "late.yaml"
+    robot.write_text("robot:\n  legs: 4\n  friction: 0.5\n")
+    ga.write_text("ga:\n  population: 8\nrobot:\n  friction: 0.6\n")
+    late.write_text("robot:\n  friction: 0.7\n")
+    s = load_scenario([robot, ga])
+    assert (s.robot.legs, s.robot.friction, s.ga.population) == (4, 0.6, 8)
+    assert s.robot.modules_per_leg == 6 and s.ga.generations == 400  # defaults kept
+    assert load_scenario([robot, ga, late]).robot.friction == 0.7
+    assert load_scenario([late, robot]).robot.friction == 0.5
+
+
+def test_a_range_error_names_the_file_that_set_the_key(tmp_path):
+    first, second = tmp_path / "first.yaml", tmp_path / "second.yaml"
+    first.write_text("fitness:\n  n_min: 3\n")
+    second.write_text("fitness:\n  n_max: 2\n")
+    with pytest.raises(ConfigError) as info:
+        load_scenario([first, second])
+    assert str(info.value).startswith(f"{second}: fitness.n_max = 2: must be >= fitness.n_min (3)")
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("ga:\n  popsize: 3\n")
+    with pytest.raises(ConfigError, match=f"{bad}: ga.popsize = 3: unknown key"):
+        load_scenario([first, bad])

@@ -2,8 +2,9 @@
 
 from pathlib import Path
 
-from bsdrake.config import Scenario
-from bsdrake.visualize import diagram_dots, module_fsm_dot, render_svg
+from bsdrake.core.scenario import Scenario
+from bsdrake.output.diagram_svg import diagram_dots, module_fsm_dot, render_svg
+from bsdrake.output.package_diagram import package_dot
 
 DIAGRAMS = Path(__file__).resolve().parent.parent / "diagrams"
 
@@ -17,6 +18,15 @@ def test_committed_dot_files_are_current():
         committed = (DIAGRAMS / f"{stem}.dot").read_text()
         assert committed == dot, f"diagrams/{stem}.dot is stale: run `bsdrake diagram --out diagrams`"
         assert (DIAGRAMS / f"{stem}.svg").exists()
+
+
+def test_committed_package_diagram_is_current_and_points_only_downward():
+    dot = package_dot()
+    assert (DIAGRAMS / "packages.dot").read_text() == dot, (
+        "diagrams/packages.dot is stale: run `bsdrake diagram --out diagrams`"
+    )
+    assert '"core" -> ' not in dot  # the bottom imports nothing
+    assert '"robot" -> "core"' in dot and '"cli" -> "search"' in dot
 
 
 def test_systems_diagram_shows_the_parts_with_named_ports():

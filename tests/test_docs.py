@@ -114,7 +114,7 @@ def table2_fitness(results: Path) -> tuple[dict[float, float], dict[float, float
 
 def test_the_readme_table2_is_what_the_committed_results_hold():
     """The headline numbers are copied by hand; they must match the files."""
-    from bsdrake.table2 import DIRECTIONS_DEG, PAPER_TABLE2
+    from bsdrake.search.table2 import DIRECTIONS_DEG, PAPER_TABLE2
 
     text = (ROOT / "README.md").read_text()
     results = ROOT / "studies" / "results"

@@ -3,14 +3,14 @@
 import numpy as np
 import pytest
 
-from bsdrake.encoding import (
+from bsdrake.core.errors import EncodingError
+from bsdrake.robot.encoding import (
     chromosome_from_bits,
     chromosome_from_hex,
     chromosome_to_bits,
     chromosome_to_hex,
     state_from_hex,
 )
-from bsdrake.errors import EncodingError
 
 
 def test_hex_digit_order_is_leg_major_module_minor_msb_first():

@@ -7,8 +7,8 @@ import sys
 import numpy as np
 import pytest
 
-from bsdrake import fsm
-from bsdrake.fitness import fitness_terms
+from bsdrake.evaluation.fitness import fitness_terms
+from bsdrake.robot import fsm
 from tests.conftest import DEMO_STATE
 
 
@@ -47,7 +47,7 @@ HOOKED_LEGS = ["945d44af1aef4a760d92ee45074a50"]
 
 
 def test_legs_that_stay_hooked_are_counted_off_home_and_penalised(traced_evaluator):
-    from bsdrake.encoding import chromosome_from_hex
+    from bsdrake.robot.encoding import chromosome_from_hex
 
     evaluator = traced_evaluator
     f = evaluator.scenario.fitness

@@ -11,9 +11,9 @@ from pathlib import Path
 
 import pytest
 
-from bsdrake.config import load_scenario
-from bsdrake.executors import ProcessPoolBackend, SerialBackend
-from bsdrake.runs import CHECKPOINT, EvolutionRun
+from bsdrake.core.scenario import load_scenario
+from bsdrake.search.executors import ProcessPoolBackend, SerialBackend
+from bsdrake.search.runs import CHECKPOINT, EvolutionRun
 from tests.conftest import run_bsdrake
 
 TINY = """\
@@ -285,7 +285,7 @@ def test_a_finished_run_extended_ends_byte_identical_to_a_longer_run(tiny_profil
 def test_an_extension_cut_short_is_refused_by_resume_and_finished_by_extend(
     tiny_profile, longer_run, tmp_path, monkeypatch
 ):
-    from bsdrake import runs
+    from bsdrake.search import runs
 
     out = tiny_run(tiny_profile, tmp_path / "run")
     real_write = runs.write_text_atomic

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from bsdrake.fitness import cross_track_mm, fitness_terms, rotation_terms
+from bsdrake.evaluation.fitness import cross_track_mm, fitness_terms, rotation_terms
 
 
 def test_straight_move_to_the_target_scores_zero():

@@ -6,7 +6,7 @@ import math
 
 import yaml
 
-from bsdrake.encoding import chromosome_from_hex
+from bsdrake.robot.encoding import chromosome_from_hex
 from tests.conftest import run_bsdrake
 
 # A one-state chromosome evolved by the paper-profile GA for 0 deg (generation
@@ -68,10 +68,10 @@ def _chained_step_errors_mm(evaluator, hex_states: list[str], steps: int) -> lis
     step lands from the position predicted from its measured displacement."""
     import numpy as np
 
-    from bsdrake.follower import PathFollower, plot_decisions
-    from bsdrake.library import Primitive
-    from bsdrake.paths import path_from_data
-    from bsdrake.selection import predicted_position
+    from bsdrake.following.follower import PathFollower, plot_decisions
+    from bsdrake.following.paths import path_from_data
+    from bsdrake.following.rules import predicted_position
+    from bsdrake.library.primitives import Primitive
 
     record = evaluator.evaluate(chromosome_from_hex(hex_states, 30, 1, 6), 0.0)
     primitive = Primitive(0.0, tuple(hex_states), record.dx_mm, record.dy_mm, record.yaw_deg)

@@ -4,7 +4,7 @@ import itertools
 
 import pytest
 
-from bsdrake import fsm
+from bsdrake.robot import fsm
 
 LEVELS = 16
 TIMING = fsm.SequencerTiming(step_timeout=0.7, rest_duration=0.06, rest_timeout=1.0)

@@ -4,9 +4,9 @@
 import numpy as np
 import pytest
 
-from bsdrake import ga
-from bsdrake.config import GAConfig
-from bsdrake.encoding import chromosome_to_bits
+from bsdrake.core.scenario import GAConfig
+from bsdrake.robot.encoding import chromosome_to_bits
+from bsdrake.search import ga
 
 MODULES = 30
 STATE_BITS = 120

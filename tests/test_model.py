@@ -5,9 +5,9 @@ import math
 import numpy as np
 import pytest
 
-from bsdrake.config import Scenario
-from bsdrake.diagram import build_robot_diagram
-from bsdrake.model import DEFAULT_SDF_PATH, robot_sdf
+from bsdrake.core.scenario import Scenario
+from bsdrake.robot.diagram import build_robot_diagram
+from bsdrake.robot.sdf import DEFAULT_SDF_PATH, robot_sdf
 
 
 def test_checked_in_sdf_is_the_generator_output_for_the_default_config():

@@ -12,9 +12,11 @@ import sys
 
 SCRIPT = r"""
 import numpy as np
-from bsdrake import ga, portable_math
-from bsdrake.fitness import fitness_terms, yaw_of_quaternion
-from bsdrake.paths import PathSpec
+from bsdrake.search import ga
+from bsdrake.core import portable_math
+from bsdrake.core.planar import yaw_of_quaternion
+from bsdrake.evaluation.fitness import fitness_terms
+from bsdrake.following.paths import PathSpec
 
 rng = np.random.default_rng(7)
 out = []

@@ -8,10 +8,10 @@ from pathlib import Path
 
 import yaml
 
-from bsdrake.config import load_scenario
-from bsdrake.executors import SerialBackend
-from bsdrake.goals import Rotation
-from bsdrake.runs import EvolutionRun
+from bsdrake.core.scenario import load_scenario
+from bsdrake.evaluation.goals import Rotation
+from bsdrake.search.executors import SerialBackend
+from bsdrake.search.runs import EvolutionRun
 from tests.conftest import run_bsdrake
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -19,9 +19,9 @@ LIBRARY_WITH_TURNS = ROOT / "studies" / "results" / "library-with-turns" / "prim
 
 
 def test_a_short_rotation_evolution_improves(tmp_path):
-    from bsdrake.cli import resolve_profile
+    from bsdrake.core.scenario import profile_path
 
-    scenario = load_scenario(resolve_profile("quick", None))
+    scenario = load_scenario(profile_path("quick"))
     run = EvolutionRun.create(tmp_path / "ccw", scenario, Rotation("ccw"), 3)
     best = run.evolve(SerialBackend(scenario), progress=lambda line: None)
     rows = (tmp_path / "ccw" / "history.csv").read_text().splitlines()[1:]

@@ -6,19 +6,19 @@ import math
 import numpy as np
 import pytest
 
-from bsdrake.errors import ConfigError
-from bsdrake.library import Primitive
-from bsdrake.paths import PathSpec, load_path
-from bsdrake.selection import (
+from bsdrake.core.errors import ConfigError
+from bsdrake.core.planar import predicted_pose
+from bsdrake.following.paths import PathSpec, load_path
+from bsdrake.following.rules import (
     AVOID_STEPS,
     Memory,
     choose_adaptive,
     choose_heading,
     choose_primitive,
     observe,
-    predicted_pose,
     predicted_position,
 )
+from bsdrake.library.primitives import Primitive
 from tests.conftest import run_bsdrake
 
 
@@ -126,7 +126,7 @@ def test_path_types():
     assert arc.length == pytest.approx(1.0)
     import yaml
 
-    from bsdrake.paths import path_from_data
+    from bsdrake.following.paths import path_from_data
 
     quarter = path_from_data(yaml.safe_load("path: {type: arc, radius: 0.1, sweep_deg: 90}"), "x")
     assert quarter.end == pytest.approx([0.1, 0.1], abs=1e-9)
@@ -292,7 +292,7 @@ def test_bad_library_entries_are_one_line_errors(tmp_path, entry, fragment):
 def test_a_library_of_some_directions_is_fine(tmp_path):
     import yaml
 
-    from bsdrake.library import load_library
+    from bsdrake.library.primitives import load_library
 
     f = tmp_path / "lib.yaml"
     f.write_text(yaml.safe_dump({"primitives": [GOOD, GOOD | {"direction_deg": 270.0, "dy_mm": -20}]}))

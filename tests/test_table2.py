@@ -7,8 +7,8 @@ import json
 import pytest
 import yaml
 
-from bsdrake.encoding import chromosome_from_hex
-from bsdrake.table2 import DIRECTIONS_DEG, PAPER_TABLE2, direction_dir
+from bsdrake.robot.encoding import chromosome_from_hex
+from bsdrake.search.table2 import DIRECTIONS_DEG, PAPER_TABLE2, direction_dir
 from tests.conftest import run_bsdrake
 
 

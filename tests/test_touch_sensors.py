@@ -3,8 +3,8 @@
 import numpy as np
 import pytest
 
-from bsdrake.diagram import Obstacle
-from bsdrake.evaluator import Evaluator
+from bsdrake.evaluation.evaluator import Evaluator
+from bsdrake.robot.diagram import Obstacle
 
 # Leg 0 lies along +x from x = 0.10 to 0.64 m; the box stands 5 cm to its
 # left (+y), so turning leg 0's base servo to +pi/3 sweeps the leg into it.

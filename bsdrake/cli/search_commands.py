@@ -1,0 +1,303 @@
+"""Commands that search for primitives: evolve, extend, table2, campaign, and the main job `run`."""
+
+from __future__ import annotations
+
+import os
+import sys
+from pathlib import Path
+
+from bsdrake.cli.options import (
+    add_engine,
+    add_goal_options,
+    add_scenario_options,
+    announce,
+    finite_float,
+    goal_of_args,
+    listed,
+    progress,
+    scenario_name,
+    scenario_of,
+    written_line,
+)
+from bsdrake.core.errors import UserError
+from bsdrake.core.scenario import PROFILES_DIR
+from bsdrake.evaluation.goals import ROTATIONS
+
+MAIN_JOB_PATH = PROFILES_DIR.parent / "paths" / "s_curve.yaml"
+MAIN_JOB_LIBRARY = PROFILES_DIR.parent / "results" / "table2-paper-c30" / "primitives.yaml"
+
+
+def cmd_evolve(args) -> int:
+    from bsdrake.search.executors import make_backend
+    from bsdrake.search.runs import EvolutionRun
+
+    goal = goal_of_args(args, required=False)
+    if args.resume:
+        run = EvolutionRun.open(args.resume)
+        run.load_state()  # a corrupt checkpoint stops us before any worker starts
+    else:
+        if goal is None or args.out is None:
+            raise UserError(
+                "evolve needs --direction DEG or --rotation ccw|cw, and --out (or --resume RUN_DIR)"
+            )
+        run = EvolutionRun.create(args.out, scenario_of(args), goal, args.seed)
+    backend = make_backend(run.scenario, args.workers, args.dask_scheduler)
+    try:
+        announce(backend)
+        r = run.evolve(backend, resume=bool(args.resume))["record"]
+    finally:
+        backend.close()
+    print(
+        f"best for {run.goal.name}: F = {r['fitness']:.3f} (D_path {r['d_path_mm']:.3f} mm, "
+        f"D_target {r['d_target_mm']:.3f} mm, q = {r['n_states']}) -> {run.dir}/best.json"
+    )
+    write_run_diagrams(run.scenario, run.dir)
+    return 0
+
+
+def cmd_extend(args) -> int:
+    """More generations for run folders, finished or not; nothing is simulated."""
+    from bsdrake.search.runs import EvolutionRun
+
+    if args.generations < 1:
+        raise UserError(f"--generations {args.generations}: must be >= 1")
+    runs = [EvolutionRun.open(folder) for folder in args.runs]
+    # Every folder is checked, and its extension planned, before any is changed.
+    plans = [(run, run.plan_extension(args.generations)) for run in runs]
+    for run, state in plans:
+        before = run.scenario.ga.generations
+        if state is not None:
+            run.extend(args.generations, state)
+        print(f"{run.dir}: {before} -> {args.generations} generations; continue with --resume")
+    return 0
+
+
+def write_run_diagrams(scenario, out: Path) -> None:
+    """Every run folder carries the diagrams of the scenario it ran."""
+    from bsdrake.output.diagram_svg import write_diagrams
+
+    if not (out / "diagrams" / "systems.svg").exists():
+        write_diagrams(scenario, out / "diagrams")
+
+
+def cmd_table2(args) -> int:
+    """Table 2: the 8 directions (and, with --rotations, the turns) of one
+    seed, plus any trial seeds of some directions, as one campaign; then the
+    tables, plots and libraries."""
+    from bsdrake.search.campaign import goals_of, prepare_runs, table2_layout, write_trials
+    from bsdrake.search.executors import make_backend
+    from bsdrake.search.table2 import DIRECTIONS_DEG, assemble, build_library
+
+    out = Path(args.out)
+    scenario = scenario_of(args)
+    directions = [float(d) for d in args.directions] if args.directions else list(DIRECTIONS_DEG)
+    rotations = list(ROTATIONS) if args.rotations else []
+    goals = goals_of(directions, rotations)
+    trial_seeds, trial_goals = table2_trials(args, directions)
+    layout = table2_layout(args.seed)
+    backend = make_backend(scenario, args.workers, args.dask_scheduler)
+    try:
+        if not args.assemble_only:
+            announce(backend)
+            runs = prepare_runs(out, scenario, goals, [args.seed], layout, resume=True)
+            runs += prepare_runs(out, scenario, trial_goals, trial_seeds, layout, resume=True)
+            for goal in goals:
+                if all(run.goal != goal for run, _ in runs):
+                    print(f"{goal.name}: finished run in {out / goal.folder}, reused")
+            run_campaign(runs, backend, f"bsdrake table2 {' '.join(sys.argv[2:])}", bool(trial_seeds))
+        write_run_diagrams(scenario, out)
+        name = scenario_name(args)
+        title = f"Table 2 ({name} profile, seed {args.seed})"
+        written = assemble(out, title, directions, rotations, scenario.rotation.target_deg)
+        trial_folders = [layout(out, g, s) for s in trial_seeds for g in trial_goals]
+        if trial_seeds:
+            seeds = [args.seed, *trial_seeds]
+            trials_title = f"Trials ({name} profile, seeds {listed(seeds)})"
+            written += write_trials(out, trial_goals, seeds, trials_title, layout)
+        written += build_library(out, directions, rotations, backend, scenario.library, trial_folders)
+    finally:
+        backend.close()
+    for name, shown in (("table2.md", True), ("rotations.md", rotations), ("trials.md", trial_seeds)):
+        if shown:
+            print((out / name).read_text())
+    print(written_line(written))
+    return 0
+
+
+def run_campaign(runs, backend, resume_command: str, label_seed: bool) -> None:
+    """Evolve runs concurrently; Ctrl-C says how to resume them all."""
+    from bsdrake.search.campaign import CampaignInterrupted, run_all
+
+    try:
+        run_all(runs, backend, progress, label_seed=label_seed)
+    except KeyboardInterrupt:
+        raise CampaignInterrupted(resume_command) from None
+
+
+def table2_trials(args, directions: list[float]) -> tuple[list[int], list]:
+    """--trial-seeds and --trial-directions, checked against the table's seed and directions."""
+    from bsdrake.search.campaign import check_unique, goals_of
+
+    seeds = list(args.trial_seeds or [])
+    check_unique(seeds, "--trial-seeds: seed")
+    if args.seed in seeds:
+        raise UserError(f"--trial-seeds: {args.seed} is the table's own --seed")
+    if not seeds:
+        if args.trial_directions:
+            raise UserError("--trial-directions: needs --trial-seeds")
+        return [], []
+    trial_directions = [float(d) for d in (args.trial_directions or [90.0])]
+    for d in trial_directions:
+        if d not in directions:
+            raise UserError(f"--trial-directions: {d:g} is not one of the table's directions")
+    return seeds, goals_of(trial_directions, [])
+
+
+def cmd_campaign(args) -> int:
+    """Every (goal, seed) run of a study concurrently over one executor."""
+    from bsdrake.library.builder import write_library
+    from bsdrake.search.campaign import (
+        goals_of,
+        open_campaign,
+        prepare_runs,
+        seed_layout,
+        start_campaign,
+        write_trials,
+    )
+    from bsdrake.search.executors import make_backend
+
+    out = Path(args.out)
+    if args.resume:
+        info, scenario = open_campaign(out)
+    else:
+        if not args.seeds:
+            raise UserError("campaign needs --seeds (or --resume)")
+        scenario = scenario_of(args)
+        info = start_campaign(out, scenario, args.directions or [], args.rotations or [], args.seeds)
+    goals = goals_of(info["directions_deg"], info["rotations"])
+    runs = prepare_runs(out, scenario, goals, info["seeds"], seed_layout, resume=True)
+    backend = make_backend(scenario, args.workers, args.dask_scheduler)
+    try:
+        announce(backend)
+        print(
+            f"campaign: {len(goals)} goals x {len(info['seeds'])} seeds, {len(runs)} runs to go", flush=True
+        )
+        run_campaign(runs, backend, f"bsdrake campaign --resume {out}", len(info["seeds"]) > 1)
+        written = write_trials(out, goals, info["seeds"], f"Trials ({len(info['seeds'])} seeds)")
+        folders = [seed_layout(out, g, s) for s in info["seeds"] for g in goals]
+        written += write_library(out, folders, backend, scenario.library)
+    finally:
+        backend.close()
+    print((out / "trials.md").read_text())
+    print(written_line(written))
+    return 0
+
+
+def cmd_run(args) -> int:
+    """The main job: the quick Table 2 (all 8 directions) on all cores, then
+    the robot walking a curved path with the committed paper-scale library,
+    saved as a Meshcat replay."""
+    import dataclasses
+
+    from bsdrake.cli.follow_commands import follow_path, follow_summary
+    from bsdrake.core.scenario import load_scenario
+    from bsdrake.following.paths import load_path
+    from bsdrake.library.primitives import load_library
+
+    args.scenario_files = [("profile", args.profile)]
+    args.workers = args.workers or min(2, os.cpu_count() or 1)
+    args.dask_scheduler, args.directions, args.assemble_only = None, None, False
+    args.rotations, args.trial_seeds, args.trial_directions = False, None, None
+    cmd_table2(args)
+    path = dataclasses.replace(load_path(MAIN_JOB_PATH), selection="adaptive")
+    library = load_library(MAIN_JOB_LIBRARY)
+    out = Path(args.out) / "follow"
+    print(
+        f"following {os.path.relpath(MAIN_JOB_PATH)} with {os.path.relpath(MAIN_JOB_LIBRARY)} ...", flush=True
+    )
+    result, _ = follow_path(load_scenario(), path, library, out, out / "replay.html")
+    print(follow_summary(path, result))
+    print(
+        f"wrote {out}/ (result.json, trajectory.csv, decisions.json, follow.png/svg) and "
+        f"{out / 'replay.html'}: open it in a browser to see the robot walk"
+    )
+    return 0
+
+
+def add_commands(sub) -> None:
+    run = sub.add_parser("run", help="the main job: the quick Table 2 on the default robot")
+    run.add_argument("--profile", default="quick", help="GA profile (default: quick)")
+    run.add_argument("--seed", type=int, default=1)
+    run.add_argument("--workers", type=int, default=None, help="default: 2 (or the cores)")
+    run.add_argument("--out", type=Path, default=Path("runs/table2-quick"), help="run folder")
+    run.set_defaults(func=cmd_run)
+
+    evo = sub.add_parser("evolve", help="evolve one direction or rotation (resumable)")
+    add_goal_options(evo, "evolve a turn on the spot instead of a direction")
+    add_scenario_options(evo)
+    evo.add_argument("--seed", type=int, default=1)
+    evo.add_argument("--out", type=Path, default=None, help="run folder")
+    evo.add_argument("--resume", type=Path, default=None, metavar="RUN_DIR")
+    add_engine(evo)
+    evo.set_defaults(func=cmd_evolve)
+
+    ext = sub.add_parser(
+        "extend", help="give run folders more generations (they then continue like longer runs)"
+    )
+    ext.add_argument("runs", nargs="+", type=Path, metavar="RUN_DIR")
+    ext.add_argument("--generations", type=int, required=True, help="generations in all")
+    ext.set_defaults(func=cmd_extend)
+
+    add_table2_parser(sub)
+
+    camp = sub.add_parser("campaign", help="many (direction, seed) runs at once over one executor")
+    add_scenario_options(camp)
+    camp.add_argument("--directions", nargs="+", type=finite_float, default=None, metavar="DEG")
+    camp.add_argument("--rotations", nargs="+", choices=ROTATIONS, default=None)
+    camp.add_argument("--seeds", nargs="+", type=int, default=None, metavar="N")
+    camp.add_argument("--out", type=Path, required=True, help="campaign folder")
+    camp.add_argument("--resume", action="store_true", help="continue the campaign in --out")
+    add_engine(camp)
+    camp.set_defaults(func=cmd_campaign)
+
+
+def add_table2_parser(sub) -> None:
+    t2 = sub.add_parser("table2", help="evolve all 8 directions and write Table 2")
+    add_scenario_options(t2)
+    t2.add_argument("--seed", type=int, default=1)
+    t2.add_argument("--out", type=Path, required=True, help="study folder")
+    t2.add_argument(
+        "--directions",
+        nargs="+",
+        type=finite_float,
+        default=None,
+        help="a subset of the 8 directions (default: all)",
+    )
+    t2.add_argument(
+        "--rotations",
+        action="store_true",
+        help="also evolve the ccw and cw turns (rotation_ccw/, rotation_cw/)",
+    )
+    t2.add_argument(
+        "--assemble-only",
+        action="store_true",
+        help="only assemble the tables and libraries from finished runs",
+    )
+    t2.add_argument(
+        "--trial-seeds",
+        nargs="+",
+        type=int,
+        default=None,
+        metavar="N",
+        help="further seeds of --trial-directions, in seed_N/, with a trials table",
+    )
+    t2.add_argument(
+        "--trial-directions",
+        nargs="+",
+        type=finite_float,
+        default=None,
+        metavar="DEG",
+        help="the directions the trial seeds run (default: 90)",
+    )
+    add_engine(t2)
+    t2.set_defaults(func=cmd_table2)

@@ -1,0 +1,460 @@
+"""The scenario: every setting of the robot, its world, the GA and the library search.
+
+Modelled on Drake's hardware_sim ``Scenario``: plain dataclasses with a
+comment on every field, nesting Drake's own ``MultibodyPlantConfig``, read
+by the strict loader of ``bsdrake.core.typed_yaml``; range checks that
+types cannot express are here, in ``validate_scenario``.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+from pydrake.multibody.plant import MultibodyPlantConfig
+
+from bsdrake.core.errors import UserError
+from bsdrake.core.typed_yaml import check, load_struct, read_yaml_mapping, struct_to_dict
+
+PACKAGE_ROOT = Path(__file__).resolve().parents[2]
+MODELS_DIR = PACKAGE_ROOT / "models"
+DEFAULT_CONFIG_PATH = MODELS_DIR / "default.yaml"
+PROFILES_DIR = PACKAGE_ROOT / "studies" / "profiles"
+
+
+@dataclasses.dataclass
+class RobotConfig:
+    """Geometry, inertia and actuation of the brittle-star robot (docs/model.md)."""
+
+    # Number of legs, evenly spaced; leg i points along azimuth 360/legs * i.
+    legs: int = 5
+    # Servo modules per leg, in series from the body outwards.
+    modules_per_leg: int = 6
+    # Circumradius of the pentagonal body plate [m].
+    body_circumradius: float = 0.10
+    # Thickness of the body plate and height of every module [m].
+    body_thickness: float = 0.03
+    # Body mass [kg].
+    body_mass: float = 1.0
+    # Length of one module along the leg [m] (6 x 0.09 = the paper's 54 cm leg).
+    module_length: float = 0.09
+    # Width of one module across the leg [m].
+    module_width: float = 0.04
+    # Mass of one module [kg].
+    module_mass: float = 0.15
+    # Radius of the ground-contact spheres under the body and modules [m].
+    contact_sphere_radius: float = 0.01
+    # Ground-contact spheres under each module, spread along its length
+    # (one is enough: the vertical-axis joints carry the leg's weight
+    # between modules, and each extra sphere costs ~30% of the step time).
+    spheres_per_module: int = 1
+    # Thickness of the left/right touch-sensor pads on each module [m].
+    touch_pad_thickness: float = 0.004
+    # Hard joint limit beyond the commanded range [rad], so that a command
+    # of exactly +-angle_max never presses the servo into its stop.
+    joint_limit_margin: float = 0.05
+    # Servo effort limit [N m].  1.0 N m stalls every base servo:
+    # Coulomb friction on a 0.9 kg, 54 cm leg at mu 0.8 needs ~1.9 N m
+    # about its base (measured: base joints stop 0.3-0.8 rad short).
+    effort_limit: float = 3.0
+    # Reflected rotor inertia of the geared servo [kg m^2].  Real RC servos
+    # have a large one; without it the light outer modules chatter at 5 ms
+    # and results change by centimetres with the time step (measured).
+    servo_reflected_inertia: float = 1e-3
+    # Proportional gain of the plant's implicit PD servo [N m / rad].
+    servo_kp: float = 100.0
+    # Derivative gain of the plant's implicit PD servo [N m s / rad].
+    servo_kd: float = 1.0
+    # Maximum servo speed [rad/s]; an assumption (about 0.2 s per 60 deg),
+    # the paper does not give the Futaba S5301's speed.
+    servo_speed: float = 5.2
+    # Coulomb friction coefficient of every contact (static = dynamic).
+    friction: float = 0.8
+
+
+@dataclasses.dataclass
+class StateSpaceConfig:
+    """The discrete state space of one module (paper section 3.1)."""
+
+    # Number of discrete levels a module can be commanded to (4 bits).
+    levels: int = 16
+    # Half-range of the commanded angle [rad]: levels span [-max, +max].
+    angle_max: float = math.pi / 3
+    # Angle of the predetermined initial posture HOME [rad].
+    home_angle: float = 0.0
+
+
+@dataclasses.dataclass
+class ControllerConfig:
+    """Timing and tolerances of the module state machines and the sequencer (docs/state-machines.md)."""
+
+    # Period of the state machines' decision updates [s] (an RC servo frame).
+    servo_frame_period: float = 0.02
+    # A module is SETTLED when |q - target| is below this [rad] (about a
+    # third of a level step; static friction leaves a few hundredths) ...
+    settle_angle_tolerance: float = 0.05
+    # ... and |v| is below this [rad/s].
+    settle_speed_tolerance: float = 0.1
+    # A robot state that has not settled after this long is abandoned and
+    # recorded as a fault of the evaluation [s].
+    step_timeout: float = 0.7
+    # After the final HOME the body is at rest when its planar speed is
+    # below this [m/s] ...
+    rest_linear_speed: float = 0.002
+    # ... and its yaw rate below this [rad/s] ...
+    rest_angular_speed: float = 0.02
+    # ... for this long [s].
+    rest_duration: float = 0.06
+    # Give up waiting for rest after this long (a fault) [s].
+    rest_timeout: float = 1.0
+    # How the module state machines are grouped into LeafSystems:
+    # "module" (30 systems), "leg" (one per leg) or "robot" (one).
+    module_grouping: str = "robot"
+
+
+@dataclasses.dataclass
+class FitnessConfig:
+    """The fitness of eq. (4) and its failure value (docs/ga.md)."""
+
+    # Distance from the start to the target [mm] (the paper's 2 cm).
+    target_distance_mm: float = 20.0
+    # Minimum number of robot states in a chromosome (N_min).
+    n_min: int = 1
+    # Maximum number of robot states in a chromosome (N_max).
+    n_max: int = 6
+    # Added to F for each module whose angle is more than
+    # controller.settle_angle_tolerance from HOME at the end [mm].  Ours, not
+    # the paper's: a primitive must return to the initial posture to be
+    # chained.  0 gives eq. (4) exactly.
+    off_home_penalty_mm: float = 10.0
+    # Fitness given to an evaluation whose simulation failed (large, finite).
+    failure_fitness: float = 1000.0
+
+
+@dataclasses.dataclass
+class RotationConfig:
+    """The fitness of a turn on the spot (`bsdrake evolve --rotation ccw|cw`)."""
+
+    # Yaw the turn should reach [deg], in (0, 90]; ccw turns by +target, cw
+    # by -target.  10 deg: the body's corners sweep 17 mm, about one 20 mm
+    # translation step, and it takes evolving: of 134k fault-free records of
+    # the paper-scale translation runs, 131 turned by more than 10 deg.
+    target_deg: float = 10.0
+    # How a degree of yaw error is weighed against millimetres [mm/deg].
+    # None: the arc swept by the body's corners, robot.body_circumradius x
+    # pi/180 (1.745 mm/deg for the 0.10 m body).
+    yaw_weight_mm_per_deg: float | None = None
+
+
+@dataclasses.dataclass
+class LibraryConfig:
+    """How `bsdrake table2` chooses a primitive library that chains
+    (bsdrake.library.builder): among each run's simulated records, in order of F."""
+
+    # A pair (i, j) chains when each of j's moves after i is within this of
+    # j's library move [mm] ...
+    tolerance_mm: float = 3.0
+    # ... and its change of heading within this [deg].
+    tolerance_deg: float = 2.0
+    # Candidates per direction or rotation: the best by F of the run's records.
+    candidates: int = 30
+    # Candidate swaps before giving up (the set with fewest bad pairs is kept).
+    max_swaps: int = 60
+
+
+@dataclasses.dataclass
+class DemoConfig:
+    """What `bsdrake run` evaluates before the GA exists: one chromosome."""
+
+    # Robot states as 30-hex-digit strings (one digit per module).
+    chromosome: list[str] = dataclasses.field(default_factory=lambda: ["f00000777777777777777777777777"])
+    # Directions to evaluate it for [deg].
+    directions_deg: list[float] = dataclasses.field(
+        default_factory=lambda: [0.0, 45.0, 90.0, 135.0, 180.0, 225.0, 270.0, 315.0]
+    )
+
+
+@dataclasses.dataclass
+class GAConfig:
+    """The genetic algorithm of paper section 3.3 (docs/ga.md); Table 1 is the paper profile."""
+
+    # Individuals per generation (POP_SIZE).
+    population: int = 55
+    # Generations to run (MAX_GEN).
+    generations: int = 400
+    # One-point crossover probability per selected pair (P_C).
+    crossover_probability: float = 0.8
+    # Bit-flip mutation probability (P_M); what it applies to is mutation_unit.
+    mutation_probability: float = 0.005
+    # "bit": every bit flips with P_M.  "chromosome": with P_M a chromosome
+    # gets one flipped bit.
+    mutation_unit: str = "bit"
+    # Probability per chromosome of the resizing mutation: delete a state at a
+    # random position or insert a random state at a random position, within
+    # [N_min, N_max].
+    resize_probability: float = 0.005
+    # C in F' = C - F, the roulette-wheel weight (paper section 3.3) [mm].
+    fitness_offset: float = 100.0
+    # Windowing: C is each generation's worst finite F instead of fitness_offset.
+    windowing: bool = False
+    # Weight given to an individual whose F' is at or below 0.
+    min_weight: float = 1e-6
+    # Best individuals copied unchanged into the next generation (0 in the paper).
+    elitism: int = 0
+    # "ga": selection, crossover and mutation.  "random": a baseline that draws
+    # every generation afresh from the first generation's distribution (same
+    # population, generations, cache and run folders), for equal-cost comparisons.
+    search: str = "ga"
+
+
+def _default_plant_config() -> MultibodyPlantConfig:
+    return MultibodyPlantConfig(
+        time_step=0.005,
+        discrete_contact_approximation="lagged",
+        contact_model="point",
+        use_sampled_output_ports=False,
+    )
+
+
+@dataclasses.dataclass
+class Scenario:
+    """Everything one simulation of the robot needs."""
+
+    # The robot's geometry, inertia and servos.
+    robot: RobotConfig = dataclasses.field(default_factory=RobotConfig)
+    # The module's discrete state space.
+    states: StateSpaceConfig = dataclasses.field(default_factory=StateSpaceConfig)
+    # Drake's plant settings: discrete, lagged contact, 5 ms by default.
+    plant: MultibodyPlantConfig = dataclasses.field(default_factory=_default_plant_config)
+    # State machines and sequencer timing.
+    controller: ControllerConfig = dataclasses.field(default_factory=ControllerConfig)
+    # Fitness definition.
+    fitness: FitnessConfig = dataclasses.field(default_factory=FitnessConfig)
+    # Fitness of the rotation primitives (turning on the spot).
+    rotation: RotationConfig = dataclasses.field(default_factory=RotationConfig)
+    # Choosing the primitive library that chains.
+    library: LibraryConfig = dataclasses.field(default_factory=LibraryConfig)
+    # The genetic algorithm.
+    ga: GAConfig = dataclasses.field(default_factory=GAConfig)
+    # The demo chromosome of `bsdrake run --demo`.
+    demo: DemoConfig = dataclasses.field(default_factory=DemoConfig)
+
+    @property
+    def module_count(self) -> int:
+        return self.robot.legs * self.robot.modules_per_leg
+
+    @property
+    def yaw_weight_mm_per_deg(self) -> float:
+        """rotation.yaw_weight_mm_per_deg, or the body corners' arc per degree."""
+        if self.rotation.yaw_weight_mm_per_deg is not None:
+            return self.rotation.yaw_weight_mm_per_deg
+        return self.robot.body_circumradius * 1000.0 * math.pi / 180.0
+
+
+def validate_scenario(s: Scenario, source: str, sources: dict[str, str] | None = None) -> None:
+    """Range checks that types alone cannot express; an error names the file
+    that set the key (`sources`: dotted key -> file), else `source`."""
+
+    def ok(condition: bool, key: str, value: Any, requirement: str) -> None:
+        check(condition, (sources or {}).get(key, source), key, value, requirement)
+
+    r = s.robot
+    positive = {
+        "robot.body_circumradius": r.body_circumradius,
+        "robot.body_thickness": r.body_thickness,
+        "robot.body_mass": r.body_mass,
+        "robot.module_length": r.module_length,
+        "robot.module_width": r.module_width,
+        "robot.module_mass": r.module_mass,
+        "robot.contact_sphere_radius": r.contact_sphere_radius,
+        "robot.touch_pad_thickness": r.touch_pad_thickness,
+        "robot.effort_limit": r.effort_limit,
+        "robot.servo_kp": r.servo_kp,
+        "robot.servo_speed": r.servo_speed,
+        "plant.time_step": s.plant.time_step,
+        "controller.servo_frame_period": s.controller.servo_frame_period,
+        "controller.settle_angle_tolerance": s.controller.settle_angle_tolerance,
+        "controller.settle_speed_tolerance": s.controller.settle_speed_tolerance,
+        "controller.step_timeout": s.controller.step_timeout,
+        "controller.rest_linear_speed": s.controller.rest_linear_speed,
+        "controller.rest_angular_speed": s.controller.rest_angular_speed,
+        "controller.rest_timeout": s.controller.rest_timeout,
+        "fitness.target_distance_mm": s.fitness.target_distance_mm,
+        "fitness.failure_fitness": s.fitness.failure_fitness,
+    }
+    for key, value in positive.items():
+        ok(value > 0, key, value, "must be > 0")
+    ok(r.legs >= 1, "robot.legs", r.legs, "must be >= 1")
+    ok(r.modules_per_leg >= 1, "robot.modules_per_leg", r.modules_per_leg, "must be >= 1")
+    ok(r.spheres_per_module >= 1, "robot.spheres_per_module", r.spheres_per_module, "must be >= 1")
+    ok(
+        r.servo_reflected_inertia >= 0,
+        "robot.servo_reflected_inertia",
+        r.servo_reflected_inertia,
+        "must be >= 0",
+    )
+    ok(r.servo_kd >= 0, "robot.servo_kd", r.servo_kd, "must be >= 0")
+    ok(r.friction >= 0, "robot.friction", r.friction, "must be >= 0")
+    ok(r.joint_limit_margin >= 0, "robot.joint_limit_margin", r.joint_limit_margin, "must be >= 0")
+    ok(
+        2 * r.contact_sphere_radius <= r.body_thickness,
+        "robot.contact_sphere_radius",
+        r.contact_sphere_radius,
+        "must be at most half of robot.body_thickness",
+    )
+    st = s.states
+    ok(
+        2 <= st.levels <= 16,
+        "states.levels",
+        st.levels,
+        "must be in 2..16 (one hex digit per module)",
+    )
+    ok(0 < st.angle_max < math.pi, "states.angle_max", st.angle_max, "must be in (0, pi)")
+    ok(
+        abs(st.home_angle) <= st.angle_max,
+        "states.home_angle",
+        st.home_angle,
+        "must lie within [-angle_max, angle_max]",
+    )
+    ok(
+        s.plant.discrete_contact_approximation in ("lagged", "sap", "similar", "tamsi"),
+        "plant.discrete_contact_approximation",
+        s.plant.discrete_contact_approximation,
+        "must be lagged, similar, sap or tamsi",
+    )
+    ok(
+        s.plant.contact_model in ("point", "hydroelastic_with_fallback", "hydroelastic"),
+        "plant.contact_model",
+        s.plant.contact_model,
+        "must be point, hydroelastic or hydroelastic_with_fallback",
+    )
+    c = s.controller
+    ok(
+        c.module_grouping in ("module", "leg", "robot"),
+        "controller.module_grouping",
+        c.module_grouping,
+        "must be module, leg or robot",
+    )
+    ok(c.rest_duration >= 0, "controller.rest_duration", c.rest_duration, "must be >= 0")
+    ok(
+        c.servo_frame_period >= s.plant.time_step,
+        "controller.servo_frame_period",
+        c.servo_frame_period,
+        "must be at least plant.time_step",
+    )
+    g = s.ga
+    ok(g.population >= 2, "ga.population", g.population, "must be >= 2")
+    ok(g.generations >= 1, "ga.generations", g.generations, "must be >= 1")
+    for key in ("crossover_probability", "mutation_probability", "resize_probability"):
+        value = getattr(g, key)
+        ok(0.0 <= value <= 1.0, f"ga.{key}", value, "must be in [0, 1]")
+    ok(
+        g.mutation_unit in ("bit", "chromosome"),
+        "ga.mutation_unit",
+        g.mutation_unit,
+        "must be bit or chromosome",
+    )
+    ok(g.search in ("ga", "random"), "ga.search", g.search, "must be ga or random")
+    ok(g.fitness_offset > 0, "ga.fitness_offset", g.fitness_offset, "must be > 0")
+    ok(g.min_weight > 0, "ga.min_weight", g.min_weight, "must be > 0")
+    ok(
+        0 <= g.elitism < g.population,
+        "ga.elitism",
+        g.elitism,
+        f"must be in 0..ga.population - 1 ({g.population - 1})",
+    )
+    f = s.fitness
+    ok(
+        f.off_home_penalty_mm >= 0,
+        "fitness.off_home_penalty_mm",
+        f.off_home_penalty_mm,
+        "must be >= 0",
+    )
+    ok(f.n_min >= 1, "fitness.n_min", f.n_min, "must be >= 1")
+    ok(f.n_max >= f.n_min, "fitness.n_max", f.n_max, f"must be >= fitness.n_min ({f.n_min})")
+    lib = s.library
+    ok(lib.tolerance_mm > 0, "library.tolerance_mm", lib.tolerance_mm, "must be > 0")
+    ok(lib.tolerance_deg > 0, "library.tolerance_deg", lib.tolerance_deg, "must be > 0")
+    ok(lib.candidates >= 1, "library.candidates", lib.candidates, "must be >= 1")
+    ok(lib.max_swaps >= 0, "library.max_swaps", lib.max_swaps, "must be >= 0")
+    rot = s.rotation
+    ok(0 < rot.target_deg <= 90, "rotation.target_deg", rot.target_deg, "must be in (0, 90] degrees")
+    if rot.yaw_weight_mm_per_deg is not None:
+        ok(
+            rot.yaw_weight_mm_per_deg > 0,
+            "rotation.yaw_weight_mm_per_deg",
+            rot.yaw_weight_mm_per_deg,
+            "must be > 0",
+        )
+
+
+def load_scenario(
+    path: Path | str | Sequence[Path | str] | None = None, overrides: dict | None = None
+) -> Scenario:
+    """Load scenario YAML files over the defaults and validate the result.
+
+    `path` is one file or several: each overlays the ones before it key by
+    key (a robot file, then a GA profile, say), and keys absent from all
+    keep the dataclass defaults.  None or an empty list: models/default.yaml.
+    `overrides`, a nested mapping, goes on top (used by tests and benchmarks).
+    A range error names the last file that set the key.
+    """
+    if path is None or (not isinstance(path, str | Path) and not path):
+        paths = [DEFAULT_CONFIG_PATH]
+    elif isinstance(path, str | Path):
+        paths = [Path(path)]
+    else:
+        paths = [Path(p) for p in path]
+    scenario = Scenario()
+    sources: dict[str, str] = {}
+    for file in paths:
+        data = read_yaml_mapping(file)
+        scenario = load_struct(Scenario, data, str(file), base=scenario)
+        sources |= dict.fromkeys(_leaf_keys(data), str(file))
+    if overrides:
+        scenario = load_struct(Scenario, overrides, "<overrides>", base=scenario)
+        sources |= dict.fromkeys(_leaf_keys(overrides), "<overrides>")
+    validate_scenario(scenario, " + ".join(str(p) for p in paths), sources)
+    return scenario
+
+
+def profile_path(name: str) -> Path:
+    """The file of a named profile: studies/profiles/NAME.yaml."""
+    path = PROFILES_DIR / f"{name}.yaml"
+    if not path.is_file():
+        known = ", ".join(sorted(p.stem for p in PROFILES_DIR.glob("*.yaml")))
+        raise UserError(f"unknown profile {name!r} (available: {known})")
+    return path
+
+
+def _leaf_keys(data: dict, prefix: str = "") -> list[str]:
+    """The dotted keys a parsed YAML mapping sets (a list counts as a leaf)."""
+    keys = []
+    for name, value in data.items():
+        key = f"{prefix}{name}"
+        keys += _leaf_keys(value, f"{key}.") if isinstance(value, dict) else [key]
+    return keys
+
+
+def scenario_from_dict(data: dict, source: str = "<scenario>") -> Scenario:
+    """Inverse of scenario_to_dict (used to ship a scenario to worker processes)."""
+    scenario = load_struct(Scenario, data, source)
+    validate_scenario(scenario, source)
+    return scenario
+
+
+def scenario_to_dict(scenario: Scenario) -> dict:
+    """The resolved config as plain data, for writing into a run folder."""
+    return struct_to_dict(scenario)
+
+
+def scenario_differences(ours: Any, given: Any, prefix: str = "") -> list[str]:
+    """`key: ours -> given` for every leaf where two resolved scenarios differ
+    (dotted keys; lists compared whole)."""
+    a, b = struct_to_dict(ours), struct_to_dict(given)
+    if isinstance(a, dict) and isinstance(b, dict):
+        return [line for name in a for line in scenario_differences(a[name], b.get(name), f"{prefix}{name}.")]
+    return [] if a == b else [f"{prefix.rstrip('.')}: {a!r} -> {b!r}"]

@@ -1,0 +1,272 @@
+"""The one fitness evaluator: build the diagram once, reset, simulate, score.
+
+Every fitness, trajectory and table in bsdrake comes from here: Drake's
+Simulator on the real MultibodyPlant with contact.  The diagram is built
+once per evaluator (per worker process) and reset between evaluations,
+because rebuilding costs time and Python LeafSystems leak when diagrams are
+rebuilt in a loop (Drake issues 23161, 23930).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from collections.abc import Sequence
+
+import numpy as np
+from pydrake.math import RigidTransform
+from pydrake.systems.analysis import Simulator
+from pydrake.systems.framework import Context
+
+from bsdrake.core.planar import yaw_of_quaternion
+from bsdrake.core.scenario import Scenario
+from bsdrake.evaluation.fitness import fitness_terms, rotation_terms
+from bsdrake.evaluation.goals import Goal, Rotation, goal_of
+from bsdrake.evaluation.record import EvaluationRecord
+from bsdrake.robot import fsm
+from bsdrake.robot.diagram import Obstacle, ProgramSourceFactory, RobotDiagram, build_robot_diagram
+from bsdrake.robot.encoding import chromosome_to_hex
+from bsdrake.robot.systems.servo_references import set_reference
+
+# How long the robot is left to settle under gravity before the first run.
+PREROLL_SECONDS = 0.5
+# Servo frames between one chained program's DONE and the next one's start.
+CHAIN_GAP_FRAMES = 2
+
+
+@dataclasses.dataclass
+class Trajectory:
+    """The logged run: time and body pose at every plant step."""
+
+    t: np.ndarray  # (n,)
+    xy: np.ndarray  # (n, 2) [m]
+    yaw: np.ndarray  # (n,) [rad]
+    joint_q: np.ndarray  # (n, modules) [rad]
+
+
+class Evaluator:
+    """Simulates chromosomes on one reusable diagram.
+
+    The robot starts every evaluation from the same state: at rest on the
+    ground at the origin, heading 0, all modules HOME (found once by letting
+    the robot settle for PREROLL_SECONDS, then moving it back to the origin).
+    """
+
+    def __init__(
+        self,
+        scenario: Scenario,
+        obstacles: Sequence[Obstacle] = (),
+        log_trace: bool = False,
+        log_setpoints: bool = False,
+        program_source: ProgramSourceFactory | None = None,
+        meshcat=None,
+    ):
+        self.scenario = scenario
+        self.robot: RobotDiagram = build_robot_diagram(
+            scenario,
+            obstacles,
+            log_trace=log_trace,
+            log_setpoints=log_setpoints,
+            program_source=program_source,
+            meshcat=meshcat,
+        )
+        self.simulator = Simulator(self.robot.diagram)
+        self.context = self.simulator.get_mutable_context()
+        self._initial = self._settled_initial_context()
+
+    @property
+    def module_count(self) -> int:
+        return self.scenario.module_count
+
+    def _settled_initial_context(self) -> Context:
+        r, diagram, plant = self.robot, self.robot.diagram, self.robot.plant
+        context = self.context
+        diagram.SetDefaultContext(context)
+        plant_context = plant.GetMyMutableContextFromRoot(context)
+        q = plant.GetPositions(plant_context)
+        q[r.joint_q_indices] = r.home_angles
+        plant.SetPositions(plant_context, q)
+        body = plant.GetBodyByName("body")
+        plant.SetFreeBodyPose(
+            plant_context, body, RigidTransform([0.0, 0.0, self.scenario.robot.body_thickness / 2])
+        )
+        set_reference(r.servo_references, context, r.home_angles)
+        self.simulator.Initialize()
+        self.simulator.AdvanceTo(PREROLL_SECONDS)
+        pose = plant.EvalBodyPoseInWorld(plant_context, body)
+        plant.SetFreeBodyPose(plant_context, body, RigidTransform([0.0, 0.0, pose.translation()[2]]))
+        initial = context.Clone()
+        initial.SetTime(0.0)
+        return initial
+
+    def initial_plant_state(self) -> np.ndarray:
+        """The plant's [q; v] every evaluation starts from."""
+        plant = self.robot.plant
+        return plant.GetPositionsAndVelocities(plant.GetMyContextFromRoot(self._initial)).copy()
+
+    def reset(self) -> None:
+        """Put the diagram back in the initial state (time 0, HOME, at rest)."""
+        self.context.SetTimeStateAndParametersFrom(self._initial)
+        loggers = [self.robot.state_logger, *self.robot.trace_loggers.values()]
+        for logger in loggers:
+            if logger is not None:
+                logger.FindMutableLog(self.context).Clear()
+
+    def max_duration(self, n_states: int) -> float:
+        c = self.scenario.controller
+        timing = fsm.SequencerTiming(c.step_timeout, c.rest_duration, c.rest_timeout)
+        return fsm.worst_case_duration(n_states + 1, timing, c.servo_frame_period)
+
+    def start_program(self, chromosome: Sequence[fsm.RobotState]) -> None:
+        """Reset and load `chromosome` into the sequencer, ready to simulate."""
+        self.reset()
+        self.robot.sequencer.load_program(
+            self.robot.sequencer.GetMyMutableContextFromRoot(self.context), chromosome
+        )
+        self.simulator.Initialize()
+
+    def run_program(self, chromosome: Sequence[fsm.RobotState]) -> list[str]:
+        """Reset and play `chromosome`; returns the faults (solver failures too)."""
+        self.start_program(chromosome)
+        try:
+            self.simulator.AdvanceTo(self.max_duration(len(chromosome)))
+        except RuntimeError as e:
+            return [f"solver_failure: {str(e).splitlines()[0][:200]}"]
+        machine = self.robot.sequencer.machine(self.robot.sequencer.GetMyContextFromRoot(self.context))
+        faults = list(machine.faults)
+        if machine.phase is not fsm.SequencerPhase.DONE:
+            faults.append("not_done")
+        return faults
+
+    def body_pose(self) -> tuple[float, float, float]:
+        """The body's (x [m], y [m], yaw [rad]) now."""
+        plant = self.robot.plant
+        x = plant.GetPositions(plant.GetMyContextFromRoot(self.context))
+        q = x[self.robot.body_q_start : self.robot.body_q_start + 7]
+        return float(q[4]), float(q[5]), float(yaw_of_quaternion(q[:4]))
+
+    def play_chain(
+        self, programs: Sequence[Sequence[fsm.RobotState]]
+    ) -> tuple[list[tuple[float, float, float]], list[list[str]]]:
+        """Reset, then play `programs` back to back in one simulation, never
+        resetting between them, as path following does: each starts
+        CHAIN_GAP_FRAMES servo frames after the previous one is DONE (the
+        frames the direction selector and the sequencer take to pass on a
+        request).  Returns the body pose before the first program and after
+        each, and each program's faults; stops early on a solver failure."""
+        frame = self.scenario.controller.servo_frame_period
+        poses, faults = [], []
+        for k, program in enumerate(programs):
+            if k == 0:
+                self.start_program(program)
+                poses.append(self.body_pose())
+            else:
+                self.simulator.AdvanceTo(self.context.get_time() + CHAIN_GAP_FRAMES * frame)
+                sequencer_context = self.robot.sequencer.GetMyMutableContextFromRoot(self.context)
+                self.robot.sequencer.load_program(sequencer_context, program)
+                self.simulator.Initialize()
+            try:
+                self.simulator.AdvanceTo(self.context.get_time() + self.max_duration(len(program)))
+            except RuntimeError as e:
+                faults.append([f"solver_failure: {str(e).splitlines()[0][:200]}"])
+                break
+            machine = self.sequencer_state()
+            faults.append(
+                list(machine.faults) + ([] if machine.phase is fsm.SequencerPhase.DONE else ["not_done"])
+            )
+            poses.append(self.body_pose())
+        return poses, faults
+
+    def trajectory(self) -> Trajectory:
+        """The last run's logged trajectory."""
+        log = self.robot.state_logger.FindLog(self.context)
+        data = log.data()
+        start = self.robot.body_q_start
+        joint_q = data[self.robot.joint_q_indices, :].T
+        return Trajectory(
+            t=log.sample_times().copy(),
+            xy=data[start + 4 : start + 6, :].T.copy(),
+            yaw=yaw_of_quaternion(data[start : start + 4, :].T),
+            joint_q=joint_q.copy(),
+        )
+
+    def modules_off_home(self, joint_q: np.ndarray) -> int:
+        """How many modules are further than the settle tolerance from HOME."""
+        tolerance = self.scenario.controller.settle_angle_tolerance
+        return int(np.count_nonzero(np.abs(joint_q - self.robot.home_angles) > tolerance))
+
+    def sequencer_state(self) -> fsm.SequencerState:
+        return self.robot.sequencer.machine(self.robot.sequencer.GetMyContextFromRoot(self.context))
+
+    def module_states(self) -> list[fsm.ModuleState]:
+        states: list[fsm.ModuleState] = []
+        for system in self.robot.module_machines:
+            states += system.machines(system.GetMyContextFromRoot(self.context))
+        return states
+
+    def evaluate(self, chromosome: Sequence[fsm.RobotState], goal: float | Goal) -> EvaluationRecord:
+        """Simulate one chromosome and score it for a goal: a direction in
+        degrees or a Translation (eq. 4), or a Rotation (fitness.rotation_terms)."""
+        goal = goal_of(goal)
+        f = self.scenario.fitness
+        faults = self.run_program(chromosome)
+        failed = any(x.startswith("solver_failure") for x in faults)
+        machine = self.sequencer_state()
+        rotation = goal.sense if isinstance(goal, Rotation) else None
+        common = dict(
+            direction_deg=None if rotation else float(goal.direction_deg),
+            rotation=rotation,
+            chromosome=chromosome_to_hex(chromosome),
+            n_states=len(chromosome),
+            n_excess=len(chromosome) - f.n_min,  # eq. (7); fitness_terms agrees
+            transitions=int(machine.transitions),
+            sim_time_s=float(self.context.get_time()),
+            faults=faults,
+            failed=failed,
+        )
+        trajectory = self.trajectory()
+        if failed or len(trajectory.t) == 0 or not np.all(np.isfinite(trajectory.xy)):
+            nan = float("nan")
+            return EvaluationRecord(
+                fitness=float(f.failure_fitness),
+                d_path_mm=nan,
+                d_target_mm=nan,
+                n_off_home=self.module_count,
+                dx_mm=nan,
+                dy_mm=nan,
+                yaw_deg=nan,
+                **{**common, "failed": True},
+            )
+        n_off_home = self.modules_off_home(trajectory.joint_q[-1])
+        yaw_deg = float(math.degrees(trajectory.yaw[-1] - trajectory.yaw[0]))
+        if rotation:
+            terms = rotation_terms(
+                trajectory.xy,
+                yaw_deg,
+                goal.sign * self.scenario.rotation.target_deg,
+                self.scenario.yaw_weight_mm_per_deg,
+                len(chromosome),
+                f.n_min,
+                n_off_home,
+                f.off_home_penalty_mm,
+            )
+        else:
+            terms = fitness_terms(
+                trajectory.xy,
+                goal.direction_deg,
+                f.target_distance_mm,
+                len(chromosome),
+                f.n_min,
+                n_off_home,
+                f.off_home_penalty_mm,
+            )
+        return EvaluationRecord(
+            fitness=terms.fitness,
+            d_path_mm=terms.d_path_mm,
+            d_target_mm=terms.d_target_mm,
+            n_off_home=terms.n_off_home,
+            dx_mm=float(trajectory.xy[-1, 0] * 1000.0),
+            dy_mm=float(trajectory.xy[-1, 1] * 1000.0),
+            yaw_deg=yaw_deg,
+            **common,
+        )

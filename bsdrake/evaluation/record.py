@@ -1,0 +1,115 @@
+"""The evaluation record, its cache key, and the evaluation log (`evaluations.jsonl`).
+
+A run folder's log holds one JSON line per simulated chromosome,
+{"key": ..., "record": {...}}, in the order they were simulated; it is the
+run's cache, and what the library builder and rescoring choose from.  This
+module is its one writer and its one reader.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import os
+from collections.abc import Iterable, Iterator, Sequence
+from pathlib import Path
+
+from bsdrake.core.errors import UserError
+from bsdrake.robot.encoding import chromosome_to_hex
+
+LOG_FILE = "evaluations.jsonl"
+
+
+@dataclasses.dataclass
+class EvaluationRecord:
+    """One evaluation's full result; nothing is silently dropped.
+
+    A translation's record names its `direction_deg`; a rotation's has
+    direction_deg None and names its `rotation` ("ccw" or "cw"), which a
+    translation's JSON leaves out (so records keep their earlier format)."""
+
+    direction_deg: float | None
+    chromosome: list[str]
+    n_states: int
+    fitness: float
+    d_path_mm: float
+    d_target_mm: float
+    n_excess: int
+    # Modules more than the settle tolerance from HOME at the end (all, if the run failed).
+    n_off_home: int
+    dx_mm: float
+    dy_mm: float
+    yaw_deg: float
+    transitions: int
+    sim_time_s: float
+    faults: list[str]
+    failed: bool
+    rotation: str | None = None
+
+    def to_json(self) -> dict:
+        data = dataclasses.asdict(self)
+        if data["rotation"] is None:
+            del data["rotation"]
+        return data
+
+    @classmethod
+    def from_json(cls, data: dict) -> EvaluationRecord:
+        return cls(**data)
+
+
+def hex_key(hex_states: Sequence[str]) -> str:
+    """The cache key of a chromosome written as hex robot states."""
+    return " ".join(hex_states)
+
+
+def chromosome_key(chromosome) -> str:
+    return hex_key(chromosome_to_hex(chromosome))
+
+
+def log_line(record: EvaluationRecord) -> str:
+    return json.dumps({"key": hex_key(record.chromosome), "record": record.to_json()}, sort_keys=True) + "\n"
+
+
+def append_log(path: Path, records: Iterable[EvaluationRecord], keep_lines: int | None = None) -> int:
+    """Append records to a log, flushed to disk; with `keep_lines`, first drop
+    any lines after the first `keep_lines` (an interrupted generation's).
+    Returns how many records were written."""
+    path = Path(path)
+    if keep_lines is not None and path.exists():
+        with open(path, "rb+") as f:
+            for _ in range(keep_lines):
+                f.readline()
+            f.truncate()
+    lines = [log_line(r) for r in records]
+    with open(path, "a") as f:
+        f.writelines(lines)
+        f.flush()
+        os.fsync(f.fileno())
+    return len(lines)
+
+
+def read_log(path: Path, count: int | None = None) -> Iterator[tuple[str, EvaluationRecord]]:
+    """(key, record) for each line of a log, in order; with `count`, exactly
+    that many lines (a shorter log is corrupt).  A line that is not a record
+    is one UserError naming the file and the line."""
+    path = Path(path)
+    number = 0
+    try:
+        with open(path) as f:
+            for number, line in enumerate(f, start=1):
+                if count is not None and number > count:
+                    return
+                item = json.loads(line)
+                key, record = item["key"], EvaluationRecord.from_json(item["record"])
+                if not isinstance(key, str):
+                    raise TypeError
+                float(record.fitness)
+                yield key, record
+    except OSError as e:
+        raise UserError(f"{path}: cannot read ({e.strerror})") from None
+    except (ValueError, KeyError, TypeError):
+        raise UserError(f"{path}: corrupt evaluation log (line {number}); left untouched") from None
+    if count is not None and number < count:
+        raise UserError(
+            f"{path}: short evaluation log ({number} lines, the checkpoint counts {count}); left untouched"
+        )

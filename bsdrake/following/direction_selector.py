@@ -1,0 +1,166 @@
+"""The direction selector (paper section 4): a LeafSystem that chains the
+evolved primitives along a path within one simulation.
+
+At each decision point (the sequencer IDLE or DONE, the robot back at HOME
+and at rest) it reads the body pose from the plant, tracks its progress
+along the path, and calls the path's rule in ``bsdrake.following.rules``
+(``choose_primitive`` for `paper`; ``observe`` then ``choose_adaptive`` for
+`adaptive`).  It hands the chosen chromosome to the sequencer through its
+`program_request` output.  When the rule says stop (end reached, nothing
+advances, step budget spent) it ends the simulation.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+
+import numpy as np
+from pydrake.systems.framework import Context, EventStatus, LeafSystem, State
+
+from bsdrake.core.planar import move_in_frame, yaw_of_quaternion
+from bsdrake.following.paths import PathSpec
+from bsdrake.following.rules import (
+    STOP_REASONS,
+    Decision,
+    Memory,
+    choose_adaptive,
+    choose_heading,
+    choose_primitive,
+    observe,
+)
+from bsdrake.library.primitives import Primitive
+from bsdrake.robot import fsm
+from bsdrake.robot.diagram import RobotLayout
+from bsdrake.robot.encoding import chromosome_from_hex
+from bsdrake.robot.systems.sequencer import program_vector
+
+# Layout of the status state and of one row of the decision log.
+_ENABLED, _FINISHED, _REASON, _STEPS, _FAULTS, _PROGRESS = range(6)
+LOG_COLUMNS = ("index", "x_m", "y_m", "heading_rad", "progress_m", "reason")
+
+
+class DirectionSelector(LeafSystem):
+    """Input ports: sequencer_status [phase, transitions, faults, started id],
+    plant_state.  Output ports: program_request [id, q, states...],
+    selector_status.
+
+    State (numeric, so Drake copies it in C++): the request, the status,
+    the adaptive rule's memory and the log of decisions (LOG_COLUMNS)."""
+
+    def __init__(
+        self,
+        path: PathSpec,
+        library: Sequence[Primitive],
+        robot: RobotLayout,
+    ):
+        super().__init__()
+        module_count, max_states, levels = robot.module_count, robot.max_states, robot.levels
+        self._path, self._library = path, list(library)
+        self._count, self._max_steps = module_count, max_states + 1
+        self._programs = [
+            chromosome_from_hex(list(p.chromosome), module_count, 1, max_states, levels)
+            for p in self._library
+        ]
+        self._q0 = robot.body_q_start
+        # The adaptive rule steps with translations only (turns are the heading rule's).
+        self._translations = [i for i, p in enumerate(self._library) if not p.rotation]
+        self.DeclareVectorInputPort(name="sequencer_status", size=4)
+        self.DeclareVectorInputPort(name="plant_state", size=robot.plant_state_size)
+        self._request = self.DeclareDiscreteState(np.zeros(2 + self._max_steps * module_count))
+        self._status = self.DeclareDiscreteState(np.zeros(6))
+        self._memory = self.DeclareDiscreteState(Memory.initial(self._library).to_vector())
+        self._log = self.DeclareDiscreteState(np.full(len(LOG_COLUMNS) * (path.max_primitives + 1), np.nan))
+        self.DeclareStateOutputPort("program_request", self._request)
+        self.DeclareStateOutputPort("selector_status", self._status)
+        self.DeclarePeriodicUnrestrictedUpdateEvent(
+            period_sec=robot.frame_period, offset_sec=0.0, update=self._update
+        )
+
+    def enable(self, context: Context) -> None:
+        status = context.get_discrete_state(self._status).value().copy()
+        status[_ENABLED] = 1.0
+        context.SetDiscreteState(int(self._status), status)
+
+    def pose(self, x: np.ndarray) -> tuple[np.ndarray, float]:
+        q = x[self._q0 : self._q0 + 7]
+        return q[4:6].copy(), float(yaw_of_quaternion(q[:4]))
+
+    def _log_rows(self, context: Context) -> np.ndarray:
+        return context.get_discrete_state(self._log).value().reshape(-1, len(LOG_COLUMNS))
+
+    def decisions(self, context: Context) -> list[tuple[int, float, float, float]]:
+        """(primitive index, x, y, heading) at each decision point (-1: stopped)."""
+        return [(int(r[0]), *map(float, r[1:4])) for r in self._log_rows(context) if not math.isnan(r[0])]
+
+    def decision_log(self, context: Context) -> list[dict]:
+        """Every decision point: what was chosen and why, where, with what progress."""
+        rows = []
+        for r in self._log_rows(context):
+            if math.isnan(r[0]):
+                continue
+            row = dict(zip(LOG_COLUMNS, map(float, r), strict=True))
+            row["index"], row["reason"] = int(r[0]), STOP_REASONS[int(r[5])]
+            rows.append(row)
+        return rows
+
+    def memory(self, context: Context) -> Memory:
+        return Memory.from_vector(context.get_discrete_state(self._memory).value(), len(self._library))
+
+    def outcome(self, context: Context) -> tuple[bool, str, float]:
+        """(finished, stop reason, faults seen over all played primitives)."""
+        s = context.get_discrete_state(self._status).value()
+        return bool(s[_FINISHED]), STOP_REASONS[int(s[_REASON])], float(s[_FAULTS])
+
+    def _update(self, context: Context, state: State) -> EventStatus:
+        status = context.get_discrete_state(self._status).value().copy()
+        if not status[_ENABLED] or status[_FINISHED]:
+            return EventStatus.DidNothing()
+        phase, _, faults, started = self.get_input_port(0).Eval(context)
+        request = context.get_discrete_state(self._request).value()
+        waiting = int(started) != int(request[0])
+        if waiting or int(phase) not in (fsm.SequencerPhase.IDLE, fsm.SequencerPhase.DONE):
+            return EventStatus.DidNothing()
+        xy, heading = self.pose(self.get_input_port(1).Eval(context))
+        steps = int(status[_STEPS])
+        s_now, _ = self._path.project(xy, near_s=float(status[_PROGRESS]))
+        log = self._log_rows(context).copy()
+        previous = int(log[steps - 1, 0]) if steps else None
+        if self._path.selection in ("adaptive", "heading"):
+            memory = self.memory(context)
+            if previous is not None:
+                before = int(log[steps - 2, 0]) if steps >= 2 else None
+                observed = move_in_frame(log[steps - 1, 1:4], (xy[0], xy[1], heading))
+                memory = observe(memory, before, previous, observed, steps)
+                state.get_mutable_discrete_state(self._memory).set_value(memory.to_vector())
+            recent = [*log[:steps, 4], s_now]
+            if self._path.selection == "heading":
+                decision: Decision = choose_heading(
+                    memory, self._library, xy, heading, self._path, s_now, steps, previous, recent
+                )
+            else:
+                decision = choose_adaptive(
+                    memory, xy, heading, self._path, s_now, steps, previous, recent, self._translations
+                )
+        else:
+            decision = choose_primitive(xy, heading, self._path, self._library, steps, s_now)
+        status[_FAULTS] = faults if steps == 0 else status[_FAULTS] + faults
+        status[_PROGRESS] = s_now
+        log[steps] = [
+            -1 if decision.index is None else decision.index,
+            xy[0],
+            xy[1],
+            heading,
+            s_now,
+            STOP_REASONS.index(decision.reason),
+        ]
+        state.get_mutable_discrete_state(self._log).set_value(log.reshape(-1))
+        if decision.index is None:
+            status[_FINISHED], status[_REASON] = 1.0, STOP_REASONS.index(decision.reason)
+            state.get_mutable_discrete_state(self._status).set_value(status)
+            return EventStatus.ReachedTermination(self, f"path following: {decision.reason}")
+        program = program_vector(self._programs[decision.index], self._max_steps, self._count)
+        state.get_mutable_discrete_state(self._request).set_value(np.concatenate([[request[0] + 1], program]))
+        status[_STEPS] = steps + 1
+        state.get_mutable_discrete_state(self._status).set_value(status)
+        return EventStatus.Succeeded()

@@ -1,1 +1,0 @@
-"""The LeafSystems of the robot diagram, one per file."""
