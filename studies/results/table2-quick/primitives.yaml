@@ -1,4 +1,4 @@
-source: 'chosen to chain (bsdrake.library_builder): every pair within 3 mm and 2 deg;
+source: 'chosen to chain (bsdrake.library.builder): every pair within 3 mm and 2 deg;
   moves measured chained'
 chain:
   chains: true
