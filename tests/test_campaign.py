@@ -1,7 +1,9 @@
-"""Campaigns on the real plant: 2 directions x 2 seeds of the quick profile,
-run concurrently, give the run folders of 4 separate `evolve` runs byte for
-byte, with the process pool, with a Dask LocalCluster, and after a SIGINT
-and --resume; and bad input is refused in one line with nothing written."""
+"""Campaigns on the real plant: 2 directions x 2 seeds of a tiny GA (4
+individuals of 1-2 states, 4 generations: enough to check that runs interleave, not to
+evolve anything), run concurrently, give the run folders of 4 separate
+`evolve` runs byte for byte, with the process pool, with a Dask
+LocalCluster, and after a SIGINT and --resume; and bad input is refused in
+one line with nothing written."""
 
 import json
 import signal
@@ -12,14 +14,21 @@ from pathlib import Path
 
 import pytest
 
-from bsdrake.core.scenario import load_scenario, profile_path
+from bsdrake.core.scenario import load_scenario
 from bsdrake.evaluation.goals import Translation
 from bsdrake.search.executors import SerialBackend
 from bsdrake.search.runs import CHECKPOINT, EvolutionRun
 from tests.conftest import run_bsdrake
 
+# Its tests share module fixtures (the reference runs): one test process runs them all.
+pytestmark = pytest.mark.xdist_group("campaign")
+
 GOALS, SEEDS = (0.0, 90.0), (1, 2)
-PROFILE = profile_path("quick")
+TINY = """\
+fitness: {n_max: 2}
+ga: {population: 4, generations: 4, resize_probability: 0.3, fitness_offset: 60.0, elitism: 1}
+library: {candidates: 3, max_swaps: 2}
+"""
 RUN_FILES = ("best.json", "history.csv", "evaluations.jsonl", CHECKPOINT, "config.yaml", "run.json")
 
 
@@ -27,11 +36,18 @@ def bsdrake(*args, **kwargs):
     return run_bsdrake(*args, **kwargs)
 
 
-def campaign_args(out: Path, *extra: str) -> list[str]:
+@pytest.fixture(scope="module")
+def profile(tmp_path_factory) -> Path:
+    path = tmp_path_factory.mktemp("profile") / "tiny.yaml"
+    path.write_text(TINY)
+    return path
+
+
+def campaign_args(out: Path, profile: Path, *extra: str) -> list[str]:
     return [
         "campaign",
-        "--profile",
-        "quick",
+        "--config",
+        str(profile),
         "--directions",
         "0",
         "90",
@@ -53,10 +69,10 @@ def files(run_dir: Path) -> dict[str, bytes]:
 
 
 @pytest.fixture(scope="module")
-def separate_runs(tmp_path_factory):
+def separate_runs(tmp_path_factory, profile):
     """The 4 runs one after another, as `bsdrake evolve` makes them."""
     out = tmp_path_factory.mktemp("evolve")
-    scenario = load_scenario(PROFILE)
+    scenario = load_scenario(profile)
     backend = SerialBackend(scenario)
     refs = {}
     for seed in SEEDS:
@@ -72,12 +88,12 @@ def assert_identical(out: Path, separate_runs):
         assert files(folder(out, d, seed)) == expected, (d, seed)
 
 
-def test_a_campaign_on_the_process_pool_equals_separate_runs(separate_runs, tmp_path):
-    result = bsdrake(*campaign_args(tmp_path / "c", "--workers", "2"))
+def test_a_campaign_on_the_process_pool_equals_separate_runs(separate_runs, profile, tmp_path):
+    result = bsdrake(*campaign_args(tmp_path / "c", profile, "--workers", "2"))
     assert result.returncode == 0, result.stderr
     assert_identical(tmp_path / "c", separate_runs)
     lines = result.stdout.splitlines()
-    assert any("[  0.0 deg seed 2] gen 6/6" in line for line in lines)
+    assert any("[  0.0 deg seed 2] gen 4/4" in line for line in lines)
     assert any(line.startswith("[campaign] 4/4 runs finished") and "eval/s" in line for line in lines)
     trials = (tmp_path / "c" / "trials.csv").read_text().splitlines()
     assert trials[0].startswith("goal,seeds,best_fitness,median_fitness,worst_fitness")
@@ -86,20 +102,22 @@ def test_a_campaign_on_the_process_pool_equals_separate_runs(separate_runs, tmp_
     assert "run: seed_" in library  # each direction's primitive chosen over both seeds
 
 
-def test_a_campaign_on_a_dask_cluster_equals_separate_runs(separate_runs, tmp_path):
+def test_a_campaign_on_a_dask_cluster_equals_separate_runs(separate_runs, profile, tmp_path):
     distributed = pytest.importorskip("distributed")
     with distributed.LocalCluster(
         n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None
     ) as cluster:
-        result = bsdrake(*campaign_args(tmp_path / "c", "--dask-scheduler", cluster.scheduler_address))
+        result = bsdrake(
+            *campaign_args(tmp_path / "c", profile, "--dask-scheduler", cluster.scheduler_address)
+        )
     assert result.returncode == 0, result.stderr
     assert_identical(tmp_path / "c", separate_runs)
 
 
-def test_sigint_then_resume_equals_separate_runs(separate_runs, tmp_path):
+def test_sigint_then_resume_equals_separate_runs(separate_runs, profile, tmp_path):
     out = tmp_path / "c"
     process = subprocess.Popen(
-        [sys.executable, "-m", "bsdrake", *campaign_args(out, "--workers", "2")],
+        [sys.executable, "-m", "bsdrake", *campaign_args(out, profile, "--workers", "2")],
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
         text=True,
@@ -115,23 +133,23 @@ def test_sigint_then_resume_equals_separate_runs(separate_runs, tmp_path):
         return total
 
     deadline = time.monotonic() + 300
-    while generations_done() < 5 and time.monotonic() < deadline:
+    while generations_done() < 3 and time.monotonic() < deadline:
         time.sleep(0.2)
     process.send_signal(signal.SIGINT)
     _, stderr = process.communicate(timeout=120)
     assert process.returncode == 130, stderr
     assert f"Resume with: bsdrake campaign --resume {out}" in stderr and "Traceback" not in stderr
-    assert 5 <= generations_done() < 24
+    assert 3 <= generations_done() < 16
     result = bsdrake("campaign", "--resume", "--out", str(out), "--workers", "2")
     assert result.returncode == 0, result.stderr
     assert_identical(out, separate_runs)
 
 
-def test_table2_with_trial_seeds_is_one_campaign_of_the_same_runs(separate_runs, tmp_path):
+def test_table2_with_trial_seeds_is_one_campaign_of_the_same_runs(separate_runs, profile, tmp_path):
     """The first seed's runs side by side (a Table 2 folder), the trial seed's in seed_2/."""
     out = tmp_path / "t"
     result = bsdrake(
-        "table2", "--profile", "quick", "--directions", "0", "90", "--trial-seeds", "2",
+        "table2", "--config", str(profile), "--directions", "0", "90", "--trial-seeds", "2",
         "--trial-directions", "0", "90", "--out", str(out), "--workers", "2",
     )  # fmt: skip
     assert result.returncode == 0, result.stderr
@@ -143,11 +161,11 @@ def test_table2_with_trial_seeds_is_one_campaign_of_the_same_runs(separate_runs,
         fitness = [json.loads((f / "best.json").read_text())["record"]["fitness"]
                    for f in (out / Translation(d).folder, folder(out, d, 2))]  # fmt: skip
         assert f"| {d:g} deg | 2 | {min(fitness):.2f} |" in trials
-    assert "Table 2 (quick profile, seed 1)" in (out / "table2.md").read_text()
+    assert "Table 2 (tiny profile, seed 1)" in (out / "table2.md").read_text()
 
     # The same command with another config: the runs keep their own config.yaml, and say so.
     edited = tmp_path / "edited.yaml"
-    edited.write_text(PROFILE.read_text().replace("probability: 0.005", "probability: 0.01"))
+    edited.write_text(TINY.replace("elitism: 1}", "elitism: 1, mutation_probability: 0.01}"))
     again = bsdrake(
         "table2", "--config", str(edited), "--directions", "0", "90", "--trial-seeds", "2",
         "--trial-directions", "0", "90", "--out", str(out), "--workers", "2",
@@ -201,12 +219,12 @@ def test_resume_on_a_folder_that_is_not_a_campaign_changes_nothing(tmp_path):
     assert [p.name for p in tmp_path.iterdir()] == ["notes.txt"]
 
 
-def test_a_killed_worker_is_replaced_and_the_runs_do_not_change(separate_runs, tmp_path):
+def test_a_killed_worker_is_replaced_and_the_runs_do_not_change(separate_runs, profile, tmp_path):
     import os
 
     out = tmp_path / "c"
     process = subprocess.Popen(
-        [sys.executable, "-m", "bsdrake", *campaign_args(out, "--workers", "2")],
+        [sys.executable, "-m", "bsdrake", *campaign_args(out, profile, "--workers", "2")],
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
         text=True,

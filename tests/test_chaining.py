@@ -106,16 +106,20 @@ def test_the_builder_prefers_a_chaining_candidate_over_a_better_f_one(tmp_path):
 
 
 def test_candidates_are_the_runs_records_in_order_of_f(tmp_path):
+    from bsdrake.evaluation.record import EvaluationRecord, append_log
+
+    def record(digit: str, fitness: float, failed: bool, off_home: int) -> EvaluationRecord:
+        return EvaluationRecord(
+            45.0, [digit * 30], 1, fitness, 1.0, 1.0, 0, off_home, 1.0, 1.0, 0.0, 2, 1.0, [], failed
+        )
+
     records = [
-        {"chromosome": ["1" * 30], "fitness": 5.0, "failed": False, "n_off_home": 0},
-        {"chromosome": ["2" * 30], "fitness": 3.0, "failed": False, "n_off_home": 2},  # off HOME
-        {"chromosome": ["3" * 30], "fitness": 4.0, "failed": False, "n_off_home": 0},
-        {"chromosome": ["4" * 30], "fitness": 1000.0, "failed": True, "n_off_home": 30},
+        record("1", 5.0, False, 0),
+        record("2", 3.0, False, 2),  # off HOME
+        record("3", 4.0, False, 0),
+        record("4", 1000.0, True, 30),
     ]
-    with open(tmp_path / "evaluations.jsonl", "w") as f:
-        for r in records:
-            r |= {"direction_deg": 45.0, "dx_mm": 1.0, "dy_mm": 1.0, "yaw_deg": 0.0}
-            f.write(json.dumps({"key": r["chromosome"][0], "record": r}) + "\n")
+    append_log(tmp_path / "evaluations.jsonl", records)
     candidates = read_candidates(tmp_path, 10, "run")
     assert [c.key for c in candidates] == ["3" * 30, "1" * 30]
     assert [(c.primitive.rank, c.primitive.run) for c in candidates] == [(0, "run"), (1, "run")]

@@ -3,6 +3,7 @@ Ctrl-C/SIGTERM, a killed worker, Dask, and bad input (docs/ga.md)."""
 
 import json
 import os
+import shutil
 import signal
 import subprocess
 import sys
@@ -16,9 +17,14 @@ from bsdrake.search.executors import ProcessPoolBackend, SerialBackend
 from bsdrake.search.runs import CHECKPOINT, EvolutionRun
 from tests.conftest import run_bsdrake
 
+# Its tests share module fixtures (the reference runs): one test process runs them all.
+pytestmark = pytest.mark.xdist_group("evolution")
+
 TINY = """\
+fitness:
+  n_max: 3
 ga:
-  population: 6
+  population: 4
   generations: 3
   crossover_probability: 0.8
   mutation_probability: 0.01
@@ -57,9 +63,20 @@ def tiny_run(profile: Path, out: Path) -> Path:
 
 
 @pytest.fixture(scope="module")
-def reference(tiny_profile, tmp_path_factory):
+def reference_dir(tiny_profile, tmp_path_factory):
     """The uninterrupted serial run every other run must reproduce byte for byte."""
-    return results(tiny_run(tiny_profile, tmp_path_factory.mktemp("reference") / "run"))
+    return tiny_run(tiny_profile, tmp_path_factory.mktemp("reference") / "run")
+
+
+@pytest.fixture(scope="module")
+def reference(reference_dir):
+    return results(reference_dir)
+
+
+def copy_run(run_dir: Path, out: Path) -> Path:
+    """A finished run's folder copied, to change without running it again."""
+    shutil.copytree(run_dir, out)
+    return out
 
 
 def wait_for(predicate, timeout=240.0):
@@ -100,7 +117,8 @@ def test_two_workers_give_the_serial_result(tiny_profile, reference, tmp_path):
     assert len(history) == 4
     best = json.loads(reference["best.json"])
     assert set(best["record"]) >= {"fitness", "d_path_mm", "d_target_mm", "chromosome", "faults"}
-    assert "time" not in json.dumps(best).replace("sim_time_s", "")  # result only
+    keys = set(best) | set(best["record"])
+    assert [k for k in keys if "time" in k] == ["sim_time_s"]  # results only, no wall time
 
 
 @pytest.mark.parametrize("signum", [signal.SIGINT, signal.SIGTERM])
@@ -195,10 +213,8 @@ def test_dask_cluster_gives_the_local_result(tiny_profile, reference, tmp_path):
     assert results(tmp_path / "run") == reference
 
 
-def test_a_corrupt_checkpoint_is_an_error_and_left_untouched(tiny_profile, tmp_path):
-    out = tmp_path / "run"
-    ok = bsdrake("evolve", "--direction", "0", "--config", str(tiny_profile), "--out", str(out))
-    assert ok.returncode == 0, ok.stderr
+def test_a_corrupt_checkpoint_is_an_error_and_left_untouched(reference_dir, tmp_path):
+    out = copy_run(reference_dir, tmp_path / "run")
     for garbage in (
         b'{"format": "bsdrake-checkpoint/1", "completed_generations": "x"',
         b"\x00\xff",
@@ -217,12 +233,8 @@ def test_resume_of_a_folder_without_a_run_is_an_error(tmp_path):
     assert result.returncode == 2 and "missing" in result.stderr and "Traceback" not in result.stderr
 
 
-def test_a_new_run_never_overwrites_an_existing_one(tiny_profile, tmp_path):
-    out = tmp_path / "run"
-    assert (
-        bsdrake("evolve", "--direction", "0", "--config", str(tiny_profile), "--out", str(out)).returncode
-        == 0
-    )
+def test_a_new_run_never_overwrites_an_existing_one(tiny_profile, reference_dir, tmp_path):
+    out = copy_run(reference_dir, tmp_path / "run")
     before = (out / CHECKPOINT).read_bytes()
     again = bsdrake("evolve", "--direction", "0", "--config", str(tiny_profile), "--out", str(out))
     assert again.returncode == 2 and "--resume" in again.stderr
@@ -263,15 +275,20 @@ def every_file(run_dir: Path) -> dict[str, bytes]:
 
 
 @pytest.fixture(scope="module")
-def longer_run(tmp_path_factory):
+def longer_dir(tmp_path_factory):
     """The tiny profile run for 5 generations instead of 3, uninterrupted."""
     path = tmp_path_factory.mktemp("profile5") / "tiny5.yaml"
     path.write_text(TINY.replace("generations: 3", "generations: 5"))
-    return every_file(tiny_run(path, tmp_path_factory.mktemp("longer") / "run"))
+    return tiny_run(path, tmp_path_factory.mktemp("longer") / "run")
 
 
-def test_a_finished_run_extended_ends_byte_identical_to_a_longer_run(tiny_profile, longer_run, tmp_path):
-    out = tiny_run(tiny_profile, tmp_path / "run")
+@pytest.fixture(scope="module")
+def longer_run(longer_dir):
+    return every_file(longer_dir)
+
+
+def test_a_finished_run_extended_ends_byte_identical_to_a_longer_run(reference_dir, longer_run, tmp_path):
+    out = copy_run(reference_dir, tmp_path / "run")
     logged = (out / "evaluations.jsonl").read_bytes()
     extended = bsdrake("extend", "--generations", "5", str(out))
     assert extended.returncode == 0, extended.stderr
@@ -283,11 +300,11 @@ def test_a_finished_run_extended_ends_byte_identical_to_a_longer_run(tiny_profil
 
 
 def test_an_extension_cut_short_is_refused_by_resume_and_finished_by_extend(
-    tiny_profile, longer_run, tmp_path, monkeypatch
+    reference_dir, longer_run, tmp_path, monkeypatch
 ):
     from bsdrake.search import runs
 
-    out = tiny_run(tiny_profile, tmp_path / "run")
+    out = copy_run(reference_dir, tmp_path / "run")
     real_write = runs.write_text_atomic
 
     def killed_before_the_config(path, text):
@@ -311,9 +328,9 @@ def test_an_extension_cut_short_is_refused_by_resume_and_finished_by_extend(
 
 @pytest.mark.parametrize("generations, fragment", [("3", "must be more than the 3"), ("0", "must be >= 1")])
 def test_extend_to_no_more_generations_is_an_error_and_changes_nothing(
-    tiny_profile, tmp_path, generations, fragment
+    reference_dir, tmp_path, generations, fragment
 ):
-    out = tiny_run(tiny_profile, tmp_path / "run")
+    out = copy_run(reference_dir, tmp_path / "run")
     before = every_file(out)
     result = bsdrake("extend", "--generations", generations, str(out))
     if generations == "3":  # the run already has 3: nothing to do, said as no error
@@ -325,16 +342,14 @@ def test_extend_to_no_more_generations_is_an_error_and_changes_nothing(
     assert every_file(out) == before
 
 
-def test_extend_checks_every_folder_before_changing_any(tiny_profile, tmp_path):
-    out = tiny_run(tiny_profile, tmp_path / "run")
+def test_extend_checks_every_folder_before_changing_any(reference_dir, longer_dir, tmp_path):
+    out = copy_run(reference_dir, tmp_path / "run")
     before = every_file(out)
     result = bsdrake("extend", "--generations", "5", str(out), str(tmp_path / "nothing"))
     assert result.returncode == 2 and str(tmp_path / "nothing") in result.stderr
     assert every_file(out) == before
     # A run that already has 5 generations cannot take 4, and the first is not changed either.
-    longer = tiny_run(tiny_profile, tmp_path / "longer")
-    EvolutionRun.open(longer).extend(5)
-    assert bsdrake("evolve", "--resume", str(longer)).returncode == 0
+    longer = copy_run(longer_dir, tmp_path / "longer")
     result = bsdrake("extend", "--generations", "4", str(out), str(longer))
     assert result.returncode == 2 and "must be more than the 5 generations" in result.stderr
     assert every_file(out) == before
