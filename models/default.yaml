@@ -49,6 +49,8 @@ fitness:
   n_max: 6
   off_home_penalty_mm: 10.0   # per module not back at HOME at the end (ours; 0 = eq. 4)
   failure_fitness: 1000.0
+  swing_weight: 0.0           # ours: the search minimises F + weight x (d_swing - free) (0 = F alone)
+  swing_free_mm: 0.0          # the swing that costs nothing
 rotation:                     # turning on the spot (bsdrake evolve --rotation ccw|cw)
   target_deg: 10.0            # yaw to reach [deg], in (0, 90]
   yaw_weight_mm_per_deg: null # null: the body corners' arc, 1.745 mm per degree
@@ -71,4 +73,11 @@ ga:                           # Table 1 of the paper (the `paper` profile)
   windowing: false            # true: C = the generation's worst finite F
   min_weight: 1.0e-06
   elitism: 0
-  search: ga                  # or random: the random-search baseline
+  search: ga                  # or random (the baseline), local or hybrid (ours: local_search)
+local_search:                 # ours, for ga.search local and hybrid (docs/ga.md)
+  budget: 3000                # simulations in all for the run
+  batch: 8                    # neighbours simulated together each round
+  max_modules: 3              # random moves (once the near ones are simulated): modules changed
+  max_step: 2                 # ... levels a module moves
+  state_move_probability: 0.1 # ... or insert a varied copy of a state
+  starts: 3                   # best records of each --from run to start from

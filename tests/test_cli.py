@@ -119,6 +119,7 @@ def test_simulate_json_has_the_documented_keys():
         "fitness",
         "d_path_mm",
         "d_target_mm",
+        "d_swing_mm",
         "n_excess",
         "n_off_home",
         "dx_mm",

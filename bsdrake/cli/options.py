@@ -20,6 +20,7 @@ RECORD_COLUMNS = [
     "fitness",
     "d_path_mm",
     "d_target_mm",
+    "d_swing_mm",
     "n_excess",
     "n_off_home",
     "dx_mm",
@@ -179,6 +180,7 @@ def format_record(record: EvaluationRecord) -> str:
     return (
         f"{goal}: F = {record.fitness:8.3f}  "
         f"D_path = {record.d_path_mm:7.3f} mm  D_target = {record.d_target_mm:7.3f} mm  "
+        f"swing {'?' if record.d_swing_mm is None else f'{record.d_swing_mm:.2f}'} mm  "
         f"N = {record.n_excess}  off HOME {record.n_off_home}  "
         f"moved ({record.dx_mm:+.2f}, {record.dy_mm:+.2f}) mm  "
         f"yaw {record.yaw_deg:+.2f} deg  {record.transitions} transitions  "

@@ -40,7 +40,14 @@ def cmd_evolve(args) -> int:
             raise UserError(
                 "evolve needs --direction DEG or --rotation ccw|cw, and --out (or --resume RUN_DIR)"
             )
-        run = EvolutionRun.create(args.out, scenario_of(args), goal, args.seed)
+        scenario = scenario_of(args)
+        starts, origins = None, None
+        if args.starts_from:
+            from bsdrake.search.starting_points import starting_points
+
+            origins = [str(f) for f in args.starts_from]
+            starts = starting_points(args.starts_from, goal, scenario.local_search.starts)
+        run = EvolutionRun.create(args.out, scenario, goal, args.seed, starts, origins)
     backend = make_backend(run.scenario, args.workers, args.dask_scheduler)
     try:
         announce(backend)
@@ -99,8 +106,9 @@ def cmd_table2(args) -> int:
     try:
         if not args.assemble_only:
             announce(backend)
-            runs = prepare_runs(out, scenario, goals, [args.seed], layout, resume=True)
-            runs += prepare_runs(out, scenario, trial_goals, trial_seeds, layout, resume=True)
+            starts = table2_starts(args, scenario, goals + trial_goals)
+            runs = prepare_runs(out, scenario, goals, [args.seed], layout, True, starts)
+            runs += prepare_runs(out, scenario, trial_goals, trial_seeds, layout, True, starts)
             for goal in goals:
                 if all(run.goal != goal for run, _ in runs):
                     print(f"{goal.name}: finished run in {out / goal.folder}, reused")
@@ -108,7 +116,7 @@ def cmd_table2(args) -> int:
         write_run_diagrams(scenario, out)
         name = scenario_name(args)
         title = f"Table 2 ({name} profile, seed {args.seed})"
-        written = assemble(out, title, directions, rotations, scenario.rotation.target_deg)
+        written = assemble(out, title, directions, rotations, scenario.rotation.target_deg, args.compare)
         trial_folders = [layout(out, g, s) for s in trial_seeds for g in trial_goals]
         if trial_seeds:
             seeds = [args.seed, *trial_seeds]
@@ -122,6 +130,15 @@ def cmd_table2(args) -> int:
             print((out / name).read_text())
     print(written_line(written))
     return 0
+
+
+def table2_starts(args, scenario, goals) -> dict | None:
+    """--from DIR ...: each goal's starting points, for a local search."""
+    if not args.starts_from:
+        return None
+    from bsdrake.search.starting_points import starting_points_by_goal
+
+    return starting_points_by_goal(args.starts_from, list(dict.fromkeys(goals)), scenario.local_search.starts)
 
 
 def run_campaign(runs, backend, resume_command: str, label_seed: bool) -> None:
@@ -208,6 +225,7 @@ def cmd_run(args) -> int:
     args.workers = args.workers or min(2, os.cpu_count() or 1)
     args.dask_scheduler, args.directions, args.assemble_only = None, None, False
     args.rotations, args.trial_seeds, args.trial_directions = False, None, None
+    args.starts_from, args.compare = None, None
     cmd_table2(args)
     path = dataclasses.replace(load_path(MAIN_JOB_PATH), selection="adaptive")
     library = load_library(MAIN_JOB_LIBRARY)
@@ -238,6 +256,15 @@ def add_commands(sub) -> None:
     evo.add_argument("--seed", type=int, default=1)
     evo.add_argument("--out", type=Path, default=None, help="run folder")
     evo.add_argument("--resume", type=Path, default=None, metavar="RUN_DIR")
+    evo.add_argument(
+        "--from",
+        dest="starts_from",
+        nargs="+",
+        type=Path,
+        default=None,
+        metavar="RUN_DIR",
+        help="ga.search local: start from these runs' best records (runs of the same goal)",
+    )
     add_engine(evo)
     evo.set_defaults(func=cmd_evolve)
 
@@ -298,6 +325,22 @@ def add_table2_parser(sub) -> None:
         default=None,
         metavar="DEG",
         help="the directions the trial seeds run (default: 90)",
+    )
+    t2.add_argument(
+        "--compare",
+        type=Path,
+        default=None,
+        metavar="DIR",
+        help="another Table 2 folder whose F goes beside this one's in table2.md/.csv",
+    )
+    t2.add_argument(
+        "--from",
+        dest="starts_from",
+        nargs="+",
+        type=Path,
+        default=None,
+        metavar="DIR",
+        help="ga.search local: start each goal from its runs' best records, found in these folders",
     )
     add_engine(t2)
     t2.set_defaults(func=cmd_table2)

@@ -23,6 +23,8 @@ PACKAGE_ROOT = Path(__file__).resolve().parents[2]
 MODELS_DIR = PACKAGE_ROOT / "models"
 DEFAULT_CONFIG_PATH = MODELS_DIR / "default.yaml"
 PROFILES_DIR = PACKAGE_ROOT / "studies" / "profiles"
+# ga.search: the GA and the random baseline (the paper's shape), and ours.
+SEARCH_STRATEGIES = ("ga", "random", "local", "hybrid")
 
 
 @dataclasses.dataclass
@@ -132,6 +134,13 @@ class FitnessConfig:
     off_home_penalty_mm: float = 10.0
     # Fitness given to an evaluation whose simulation failed (large, finite).
     failure_fitness: float = 1000.0
+    # Ours: the search minimises F + swing_weight x (d_swing - swing_free_mm,
+    # if positive), d_swing being the centre's largest distance from the
+    # segment start -> target during the step (a lunge along the line
+    # counts).  0: F alone, the paper's.  The record's `fitness` stays F.
+    swing_weight: float = 0.0
+    # The swing that costs nothing [mm].
+    swing_free_mm: float = 0.0
 
 
 @dataclasses.dataclass
@@ -204,10 +213,36 @@ class GAConfig:
     min_weight: float = 1e-6
     # Best individuals copied unchanged into the next generation (0 in the paper).
     elitism: int = 0
-    # "ga": selection, crossover and mutation.  "random": a baseline that draws
-    # every generation afresh from the first generation's distribution (same
-    # population, generations, cache and run folders), for equal-cost comparisons.
+    # The search strategy.  "ga": selection, crossover and mutation.
+    # "random": a baseline that draws every generation afresh from the first
+    # generation's distribution (same population, generations, cache and run
+    # folders), for equal-cost comparisons.  Ours, beyond the paper (see
+    # local_search): "local", a local search from given chromosomes
+    # (`bsdrake evolve --from RUN_DIR`); "hybrid", `generations` generations
+    # of this GA, then local search from its best.
     search: str = "ga"
+
+
+@dataclasses.dataclass
+class LocalSearchConfig:
+    """The local search of ga.search "local" and "hybrid" (bsdrake.search.local_search; ours)."""
+
+    # Simulations the whole run may spend: the starting points and the
+    # neighbours (local), or the GA's generations and then the neighbours (hybrid).
+    budget: int = 3000
+    # Neighbours of the incumbent drawn and simulated together each round.
+    batch: int = 8
+    # Once every one- and two-level move of single modules (and every
+    # deletion of a state) is simulated, neighbours are random: this many
+    # modules of one robot state changed, at most ...
+    max_modules: int = 3
+    # ... by this many levels up or down, at most ...
+    max_step: int = 2
+    # ... or, with this probability, a varied copy of a state inserted (within N_max).
+    state_move_probability: float = 0.1
+    # Starting points of "local": the best records (by what their run
+    # minimised) of each `--from` run for the same goal.
+    starts: int = 3
 
 
 def _default_plant_config() -> MultibodyPlantConfig:
@@ -237,8 +272,10 @@ class Scenario:
     rotation: RotationConfig = dataclasses.field(default_factory=RotationConfig)
     # Choosing the primitive library that chains.
     library: LibraryConfig = dataclasses.field(default_factory=LibraryConfig)
-    # The genetic algorithm.
+    # The genetic algorithm (and the search strategy, ga.search).
     ga: GAConfig = dataclasses.field(default_factory=GAConfig)
+    # The local search of ga.search "local" and "hybrid".
+    local_search: LocalSearchConfig = dataclasses.field(default_factory=LocalSearchConfig)
     # The demo chromosome of `bsdrake run --demo`.
     demo: DemoConfig = dataclasses.field(default_factory=DemoConfig)
 
@@ -357,7 +394,15 @@ def validate_scenario(s: Scenario, source: str, sources: dict[str, str] | None =
         g.mutation_unit,
         "must be bit or chromosome",
     )
-    ok(g.search in ("ga", "random"), "ga.search", g.search, "must be ga or random")
+    ok(g.search in SEARCH_STRATEGIES, "ga.search", g.search, "must be ga, random, local or hybrid")
+    ls = s.local_search
+    ok(ls.budget >= 1, "local_search.budget", ls.budget, "must be >= 1 (simulations)")
+    ok(ls.batch >= 1, "local_search.batch", ls.batch, "must be >= 1")
+    ok(ls.max_modules >= 1, "local_search.max_modules", ls.max_modules, "must be >= 1")
+    ok(ls.max_step >= 1, "local_search.max_step", ls.max_step, "must be >= 1")
+    ok(ls.starts >= 1, "local_search.starts", ls.starts, "must be >= 1")
+    p_state = ls.state_move_probability
+    ok(0 <= p_state <= 1, "local_search.state_move_probability", p_state, "must be in [0, 1]")
     ok(g.fitness_offset > 0, "ga.fitness_offset", g.fitness_offset, "must be > 0")
     ok(g.min_weight > 0, "ga.min_weight", g.min_weight, "must be > 0")
     ok(
@@ -373,6 +418,8 @@ def validate_scenario(s: Scenario, source: str, sources: dict[str, str] | None =
         f.off_home_penalty_mm,
         "must be >= 0",
     )
+    ok(f.swing_weight >= 0, "fitness.swing_weight", f.swing_weight, "must be >= 0")
+    ok(f.swing_free_mm >= 0, "fitness.swing_free_mm", f.swing_free_mm, "must be >= 0")
     ok(f.n_min >= 1, "fitness.n_min", f.n_min, "must be >= 1")
     ok(f.n_max >= f.n_min, "fitness.n_max", f.n_max, f"must be >= fitness.n_min ({f.n_min})")
     lib = s.library

@@ -235,6 +235,7 @@ class Evaluator:
                 dx_mm=nan,
                 dy_mm=nan,
                 yaw_deg=nan,
+                d_swing_mm=nan,
                 **{**common, "failed": True},
             )
         n_off_home = self.modules_off_home(trajectory.joint_q[-1])
@@ -249,6 +250,8 @@ class Evaluator:
                 f.n_min,
                 n_off_home,
                 f.off_home_penalty_mm,
+                f.swing_weight,
+                f.swing_free_mm,
             )
         else:
             terms = fitness_terms(
@@ -259,6 +262,8 @@ class Evaluator:
                 f.n_min,
                 n_off_home,
                 f.off_home_penalty_mm,
+                f.swing_weight,
+                f.swing_free_mm,
             )
         return EvaluationRecord(
             fitness=terms.fitness,
@@ -268,5 +273,7 @@ class Evaluator:
             dx_mm=float(trajectory.xy[-1, 0] * 1000.0),
             dy_mm=float(trajectory.xy[-1, 1] * 1000.0),
             yaw_deg=yaw_deg,
+            d_swing_mm=terms.d_swing_mm,
+            objective=terms.objective if f.swing_weight > 0 else None,
             **common,
         )

@@ -26,7 +26,10 @@ class EvaluationRecord:
 
     A translation's record names its `direction_deg`; a rotation's has
     direction_deg None and names its `rotation` ("ccw" or "cw"), which a
-    translation's JSON leaves out (so records keep their earlier format)."""
+    translation's JSON leaves out (so records keep their earlier format).
+    `fitness` is always F of eq. (4) (with the off-HOME term); `objective`,
+    written only when a swing term makes it differ, is what the search
+    minimised.  Records older than the swing measure have d_swing_mm None."""
 
     direction_deg: float | None
     chromosome: list[str]
@@ -45,12 +48,23 @@ class EvaluationRecord:
     faults: list[str]
     failed: bool
     rotation: str | None = None
+    # The centre's largest distance from the segment start -> target [mm]
+    # (evaluation.fitness.swing_mm); NaN if the run failed.
+    d_swing_mm: float | None = None
+    # F plus the swing term, when fitness.swing_weight > 0 (else None: F itself).
+    objective: float | None = None
 
     def to_json(self) -> dict:
         data = dataclasses.asdict(self)
-        if data["rotation"] is None:
-            del data["rotation"]
+        for key in ("rotation", "d_swing_mm", "objective"):
+            if data[key] is None:
+                del data[key]
         return data
+
+    @property
+    def score(self) -> float:
+        """What the search minimises: the objective, or F when there is no swing term."""
+        return self.fitness if self.objective is None else self.objective
 
     @classmethod
     def from_json(cls, data: dict) -> EvaluationRecord:

@@ -33,7 +33,7 @@ from collections.abc import Callable, Sequence
 from pathlib import Path
 
 from bsdrake.core.errors import UserError
-from bsdrake.evaluation.record import LOG_FILE, read_log
+from bsdrake.evaluation.record import LOG_FILE, EvaluationRecord, read_log
 from bsdrake.library.chaining import SECOND_PLAYS, ChainMatrix, PairResult, chain_task, pair_result
 from bsdrake.library.primitives import Primitive, primitive_from_record
 
@@ -46,22 +46,29 @@ class Candidate:
 
     primitive: Primitive  # its move is the one from the initial posture
     key: str  # the chromosome's cache key
+    # What its run minimised (EvaluationRecord.score); None: its F.
+    objective: float | None = None
 
     @property
-    def fitness(self) -> float:
-        return self.primitive.fitness
+    def score(self) -> float:
+        """Candidates are ranked by what their run minimised: F, unless a swing term was on."""
+        return self.primitive.fitness if self.objective is None else self.objective
 
 
 def read_candidates(run_dir: Path, limit: int, label: str | None = None) -> list[Candidate]:
     """The `limit` best distinct, successful records of a run that end with
-    every module back at HOME, in order of F (ties by chromosome)."""
-    seen: dict[str, dict] = {}
+    every module back at HOME, in order of what the run minimised (F, unless
+    a swing term was on; ties by chromosome)."""
+    seen: dict[str, EvaluationRecord] = {}
     for key, record in read_log(Path(run_dir) / LOG_FILE):
         if not record.failed and record.n_off_home == 0:
-            seen.setdefault(key, record.to_json())
-    ordered = sorted(seen.items(), key=lambda kv: (kv[1]["fitness"], kv[0]))[:limit]
+            seen.setdefault(key, record)
+    ordered = sorted(seen.items(), key=lambda kv: (kv[1].score, kv[0]))[:limit]
     label = label or os.path.relpath(run_dir)
-    return [Candidate(primitive_from_record(r, rank=i, run=label), k) for i, (k, r) in enumerate(ordered)]
+    return [
+        Candidate(primitive_from_record(r.to_json(), rank=i, run=label), k, r.objective)
+        for i, (k, r) in enumerate(ordered)
+    ]
 
 
 class PairStore:
@@ -179,7 +186,7 @@ def build_chaining_library(
         # within the tolerances of the move it was evolved (and scored) for.
         drifted = [_drift(p) for p in library if _drift(p).is_bad(tolerance_mm, tolerance_deg)]
         bad += drifted
-        cost = sum(c.fitness for c in chosen)
+        cost = sum(c.score for c in chosen)
         entry = {
             "round": round_number,
             "ranks": {p.name: choice[g] for g, p in zip(goals, library, strict=True)},
@@ -239,7 +246,7 @@ def _blame(
             error[by_name[name]] += min(pair.error_mm, 1e6)
     ranked = sorted(
         (g for g in goals if count[g]),
-        key=lambda g: (-count[g], -error[g], candidates[g][choice[g]].fitness, g),
+        key=lambda g: (-count[g], -error[g], candidates[g][choice[g]].score, g),
     )
     for g in ranked:
         if choice[g] + 1 < len(candidates[g]):
@@ -267,11 +274,12 @@ def candidates_by_goal(out: Path, run_dirs: Sequence[Path], limit: int) -> dict[
         pooled.setdefault(goal.folder, []).extend(read_candidates(folder, limit, label))
     merged = {}
     for name, items in pooled.items():
-        items = sorted(dict((c.key, c) for c in reversed(items)).values(), key=lambda c: (c.fitness, c.key))[
+        items = sorted(dict((c.key, c) for c in reversed(items)).values(), key=lambda c: (c.score, c.key))[
             :limit
         ]
         merged[name] = [
-            Candidate(dataclasses.replace(c.primitive, rank=i), c.key) for i, c in enumerate(items)
+            Candidate(dataclasses.replace(c.primitive, rank=i), c.key, c.objective)
+            for i, c in enumerate(items)
         ]
     return merged
 

@@ -99,7 +99,7 @@ def run_all(
 
     def next_generation(index: int) -> None:
         a = active[index]
-        while a.state.completed < a.run.scenario.ga.generations:
+        while not a.run.finished(a.state.completed, a.state.logged, a.state.population):
             a.missing = a.cache.missing(a.state.population)
             a.results = {}
             if a.missing:
@@ -115,22 +115,23 @@ def run_all(
         fresh = [EvaluationRecord.from_json(a.results[k]) for k in a.missing]
         a.cache.records.update(zip(a.missing, fresh, strict=True))
         records = a.cache.lookup(a.state.population)
-        row = a.run.end_generation(a.state, records, fresh, len(records) - len(fresh))
+        row = a.run.end_generation(a.state, records, fresh, len(records) - len(fresh), a.cache)
         simulated += len(fresh)
         a.generations_here += 1
         elapsed = time.monotonic() - a.started
-        remaining = a.run.scenario.ga.generations - a.state.completed
+        remaining = a.run.rounds_left(a.state)
         line = a.run.progress_line(
             row,
             len(fresh) / max(elapsed / a.generations_here, 1e-9),
             elapsed / a.generations_here * remaining,
+            a.state.logged,
         )
         if label_seed:
             line = line.replace("]", f" seed {a.run.seed}]", 1)
         progress(line)
         finished = total - len(active) + (1 if remaining == 0 else 0)
         rate = simulated / max(time.monotonic() - started, 1e-9)
-        left = sum(x.run.scenario.ga.generations - x.state.completed for x in active.values())
+        left = sum(x.run.rounds_left(x.state) for x in active.values())
         per_generation = simulated / max(sum(x.generations_here for x in active.values()), 1)
         progress(
             f"[campaign] {finished}/{total} runs finished  {rate:.1f} eval/s  "
@@ -162,8 +163,11 @@ def prepare_runs(
     seeds: Sequence[int],
     layout: Layout,
     resume: bool,
+    starts: dict | None = None,
 ) -> list[tuple[EvolutionRun, bool]]:
-    """The run folders of a campaign: created, reopened, or (finished) skipped."""
+    """The run folders of a campaign: created, reopened, or (finished) skipped.
+    `starts` gives a local search's starting points by goal:
+    (chromosomes, the folders they come from)."""
     runs = []
     for seed in seeds:
         for goal in goals:
@@ -177,7 +181,8 @@ def prepare_runs(
                 if not run.is_complete():
                     runs.append((run, True))
             else:
-                runs.append((EvolutionRun.create(folder, scenario, goal, seed), False))
+                chromosomes, origins = (starts or {}).get(goal, (None, None))
+                runs.append((EvolutionRun.create(folder, scenario, goal, seed, chromosomes, origins), False))
     return runs
 
 

@@ -238,6 +238,10 @@ class EvaluationCache:
                 missing[key] = chromosome
         return missing
 
+    def seen(self) -> _Seen:
+        """The chromosomes simulated so far, as a container to test candidates against."""
+        return _Seen(self.records)
+
     def lookup(self, population: Sequence) -> list[EvaluationRecord]:
         return [self.records[chromosome_key(c)] for c in population]
 
@@ -249,6 +253,14 @@ class EvaluationCache:
         fresh = backend.evaluate_many(list(missing.values()), goal) if missing else []
         self.records.update(zip(missing, fresh, strict=True))
         return self.lookup(population), fresh, len(population) - len(fresh)
+
+
+@dataclasses.dataclass(frozen=True)
+class _Seen:
+    records: dict
+
+    def __contains__(self, chromosome) -> bool:
+        return chromosome_key(chromosome) in self.records
 
 
 class PoolRestarted(Exception):

@@ -34,7 +34,7 @@ from bsdrake.core.scenario import Scenario, load_scenario, scenario_to_dict
 from bsdrake.evaluation.goals import Goal, goal_from_run_info, goal_of
 from bsdrake.evaluation.record import LOG_FILE, EvaluationRecord, append_log, read_log
 from bsdrake.robot.encoding import chromosome_from_hex, chromosome_to_hex
-from bsdrake.search import ga
+from bsdrake.search import ga, local_search
 from bsdrake.search.executors import EvaluationCache
 
 CHECKPOINT = "checkpoint.json"
@@ -61,6 +61,12 @@ class RunInterrupted(Interrupted):
             f"interrupted; generation {generation} is checkpointed in {run_dir}/{CHECKPOINT}. "
             f"Resume with: bsdrake evolve --resume {run_dir}"
         )
+
+
+def record_score(record: dict) -> float:
+    """A record's score (EvaluationRecord.score) from its JSON."""
+    objective = record.get("objective")
+    return float(record["fitness"] if objective is None else objective)
 
 
 def run_rng(seed: int, goal: float | Goal) -> np.random.Generator:
@@ -93,9 +99,17 @@ def _history_csv(history: list[dict]) -> str:
 class EvolutionRun:
     """An evolution run bound to its folder."""
 
-    def __init__(self, run_dir: Path, scenario: Scenario, goal: float | Goal, seed: int):
+    def __init__(
+        self, run_dir: Path, scenario: Scenario, goal: float | Goal, seed: int, starts: list | None = None
+    ):
         self.dir = Path(run_dir)
         self.scenario, self.goal, self.seed = scenario, goal_of(goal), int(seed)
+        # A local search's starting chromosomes (as hex robot states).
+        self.starts = starts or []
+
+    @property
+    def strategy(self) -> str:
+        return self.scenario.ga.search
 
     @property
     def direction(self) -> float:
@@ -105,16 +119,36 @@ class EvolutionRun:
     # -- creating and reopening -------------------------------------------
 
     @classmethod
-    def create(cls, run_dir: Path, scenario: Scenario, goal: float | Goal, seed: int) -> EvolutionRun:
+    def create(
+        cls,
+        run_dir: Path,
+        scenario: Scenario,
+        goal: float | Goal,
+        seed: int,
+        starts: list[list[str]] | None = None,
+        started_from: list[str] | None = None,
+    ) -> EvolutionRun:
+        """A new run folder.  A local search (ga.search "local") needs `starts`,
+        the chromosomes it starts from (hex robot states); `started_from`
+        names where they came from, for the record."""
         run_dir = Path(run_dir)
         if (run_dir / CHECKPOINT).exists():
             raise UserError(
                 f"{run_dir} already holds a run ({CHECKPOINT}); "
                 f"continue it with --resume {run_dir} or choose another --out"
             )
-        run = cls(run_dir, scenario, goal, seed)
+        if (scenario.ga.search == "local") != bool(starts):
+            raise UserError(
+                "ga.search local starts from given runs' records: give --from RUN_DIR"
+                if not starts
+                else f"--from: starting points are for ga.search local, not {scenario.ga.search}"
+            )
+        run = cls(run_dir, scenario, goal, seed, [list(c) for c in starts or []])
         run._write_config()
-        write_json_atomic(run_dir / "run.json", {**run.goal.run_info(), "seed": run.seed})
+        info = {**run.goal.run_info(), "seed": run.seed}
+        if starts:
+            info |= {"starts": run.starts, "started_from": list(started_from or [])}
+        write_json_atomic(run_dir / "run.json", info)
         return run
 
     @classmethod
@@ -126,11 +160,12 @@ class EvolutionRun:
         info = read_json_object(run_dir / "run.json")
         try:
             goal, seed = goal_from_run_info(info), int(info["seed"])
+            starts = [[str(h) for h in c] for c in info.get("starts", [])]
         except (KeyError, TypeError, ValueError, UserError):
             raise UserError(
                 f"{run_dir / 'run.json'}: corrupt (needs direction_deg or rotation, and seed)"
             ) from None
-        return cls(run_dir, load_scenario(run_dir / "config.yaml"), goal, seed)
+        return cls(run_dir, load_scenario(run_dir / "config.yaml"), goal, seed, starts)
 
     # -- state on disk ------------------------------------------------------
 
@@ -142,10 +177,44 @@ class EvolutionRun:
     def _fresh_state(self) -> RunState:
         s, f = self.scenario, self.scenario.fitness
         rng = run_rng(self.seed, self.goal)
-        population = ga.initial_population(
-            rng, s.ga.population, s.module_count, f.n_min, f.n_max, s.states.levels
-        )
+        if self.strategy == "local":
+            population = [self._decode(c) for c in self.starts]
+        else:
+            population = ga.initial_population(
+                rng, s.ga.population, s.module_count, f.n_min, f.n_max, s.states.levels
+            )
         return RunState(0, rng, population, [], None, 0)
+
+    def _decode(self, hex_states: list[str]) -> ga.Chromosome:
+        s = self.scenario
+        return chromosome_from_hex(
+            hex_states, s.module_count, s.fitness.n_min, s.fitness.n_max, s.states.levels
+        )
+
+    def in_ga_phase(self, completed: int) -> bool:
+        """Whether round `completed` (0-based) is a GA generation (else local search)."""
+        return self.strategy in ("ga", "random") or (
+            self.strategy == "hybrid" and completed < self.scenario.ga.generations
+        )
+
+    def finished(self, completed: int, logged: int, population: list) -> bool:
+        """The GA after its generations; a local search (and the hybrid) once
+        it has spent its budget of simulations or has no neighbour left."""
+        if self.strategy in ("ga", "random"):
+            return completed >= self.scenario.ga.generations
+        return logged >= self.scenario.local_search.budget or not population
+
+    def rounds_left(self, state: RunState) -> float:
+        """Generations (or local-search rounds, as far as the budget goes) still to run."""
+        if self.finished(state.completed, state.logged, state.population):
+            return 0
+        if self.strategy in ("ga", "random"):
+            return self.scenario.ga.generations - state.completed
+        ls = self.scenario.local_search
+        ga_left = max(0, self.scenario.ga.generations - state.completed) if self.strategy == "hybrid" else 0
+        return ga_left + math.ceil(
+            max(0, ls.budget - state.logged - ga_left * self.scenario.ga.population) / ls.batch
+        )
 
     def load_state(self, extending: bool = False) -> tuple[RunState, EvaluationCache]:
         """Read and check the checkpoint and the evaluation log (never writes)."""
@@ -178,8 +247,10 @@ class EvolutionRun:
                 int(data["evaluations_logged"]),
                 data.get(EXTENDING),
             )
-            if len(state.history) != state.completed or len(population) != s.ga.population:
-                raise ValueError("history or population size does not match the generation count")
+            if len(state.history) != state.completed:
+                raise ValueError("history does not match the generation count")
+            if self.in_ga_phase(state.completed) and len(population) != s.ga.population:
+                raise ValueError("population size does not match ga.population")
         except (KeyError, TypeError, ValueError, UserError) as e:
             raise UserError(f"{path}: corrupt checkpoint ({e}); left untouched") from None
         cache = EvaluationCache(self._read_log(state.logged))
@@ -230,43 +301,55 @@ class EvolutionRun:
         path = self.dir / CHECKPOINT
         if not path.exists():
             return False
+        data = read_json_object(path)
         try:
-            completed = int(read_json_object(path)["completed_generations"])
+            completed, logged = int(data["completed_generations"]), int(data["evaluations_logged"])
+            population = list(data["population"])
         except (KeyError, TypeError, ValueError):
             raise UserError(
-                f"{path}: corrupt checkpoint (no completed_generations); left untouched"
+                f"{path}: corrupt checkpoint (no completed_generations, evaluations_logged or "
+                "population); left untouched"
             ) from None
-        return completed >= self.scenario.ga.generations
+        return self.finished(completed, logged, population)
 
     def begin(self, resume: bool) -> tuple[RunState, EvaluationCache]:
         """The state to continue from: the checkpoint's, or a fresh one."""
         return self.load_state() if resume else (self._fresh_state(), EvaluationCache())
 
     def end_generation(
-        self, state: RunState, records: list[EvaluationRecord], fresh: list[EvaluationRecord], hits: int
+        self,
+        state: RunState,
+        records: list[EvaluationRecord],
+        fresh: list[EvaluationRecord],
+        hits: int,
+        cache: EvaluationCache,
     ) -> dict:
-        """Score a fully evaluated generation, breed the next one, and write the
-        log and the checkpoint; returns the generation's history row."""
-        generations = self.scenario.ga.generations
-        fitness = [r.fitness for r in records]
+        """Score a fully evaluated generation (or round), breed the next one,
+        and write the log and the checkpoint; returns its history row.
+        Selection and the best record go by what the search minimises
+        (`EvaluationRecord.score`: F, unless a swing term is on)."""
+        scores = [r.score for r in records]
         g = state.completed
-        best_index = int(np.argmin(fitness))
-        if state.best is None or fitness[best_index] < state.best["record"]["fitness"]:
+        best_index = int(np.argmin(scores))
+        if state.best is None or scores[best_index] < record_score(state.best["record"]):
             state.best = {"generation": g, "record": records[best_index].to_json()}
         state.history.append(
             {
                 "generation": g,
-                "best_fitness": float(min(fitness)),
-                "mean_fitness": portable_math.mean(fitness),
-                "worst_fitness": float(max(fitness)),
+                "best_fitness": float(min(scores)),
+                "mean_fitness": portable_math.mean(scores),
+                "worst_fitness": float(max(scores)),
                 "mean_q": portable_math.mean(len(c) for c in state.population),
                 "evaluations": len(fresh),
                 "cache_hits": hits,
-                "best_so_far": float(state.best["record"]["fitness"]),
+                "best_so_far": record_score(state.best["record"]),
             }
         )
-        if g + 1 < generations:
+        logged = state.logged + len(fresh)
+        if self.in_ga_phase(g + 1) and g + 1 < self.scenario.ga.generations:
             self._breed(state, records)
+        elif not self.in_ga_phase(g + 1) and not self.finished(g + 1, logged, state.population):
+            state.population = self._neighbours(state, cache, logged)
         self._append_log(fresh, state)
         state.completed = g + 1
         self._save(state)
@@ -277,9 +360,24 @@ class EvolutionRun:
         s, f = self.scenario, self.scenario.fitness
         # A failed simulation is infinitely bad for selection (windowing
         # must not take its failure value as the generation's worst).
-        selection = [math.inf if r.failed else r.fitness for r in records]
+        selection = [math.inf if r.failed else r.score for r in records]
         state.population = ga.next_generation(
             state.rng, state.population, selection, s.ga, s.module_count, f.n_min, f.n_max, s.states.levels
+        )
+
+    def _neighbours(self, state: RunState, cache: EvaluationCache, logged: int) -> list:
+        """The next local-search round: neighbours of the best so far, as many
+        as the batch and what is left of the budget allow."""
+        s, f, ls = self.scenario, self.scenario.fitness, self.scenario.local_search
+        return local_search.next_batch(
+            state.rng,
+            self._decode(state.best["record"]["chromosome"]),
+            min(ls.batch, ls.budget - logged),
+            ls,
+            cache.seen(),
+            f.n_min,
+            f.n_max,
+            s.states.levels,
         )
 
     def plan_extension(self, generations: int) -> RunState | None:
@@ -288,6 +386,11 @@ class EvolutionRun:
         finished run did not breed after its last generation, so that is done
         here, from the records in its log (nothing is simulated)."""
         path = self.dir / CHECKPOINT
+        if self.strategy not in ("ga", "random"):
+            raise UserError(
+                f"{self.dir}: a {self.strategy} run spends local_search.budget simulations; "
+                "extend gives GA runs more generations"
+            )
         state, cache = self.load_state(extending=True)
         marked = state.extending_to
         if marked is None and generations == self.scenario.ga.generations:
@@ -330,10 +433,16 @@ class EvolutionRun:
         state.extending_to = None
         self._save(state)
 
-    def progress_line(self, row: dict, evaluations_per_s: float, eta_s: float) -> str:
-        size = self.scenario.ga.population
+    def progress_line(self, row: dict, evaluations_per_s: float, eta_s: float, logged: int = 0) -> str:
+        g = row["generation"]
+        if self.in_ga_phase(g):
+            size = self.scenario.ga.population
+            where = f"gen {g + 1}/{self.scenario.ga.generations}"
+        else:
+            size = max(row["evaluations"] + row["cache_hits"], 1)
+            where = f"local round {g + 1}, {logged}/{self.scenario.local_search.budget} simulations"
         return (
-            f"[{self.goal.label}] gen {row['generation'] + 1}/{self.scenario.ga.generations}  "
+            f"[{self.goal.label}] {where}  "
             f"best {row['best_fitness']:.3f}  mean {row['mean_fitness']:.3f}  "
             f"best-so-far {row['best_so_far']:.3f}  q {row['mean_q']:.2f}  "
             f"{evaluations_per_s:.1f} eval/s  "
@@ -349,22 +458,22 @@ class EvolutionRun:
                 print(line, flush=True)
 
         state, cache = self.begin(resume)
-        generations = self.scenario.ga.generations
         started = time.monotonic()
         done_here = 0
         with interrupts_as_keyboard_interrupt():
             try:
-                while state.completed < generations:
+                while not self.finished(state.completed, state.logged, state.population):
                     t0 = time.monotonic()
                     records, fresh, hits = cache.evaluate(backend, state.population, self.goal)
-                    row = self.end_generation(state, records, fresh, hits)
+                    row = self.end_generation(state, records, fresh, hits, cache)
                     done_here += 1
                     per_gen = (time.monotonic() - started) / done_here
                     progress(
                         self.progress_line(
                             row,
                             len(fresh) / max(time.monotonic() - t0, 1e-9),
-                            per_gen * (generations - state.completed),
+                            per_gen * self.rounds_left(state),
+                            state.logged,
                         )
                     )
             except KeyboardInterrupt:

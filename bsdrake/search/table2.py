@@ -51,6 +51,8 @@ TABLE_COLUMNS = [
     "paper_fitness",
     "paper_d_path_mm",
     "paper_d_target_mm",
+    "d_swing_mm",
+    "simulations",
 ]
 
 
@@ -68,13 +70,27 @@ def read_best(run_dir: Path) -> dict:
         raise UserError(f"{path}: corrupt, not valid JSON") from None
 
 
+def simulations(run_dir: Path) -> int:
+    """The simulations a run has spent (its checkpoint's count of logged records)."""
+    from bsdrake.core.json_files import read_json_object
+
+    return int(read_json_object(Path(run_dir) / "checkpoint.json")["evaluations_logged"])
+
+
+def _swing(value) -> str:
+    """A record's d_swing_mm for a table ("-" for records older than the measure)."""
+    return "-" if value is None else f"{value:.2f}"
+
+
 def read_history(run_dir: Path) -> list[dict]:
     path = Path(run_dir) / "history.csv"
     with open(path) as f:
         return [{k: float(v) for k, v in row.items()} for row in csv.DictReader(f)]
 
 
-def table_rows(out: Path, directions=DIRECTIONS_DEG) -> list[dict]:
+def table_rows(out: Path, directions=DIRECTIONS_DEG, compare: Path | None = None) -> list[dict]:
+    """One row per direction: the run's best record beside the paper's (and,
+    with `compare`, another Table 2 folder's F)."""
     rows = []
     for d in directions:
         best = read_best(direction_dir(out, d))
@@ -96,27 +112,41 @@ def table_rows(out: Path, directions=DIRECTIONS_DEG) -> list[dict]:
                 "paper_fitness": paper[0],
                 "paper_d_path_mm": paper[1],
                 "paper_d_target_mm": paper[2],
+                "d_swing_mm": r.get("d_swing_mm"),
+                "simulations": simulations(direction_dir(out, d)),
             }
+            | (
+                {}
+                if compare is None
+                else {"compare_fitness": read_best(direction_dir(compare, d))["record"]["fitness"]}
+            )
         )
     return rows
 
 
 def table_csv(rows: list[dict]) -> str:
-    return _csv(rows, TABLE_COLUMNS)
+    compared = rows and "compare_fitness" in rows[0]
+    return _csv(rows, TABLE_COLUMNS + (["compare_fitness"] if compared else []))
 
 
-def table_markdown(rows: list[dict], title: str) -> str:
+def table_markdown(rows: list[dict], title: str, compare_label: str | None = None) -> str:
+    """F is always the paper's (eq. 4 with our off-HOME term), whatever the search minimised."""
+    extra = f" F ({compare_label}) |" if compare_label else ""
     lines = [
         f"### {title}",
         "",
-        "| direction | F (ours) | D_path mm | D_target mm | q | off HOME | F (paper) | "
-        "D_path (paper) | D_target (paper) |",
-        "| ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |",
+        "| direction | F (ours) | D_path mm | D_target mm | q | off HOME | swing mm | simulations |"
+        f"{extra} F (paper) | D_path (paper) | D_target (paper) |",
+        "| ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"
+        + (" ---: |" if extra else "")
+        + " ---: | ---: | ---: |",
     ]
     for r in rows:
+        compared = f" {r['compare_fitness']:.2f} |" if extra else ""
         lines.append(
             f"| {r['direction_deg']:.0f}° | {r['fitness']:.2f} | {r['d_path_mm']:.2f} | "
-            f"{r['d_target_mm']:.2f} | {r['q']} | {r['n_off_home']} | {r['paper_fitness']:.2f} | "
+            f"{r['d_target_mm']:.2f} | {r['q']} | {r['n_off_home']} | {_swing(r['d_swing_mm'])} | "
+            f"{r['simulations']} |{compared} {r['paper_fitness']:.2f} | "
             f"{r['paper_d_path_mm']:.2f} | {r['paper_d_target_mm']:.2f} |"
         )
     return "\n".join(lines) + "\n"
@@ -134,6 +164,7 @@ ROTATION_COLUMNS = [
     "n_off_home",
     "faults",
     "generations",
+    "simulations",
 ]
 
 
@@ -155,6 +186,7 @@ def rotation_rows(out: Path, rotations: Sequence[str], target_deg: float) -> lis
                 "n_off_home": r["n_off_home"],
                 "faults": ";".join(r["faults"]),
                 "generations": best["generations"],
+                "simulations": simulations(Path(out) / Rotation(sense).folder),
             }
         )
     return rows
@@ -164,14 +196,15 @@ def rotation_markdown(rows: list[dict], title: str) -> str:
     lines = [
         f"### {title}",
         "",
-        "| rotation | F | yaw reached | target | displacement mm | D_path mm | D_target mm | q | off HOME |",
-        "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |",
+        "| rotation | F | yaw reached | target | displacement mm | D_path mm | D_target mm | q | off HOME "
+        "| simulations |",
+        "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |",
     ]
     for r in rows:
         lines.append(
             f"| {r['rotation']} | {r['fitness']:.2f} | {r['yaw_deg']:+.2f}° | "
             f"{r['target_yaw_deg']:+.0f}° | {r['displacement_mm']:.2f} | {r['d_path_mm']:.2f} | "
-            f"{r['d_target_mm']:.2f} | {r['q']} | {r['n_off_home']} |"
+            f"{r['d_target_mm']:.2f} | {r['q']} | {r['n_off_home']} | {r['simulations']} |"
         )
     return "\n".join(lines) + "\n"
 
@@ -197,15 +230,22 @@ def best_f_library(out: Path, directions: Sequence[float], rotations: Sequence[s
 
 
 def assemble(
-    out: Path, title: str, directions=DIRECTIONS_DEG, rotations: Sequence[str] = (), target_deg: float = 10.0
+    out: Path,
+    title: str,
+    directions=DIRECTIONS_DEG,
+    rotations: Sequence[str] = (),
+    target_deg: float = 10.0,
+    compare: Path | None = None,
 ) -> list[Path]:
     """Write table2.csv, table2.md (and rotations.csv/.md), primitives_best_f.yaml
-    and the convergence plots from finished runs."""
+    and the convergence plots from finished runs; with `compare`, another
+    Table 2 folder's F goes beside ours."""
     from bsdrake.output.plots import convergence_overview, convergence_plot
 
     out = Path(out)
-    rows = table_rows(out, directions)
-    outputs = [("table2.csv", table_csv(rows)), ("table2.md", table_markdown(rows, title))]
+    rows = table_rows(out, directions, compare)
+    label = None if compare is None else Path(compare).name
+    outputs = [("table2.csv", table_csv(rows)), ("table2.md", table_markdown(rows, title, label))]
     if rotations:
         rot = rotation_rows(out, rotations, target_deg)
         outputs += [

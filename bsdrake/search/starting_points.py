@@ -1,0 +1,92 @@
+"""Where a local search starts: the best records of earlier runs for the same goal.
+
+`bsdrake evolve --from RUN_DIR ...` takes run folders of the goal it
+searches; `bsdrake table2 --from DIR ...` takes run folders or folders of
+them (a Table 2 folder, a campaign) and finds each goal's own.  A run
+folder is anything with a run.json and an evaluations.jsonl: a GA run, a
+local search, a rescored candidate folder.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from pathlib import Path
+
+from bsdrake.core.errors import UserError
+from bsdrake.core.json_files import read_json_object
+from bsdrake.evaluation.goals import Goal, goal_from_run_info
+from bsdrake.evaluation.record import LOG_FILE, read_log
+
+
+def run_goal(folder: Path) -> Goal:
+    """The goal of a run folder, from its run.json."""
+    path = Path(folder) / "run.json"
+    if not path.exists():
+        raise UserError(f"{folder}: not a run folder (no run.json)")
+    try:
+        return goal_from_run_info(read_json_object(path))
+    except (KeyError, TypeError, ValueError, UserError):
+        raise UserError(f"{path}: corrupt (needs direction_deg or rotation)") from None
+
+
+def run_folders_under(paths: Sequence[Path]) -> list[Path]:
+    """Each path itself if it is a run folder, else the run folders one or
+    two levels below it (a Table 2 folder holds seed_N/GOAL/ too)."""
+    found: list[Path] = []
+    for path in map(Path, paths):
+        if (path / "run.json").exists():
+            found.append(path)
+            continue
+        below = sorted({p.parent for pattern in ("*/run.json", "*/*/run.json") for p in path.glob(pattern)})
+        if not below:
+            raise UserError(f"{path}: no run folder (no run.json in it or below it)")
+        found += below
+    return found
+
+
+def describe_goal(goal: Goal) -> str:
+    return (
+        f"rotation = {goal.sense!r}" if goal.kind == "rotation" else f"direction_deg = {goal.direction_deg!r}"
+    )
+
+
+def starting_points(folders: Sequence[Path], goal: Goal, count: int) -> list[list[str]]:
+    """The `count` best distinct chromosomes of each run (by what the run
+    minimised; failed simulations left out), pooled over the runs, best
+    first; every run must be for `goal` and hold records."""
+    pooled: dict[str, tuple[float, list[str]]] = {}
+    for folder in map(Path, folders):
+        found = run_goal(folder)
+        if found != goal:
+            raise UserError(
+                f"{folder / 'run.json'}: {describe_goal(found)}: another goal than the search's ({goal.name})"
+            )
+        log = folder / LOG_FILE
+        if not log.exists():
+            raise UserError(f"{log}: missing; no records to start from")
+        best: dict[str, tuple[float, list[str]]] = {}
+        for key, record in read_log(log):
+            if not record.failed and (key not in best or record.score < best[key][0]):
+                best[key] = (record.score, record.chromosome)
+        if not best:
+            raise UserError(f"{log}: no successful records to start from")
+        for key, entry in sorted(best.items(), key=lambda kv: (kv[1][0], kv[0]))[:count]:
+            if key not in pooled or entry[0] < pooled[key][0]:
+                pooled[key] = entry
+    return [c for _, (_, c) in sorted(pooled.items(), key=lambda kv: (kv[1][0], kv[0]))]
+
+
+def starting_points_by_goal(paths: Sequence[Path], goals: Sequence[Goal], count: int) -> dict:
+    """For each goal, (its starting points, the run folders they come from),
+    from the runs found under `paths`; a goal with no run there is an error."""
+    folders = run_folders_under(paths)
+    by_goal: dict[Goal, list[Path]] = {}
+    for folder in folders:
+        by_goal.setdefault(run_goal(folder), []).append(folder)
+    out = {}
+    for goal in goals:
+        if goal not in by_goal:
+            shown = ", ".join(str(p) for p in paths)
+            raise UserError(f"--from {shown}: no run folder for {goal.name} (run.json {describe_goal(goal)})")
+        out[goal] = (starting_points(by_goal[goal], goal, count), [str(f) for f in by_goal[goal]])
+    return out
