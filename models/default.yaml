@@ -77,7 +77,9 @@ ga:                           # Table 1 of the paper (the `paper` profile)
 local_search:                 # ours, for ga.search local and hybrid (docs/ga.md)
   budget: 3000                # simulations in all for the run
   batch: 8                    # neighbours simulated together each round
-  max_modules: 3              # random moves (once the near ones are simulated): modules changed
-  max_step: 2                 # ... levels a module moves
-  state_move_probability: 0.1 # ... or insert a varied copy of a state
+  patience: 32                # neighbours without improving the walk before a kick
+  max_modules: 4              # a kick: modules of one state moved, at most ...
+  max_step: 2                 # ... by this many levels
+  state_move_probability: 0.1 # ... or a varied copy of a state inserted
   starts: 3                   # best records of each --from run to start from
+  mirror: false               # true: and the mirror images of the mirrored goal's

@@ -18,7 +18,8 @@ RANKS = {
     "library": 3,
     "search": 4,
     "following": 4,
-    "cli": 5,
+    "robustness": 5,
+    "cli": 6,
 }
 
 

@@ -12,11 +12,17 @@ import signal
 import sys
 from collections.abc import Callable
 
-from bsdrake.cli import follow_commands, library_commands, robot_commands, search_commands
+from bsdrake.cli import (
+    follow_commands,
+    library_commands,
+    robot_commands,
+    robustness_commands,
+    search_commands,
+)
 from bsdrake.cli.options import Parser
 from bsdrake.core.errors import Interrupted, UserError
 
-COMMAND_GROUPS = (search_commands, library_commands, follow_commands, robot_commands)
+COMMAND_GROUPS = (search_commands, library_commands, follow_commands, robustness_commands, robot_commands)
 
 
 def build_parser() -> argparse.ArgumentParser:

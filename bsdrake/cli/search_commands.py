@@ -43,10 +43,12 @@ def cmd_evolve(args) -> int:
         scenario = scenario_of(args)
         starts, origins = None, None
         if args.starts_from:
-            from bsdrake.search.starting_points import starting_points
+            from bsdrake.search.starting_points import starting_points, with_mirrored
 
             origins = [str(f) for f in args.starts_from]
             starts = starting_points(args.starts_from, goal, scenario.local_search.starts)
+            if scenario.local_search.mirror:  # 0 and 180 deg mirror onto themselves
+                starts = with_mirrored(starts, args.starts_from, goal, scenario.local_search.starts, scenario)
         run = EvolutionRun.create(args.out, scenario, goal, args.seed, starts, origins)
     backend = make_backend(run.scenario, args.workers, args.dask_scheduler)
     try:
@@ -138,7 +140,8 @@ def table2_starts(args, scenario, goals) -> dict | None:
         return None
     from bsdrake.search.starting_points import starting_points_by_goal
 
-    return starting_points_by_goal(args.starts_from, list(dict.fromkeys(goals)), scenario.local_search.starts)
+    goals = list(dict.fromkeys(goals))
+    return starting_points_by_goal(args.starts_from, goals, scenario.local_search.starts, scenario)
 
 
 def run_campaign(runs, backend, resume_command: str, label_seed: bool) -> None:

@@ -16,7 +16,7 @@ from typing import Any
 
 from pydrake.multibody.plant import MultibodyPlantConfig
 
-from bsdrake.core.errors import UserError
+from bsdrake.core.errors import MISSING, UserError
 from bsdrake.core.typed_yaml import check, load_struct, read_yaml_mapping, struct_to_dict
 
 PACKAGE_ROOT = Path(__file__).resolve().parents[2]
@@ -158,6 +158,40 @@ class RotationConfig:
     yaw_weight_mm_per_deg: float | None = None
 
 
+FAULT_MODES = ("limp", "locked", "weak")
+
+
+@dataclasses.dataclass
+class FaultConfig:
+    """A broken module (or a whole leg), acting in the plant (docs/model.md, "Faults")."""
+
+    # The leg, 0..legs-1 (leg i along azimuth 360/legs x i; leg 0 along +x).
+    leg: int | None = None
+    # The module, 0 (next to the body) .. modules_per_leg-1, or "all": the whole leg.
+    module: int | str | None = None
+    # "limp": no torque, the joint swings free.  "locked": held at HOME (or
+    # at `angle`).  "weak": its servo's effort limit times `effort_scale`.
+    mode: str | None = None
+    # A locked joint's angle [rad]; None: HOME.
+    angle: float | None = None
+    # A weak servo's share of robot.effort_limit, in (0, 1].
+    effort_scale: float | None = None
+
+
+@dataclasses.dataclass
+class SensingConfig:
+    """What the robot measures, with seeded noise (docs/path-following.md, "Noisy sensing")."""
+
+    # Gaussian noise (standard deviation) on the x and y the direction selector measures [mm].
+    pose_noise_mm: float = 0.0
+    # ... and on its heading [deg].
+    heading_noise_deg: float = 0.0
+    # Probability that a touch sensor's reading is lost (reads no contact).
+    touch_dropout: float = 0.0
+    # The noise's seed: the same scenario gives the same result.
+    seed: int = 0
+
+
 @dataclasses.dataclass
 class LibraryConfig:
     """How `bsdrake table2` chooses a primitive library that chains
@@ -232,17 +266,21 @@ class LocalSearchConfig:
     budget: int = 3000
     # Neighbours of the incumbent drawn and simulated together each round.
     batch: int = 8
-    # Once every one- and two-level move of single modules (and every
-    # deletion of a state) is simulated, neighbours are random: this many
-    # modules of one robot state changed, at most ...
-    max_modules: int = 3
+    # Neighbours simulated in a row without improving the walk before it
+    # is kicked (also when no near neighbour is left).
+    patience: int = 32
+    # A kick moves this many modules of one robot state, at most ...
+    max_modules: int = 4
     # ... by this many levels up or down, at most ...
     max_step: int = 2
-    # ... or, with this probability, a varied copy of a state inserted (within N_max).
+    # ... or, with this probability, inserts a varied copy of a state (within N_max).
     state_move_probability: float = 0.1
     # Starting points of "local": the best records (by what their run
-    # minimised) of each `--from` run for the same goal.
+    # minimised) of each `--from` run for the same goal ...
     starts: int = 3
+    # ... and, when true, the mirror images (about the x axis) of those of
+    # the mirrored goal's runs: 270 deg starts from 90 deg's too, ccw from cw's.
+    mirror: bool = False
 
 
 def _default_plant_config() -> MultibodyPlantConfig:
@@ -260,6 +298,10 @@ class Scenario:
 
     # The robot's geometry, inertia and servos.
     robot: RobotConfig = dataclasses.field(default_factory=RobotConfig)
+    # Broken modules: none by default.
+    faults: list[FaultConfig] = dataclasses.field(default_factory=list)
+    # Noise on what the robot measures: none by default.
+    sensing: SensingConfig = dataclasses.field(default_factory=SensingConfig)
     # The module's discrete state space.
     states: StateSpaceConfig = dataclasses.field(default_factory=StateSpaceConfig)
     # Drake's plant settings: discrete, lagged contact, 5 ms by default.
@@ -296,7 +338,9 @@ def validate_scenario(s: Scenario, source: str, sources: dict[str, str] | None =
     that set the key (`sources`: dotted key -> file), else `source`."""
 
     def ok(condition: bool, key: str, value: Any, requirement: str) -> None:
-        check(condition, (sources or {}).get(key, source), key, value, requirement)
+        # faults[0].leg was set with the list `faults`
+        setter = (sources or {}).get(key) or (sources or {}).get(key.split("[")[0], source)
+        check(condition, setter, key, value, requirement)
 
     r = s.robot
     positive = {
@@ -342,6 +386,11 @@ def validate_scenario(s: Scenario, source: str, sources: dict[str, str] | None =
         r.contact_sphere_radius,
         "must be at most half of robot.body_thickness",
     )
+    validate_faults(s, ok)
+    se = s.sensing
+    ok(se.pose_noise_mm >= 0, "sensing.pose_noise_mm", se.pose_noise_mm, "must be >= 0")
+    ok(se.heading_noise_deg >= 0, "sensing.heading_noise_deg", se.heading_noise_deg, "must be >= 0")
+    ok(0 <= se.touch_dropout <= 1, "sensing.touch_dropout", se.touch_dropout, "must be in [0, 1]")
     st = s.states
     ok(
         2 <= st.levels <= 16,
@@ -398,6 +447,7 @@ def validate_scenario(s: Scenario, source: str, sources: dict[str, str] | None =
     ls = s.local_search
     ok(ls.budget >= 1, "local_search.budget", ls.budget, "must be >= 1 (simulations)")
     ok(ls.batch >= 1, "local_search.batch", ls.batch, "must be >= 1")
+    ok(ls.patience >= 1, "local_search.patience", ls.patience, "must be >= 1")
     ok(ls.max_modules >= 1, "local_search.max_modules", ls.max_modules, "must be >= 1")
     ok(ls.max_step >= 1, "local_search.max_step", ls.max_step, "must be >= 1")
     ok(ls.starts >= 1, "local_search.starts", ls.starts, "must be >= 1")
@@ -436,6 +486,46 @@ def validate_scenario(s: Scenario, source: str, sources: dict[str, str] | None =
             rot.yaw_weight_mm_per_deg,
             "must be > 0",
         )
+
+
+def validate_faults(s: Scenario, ok) -> None:
+    """Each fault names a module of the robot and a mode, with what that mode needs."""
+    r = s.robot
+    limit = s.states.angle_max + r.joint_limit_margin
+    for i, fault in enumerate(s.faults):
+        key = f"faults[{i}]"
+        for name in ("leg", "module", "mode"):
+            ok(getattr(fault, name) is not None, f"{key}.{name}", MISSING, "missing")
+        ok(
+            isinstance(fault.leg, int) and 0 <= fault.leg < r.legs,
+            f"{key}.leg",
+            fault.leg,
+            f"must be in 0..{r.legs - 1} (robot.legs)",
+        )
+        module_ok = fault.module == "all" or (
+            isinstance(fault.module, int) and 0 <= fault.module < r.modules_per_leg
+        )
+        ok(module_ok, f"{key}.module", fault.module, f"must be all or in 0..{r.modules_per_leg - 1}")
+        ok(fault.mode in FAULT_MODES, f"{key}.mode", fault.mode, "must be limp, locked or weak")
+        if fault.mode == "weak":
+            scale = fault.effort_scale
+            ok(scale is not None, f"{key}.effort_scale", MISSING, "missing (mode weak needs it)")
+            ok(0 < scale <= 1, f"{key}.effort_scale", scale, "must be in (0, 1]")
+        else:
+            ok(fault.effort_scale is None, f"{key}.effort_scale", fault.effort_scale, "only for mode weak")
+        if fault.mode == "locked" and fault.angle is not None:
+            ok(abs(fault.angle) <= limit, f"{key}.angle", fault.angle, f"must be within +-{limit:.4g} rad")
+        else:
+            ok(fault.angle is None, f"{key}.angle", fault.angle, "only for mode locked")
+
+
+def faulted_modules(s: Scenario) -> dict[tuple[int, int], FaultConfig]:
+    """(leg, module) -> its fault; a later fault of a module overrides an earlier one."""
+    out = {}
+    for fault in s.faults:
+        modules = range(s.robot.modules_per_leg) if fault.module == "all" else [fault.module]
+        out |= {(fault.leg, m): fault for m in modules}
+    return out
 
 
 def load_scenario(

@@ -53,8 +53,15 @@ def _convert(kind: Any, value: Any, key: str, source: str) -> Any:
         options = typing.get_args(kind)
         if value is None and type(None) in options:
             return None
-        (inner,) = [o for o in options if o is not type(None)]
-        return _convert(inner, value, key, source)
+        inner = [o for o in options if o is not type(None)]
+        if len(inner) == 1:
+            return _convert(inner[0], value, key, source)
+        for option in inner:  # int | str: the first that takes the value
+            try:
+                return _convert(option, value, key, source)
+            except ConfigError:
+                continue
+        raise bad(" or ".join(getattr(o, "__name__", str(o)) for o in inner))
     if kind is bool:
         if not isinstance(value, bool):
             raise bad("true or false")
@@ -72,6 +79,10 @@ def _convert(kind: Any, value: Any, key: str, source: str) -> Any:
     if kind is str:
         if not isinstance(value, str):
             raise bad("a string")
+        return value
+    if kind is dict:  # a mapping checked later against a schema (a world's scenario overlay)
+        if not isinstance(value, dict):
+            raise bad("a mapping")
         return value
     raise TypeError(f"unsupported config type {kind!r} at {key}")
 
@@ -111,9 +122,10 @@ def read_yaml_mapping(path: Path) -> dict:
     return data
 
 
-def load_struct(schema: type, data: dict, source: str, base: Any | None = None) -> Any:
-    """Build a config struct of type `schema` from parsed YAML `data`."""
-    return _build(schema, data, "", source, base if base is not None else schema())
+def load_struct(schema: type, data: dict, source: str, base: Any | None = None, prefix: str = "") -> Any:
+    """Build a config struct of type `schema` from parsed YAML `data`, over
+    `base` (changed in place) or the defaults; errors name keys after `prefix`."""
+    return _build(schema, data, prefix, source, base if base is not None else schema())
 
 
 def check(condition: bool, source: str, key: str, value: Any, requirement: str) -> None:

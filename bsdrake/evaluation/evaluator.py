@@ -84,7 +84,7 @@ class Evaluator:
         diagram.SetDefaultContext(context)
         plant_context = plant.GetMyMutableContextFromRoot(context)
         q = plant.GetPositions(plant_context)
-        q[r.joint_q_indices] = r.home_angles
+        q[r.joint_q_indices] = r.start_angles
         plant.SetPositions(plant_context, q)
         body = plant.GetBodyByName("body")
         plant.SetFreeBodyPose(

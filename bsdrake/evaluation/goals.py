@@ -43,6 +43,10 @@ class Translation:
     def run_info(self) -> dict:
         return {"direction_deg": self.direction_deg}
 
+    def mirrored(self) -> Translation:
+        """The goal mirrored about the x axis (bsdrake.robot.symmetry)."""
+        return Translation(float((-self.direction_deg) % 360.0))
+
 
 @dataclasses.dataclass(frozen=True)
 class Rotation:
@@ -78,6 +82,9 @@ class Rotation:
 
     def run_info(self) -> dict:
         return {"rotation": self.sense}
+
+    def mirrored(self) -> Rotation:
+        return Rotation("cw" if self.sense == "ccw" else "ccw")
 
 
 Goal = Translation | Rotation

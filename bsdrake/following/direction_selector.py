@@ -19,6 +19,7 @@ import numpy as np
 from pydrake.systems.framework import Context, EventStatus, LeafSystem, State
 
 from bsdrake.core.planar import move_in_frame, yaw_of_quaternion
+from bsdrake.core.scenario import SensingConfig
 from bsdrake.following.paths import PathSpec
 from bsdrake.following.rules import (
     STOP_REASONS,
@@ -53,8 +54,10 @@ class DirectionSelector(LeafSystem):
         path: PathSpec,
         library: Sequence[Primitive],
         robot: RobotLayout,
+        sensing: SensingConfig | None = None,
     ):
         super().__init__()
+        self._sensing = sensing or SensingConfig()
         module_count, max_states, levels = robot.module_count, robot.max_states, robot.levels
         self._path, self._library = path, list(library)
         self._count, self._max_steps = module_count, max_states + 1
@@ -81,6 +84,18 @@ class DirectionSelector(LeafSystem):
         status = context.get_discrete_state(self._status).value().copy()
         status[_ENABLED] = 1.0
         context.SetDiscreteState(int(self._status), status)
+
+    def measured(self, xy: np.ndarray, heading: float, step: int) -> tuple[np.ndarray, float]:
+        """What the robot measures at decision point `step`: the true pose plus
+        the scenario's Gaussian noise, drawn from (sensing.seed, step) so the
+        same scenario gives the same result, and a pose is measured the same
+        each time it is looked back at."""
+        s = self._sensing
+        if s.pose_noise_mm == 0 and s.heading_noise_deg == 0:
+            return np.asarray(xy, dtype=float), float(heading)
+        noise = np.random.default_rng([s.seed, step]).normal(size=3)
+        xy_measured = np.asarray(xy, dtype=float) + noise[:2] * s.pose_noise_mm / 1000.0
+        return xy_measured, float(heading) + math.radians(float(noise[2]) * s.heading_noise_deg)
 
     def pose(self, x: np.ndarray) -> tuple[np.ndarray, float]:
         q = x[self._q0 : self._q0 + 7]
@@ -121,8 +136,9 @@ class DirectionSelector(LeafSystem):
         waiting = int(started) != int(request[0])
         if waiting or int(phase) not in (fsm.SequencerPhase.IDLE, fsm.SequencerPhase.DONE):
             return EventStatus.DidNothing()
-        xy, heading = self.pose(self.get_input_port(1).Eval(context))
+        true_xy, true_heading = self.pose(self.get_input_port(1).Eval(context))
         steps = int(status[_STEPS])
+        xy, heading = self.measured(true_xy, true_heading, steps)
         s_now, _ = self._path.project(xy, near_s=float(status[_PROGRESS]))
         log = self._log_rows(context).copy()
         previous = int(log[steps - 1, 0]) if steps else None
@@ -130,7 +146,8 @@ class DirectionSelector(LeafSystem):
             memory = self.memory(context)
             if previous is not None:
                 before = int(log[steps - 2, 0]) if steps >= 2 else None
-                observed = move_in_frame(log[steps - 1, 1:4], (xy[0], xy[1], heading))
+                start_xy, start_heading = self.measured(log[steps - 1, 1:3], log[steps - 1, 3], steps - 1)
+                observed = move_in_frame((*start_xy, start_heading), (xy[0], xy[1], heading))
                 memory = observe(memory, before, previous, observed, steps)
                 state.get_mutable_discrete_state(self._memory).set_value(memory.to_vector())
             recent = [*log[:steps, 4], s_now]
@@ -146,11 +163,11 @@ class DirectionSelector(LeafSystem):
             decision = choose_primitive(xy, heading, self._path, self._library, steps, s_now)
         status[_FAULTS] = faults if steps == 0 else status[_FAULTS] + faults
         status[_PROGRESS] = s_now
-        log[steps] = [
+        log[steps] = [  # where the robot truly is (the metrics' view); the rules saw `measured`
             -1 if decision.index is None else decision.index,
-            xy[0],
-            xy[1],
-            heading,
+            true_xy[0],
+            true_xy[1],
+            true_heading,
             s_now,
             STOP_REASONS.index(decision.reason),
         ]

@@ -68,7 +68,7 @@ class PathFollower:
         self.path, self.library = path, list(library)
         self.evaluator = Evaluator(
             scenario,
-            program_source=lambda robot: DirectionSelector(path, self.library, robot),
+            program_source=lambda robot: DirectionSelector(path, self.library, robot, scenario.sensing),
             meshcat=meshcat,
         )
         self.selector = self.evaluator.robot.direction_selector
@@ -158,13 +158,21 @@ def write_follow_outputs(
     return [out / "result.json", out / "trajectory.csv", out / "decisions.json", *plots]
 
 
-def follow_task(evaluator: Evaluator, path_file: str, library_file: str, selection: str | None) -> dict:
+def follow_task(
+    evaluator: Evaluator,
+    path_file: str,
+    library_file: str,
+    selection: str | None,
+    scenario_data: dict | None = None,
+) -> dict:
     """One `bsdrake follow` as a back-end task (bsdrake.search.executors): the path
-    and library are read in the worker, which builds the path's own diagram."""
+    and library are read in the worker, which builds the path's own diagram,
+    for the worker's scenario or, given, another one (a world's)."""
+    from bsdrake.core.scenario import scenario_from_dict
     from bsdrake.following.paths import load_path
     from bsdrake.library.primitives import load_library
 
-    s = evaluator.scenario
+    s = evaluator.scenario if scenario_data is None else scenario_from_dict(scenario_data, "<world>")
     path = load_path(path_file)
     if selection:
         path = dataclasses.replace(path, selection=selection)

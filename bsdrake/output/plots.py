@@ -286,3 +286,50 @@ def heading_plot(runs: dict, stem: Path, title: str) -> list[Path]:
     ax.legend(fontsize=8)
     figure.tight_layout()
     return save_figure(figure, stem)
+
+
+def robustness_grid(rows: list[dict], stem: Path, title: str, tolerance_mm: float) -> list[Path]:
+    """Worlds down, (rule, path) across: green when the path was reached with
+    every step end within the tolerance (darker: closer), orange when reached
+    but a step end strayed further, red when not reached; the number is the steps."""
+    import numpy as np
+
+    worlds = list(dict.fromkeys(r["world"] for r in rows))
+    columns = list(dict.fromkeys((r["rule"], r["path"]) for r in rows))
+    cell = {(r["world"], r["rule"], r["path"]): r for r in rows}
+    colours = np.ones((len(worlds), len(columns), 3))
+    figure, ax = plt.subplots(figsize=(2.0 + 0.55 * len(columns), 1.2 + 0.32 * len(worlds)))
+    for i, world in enumerate(worlds):
+        for j, (rule, path) in enumerate(columns):
+            r = cell.get((world, rule, path))
+            if r is None:
+                continue
+            error = r["max_step_end_cross_track_mm"]
+            if not r["reached"]:
+                colours[i, j] = (0.85, 0.25, 0.2)
+            elif error > tolerance_mm:
+                colours[i, j] = (0.95, 0.6, 0.2)
+            else:
+                shade = 0.45 + 0.45 * min(error / tolerance_mm, 1.0)
+                colours[i, j] = (shade * 0.6, shade, shade * 0.6)
+            ax.text(j, i, str(r["steps"]), ha="center", va="center", fontsize=6)
+    ax.imshow(colours, aspect="auto")
+    ax.set_yticks(range(len(worlds)), worlds, fontsize=7)
+    ax.set_xticks(
+        range(len(columns)),
+        [f"{rule}: {path}" for rule, path in columns],
+        rotation=70,
+        fontsize=7,
+        ha="right",
+    )
+    rules = list(dict.fromkeys(rule for rule, _ in columns))
+    for k in range(1, len(rules)):
+        ax.axvline(k * len(columns) / len(rules) - 0.5, color="black", linewidth=1.5)
+    reached_ok = sum(r["reached"] and r["max_step_end_cross_track_mm"] <= tolerance_mm for r in rows)
+    ax.set_title(
+        f"{title}\n{reached_ok} of {len(rows)} runs reached with every step end within {tolerance_mm:g} mm "
+        "(green; orange: reached, strayed further; red: not reached; number: steps)",
+        fontsize=8,
+    )
+    figure.tight_layout()
+    return save_figure(figure, stem)

@@ -23,7 +23,7 @@ from pydrake.multibody.plant import AddMultibodyPlant, CoulombFriction, Multibod
 from pydrake.systems.framework import Diagram, DiagramBuilder, LeafSystem
 from pydrake.systems.primitives import Demultiplexer, LogVectorOutput, Multiplexer, VectorLogSink
 
-from bsdrake.core.scenario import Scenario
+from bsdrake.core.scenario import Scenario, faulted_modules
 from bsdrake.robot import fsm
 from bsdrake.robot.sdf import (
     BODY_LINK,
@@ -95,6 +95,8 @@ class RobotDiagram:
     body_q_start: int
     body_v_indices: np.ndarray
     home_angles: np.ndarray
+    # Each module's angle at the start of an evaluation (a locked one: its lock angle).
+    start_angles: np.ndarray
 
 
 def module_order(scenario: Scenario) -> list[tuple[int, int]]:
@@ -178,12 +180,56 @@ def add_robot_plant(
     obstacles: Sequence[Obstacle] = (),
     sdf_text: str | None = None,
 ) -> tuple[MultibodyPlant, SceneGraph]:
-    """Add the finalized robot plant (from SDF), ground and obstacles to `builder`."""
+    """Add the finalized robot plant (from SDF, with the scenario's faults),
+    ground and obstacles to `builder`."""
     plant, scene_graph = AddMultibodyPlant(scenario.plant, builder)
     Parser(plant).AddModelsFromString(sdf_text or robot_sdf(scenario.robot, scenario.states), "sdf")
+    apply_faults(plant, scenario)
     _add_ground_and_obstacles(plant, scenario.robot.friction, obstacles)
     plant.Finalize()
     return plant, scene_graph
+
+
+# A limp servo's effort limit [N m]: Drake needs one above 0; this is no torque.
+LIMP_EFFORT_LIMIT = 1e-9
+
+
+def apply_faults(plant: MultibodyPlant, scenario: Scenario) -> None:
+    """The scenario's broken modules, in the plant before it is finalized: a
+    limp joint's actuator gets no effort, a weak one `effort_scale` of it,
+    and a locked joint's limits close on its angle (its servo still pulls,
+    against the stop).  The state machines are not told: they see what they
+    would see, a module that does not reach its command."""
+    instance = plant.GetModelInstanceByName(MODEL_NAME)
+    for (leg, module), fault in faulted_modules(scenario).items():
+        name = module_joint_name(leg, module)
+        actuator = plant.GetJointActuatorByName(name, instance)
+        if fault.mode == "limp":
+            actuator.set_effort_limit(LIMP_EFFORT_LIMIT)
+        elif fault.mode == "weak":
+            actuator.set_effort_limit(scenario.robot.effort_limit * fault.effort_scale)
+        else:
+            angle = locked_angle(scenario, fault)
+            joint = plant.GetJointByName(name, instance)
+            joint.set_position_limits([angle], [angle])
+            joint.set_default_angle(angle)
+
+
+def locked_angle(scenario: Scenario, fault) -> float:
+    return scenario.states.home_angle if fault.angle is None else fault.angle
+
+
+def initial_angles(scenario: Scenario) -> np.ndarray:
+    """Every module's angle at the start: HOME, a locked one its lock angle."""
+    faults = faulted_modules(scenario)
+    return np.array(
+        [
+            locked_angle(scenario, faults[key])
+            if faults.get(key) and faults[key].mode == "locked"
+            else scenario.states.home_angle
+            for key in module_order(scenario)
+        ]
+    )
 
 
 def build_robot_diagram(
@@ -259,7 +305,11 @@ def build_robot_diagram(
         make_servo_references(count, scenario.plant.time_step, r.servo_speed, "servo_references")
     )
     pads = [touch_pad_name(leg, m, side) for leg, m in order for side in TOUCH_SIDES]
-    touch = builder.AddNamedSystem("touch_sensors", TouchSensors(scene_graph.model_inspector(), pads))
+    sensing = scenario.sensing
+    touch = builder.AddNamedSystem(
+        "touch_sensors",
+        TouchSensors(scene_graph.model_inspector(), pads, sensing.touch_dropout, sensing.seed),
+    )
 
     builder.Connect(sequencer.GetOutputPort("command"), machines.GetInputPort("command"))
     builder.Connect(plant.get_state_output_port(), machines.GetInputPort("plant_state"))
@@ -332,4 +382,5 @@ def build_robot_diagram(
         body_q_start=body.floating_positions_start(),
         body_v_indices=body_v,
         home_angles=home,
+        start_angles=initial_angles(scenario),
     )

@@ -1,34 +1,36 @@
 """Local search on module levels (ours, not the paper's; docs/ga.md), pure and seeded.
 
-A (1 + lambda) search with nested neighbourhoods.  The incumbent is the
-best chromosome found so far; each round draws `batch` distinct neighbours
-of it that the run has never simulated, evaluates them together (on every
-worker at once), and the best of them replaces the incumbent if it is better.
-
-The neighbours are drawn from the nearest neighbourhood that still has
-unsimulated members, in this order:
+An iterated local search, `batch` candidates a round.  A walk descends
+from its current point: each round draws neighbours of it that the run has
+never simulated, evaluates them together (on every worker at once), and
+moves to the best of them if it is better.  Neighbours come from the nearest
+neighbourhood that still has unsimulated members:
   1. one module of one robot state moved one level up or down (about 60 a state);
   2. one module moved two levels;
-  3. one robot state deleted (within N_min);
-  4. random moves: 1..max_modules modules moved 1..max_step levels, or (with
-     `state_move_probability`) a varied copy of a state inserted next to it.
-Measured on the committed 90 deg primitive (F 2.24), 4 of its 58 one-level
-neighbours are better and the best is 1.74, while random 1-3 module moves
-of 1-2 levels are a median 15 mm worse: near moves first, wider ones only
-once every near one is simulated.  Which neighbourhood is current follows
-from what the run has simulated (its cache), so a resumed run continues
-exactly.
+  3. one robot state deleted (within N_min).
+When `patience` neighbours in a row have not improved the walk (or none is
+left), it is kicked: a round of random moves from the best point found so
+far (1..max_modules modules moved by 1..max_step levels, or, with
+`state_move_probability`, a varied copy of a state inserted), and the walk
+goes on from the best of them, better or not.  The best point ever found is
+the run's best record.
 
-Why (1 + lambda) and not steepest descent or a first-improvement climb:
-steepest descent simulates a whole neighbourhood before each step; a
-first-improvement climb is sequential, one simulation at a time.  A batch
-drawn before it is evaluated uses every worker, and its result does not
-depend on which worker finishes first, so the search is deterministic for a
-seed whatever the number of workers.
+Measured on the committed 90 deg primitive (F 2.24): 4 of its 58 one-level
+neighbours are better, the best 1.74, while random moves of 1-3 modules by
+1-2 levels are a median 15 mm worse; and a descent of near moves alone
+stops at a local optimum within a few hundred simulations (at 90 deg: 1.60
+in 300), hence the kicks.
+
+Why batches and not a first-improvement climb: a batch drawn before it is
+evaluated uses every worker, and its result does not depend on which worker
+finishes first, so the search is deterministic for a seed whatever the
+number of workers.  The walk's state (its point, score and stall count) is
+in the run's checkpoint, so a resumed run continues exactly.
 """
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Container, Iterator
 
 import numpy as np
@@ -37,8 +39,19 @@ from bsdrake.core.scenario import LocalSearchConfig
 
 Chromosome = tuple[tuple[int, ...], ...]
 
-# Draws per wanted neighbour from the random neighbourhood before giving up.
-DRAWS_PER_NEIGHBOUR = 50
+# Draws per wanted kick before giving up (every nearby move simulated already).
+DRAWS_PER_KICK = 50
+
+
+@dataclasses.dataclass(frozen=True)
+class Walk:
+    """Where the descent is: its point and score, the neighbours simulated
+    since it last improved, and whether the last round was a kick."""
+
+    point: Chromosome
+    score: float
+    stalled: int = 0
+    kicked: bool = False
 
 
 def module_moves(incumbent: Chromosome, step: int, levels: int) -> Iterator[Chromosome]:
@@ -57,6 +70,27 @@ def deletions(incumbent: Chromosome, n_min: int) -> Iterator[Chromosome]:
             yield incumbent[:k] + incumbent[k + 1 :]
 
 
+def near_moves(
+    rng: np.random.Generator,
+    point: Chromosome,
+    size: int,
+    seen: Container[Chromosome],
+    n_min: int,
+    levels: int,
+) -> list[Chromosome]:
+    """Up to `size` distinct unsimulated neighbours of `point`, nearest first,
+    in a random order within each neighbourhood."""
+    batch: list[Chromosome] = []
+    nearest = (module_moves(point, 1, levels), module_moves(point, 2, levels), deletions(point, n_min))
+    for near in nearest:
+        fresh = [c for c in dict.fromkeys(near) if c not in seen and c not in batch]
+        for i in rng.permutation(len(fresh))[: size - len(batch)]:
+            batch.append(fresh[int(i)])
+        if len(batch) == size:
+            break
+    return batch
+
+
 def _vary_state(
     rng: np.random.Generator, state: tuple[int, ...], settings: LocalSearchConfig, levels: int
 ) -> tuple[int, ...]:
@@ -73,10 +107,10 @@ def _vary_state(
 
 
 def random_move(
-    rng: np.random.Generator, incumbent: Chromosome, settings: LocalSearchConfig, n_max: int, levels: int
+    rng: np.random.Generator, point: Chromosome, settings: LocalSearchConfig, n_max: int, levels: int
 ) -> Chromosome:
-    """A neighbour from the random neighbourhood (4 above)."""
-    states = list(incumbent)
+    """A kick: some modules of one state moved, or a varied copy of a state inserted."""
+    states = list(point)
     k = int(rng.integers(0, len(states)))
     if len(states) < n_max and rng.random() < settings.state_move_probability:
         states.insert(k + int(rng.integers(0, 2)), _vary_state(rng, states[k], settings, levels))
@@ -85,34 +119,52 @@ def random_move(
     return tuple(states)
 
 
-def next_batch(
+def kicks(
     rng: np.random.Generator,
-    incumbent: Chromosome,
+    best: Chromosome,
+    size: int,
+    settings: LocalSearchConfig,
+    seen: Container[Chromosome],
+    n_max: int,
+    levels: int,
+) -> list[Chromosome]:
+    """Up to `size` distinct unsimulated random moves from the best point."""
+    batch: list[Chromosome] = []
+    for _ in range(size * DRAWS_PER_KICK):
+        if len(batch) == size:
+            break
+        candidate = random_move(rng, best, settings, n_max, levels)
+        if candidate != best and candidate not in seen and candidate not in batch:
+            batch.append(candidate)
+    return batch
+
+
+def step(
+    rng: np.random.Generator,
+    walk: Walk | None,
+    evaluated: list[tuple[Chromosome, float]],
+    best: tuple[Chromosome, float],
+    simulated: int,
     size: int,
     settings: LocalSearchConfig,
     seen: Container[Chromosome],
     n_min: int,
     n_max: int,
     levels: int,
-) -> list[Chromosome]:
-    """`size` distinct neighbours of the incumbent that are not in `seen`,
-    from the nearest neighbourhoods first (fewer only if even the random
-    neighbourhood yields no new one in many draws)."""
-    batch: list[Chromosome] = []
-    for near in (
-        module_moves(incumbent, 1, levels),
-        module_moves(incumbent, 2, levels),
-        deletions(incumbent, n_min),
-    ):
-        fresh = [c for c in dict.fromkeys(near) if c not in seen and c not in batch]
-        for i in rng.permutation(len(fresh))[: size - len(batch)]:
-            batch.append(fresh[int(i)])
-        if len(batch) == size:
-            return batch
-    for _ in range((size - len(batch)) * DRAWS_PER_NEIGHBOUR):
-        if len(batch) == size:
-            break
-        candidate = random_move(rng, incumbent, settings, n_max, levels)
-        if candidate != incumbent and candidate not in seen and candidate not in batch:
-            batch.append(candidate)
-    return batch
+) -> tuple[Walk, list[Chromosome]]:
+    """The walk after a round (its `evaluated` candidates and scores, of which
+    `simulated` were new), and the next round's candidates.  No walk yet: it
+    starts at the `best` (point, score) found so far."""
+    top_point, top_score = min(evaluated, key=lambda pair: pair[1])
+    if walk is None:
+        walk = Walk(*best)
+    elif walk.kicked or top_score < walk.score:
+        walk = Walk(top_point, top_score)
+    else:
+        walk = dataclasses.replace(walk, stalled=walk.stalled + simulated)
+    batch = (
+        [] if walk.stalled >= settings.patience else near_moves(rng, walk.point, size, seen, n_min, levels)
+    )
+    if batch:
+        return walk, batch
+    return dataclasses.replace(walk, kicked=True), kicks(rng, best[0], size, settings, seen, n_max, levels)

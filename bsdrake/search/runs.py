@@ -63,6 +63,15 @@ class RunInterrupted(Interrupted):
         )
 
 
+def _walk_of(data: dict | None, decode) -> local_search.Walk | None:
+    """A checkpoint's walk (None for a GA run)."""
+    if data is None:
+        return None
+    return local_search.Walk(
+        decode(data["point"]), float(data["score"]), int(data["stalled"]), bool(data["kicked"])
+    )
+
+
 def record_score(record: dict) -> float:
     """A record's score (EvaluationRecord.score) from its JSON."""
     objective = record.get("objective")
@@ -85,6 +94,7 @@ class RunState:
     best: dict | None  # {"generation": g, "record": {...}}
     logged: int  # lines of evaluations.jsonl that belong to this state
     extending_to: int | None = None  # set only while `extend` writes
+    walk: local_search.Walk | None = None  # a local search's walk (its checkpoint's "walk")
 
 
 def _history_csv(history: list[dict]) -> str:
@@ -246,6 +256,7 @@ class EvolutionRun:
                 data["best"],
                 int(data["evaluations_logged"]),
                 data.get(EXTENDING),
+                _walk_of(data.get("walk"), self._decode),
             )
             if len(state.history) != state.completed:
                 raise ValueError("history does not match the generation count")
@@ -266,11 +277,19 @@ class EvolutionRun:
         state.logged += append_log(self.dir / LOG_FILE, records, keep_lines=state.logged)
 
     def _save(self, state: RunState) -> None:
-        marker = {} if state.extending_to is None else {EXTENDING: state.extending_to}
+        extra = {} if state.extending_to is None else {EXTENDING: state.extending_to}
+        if state.walk is not None:
+            w = state.walk
+            extra["walk"] = {
+                "point": chromosome_to_hex(w.point),
+                "score": w.score,
+                "stalled": w.stalled,
+                "kicked": w.kicked,
+            }
         write_json_atomic(
             self.dir / CHECKPOINT,
             {
-                **marker,
+                **extra,
                 "format": CHECKPOINT_FORMAT,
                 **self.goal.run_info(),
                 "seed": self.seed,
@@ -349,7 +368,7 @@ class EvolutionRun:
         if self.in_ga_phase(g + 1) and g + 1 < self.scenario.ga.generations:
             self._breed(state, records)
         elif not self.in_ga_phase(g + 1) and not self.finished(g + 1, logged, state.population):
-            state.population = self._neighbours(state, cache, logged)
+            state.population = self._next_round(state, records, len(fresh), cache, logged)
         self._append_log(fresh, state)
         state.completed = g + 1
         self._save(state)
@@ -365,13 +384,20 @@ class EvolutionRun:
             state.rng, state.population, selection, s.ga, s.module_count, f.n_min, f.n_max, s.states.levels
         )
 
-    def _neighbours(self, state: RunState, cache: EvaluationCache, logged: int) -> list:
-        """The next local-search round: neighbours of the best so far, as many
-        as the batch and what is left of the budget allow."""
+    def _next_round(
+        self, state: RunState, records: list[EvaluationRecord], simulated: int, cache, logged: int
+    ) -> list:
+        """The next local-search round (local_search.step): the walk moves on,
+        and draws as many candidates as the batch and the budget allow."""
         s, f, ls = self.scenario, self.scenario.fitness, self.scenario.local_search
-        return local_search.next_batch(
+        best = (self._decode(state.best["record"]["chromosome"]), record_score(state.best["record"]))
+        evaluated = [(c, r.score) for c, r in zip(state.population, records, strict=True)]
+        state.walk, batch = local_search.step(
             state.rng,
-            self._decode(state.best["record"]["chromosome"]),
+            state.walk,
+            evaluated,
+            best,
+            simulated,
             min(ls.batch, ls.budget - logged),
             ls,
             cache.seen(),
@@ -379,6 +405,7 @@ class EvolutionRun:
             f.n_max,
             s.states.levels,
         )
+        return batch
 
     def plan_extension(self, generations: int) -> RunState | None:
         """Check an extension to `generations` generations in all and breed,

@@ -14,8 +14,11 @@ from pathlib import Path
 
 from bsdrake.core.errors import UserError
 from bsdrake.core.json_files import read_json_object
+from bsdrake.core.scenario import Scenario
 from bsdrake.evaluation.goals import Goal, goal_from_run_info
 from bsdrake.evaluation.record import LOG_FILE, read_log
+from bsdrake.robot.encoding import chromosome_from_hex, chromosome_to_hex
+from bsdrake.robot.symmetry import has_mirror, mirror_chromosome
 
 
 def run_goal(folder: Path) -> Goal:
@@ -76,9 +79,32 @@ def starting_points(folders: Sequence[Path], goal: Goal, count: int) -> list[lis
     return [c for _, (_, c) in sorted(pooled.items(), key=lambda kv: (kv[1][0], kv[0]))]
 
 
-def starting_points_by_goal(paths: Sequence[Path], goals: Sequence[Goal], count: int) -> dict:
+def with_mirrored(
+    starts: list[list[str]], folders: Sequence[Path], goal: Goal, count: int, scenario: Scenario
+) -> list[list[str]]:
+    """`starts` and, after them, the mirror images of the starting points of
+    the mirrored goal's runs in `folders` (bsdrake.robot.symmetry)."""
+    if not has_mirror(scenario):
+        raise UserError("local_search.mirror needs states.home_angle 0 (HOME must be its own mirror image)")
+    s = scenario
+    mirror_goal = goal.mirrored()
+    sources = [folder for folder in folders if run_goal(folder) == mirror_goal]
+    mirrored = []
+    for hex_states in starting_points(sources, mirror_goal, count) if sources else []:
+        chromosome = chromosome_from_hex(
+            hex_states, s.module_count, s.fitness.n_min, s.fitness.n_max, s.states.levels
+        )
+        mirrored.append(chromosome_to_hex(mirror_chromosome(chromosome, s)))
+    return starts + [c for c in mirrored if c not in starts]
+
+
+def starting_points_by_goal(
+    paths: Sequence[Path], goals: Sequence[Goal], count: int, scenario: Scenario | None = None
+) -> dict:
     """For each goal, (its starting points, the run folders they come from),
-    from the runs found under `paths`; a goal with no run there is an error."""
+    from the runs found under `paths`; a goal with no run there is an error.
+    With a `scenario` whose local_search.mirror is on, the mirrored goal's
+    starting points are added, mirrored."""
     folders = run_folders_under(paths)
     by_goal: dict[Goal, list[Path]] = {}
     for folder in folders:
@@ -88,5 +114,10 @@ def starting_points_by_goal(paths: Sequence[Path], goals: Sequence[Goal], count:
         if goal not in by_goal:
             shown = ", ".join(str(p) for p in paths)
             raise UserError(f"--from {shown}: no run folder for {goal.name} (run.json {describe_goal(goal)})")
-        out[goal] = (starting_points(by_goal[goal], goal, count), [str(f) for f in by_goal[goal]])
+        starts = starting_points(by_goal[goal], goal, count)
+        origins = [str(f) for f in by_goal[goal]]
+        if scenario is not None and scenario.local_search.mirror:
+            starts = with_mirrored(starts, folders, goal, count, scenario)
+            origins += [f"mirrored: {f}" for f in by_goal.get(goal.mirrored(), []) if str(f) not in origins]
+        out[goal] = (starts, origins)
     return out

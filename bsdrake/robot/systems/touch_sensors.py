@@ -3,7 +3,9 @@
 Each module carries a pad on its left (+y) and right (-y) face (see
 ``bsdrake.robot.sdf``).  A sensor reads true when its pad is in contact with
 anything (an obstacle, another leg).  The output is computed only when
-someone asks for it, so it costs nothing in a GA evaluation.
+someone asks for it, so it costs nothing in a GA evaluation.  With a
+`dropout` probability each reading is lost (reads no contact), drawn from
+(seed, time) so that the same scenario reads the same.
 """
 
 from __future__ import annotations
@@ -20,8 +22,11 @@ from pydrake.systems.framework import BasicVector, Context, LeafSystem
 class TouchSensors(LeafSystem):
     """Input `contact_results`; output `touch`: [leg0 m0 left, leg0 m0 right, ...]."""
 
-    def __init__(self, inspector: SceneGraphInspector, pad_names: Sequence[str]):
+    def __init__(
+        self, inspector: SceneGraphInspector, pad_names: Sequence[str], dropout: float = 0.0, seed: int = 0
+    ):
         super().__init__()
+        self._dropout, self._seed = dropout, seed
         index_of_name = {name: i for i, name in enumerate(pad_names)}
         self._index_of_geometry = {}
         for geometry_id in inspector.GetAllGeometryIds():
@@ -50,4 +55,8 @@ class TouchSensors(LeafSystem):
                 index = self._index_of_geometry.get(geometry_id)
                 if index is not None:
                     touch[index] = 1.0
+        if self._dropout > 0:
+            microseconds = int(round(context.get_time() * 1e6))
+            lost = np.random.default_rng([self._seed, microseconds]).random(self._size) < self._dropout
+            touch[lost] = 0.0
         output.SetFromVector(touch)

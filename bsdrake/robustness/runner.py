@@ -1,0 +1,226 @@
+"""A library run across worlds: every (world, path, rule) follow at once, resumable.
+
+    OUT/robustness.json   what the run is: library, paths, rules, the worlds' scenarios
+    OUT/runs/W__P__R.json one result per (world, path, rule), written atomically as it finishes
+    OUT/robustness.csv    one row per run
+    OUT/robustness.md     the runs, and a summary per rule and per world
+    OUT/robustness.png/svg  a grid: worlds down, (rule, path) across
+
+Each follow depends only on its world's scenario, the path, the library and
+the rule, so the results are the same on any number of workers and after a
+Ctrl-C and `--resume`: finished runs are kept, the others run again.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import os
+from collections.abc import Callable, Sequence
+from pathlib import Path
+
+from bsdrake.core.atomic import write_json_atomic, write_text_atomic
+from bsdrake.core.errors import Interrupted, UserError
+from bsdrake.core.json_files import read_json_object
+from bsdrake.following.follower import follow_task
+from bsdrake.robustness.worlds import World
+
+FORMAT = "bsdrake-robustness/1"
+# Every step end within this of the path: the bar a run must clear [mm].
+STEP_END_TOLERANCE_MM = 15.0
+COLUMNS = [
+    "world",
+    "kind",
+    "path",
+    "rule",
+    "reached",
+    "ok",
+    "stop_reason",
+    "steps",
+    "final_error_mm",
+    "max_step_end_cross_track_mm",
+    "max_cross_track_mm",
+    "sim_time_s",
+    "faults",
+    "recoveries",
+    "trials",
+]
+
+
+class RobustnessInterrupted(Interrupted):
+    def __init__(self, out: Path, done: int, total: int):
+        super().__init__(
+            f"interrupted; {done} of {total} runs are in {out}/runs. "
+            "Resume with the same command and --resume"
+        )
+
+
+def run_name(world: str, path: str, rule: str) -> str:
+    return f"{world}__{path}__{rule}"
+
+
+def manifest(library: Path, paths: Sequence[Path], rules: Sequence[str], worlds: Sequence[World]) -> dict:
+    return {
+        "format": FORMAT,
+        "library": os.path.relpath(library),
+        "paths": [os.path.relpath(p) for p in paths],
+        "rules": list(rules),
+        "worlds": [{"name": w.name, "kind": w.kind, "scenario": w.scenario} for w in worlds],
+    }
+
+
+def prepare(out: Path, plan: dict, resume: bool) -> None:
+    """Write the manifest of a new run, or check a resumed one's against it."""
+    path = Path(out) / "robustness.json"
+    if path.exists():
+        if not resume:
+            raise UserError(f"{out} already holds a robustness run; continue it with --resume")
+        if read_json_object(path) != plan:
+            raise UserError(
+                f"{path}: another library, paths, rules or worlds than given now; "
+                "resume with the same ones, or choose another --out"
+            )
+        return
+    write_json_atomic(path, plan)
+
+
+def row_of(world: World, path_name: str, rule: str, outcome: dict) -> dict:
+    r = outcome["result"]
+    log = outcome["decisions"]
+    ok = r["reached"] and r["max_step_end_cross_track_mm"] <= STEP_END_TOLERANCE_MM
+    return {
+        "world": world.name,
+        "kind": world.kind,
+        "path": path_name,
+        "rule": rule,
+        "reached": r["reached"],
+        "ok": ok,
+        "stop_reason": r["stop_reason"],
+        "steps": r["steps"],
+        "final_error_mm": r["final_error_mm"],
+        "max_step_end_cross_track_mm": r["max_step_end_cross_track_mm"],
+        "max_cross_track_mm": r["max_cross_track_mm"],
+        "sim_time_s": r["sim_time_s"],
+        "faults": r["faults"],
+        "recoveries": r["recoveries"],
+        "trials": sum(1 for row in log if row.get("trial")),
+    }
+
+
+def run_all(
+    out: Path,
+    library: Path,
+    paths: Sequence[Path],
+    rules: Sequence[str],
+    worlds: Sequence[World],
+    backend,
+    progress: Callable[[str], None],
+    resume: bool = False,
+) -> list[dict]:
+    """Follow every path in every world under every rule; one row per run."""
+    from bsdrake.following.paths import load_path
+
+    out = Path(out)
+    names = [load_path(p).name for p in paths]
+    prepare(out, manifest(library, paths, rules, worlds), resume)
+    tasks = [(w, p, n, rule) for w in worlds for p, n in zip(paths, names, strict=True) for rule in rules]
+    done = {}
+    for w, _, n, rule in tasks:
+        file = out / "runs" / f"{run_name(w.name, n, rule)}.json"
+        if file.exists():
+            done[run_name(w.name, n, rule)] = read_json_object(file)
+    queue = backend.queue()
+    for w, p, n, rule in tasks:
+        if run_name(w.name, n, rule) not in done:
+            queue.put((w.name, n, rule), follow_task, (str(p), str(library), rule, w.scenario))
+    total = len(tasks)
+    try:
+        while queue:
+            (world, path_name, rule), outcome = queue.get()
+            key = run_name(world, path_name, rule)
+            kept = {"result": outcome["result"], "decisions": outcome["decisions"], "xy": outcome["xy"][::5]}
+            write_json_atomic(out / "runs" / f"{key}.json", kept)
+            done[key] = kept
+            r = outcome["result"]
+            progress(
+                f"[{len(done)}/{total}] {world} {path_name} {rule}: "
+                f"{'reached' if r['reached'] else 'stopped: ' + r['stop_reason']}, {r['steps']} steps, "
+                f"step ends within {r['max_step_end_cross_track_mm']:.1f} mm"
+            )
+    except KeyboardInterrupt:
+        queue.cancel()
+        raise RobustnessInterrupted(out, len(done), total) from None
+    by_name = {w.name: w for w in worlds}
+    return [row_of(by_name[w.name], n, rule, done[run_name(w.name, n, rule)]) for w, _, n, rule in tasks]
+
+
+def write_tables(out: Path, rows: list[dict], title: str) -> list[Path]:
+    buffer = io.StringIO()
+    writer = csv.DictWriter(buffer, fieldnames=COLUMNS, lineterminator="\n")
+    writer.writeheader()
+    writer.writerows(rows)
+    write_text_atomic(Path(out) / "robustness.csv", buffer.getvalue())
+    write_text_atomic(Path(out) / "robustness.md", markdown(rows, title))
+    return [Path(out) / "robustness.csv", Path(out) / "robustness.md"]
+
+
+def summary_rows(rows: list[dict], key: str) -> list[tuple[str, str, dict]]:
+    """Per rule and per `key` value: runs, reached, ok, median steps, worst step end."""
+    import statistics
+
+    groups: dict[tuple[str, str], list[dict]] = {}
+    for r in rows:
+        groups.setdefault((r["rule"], r[key]), []).append(r)
+    out = []
+    for (rule, value), runs in groups.items():
+        out.append(
+            (
+                rule,
+                value,
+                {
+                    "runs": len(runs),
+                    "reached": sum(r["reached"] for r in runs),
+                    "ok": sum(r["ok"] for r in runs),
+                    "median_steps": statistics.median(r["steps"] for r in runs),
+                    "worst_step_end_mm": max(r["max_step_end_cross_track_mm"] for r in runs),
+                    "worst_deviation_mm": max(r["max_cross_track_mm"] for r in runs),
+                },
+            )
+        )
+    return out
+
+
+def markdown(rows: list[dict], title: str) -> str:
+    lines = [
+        f"### {title}",
+        "",
+        f"A run is ok when it reaches the end with every step end within {STEP_END_TOLERANCE_MM:g} mm "
+        "of the path.",
+        "",
+    ]
+    for key, label in (("rule", "worlds"), ("world", "world")):
+        lines += [
+            f"| rule | {label} | runs | reached | ok | median steps | worst step end mm "
+            "| worst deviation mm |",
+            "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: |",
+        ]
+        for rule, value, s in summary_rows(rows, key):
+            shown = "all worlds" if key == "rule" else value
+            lines.append(
+                f"| {rule} | {shown} | {s['runs']} | {s['reached']} | {s['ok']} | {s['median_steps']:g} | "
+                f"{s['worst_step_end_mm']:.1f} | {s['worst_deviation_mm']:.1f} |"
+            )
+        lines.append("")
+    lines += [
+        "| world | path | rule | reached | steps | final error mm | worst step end mm | worst deviation mm "
+        "| trials |",
+        "| --- | --- | --- | --- | ---: | ---: | ---: | ---: | ---: |",
+    ]
+    for r in rows:
+        reached = "yes" if r["reached"] else f"no ({r['stop_reason']})"
+        lines.append(
+            f"| {r['world']} | {r['path']} | {r['rule']} | {reached} | {r['steps']} | "
+            f"{r['final_error_mm']:.1f} | {r['max_step_end_cross_track_mm']:.1f} | "
+            f"{r['max_cross_track_mm']:.1f} | {r['trials']} |"
+        )
+    return "\n".join(lines) + "\n"
