@@ -59,6 +59,9 @@ library:                      # bsdrake table2: choosing a primitive library tha
   tolerance_deg: 2.0          # ... and its heading within this
   candidates: 30              # per direction: the best records by F
   max_swaps: 60               # candidate swaps before keeping the best set found
+  max_swing_mm: null          # leave out candidates that swing more than this in a step
+  repertoire: 0               # alternatives per direction beside the library (recovery rule)
+  symmetric_repertoire: false # and every primitive's mirror image and 72-degree rotations
 demo:
   chromosome: ["f00000777777777777777777777777"]
   directions_deg: [0, 45, 90, 135, 180, 225, 270, 315]

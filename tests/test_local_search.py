@@ -49,23 +49,47 @@ def test_the_nearest_neighbourhood_is_every_one_level_move_of_one_module():
         assert sorted(steps)[-2:] == [0, 1]  # one module, one level
 
 
-def test_a_batch_is_new_distinct_neighbours_nearest_first_and_seeded():
-    incumbent = ((5, 5, 5, 5),)
-    settings = LocalSearchConfig(batch=4)
-    near = set(local_search.module_moves(incumbent, 1, 16))  # 8 of them
-    first = local_search.next_batch(np.random.default_rng(1), incumbent, 6, settings, set(), 1, 2, 16)
+def test_near_moves_are_new_distinct_neighbours_nearest_first_and_seeded():
+    point = ((5, 5, 5, 5),)
+    near = set(local_search.module_moves(point, 1, 16))  # 8 of them
+    first = local_search.near_moves(np.random.default_rng(1), point, 6, set(), 1, 16)
     assert len(first) == len(set(first)) == 6 and set(first) <= near
-    again = local_search.next_batch(np.random.default_rng(1), incumbent, 6, settings, set(), 1, 2, 16)
-    assert again == first
-    # With every one-level move simulated, the two-level moves come next ...
+    assert local_search.near_moves(np.random.default_rng(1), point, 6, set(), 1, 16) == first
+    # With every one-level move simulated, the two-level moves come next, then none.
     seen = near | set(first)
-    second = local_search.next_batch(np.random.default_rng(2), incumbent, 8, settings, seen, 1, 2, 16)
-    assert set(second) == set(local_search.module_moves(incumbent, 2, 16))
-    # ... then random moves, which may add a state, never one simulated before.
-    seen |= set(second)
-    third = local_search.next_batch(np.random.default_rng(3), incumbent, 20, settings, seen, 1, 2, 16)
-    assert len(third) == 20 and not set(third) & seen and incumbent not in third
-    assert all(1 <= len(c) <= 2 and all(0 <= x < 16 for s in c for x in s) for c in third)
+    second = local_search.near_moves(np.random.default_rng(2), point, 20, seen, 1, 16)
+    assert set(second) == set(local_search.module_moves(point, 2, 16))
+    assert local_search.near_moves(np.random.default_rng(3), point, 4, seen | set(second), 1, 16) == []
+
+
+def test_the_walk_descends_and_is_kicked_from_the_best_when_it_stalls():
+    settings = LocalSearchConfig(batch=4, patience=8, max_modules=2, max_step=2)
+    rng = np.random.default_rng(5)
+    best = (((5,) * 6,), 3.0)
+    seen: set = set()
+
+    def step(walk, evaluated, simulated):
+        out = local_search.step(rng, walk, evaluated, best, simulated, 4, settings, seen, 1, 2, 16)
+        seen.update(out[1])
+        return out
+
+    walk, batch = step(None, [(best[0], 3.0)], 1)  # the first local round starts at the best
+    assert walk.point == best[0] and not walk.kicked and len(batch) == 4
+    assert all(sum(a != b for a, b in zip(c[0], best[0][0], strict=True)) == 1 for c in batch)
+    walk, batch = step(walk, [(batch[0], 2.5), (batch[1], 3.5)], 2)  # a better neighbour: the walk moves
+    assert walk.point == batch[0] or walk.score == 2.5
+    assert walk.stalled == 0
+    for _ in range(2):  # 8 neighbours that are no better: stalled ...
+        walk, batch = step(walk, [(c, 9.0) for c in batch], 4)
+    assert walk.kicked and len(batch) == 4 and not set(batch) & (seen - set(batch))
+    for kick in batch:  # random moves of the best: <= 2 modules by <= 2 levels, or a state inserted
+        if len(kick) == 1:
+            steps = [abs(a - b) for a, b in zip(kick[0], best[0][0], strict=True)]
+            assert 1 <= sum(s > 0 for s in steps) <= 2 and max(steps) <= 2
+    walk, batch = step(
+        walk, [(batch[0], 7.0), (batch[1], 8.0)], 2
+    )  # ... kicked: it goes on from the best kick
+    assert walk.score == 7.0 and not walk.kicked and walk.stalled == 0
 
 
 def test_deleting_a_state_is_a_near_move_within_n_min():

@@ -10,15 +10,16 @@ from bsdrake.cli.options import add_output_options, add_scenario_options, scenar
 from bsdrake.following.paths import RULES
 
 
-def follow_path(scenario, path, library, out: Path, replay_file: Path | None = None):
+def follow_path(scenario, path, library, out: Path, replay_file: Path | None = None, repertoire=()):
     """Follow a path, write its outputs (and a replay); returns (result, files written)."""
     from bsdrake.cli.robot_commands import new_replay
     from bsdrake.following.follower import PathFollower, write_follow_outputs
 
     replay = new_replay(replay_file)
-    follower = PathFollower(scenario, path, library, meshcat=replay.meshcat if replay else None)
+    meshcat = replay.meshcat if replay else None
+    follower = PathFollower(scenario, path, library, meshcat=meshcat, repertoire=repertoire)
     result, trajectory, log = replay.record(follower.run, path) if replay else follower.run()
-    written = write_follow_outputs(Path(out), result, trajectory, log, path, library)
+    written = write_follow_outputs(Path(out), result, trajectory, log, path, follower.candidates)
     if replay is not None:
         written.append(replay.save(replay_file))
     return result, written
@@ -37,17 +38,15 @@ def follow_summary(path, result) -> str:
 
 
 def cmd_follow(args) -> int:
+    from bsdrake.following.follower import load_primitives
     from bsdrake.following.paths import load_path
-    from bsdrake.library.primitives import load_library
 
     scenario = scenario_of(args)
     path = load_path(args.path)
     if args.selection:
         path = dataclasses.replace(path, selection=args.selection)
-    library = load_library(
-        args.library, scenario.module_count, scenario.fitness.n_max, scenario.states.levels
-    )
-    result, written = follow_path(scenario, path, library, Path(args.out), args.replay)
+    library, repertoire = load_primitives(args.library, scenario)
+    result, written = follow_path(scenario, path, library, Path(args.out), args.replay, repertoire)
     if args.json:
         print(json.dumps(result.to_json(), sort_keys=True))
     else:

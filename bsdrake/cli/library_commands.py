@@ -59,9 +59,21 @@ def cmd_library(args) -> int:
     for folder in args.runs:
         if not (folder / "run.json").exists():
             raise UserError(f"{folder}: not a run folder (no run.json)")
+    worlds = None
+    if args.worlds:
+        from bsdrake.robustness.worlds import load_worlds
+
+        worlds = load_worlds(args.worlds, scenario)
     backend = make_backend(scenario, args.workers, args.dask_scheduler)
     try:
-        written = write_library(Path(args.out), args.runs, backend, scenario.library)
+        if worlds is None:
+            written = write_library(Path(args.out), args.runs, backend, scenario.library, scenario=scenario)
+        else:
+            from bsdrake.robustness.robust_library import write_robust_library
+
+            written = write_robust_library(
+                Path(args.out), args.runs, worlds, backend, scenario, args.criterion
+            )
     finally:
         backend.close()
     print(written_line(written))
@@ -113,6 +125,14 @@ def add_commands(sub) -> None:
     lib = sub.add_parser("library", help="choose a chaining library from run folders' records")
     lib.add_argument("--runs", nargs="+", type=Path, required=True, metavar="RUN_DIR")
     lib.add_argument("--out", type=Path, required=True, help="library folder")
+    lib.add_argument(
+        "--worlds",
+        type=Path,
+        default=None,
+        metavar="WORLDS.yaml",
+        help="a robust library: rank candidates by how their move holds across these worlds",
+    )
+    lib.add_argument("--criterion", choices=("mean", "worst"), default="mean", help="with --worlds")
     add_scenario_options(lib)
     add_engine(lib)
     lib.set_defaults(func=cmd_library)

@@ -124,7 +124,9 @@ def cmd_table2(args) -> int:
             seeds = [args.seed, *trial_seeds]
             trials_title = f"Trials ({name} profile, seeds {listed(seeds)})"
             written += write_trials(out, trial_goals, seeds, trials_title, layout)
-        written += build_library(out, directions, rotations, backend, scenario.library, trial_folders)
+        written += build_library(
+            out, directions, rotations, backend, scenario.library, trial_folders, scenario
+        )
     finally:
         backend.close()
     for name, shown in (("table2.md", True), ("rotations.md", rotations), ("trials.md", trial_seeds)):

@@ -206,6 +206,15 @@ class LibraryConfig:
     candidates: int = 30
     # Candidate swaps before giving up (the set with fewest bad pairs is kept).
     max_swaps: int = 60
+    # Leave out candidates whose in-step swing (d_swing_mm) is above this [mm];
+    # None: keep all (records older than the swing measure are always kept).
+    max_swing_mm: float | None = None
+    # Alternatives written beside the library (`repertoire`), for the recovery
+    # rule: this many of each translation's best candidates after the chosen one ...
+    repertoire: int = 0
+    # ... and, when true, every primitive's mirror image and rotations by
+    # 360/legs degrees (exact symmetries of the robot: bsdrake.robot.symmetry).
+    symmetric_repertoire: bool = False
 
 
 @dataclasses.dataclass
@@ -477,6 +486,9 @@ def validate_scenario(s: Scenario, source: str, sources: dict[str, str] | None =
     ok(lib.tolerance_deg > 0, "library.tolerance_deg", lib.tolerance_deg, "must be > 0")
     ok(lib.candidates >= 1, "library.candidates", lib.candidates, "must be >= 1")
     ok(lib.max_swaps >= 0, "library.max_swaps", lib.max_swaps, "must be >= 0")
+    ok(lib.repertoire >= 0, "library.repertoire", lib.repertoire, "must be >= 0")
+    if lib.max_swing_mm is not None:
+        ok(lib.max_swing_mm > 0, "library.max_swing_mm", lib.max_swing_mm, "must be > 0")
     rot = s.rotation
     ok(0 < rot.target_deg <= 90, "rotation.target_deg", rot.target_deg, "must be in (0, 90] degrees")
     if rot.yaw_weight_mm_per_deg is not None:

@@ -277,3 +277,20 @@ class Evaluator:
             objective=terms.objective if f.swing_weight > 0 else None,
             **common,
         )
+
+
+# One Evaluator per scenario in each process (a pool or Dask worker): built
+# on first use, reused by every task of that scenario.
+_EVALUATORS: dict[str, Evaluator] = {}
+
+
+def evaluator_for(scenario_data: dict) -> Evaluator:
+    """This process's Evaluator for a scenario given as plain data (scenario_to_dict)."""
+    import json
+
+    from bsdrake.core.scenario import scenario_from_dict
+
+    key = json.dumps(scenario_data, sort_keys=True)
+    if key not in _EVALUATORS:
+        _EVALUATORS[key] = Evaluator(scenario_from_dict(scenario_data))
+    return _EVALUATORS[key]

@@ -28,6 +28,7 @@ from bsdrake.following.rules import (
     choose_adaptive,
     choose_heading,
     choose_primitive,
+    choose_recovery,
     observe,
 )
 from bsdrake.library.primitives import Primitive
@@ -55,9 +56,14 @@ class DirectionSelector(LeafSystem):
         library: Sequence[Primitive],
         robot: RobotLayout,
         sensing: SensingConfig | None = None,
+        repertoire: Sequence[Primitive] = (),
     ):
         super().__init__()
         self._sensing = sensing or SensingConfig()
+        # The recovery rule chooses among the library and, after it, the repertoire.
+        self._library_size = len(library)
+        if path.selection == "recovery":
+            library = list(library) + list(repertoire)
         module_count, max_states, levels = robot.module_count, robot.max_states, robot.levels
         self._path, self._library = path, list(library)
         self._count, self._max_steps = module_count, max_states + 1
@@ -142,19 +148,25 @@ class DirectionSelector(LeafSystem):
         s_now, _ = self._path.project(xy, near_s=float(status[_PROGRESS]))
         log = self._log_rows(context).copy()
         previous = int(log[steps - 1, 0]) if steps else None
-        if self._path.selection in ("adaptive", "heading"):
+        if self._path.selection in ("adaptive", "heading", "recovery"):
             memory = self.memory(context)
             if previous is not None:
                 before = int(log[steps - 2, 0]) if steps >= 2 else None
                 start_xy, start_heading = self.measured(log[steps - 1, 1:3], log[steps - 1, 3], steps - 1)
                 observed = move_in_frame((*start_xy, start_heading), (xy[0], xy[1], heading))
-                memory = observe(memory, before, previous, observed, steps)
+                trusted = self._path.selection != "recovery"
+                memory = observe(memory, before, previous, observed, steps, trust_prior=trusted)
                 state.get_mutable_discrete_state(self._memory).set_value(memory.to_vector())
             recent = [*log[:steps, 4], s_now]
             if self._path.selection == "heading":
                 decision: Decision = choose_heading(
                     memory, self._library, xy, heading, self._path, s_now, steps, previous, recent
                 )
+            elif self._path.selection == "recovery":
+                decision = choose_recovery(
+                    memory, self._library, self._library_size, xy, heading, self._path, s_now, steps,
+                    previous, recent,
+                )  # fmt: skip
             else:
                 decision = choose_adaptive(
                     memory, xy, heading, self._path, s_now, steps, previous, recent, self._translations

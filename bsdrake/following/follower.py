@@ -42,6 +42,8 @@ class FollowResult:
     recoveries: int
     # Rotation primitives the heading rule played.
     turns: int
+    # Alternatives of the repertoire the recovery rule tried (0 under the other rules).
+    trials: int
     faults: int
     sim_time_s: float
     path_length_mm: float
@@ -64,11 +66,22 @@ def path_metrics(path: PathSpec, xy: np.ndarray) -> tuple[float, float, float]:
 class PathFollower:
     """A reusable diagram (plant, machines, sequencer, selector) for one path."""
 
-    def __init__(self, scenario: Scenario, path: PathSpec, library: Sequence[Primitive], meshcat=None):
+    def __init__(
+        self,
+        scenario: Scenario,
+        path: PathSpec,
+        library: Sequence[Primitive],
+        meshcat=None,
+        repertoire: Sequence[Primitive] = (),
+    ):
         self.path, self.library = path, list(library)
+        # What the selector chooses among: the library, and the recovery rule's repertoire.
+        self.candidates = self.library + (list(repertoire) if path.selection == "recovery" else [])
         self.evaluator = Evaluator(
             scenario,
-            program_source=lambda robot: DirectionSelector(path, self.library, robot, scenario.sensing),
+            program_source=lambda robot: DirectionSelector(
+                path, self.library, robot, scenario.sensing, repertoire
+            ),
             meshcat=meshcat,
         )
         self.selector = self.evaluator.robot.direction_selector
@@ -86,7 +99,7 @@ class PathFollower:
         decisions = self.selector.decisions(selector_context)
         log = self.selector.decision_log(selector_context)
         chosen = [d[0] for d in decisions if d[0] >= 0]
-        counts = Counter(self.library[i].name for i in chosen)
+        counts = Counter(self.candidates[i].name for i in chosen)
         final, max_dev, rms_dev = path_metrics(self.path, trajectory.xy)
         heading = math.degrees(math.remainder(float(trajectory.yaw[-1]), 2 * math.pi))
         result = FollowResult(
@@ -104,6 +117,7 @@ class PathFollower:
             steps=len(chosen),
             recoveries=sum(row["reason"] == "recover" for row in log),
             turns=sum(row["reason"] == "turn" for row in log),
+            trials=len({i for i in chosen if i >= len(self.library)}),
             faults=int(faults),
             sim_time_s=float(ev.context.get_time()),
             path_length_mm=self.path.length * 1000.0,
@@ -170,12 +184,20 @@ def follow_task(
     for the worker's scenario or, given, another one (a world's)."""
     from bsdrake.core.scenario import scenario_from_dict
     from bsdrake.following.paths import load_path
-    from bsdrake.library.primitives import load_library
 
     s = evaluator.scenario if scenario_data is None else scenario_from_dict(scenario_data, "<world>")
     path = load_path(path_file)
     if selection:
         path = dataclasses.replace(path, selection=selection)
-    library = load_library(library_file, s.module_count, s.fitness.n_max, s.states.levels)
-    result, trajectory, log = PathFollower(s, path, library).run()
+    library, repertoire = load_primitives(library_file, s)
+    result, trajectory, log = PathFollower(s, path, library, repertoire=repertoire).run()
     return {"result": result.to_json(), "xy": trajectory.xy.tolist(), "decisions": log}
+
+
+def load_primitives(library_file, scenario: Scenario) -> tuple[list[Primitive], list[Primitive]]:
+    """A library file's primitives and its repertoire (for the recovery rule)."""
+    from bsdrake.library.primitives import load_library, load_repertoire
+
+    s = scenario
+    shape = (s.module_count, s.fitness.n_max, s.states.levels)
+    return load_library(library_file, *shape), load_repertoire(library_file, *shape)

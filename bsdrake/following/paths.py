@@ -31,7 +31,7 @@ from bsdrake.core.errors import MISSING, ConfigError
 from bsdrake.core.typed_yaml import read_yaml_mapping
 
 # The selection rules a path file may name (bsdrake.following.rules implements each).
-RULES = ("paper", "adaptive", "heading")
+RULES = ("paper", "adaptive", "heading", "recovery")
 ARC_SAMPLES_PER_RADIAN = 40
 # The stretch of path searched around the robot's progress [m]: more than
 # two 2 cm steps ahead, one behind.

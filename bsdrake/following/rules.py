@@ -162,14 +162,24 @@ class Memory:
         return 4 * n + n * n
 
 
-def observe(memory: Memory, previous: int | None, index: int, observed: Sequence[float], step: int) -> Memory:
+def observe(
+    memory: Memory,
+    previous: int | None,
+    index: int,
+    observed: Sequence[float],
+    step: int,
+    trust_prior: bool = True,
+) -> Memory:
     """Learn from primitive `index` having moved `observed` (robot frame) at
-    `step`, after primitive `previous` (None for the first step)."""
+    `step`, after primitive `previous` (None for the first step).  The
+    prior counts as one observation, unless not `trust_prior` (the recovery
+    rule's: on a changed robot the first measurement replaces it)."""
     moves, counts, failed = memory.moves.copy(), memory.counts.copy(), memory.pair_failed_at.copy()
     error_mm, error_deg = move_error(moves[index], observed)
     if previous is not None and (error_mm > FAIL_TOLERANCE_MM or error_deg > FAIL_TOLERANCE_DEG):
         failed[previous, index] = step
-    rate = max(1.0 / (counts[index] + 1.0), MIN_LEARNING_RATE)
+    measured = counts[index] - 1.0  # observations so far, the prior aside
+    rate = max(1.0 / (counts[index] + 1.0 if trust_prior else measured + 1.0), MIN_LEARNING_RATE)
     moves[index] = moves[index] + rate * (np.asarray(observed, dtype=float) - moves[index])
     counts[index] += 1
     return Memory(moves, counts, failed)
@@ -185,12 +195,16 @@ def choose_adaptive(
     previous: int | None = None,
     recent_s: Sequence[float] = (),
     allowed: Sequence[int] | None = None,
+    extra_cost_m: dict[int, float] | None = None,
+    good_advance_m: float = GOOD_ADVANCE_M,
 ) -> Decision:
     """The adaptive rule: the next primitive, or why the robot stops.
 
     `recent_s` is the progress at the latest decision points, oldest first,
     ending with the current one (used to notice that the robot is stuck);
-    `allowed` restricts the choice to some primitives (default: all)."""
+    `allowed` restricts the choice to some primitives (default: all);
+    `extra_cost_m` adds to some primitives' cost (the recovery rule's untried ones)."""
+    extra = extra_cost_m or {}
     if path.is_reached(xy, s_now):
         return Decision(None, "reached")
     if steps_taken >= path.max_primitives:
@@ -211,14 +225,17 @@ def choose_adaptive(
             advancing = [x for x in predictions if x[2] >= MIN_ADVANCE_M and (allow_avoided or not x[4])]
             if advancing:
                 i, p, _, deviation, _ = min(
-                    advancing, key=lambda x: (x[3] + max(0.0, GOOD_ADVANCE_M - x[2]), x[0])
+                    advancing,
+                    key=lambda x: (x[3] + max(0.0, good_advance_m - x[2]) + extra.get(x[0], 0.0), x[0]),
                 )
                 return Decision(i, "advance", (float(p[0]), float(p[1])), deviation)
     # Recover: land as close as possible to a point a step ahead on the path,
     # trying something other than the primitive that just failed to progress.
     goal = path.point_at(min(s_now + LOOKAHEAD_M, path.length))
     options = [x for x in predictions if x[0] != previous and not x[4]] or predictions
-    i, p, _, deviation, _ = min(options, key=lambda x: (portable_math.norm2(x[1] - goal), x[0]))
+    i, p, _, deviation, _ = min(
+        options, key=lambda x: (portable_math.norm2(x[1] - goal) + extra.get(x[0], 0.0), x[0])
+    )
     return Decision(i, "recover", (float(p[0]), float(p[1])), deviation)
 
 
@@ -302,3 +319,58 @@ def choose_heading(
     return choose_adaptive(
         memory, xy, heading_rad, path, s_now, steps_taken, previous, recent_s, allowed=translations or None
     )
+
+
+# -- the recovery rule -----------------------------------------------------------
+
+# An untried alternative's predicted move is a guess: it must look this much
+# better than what is known to be chosen [m].
+TRIAL_COST_M = 0.004
+# On a damaged robot the steps that still advance far are worth more: the
+# recovery rule counts a shortfall from this advance, not GOOD_ADVANCE_M's.
+RECOVERY_ADVANCE_M = 0.010
+
+
+def choose_recovery(
+    memory: Memory,
+    primitives: Sequence[Primitive],
+    library_size: int,
+    xy,
+    heading_rad: float,
+    path: PathSpec,
+    s_now: float,
+    steps_taken: int,
+    previous: int | None = None,
+    recent_s: Sequence[float] = (),
+) -> Decision:
+    """The recovery rule: the adaptive rule over the library's translations
+    and, once the robot has shown it is not the robot the library was made
+    on, the repertoire's alternatives too (`primitives` after the first
+    `library_size`: the library's mirror images and rotations, and other
+    records).
+
+    In the spirit of Intelligent Trial and Error: while every library move
+    holds (each learned move within FAIL_TOLERANCE_MM and FAIL_TOLERANCE_DEG
+    of the move it had on the intact robot), only the library is used, so an
+    intact robot walks as under `adaptive`.  Once one has not held, every
+    alternative competes: a tried one with the move it was measured to make,
+    an untried one with its move on the intact robot and TRIAL_COST_M added.
+    So alternatives are tried, measured and re-ranked as the walk goes on,
+    and those the damage spares take over."""
+    priors = np.array([[p.dx_mm, p.dy_mm, p.yaw_deg] for p in primitives], dtype=float)
+    translations = [i for i, p in enumerate(primitives) if not p.rotation]
+    tolerances = (FAIL_TOLERANCE_MM, FAIL_TOLERANCE_DEG)
+
+    def held(i: int) -> bool:
+        errors = move_error(priors[i], memory.moves[i])
+        return all(e <= tol for e, tol in zip(errors, tolerances, strict=True))
+
+    damaged = any(memory.counts[i] > 1 and not held(i) for i in translations if i < library_size)
+    if not damaged:
+        allowed = [i for i in translations if i < library_size]
+        return choose_adaptive(memory, xy, heading_rad, path, s_now, steps_taken, previous, recent_s, allowed)
+    extra = {i: TRIAL_COST_M for i in translations if memory.counts[i] <= 1 and i >= library_size}
+    return choose_adaptive(
+        memory, xy, heading_rad, path, s_now, steps_taken, previous, recent_s, translations, extra,
+        RECOVERY_ADVANCE_M,
+    )  # fmt: skip

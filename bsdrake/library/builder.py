@@ -55,13 +55,17 @@ class Candidate:
         return self.primitive.fitness if self.objective is None else self.objective
 
 
-def read_candidates(run_dir: Path, limit: int, label: str | None = None) -> list[Candidate]:
+def read_candidates(
+    run_dir: Path, limit: int, label: str | None = None, max_swing_mm: float | None = None
+) -> list[Candidate]:
     """The `limit` best distinct, successful records of a run that end with
-    every module back at HOME, in order of what the run minimised (F, unless
-    a swing term was on; ties by chromosome)."""
+    every module back at HOME (and swing at most `max_swing_mm`, if given),
+    in order of what the run minimised (F, unless a swing term was on; ties
+    by chromosome)."""
     seen: dict[str, EvaluationRecord] = {}
     for key, record in read_log(Path(run_dir) / LOG_FILE):
-        if not record.failed and record.n_off_home == 0:
+        steady = max_swing_mm is None or record.d_swing_mm is None or record.d_swing_mm <= max_swing_mm
+        if not record.failed and record.n_off_home == 0 and steady:
             seen.setdefault(key, record)
     ordered = sorted(seen.items(), key=lambda kv: (kv[1].score, kv[0]))[:limit]
     label = label or os.path.relpath(run_dir)
@@ -254,7 +258,9 @@ def _blame(
     return None
 
 
-def candidates_by_goal(out: Path, run_dirs: Sequence[Path], limit: int) -> dict[str, list[Candidate]]:
+def candidates_by_goal(
+    out: Path, run_dirs: Sequence[Path], limit: int, max_swing_mm: float | None = None
+) -> dict[str, list[Candidate]]:
     """Each goal's candidates, pooled over its runs (several seeds of one
     direction compete), in order of F; each primitive's `run` is its run
     folder relative to `out`, the library's folder."""
@@ -271,7 +277,7 @@ def candidates_by_goal(out: Path, run_dirs: Sequence[Path], limit: int) -> dict[
                 f"{Path(folder) / 'run.json'}: corrupt (needs direction_deg or rotation)"
             ) from None
         label = Path(os.path.relpath(folder, out)).as_posix()
-        pooled.setdefault(goal.folder, []).extend(read_candidates(folder, limit, label))
+        pooled.setdefault(goal.folder, []).extend(read_candidates(folder, limit, label, max_swing_mm))
     merged = {}
     for name, items in pooled.items():
         items = sorted(dict((c.key, c) for c in reversed(items)).values(), key=lambda c: (c.score, c.key))[
@@ -284,17 +290,30 @@ def candidates_by_goal(out: Path, run_dirs: Sequence[Path], limit: int) -> dict[
     return merged
 
 
-def write_library(out: Path, run_dirs: Sequence[Path], backend, settings) -> list[Path]:
+def write_library(
+    out: Path,
+    run_dirs: Sequence[Path],
+    backend,
+    settings,
+    rank: Callable[[dict[str, list[Candidate]]], dict[str, list[Candidate]]] | None = None,
+    about: dict | None = None,
+    scenario=None,
+) -> list[Path]:
     """Choose the chaining library from the runs' records and write
-    primitives.yaml, chain/ (its matrix, the search, the pair log) and
-    chain_best_f/ (the best-F library's matrix, against its moves from the
-    initial posture)."""
+    primitives.yaml (with `settings.repertoire` alternatives per direction),
+    chain/ (its matrix, the search, the pair log) and chain_best_f/ (the
+    best-F library's matrix, against its moves from the initial posture).
+    `rank` re-orders each goal's candidates first (the robust library's
+    worlds); `about` goes into the file's header.  A symmetric repertoire
+    (settings.symmetric_repertoire) needs the `scenario` (the robot's shape)."""
     from bsdrake.core.atomic import write_json_atomic, write_text_atomic
     from bsdrake.library.chaining import write_chain
     from bsdrake.library.primitives import library_yaml
 
     out = Path(out)
-    candidates = candidates_by_goal(out, run_dirs, settings.candidates)
+    candidates = candidates_by_goal(out, run_dirs, settings.candidates, settings.max_swing_mm)
+    if rank is not None:
+        candidates = rank(candidates)
     result = build_chaining_library(
         candidates,
         backend,
@@ -315,8 +334,14 @@ def write_library(out: Path, run_dirs: Sequence[Path], backend, settings) -> lis
             "max_error_deg": summary["max_error_deg"],
             "rounds": len(result.log),
         },
+        **(about or {}),
     }
-    write_text_atomic(out / "primitives.yaml", library_yaml(result.library, header))
+    alternatives = repertoire_of(candidates, result.library, settings.repertoire)
+    if settings.symmetric_repertoire:
+        if scenario is None:
+            raise ValueError("a symmetric repertoire needs the scenario")
+        alternatives = symmetric_variants(result.library, scenario) + alternatives
+    write_text_atomic(out / "primitives.yaml", library_yaml(result.library, header, alternatives))
     written = [out / "primitives.yaml"]
     written += write_chain(out / "chain", result.matrix, "chaining library (moves measured chained)", *tol)
     write_json_atomic(out / "chain" / "search.json", result.log)
@@ -329,3 +354,53 @@ def write_library(out: Path, run_dirs: Sequence[Path], backend, settings) -> lis
         *tol,
     )
     return written
+
+
+def repertoire_of(
+    candidates: dict[str, list[Candidate]], library: Sequence[Primitive], count: int
+) -> list[Primitive]:
+    """Each translation's best `count` candidates besides its library primitive,
+    with their moves from the initial posture (the recovery rule's alternatives)."""
+    chosen = {(p.name, p.chromosome) for p in library}
+    out = []
+    for items in candidates.values():
+        alternatives = [
+            c.primitive for c in items if (c.primitive.name, c.primitive.chromosome) not in chosen
+        ]
+        out += [p for p in alternatives if not p.rotation][:count]
+    return out
+
+
+def symmetric_variants(library: Sequence[Primitive], scenario) -> list[Primitive]:
+    """Every translation's mirror image and rotations by 360/legs degrees,
+    each with its library move mirrored and turned (bsdrake.robot.symmetry)."""
+    import math
+
+    from bsdrake.robot.encoding import chromosome_from_hex, chromosome_to_hex
+    from bsdrake.robot.symmetry import has_mirror, mirror_chromosome, rotate_chromosome, symmetric_move
+
+    s, f = scenario, scenario.fitness
+    legs = s.robot.legs
+    out = []
+    for p in library:
+        if p.rotation:
+            continue
+        chromosome = chromosome_from_hex(
+            list(p.chromosome), s.module_count, f.n_min, f.n_max, s.states.levels
+        )
+        for mirrored in (False, True) if has_mirror(s) else (False,):
+            base = mirror_chromosome(chromosome, s) if mirrored else chromosome
+            for k in range(legs):
+                if k == 0 and not mirrored:
+                    continue  # the primitive itself
+                dx, dy, yaw = symmetric_move((p.dx_mm, p.dy_mm, p.yaw_deg), k, mirrored, legs)
+                direction = round(math.degrees(math.atan2(dy, dx)) % 360.0, 2)
+                hex_states = tuple(chromosome_to_hex(rotate_chromosome(base, k, s)))
+                how = f"{'mirrored, ' if mirrored else ''}turned {k} legs"
+                out.append(
+                    dataclasses.replace(
+                        p, direction_deg=direction, chromosome=hex_states, dx_mm=dx, dy_mm=dy, yaw_deg=yaw,
+                        run=f"{p.name} {how}", rank=None, from_initial=None,
+                    )
+                )  # fmt: skip
+    return out

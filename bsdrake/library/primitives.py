@@ -100,10 +100,13 @@ def primitive_from_record(record: dict, rank: int | None = None, run: str | None
     )
 
 
-def library_yaml(primitives: Sequence[Primitive], header: dict | None = None) -> str:
-    return yaml.safe_dump(
-        {**(header or {}), "primitives": [p.to_yaml() for p in primitives]}, sort_keys=False
-    )
+def library_yaml(
+    primitives: Sequence[Primitive], header: dict | None = None, repertoire: Sequence[Primitive] = ()
+) -> str:
+    data = {**(header or {}), "primitives": [p.to_yaml() for p in primitives]}
+    if repertoire:
+        data["repertoire"] = [p.to_yaml() for p in repertoire]
+    return yaml.safe_dump(data, sort_keys=False)
 
 
 def _finite(item: dict, key: str, source: str, where: str) -> float:
@@ -180,33 +183,63 @@ def _entry(item, source: str, where: str) -> Primitive:
     )
 
 
+TOP_LEVEL_KEYS = ("chain", "primitives", "repertoire", "robust", "source")
+
+
+def _entries(
+    data: dict, key: str, source: str, module_count: int, n_max: int, levels: int
+) -> list[Primitive]:
+    from bsdrake.core.errors import UserError
+    from bsdrake.robot.encoding import chromosome_from_hex
+
+    entries = []
+    for i, item in enumerate(data.get(key, [])):
+        primitive = _entry(item, source, f"{key}[{i}]")
+        try:
+            chromosome_from_hex(list(primitive.chromosome), module_count, 1, n_max, levels)
+        except UserError as e:
+            raise ConfigError(source, f"{key}[{i}].chromosome", list(primitive.chromosome), str(e)) from None
+        entries.append(primitive)
+    return entries
+
+
+def _read(path: Path | str) -> tuple[str, dict]:
+    source = str(path)
+    data = read_yaml_mapping(Path(path))
+    for key in data:
+        if key not in TOP_LEVEL_KEYS:
+            raise ConfigError(
+                source, str(key), data[key], f"unknown key (known: {', '.join(TOP_LEVEL_KEYS)})"
+            )
+    for key in ("primitives", "repertoire"):
+        if key in data and not isinstance(data[key], list):
+            raise ConfigError(source, key, data[key], "expected a list of primitives")
+    return source, data
+
+
 def load_library(
     path: Path | str, module_count: int = 30, n_max: int = 6, levels: int = 16
 ) -> list[Primitive]:
     """Read and check a primitive library; errors name the file, key and value."""
-    from bsdrake.core.errors import UserError
-    from bsdrake.robot.encoding import chromosome_from_hex
-
-    source = str(path)
-    data = read_yaml_mapping(Path(path))
-    for key in data:
-        if key not in ("primitives", "chain", "source"):
-            raise ConfigError(source, str(key), data[key], "unknown key (known: chain, primitives, source)")
-    items = data.get("primitives", MISSING)
-    if not isinstance(items, list) or not items:
-        raise ConfigError(source, "primitives", items, "expected a non-empty list of primitives")
+    source, data = _read(path)
+    if not data.get("primitives"):
+        raise ConfigError(
+            source, "primitives", data.get("primitives", MISSING), "expected a non-empty list of primitives"
+        )
     library = []
-    for i, item in enumerate(items):
-        primitive = _entry(item, source, f"primitives[{i}]")
-        try:
-            chromosome_from_hex(list(primitive.chromosome), module_count, 1, n_max, levels)
-        except UserError as e:
-            raise ConfigError(
-                source, f"primitives[{i}].chromosome", list(primitive.chromosome), str(e)
-            ) from None
+    for i, primitive in enumerate(_entries(data, "primitives", source, module_count, n_max, levels)):
         if primitive.goal in [p.goal for p in library]:
             raise ConfigError(
                 source, f"primitives[{i}]", primitive.name, "a second primitive for the same goal"
             )
         library.append(primitive)
     return library
+
+
+def load_repertoire(
+    path: Path | str, module_count: int = 30, n_max: int = 6, levels: int = 16
+) -> list[Primitive]:
+    """A library file's repertoire: alternatives for its directions (the
+    recovery rule's), each with its move from the initial posture; [] if none."""
+    source, data = _read(path)
+    return _entries(data, "repertoire", source, module_count, n_max, levels)

@@ -86,7 +86,6 @@ def prepare(out: Path, plan: dict, resume: bool) -> None:
 
 def row_of(world: World, path_name: str, rule: str, outcome: dict) -> dict:
     r = outcome["result"]
-    log = outcome["decisions"]
     ok = r["reached"] and r["max_step_end_cross_track_mm"] <= STEP_END_TOLERANCE_MM
     return {
         "world": world.name,
@@ -103,7 +102,7 @@ def row_of(world: World, path_name: str, rule: str, outcome: dict) -> dict:
         "sim_time_s": r["sim_time_s"],
         "faults": r["faults"],
         "recoveries": r["recoveries"],
-        "trials": sum(1 for row in log if row.get("trial")),
+        "trials": r["trials"],
     }
 
 

@@ -16,28 +16,14 @@ import multiprocessing
 import signal
 from collections.abc import Callable, Sequence
 
-from bsdrake.core.scenario import Scenario, scenario_from_dict, scenario_to_dict
-from bsdrake.evaluation.evaluator import Evaluator
+from bsdrake.core.scenario import Scenario, scenario_to_dict
+from bsdrake.evaluation.evaluator import Evaluator, evaluator_for
 from bsdrake.evaluation.goals import Goal
 from bsdrake.evaluation.record import EvaluationRecord, chromosome_key
 
-# -- the per-process evaluator (pool and Dask workers) -------------------------
-
-_WORKER_EVALUATORS: dict[str, Evaluator] = {}
-
-
-def _worker_evaluator(scenario_data: dict) -> Evaluator:
-    """The calling process's Evaluator for a scenario, built on first use."""
-    import json
-
-    key = json.dumps(scenario_data, sort_keys=True)
-    if key not in _WORKER_EVALUATORS:
-        _WORKER_EVALUATORS[key] = Evaluator(scenario_from_dict(scenario_data))
-    return _WORKER_EVALUATORS[key]
-
 
 def _run_task(scenario_data: dict, task: Callable, args: tuple):
-    return task(_worker_evaluator(scenario_data), *args)
+    return task(evaluator_for(scenario_data), *args)
 
 
 def evaluate_task(evaluator: Evaluator, chromosome, goal: Goal) -> dict:
@@ -48,7 +34,7 @@ def evaluate_task(evaluator: Evaluator, chromosome, goal: Goal) -> dict:
 def _pool_initializer(scenario_data: dict) -> None:
     # Ctrl-C is the parent's to handle: it writes the checkpoint and stops us.
     signal.signal(signal.SIGINT, signal.SIG_IGN)
-    _worker_evaluator(scenario_data)
+    evaluator_for(scenario_data)
 
 
 class Backend:

@@ -288,10 +288,11 @@ def build_library(
     backend,
     settings: LibraryConfig,
     trial_folders: Sequence[Path] = (),
+    scenario=None,
 ) -> list[Path]:
     """The chaining library of a Table 2 folder's runs, trial seeds pooled
     with the first seed's run of the same goal (bsdrake.library.builder.write_library)."""
     from bsdrake.library.builder import write_library
 
     folders = run_folders(out, directions, rotations) + list(trial_folders)
-    return write_library(out, folders, backend, settings)
+    return write_library(out, folders, backend, settings, scenario=scenario)
