@@ -1,0 +1,153 @@
+"""A library across worlds on the real plant: the robustness command gives
+the same files on 1 and 2 workers and after Ctrl-C and --resume; the
+recovery rule walks an intact robot as the adaptive rule does and tries its
+repertoire when a leg is limp; worlds files with mistakes are one line."""
+
+import json
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from bsdrake.core.scenario import load_scenario
+from bsdrake.library.builder import symmetric_variants
+from bsdrake.library.primitives import library_yaml, load_library
+from tests.conftest import run_bsdrake
+
+# Its tests share the reference run: one test process runs them all.
+pytestmark = pytest.mark.xdist_group("robustness")
+
+ROOT = Path(__file__).resolve().parents[1]
+C30 = ROOT / "studies" / "results" / "table2-paper-c30" / "primitives.yaml"
+WORLDS = """\
+worlds:
+  - name: nominal
+  - name: leg2_limp
+    scenario: {faults: [{leg: 2, module: all, mode: limp}]}
+"""
+
+
+@pytest.fixture(scope="module")
+def inputs(tmp_path_factory) -> dict[str, Path]:
+    """The C = 30 library with its symmetric repertoire, a 100 mm line, the worlds."""
+    folder = tmp_path_factory.mktemp("inputs")
+    scenario = load_scenario()
+    library = load_library(C30)
+    (folder / "lib.yaml").write_text(library_yaml(library, {}, symmetric_variants(library, scenario)))
+    (folder / "line.yaml").write_text(
+        "path: {type: line, length: 0.1, heading_deg: 90}\nmax_primitives: 30\n"
+    )
+    (folder / "worlds.yaml").write_text(WORLDS)
+    return {name: folder / f"{name}.yaml" for name in ("lib", "line", "worlds")}
+
+
+def command(inputs, out: Path, *extra) -> list[str]:
+    return [
+        "robustness", "--library", str(inputs["lib"]), "--paths", str(inputs["line"]),
+        "--worlds", str(inputs["worlds"]), "--out", str(out), "--selection", "adaptive", "recovery", *extra,
+    ]  # fmt: skip
+
+
+def outputs(out: Path) -> dict[str, bytes]:
+    files = {"robustness.csv": (out / "robustness.csv").read_bytes()}
+    return files | {p.name: p.read_bytes() for p in sorted((out / "runs").glob("*.json"))}
+
+
+@pytest.fixture(scope="module")
+def reference(inputs, tmp_path_factory) -> Path:
+    out = tmp_path_factory.mktemp("serial") / "rob"
+    result = run_bsdrake(*command(inputs, out))
+    assert result.returncode == 0, result.stderr
+    return out
+
+
+def test_two_workers_give_the_one_worker_files(inputs, reference, tmp_path):
+    result = run_bsdrake(*command(inputs, tmp_path / "rob", "--workers", "2"))
+    assert result.returncode == 0, result.stderr
+    assert outputs(tmp_path / "rob") == outputs(reference)
+    assert len(outputs(reference)) == 1 + 4  # 2 worlds x 1 path x 2 rules
+    assert (reference / "robustness.png").stat().st_size > 5000
+
+
+def test_ctrl_c_then_resume_gives_the_same_files(inputs, reference, tmp_path):
+    out = tmp_path / "rob"
+    process = subprocess.Popen(
+        [sys.executable, "-m", "bsdrake", *command(inputs, out)],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    deadline = time.monotonic() + 120
+    while not list((out / "runs").glob("*.json")) and time.monotonic() < deadline:
+        time.sleep(0.05)
+    process.send_signal(signal.SIGINT)
+    _, stderr = process.communicate(timeout=60)
+    assert process.returncode == 130 and "Traceback" not in stderr, stderr
+    assert "--resume" in stderr
+    assert 1 <= len(list((out / "runs").glob("*.json"))) < 4
+    again = run_bsdrake(*command(inputs, out))  # without --resume: refused, nothing changed
+    assert again.returncode == 2 and "continue it with --resume" in again.stderr
+    resumed = run_bsdrake(*command(inputs, out, "--resume"))
+    assert resumed.returncode == 0, resumed.stderr
+    assert outputs(out) == outputs(reference)
+
+
+def test_recovery_walks_an_intact_robot_as_adaptive_and_tries_alternatives_when_damaged(reference):
+    def run(world, rule):
+        return json.loads((reference / "runs" / f"{world}__line__{rule}.json").read_text())
+
+    intact_adaptive, intact_recovery = run("nominal", "adaptive"), run("nominal", "recovery")
+    assert intact_recovery["decisions"] == intact_adaptive["decisions"]
+    assert intact_recovery["result"]["trials"] == 0
+    damaged = run("leg2_limp", "recovery")["result"]
+    assert damaged["reached"] and damaged["trials"] >= 1
+    assert run("leg2_limp", "adaptive")["result"]["trials"] == 0
+
+
+@pytest.mark.parametrize(
+    "worlds, fragment",
+    [
+        (
+            "worlds: [{name: w, scenario: {faults: [{leg: 0, module: 1, mode: snapped}]}}]",
+            "worlds[0].scenario.faults[0].mode = 'snapped': must be limp, locked or weak",
+        ),
+        (
+            "worlds: [{name: w, scenario: {faults: [{leg: 5, module: 1, mode: limp}]}}]",
+            "worlds[0].scenario.faults[0].leg = 5: must be in 0..4",
+        ),
+        (
+            "worlds: [{name: w, scenario: {faults: [{leg: 1, module: 9, mode: limp}]}}]",
+            "worlds[0].scenario.faults[0].module = 9",
+        ),
+        (
+            "worlds: [{name: w, scenario: {faults: [{leg: 1, module: 2, mode: weak, effort_scale: 2}]}}]",
+            "worlds[0].scenario.faults[0].effort_scale = 2.0: must be in (0, 1]",
+        ),
+        ("worlds: [{name: w, scenario: {sensing: {heading_noise_deg: -1}}}]", "heading_noise_deg = -1.0"),
+        ("worlds: [{name: w, scenario: {robot: {fricton: 0.5}}}]", "worlds[0].scenario.robot.fricton = 0.5"),
+        ("worlds: [{name: w, gravity: 3}]", "worlds[0].gravity = 3: unknown key"),
+        ("samples: {count: 3, friction: [0.9, 0.2]}", "samples.friction = [0.9, 0.2]"),
+    ],
+)
+def test_bad_worlds_files_are_one_line_errors_with_nothing_written(inputs, tmp_path, worlds, fragment):
+    bad = tmp_path / "bad_worlds.yaml"
+    bad.write_text(worlds + "\n")
+    out = tmp_path / "rob"
+    args = [
+        "robustness",
+        "--library",
+        inputs["lib"],
+        "--paths",
+        inputs["line"],
+        "--worlds",
+        bad,
+        "--out",
+        out,
+    ]
+    result = run_bsdrake(*args)
+    assert result.returncode == 2 and "Traceback" not in result.stderr
+    assert result.stderr.count("\n") == 1 and str(bad) in result.stderr and fragment in result.stderr
+    assert not out.exists()
