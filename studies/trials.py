@@ -2,10 +2,13 @@
 much does C matter, is the paper's no-elitism choice costly?
 
 Reads the committed campaigns under studies/results/trials/VARIANT/ (90
-deg, seeds 1-3, 100 generations; made by the commands in that folder's
-README) and draws best-so-far F against the number of simulations (the
-cost), the median over seeds as a line and their range as a band, one per
-variant. Unfinished runs are drawn as far as they got and marked so.
+deg, seeds 1-3, 100 generations, or 5,500 simulations for the hybrid; made
+by the commands in that folder's README) and draws best-so-far F against
+the number of simulations (the cost), the median over seeds as a line and
+their range as a band, one per variant. "Best so far" is the F of the best
+record by what the run minimised: F itself, except for the hybrid, whose
+swing term makes it keep a record that does not lunge over one of lower F.
+Unfinished runs are drawn as far as they got and marked so.
 
 Usage: python studies/trials.py [--results DIR] [--out DIR]
 Writes trials_study.md, trials_study.png/svg.
@@ -14,7 +17,6 @@ Writes trials_study.md, trials_study.png/svg.
 from __future__ import annotations
 
 import argparse
-import csv
 import statistics
 import sys
 from pathlib import Path
@@ -24,6 +26,7 @@ import numpy as np
 from bsdrake.cli.main import report_errors
 from bsdrake.core.atomic import write_text_atomic
 from bsdrake.core.scenario import load_scenario
+from bsdrake.search.runs import incumbent_curve
 from bsdrake.search.table2 import PAPER_TABLE2
 
 HERE = Path(__file__).resolve().parent
@@ -33,15 +36,8 @@ VARIANTS = {
     "window": "paper GA, windowing",
     "elitist": "paper GA + 2 elites",
     "random": "random search",
+    "hybrid": "hybrid: elitist GA, then local search (ours)",
 }
-
-
-def curve(history: Path) -> tuple[np.ndarray, np.ndarray, int]:
-    """(cumulative simulations, best-so-far F, generations) of one run."""
-    with open(history) as f:
-        rows = list(csv.DictReader(f))
-    sims = np.cumsum([int(r["evaluations"]) for r in rows])
-    return sims, np.array([float(r["best_so_far"]) for r in rows]), len(rows)
 
 
 def best_at(run: tuple[np.ndarray, np.ndarray, int], simulations: float) -> float:
@@ -65,7 +61,10 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     figure, ax = plt.subplots(figsize=(8, 5))
     curves_of = {
-        variant: [curve(h) for h in sorted((args.results / variant).glob("seed_*/direction_090/history.csv"))]
+        variant: [
+            incumbent_curve(h.parent)
+            for h in sorted((args.results / variant).glob("seed_*/direction_090/history.csv"))
+        ]
         for variant in VARIANTS
     }
     # The common budget: the fewest simulations any run has spent, so that
@@ -85,8 +84,14 @@ def main(argv: list[str] | None = None) -> int:
         top = min(c[0][-1] for c in curves)
         grid = np.linspace(0, top, 200)
         sampled = np.array([[best_at(c, x) for x in grid] for c in curves])
-        planned = load_scenario(args.results / variant / "config.yaml").ga.generations
-        status = "" if all(c[2] >= planned for c in curves) else ", unfinished"
+        planned = load_scenario(args.results / variant / "config.yaml")
+        finished = [
+            c[0][-1] >= planned.local_search.budget
+            if planned.ga.search == "hybrid"
+            else c[2] >= planned.ga.generations
+            for c in curves
+        ]
+        status = "" if all(finished) else ", unfinished"
         (line,) = ax.plot(grid, np.median(sampled, axis=0), label=f"{label} ({len(curves)} seeds{status})")
         ax.fill_between(grid, sampled.min(axis=0), sampled.max(axis=0), color=line.get_color(), alpha=0.15)
         finals = [c[1][-1] for c in curves]

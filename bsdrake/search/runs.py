@@ -523,6 +523,24 @@ def interrupts_as_keyboard_interrupt():
         signal.signal(signal.SIGTERM, previous_handler)
 
 
+def incumbent_curve(run_dir: Path) -> tuple[np.ndarray, np.ndarray, int]:
+    """(cumulative simulations, F of the best record so far, rounds) of a run
+    after each generation or round: the best by what the run minimised, its
+    F shown (from history.csv's simulations per round and the evaluation log)."""
+    with open(Path(run_dir) / "history.csv") as f:
+        rows = list(csv.DictReader(f))
+    sims = np.cumsum([int(r["evaluations"]) for r in rows])
+    records = [record for _, record in read_log(Path(run_dir) / LOG_FILE)]
+    best, shown, done = None, [], 0
+    for count in sims:
+        for record in records[done:count]:
+            if best is None or record.score < best.score:
+                best = record
+        done = count
+        shown.append(best.fitness)
+    return sims, np.array(shown), len(rows)
+
+
 def format_duration(seconds: float) -> str:
     if not math.isfinite(seconds):
         return "?"

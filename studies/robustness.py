@@ -1,0 +1,133 @@
+"""The robustness study: paths of the suite followed across many worlds
+(studies/worlds/study.yaml) by three controllers: the nominal library with
+the paper's rule, the nominal library with the adaptive rule, and the robust
+library with the recovery rule.
+
+Usage: python studies/robustness.py [--nominal LIB] [--robust LIB] [--worlds FILE]
+           [--paths FILE ...] [--out DIR] [--workers N] [--resume]
+
+Each controller is one `bsdrake robustness` run in OUT/CONTROLLER/ (resumable
+with --resume); OUT/robustness.md and .csv put them side by side, with the
+steps a limp leg costs against the intact robot, and OUT/robustness.png/svg
+draws every run.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import io
+import os
+import statistics
+import sys
+from pathlib import Path
+
+from bsdrake.cli.main import report_errors
+from bsdrake.core.atomic import write_text_atomic
+from bsdrake.core.scenario import load_scenario
+from bsdrake.following.paths import load_path
+from bsdrake.library.primitives import load_library
+from bsdrake.output.plots import robustness_grid
+from bsdrake.robustness.runner import COLUMNS, STEP_END_TOLERANCE_MM, run_all, summary_rows
+from bsdrake.robustness.worlds import load_worlds
+from bsdrake.search.executors import make_backend
+
+HERE = Path(__file__).resolve().parent
+RESULTS = HERE / "results"
+PATHS = ["corner_90", "s_curve", "zigzag", "u_turn", "random_curve"]
+# The world whose steps are compared with the intact robot's: one whole leg limp.
+LEG_LIMP = "leg3_limp"
+
+
+def controllers(nominal: Path, robust: Path) -> list[tuple[str, Path, str]]:
+    return [
+        ("nominal+paper", nominal, "paper"),
+        ("nominal+adaptive", nominal, "adaptive"),
+        ("robust+recovery", robust, "recovery"),
+    ]
+
+
+def study_markdown(rows: list[dict], nominal: Path, robust: Path) -> str:
+    lines = [
+        "### Robustness study",
+        "",
+        f"Nominal library `{os.path.relpath(nominal)}`, robust library `{os.path.relpath(robust)}`. "
+        f"A run is ok when it reaches the end with every step end within {STEP_END_TOLERANCE_MM:g} mm.",
+        "",
+        "| controller | runs | reached | ok | median steps | worst step end mm | worst deviation mm |",
+        "| --- | ---: | ---: | ---: | ---: | ---: | ---: |",
+    ]
+    for rule, _, s in summary_rows(rows, "rule"):
+        lines.append(
+            f"| {rule} | {s['runs']} | {s['reached']} | {s['ok']} ({100 * s['ok'] / s['runs']:.0f}%) | "
+            f"{s['median_steps']:g} | {s['worst_step_end_mm']:.1f} | {s['worst_deviation_mm']:.1f} |"
+        )
+    lines += ["", f"Steps with {LEG_LIMP} against the intact robot (nominal world), per path:", ""]
+    lines += [
+        "| controller | path | nominal steps | limp-leg steps | ratio | reached |",
+        "| --- | --- | ---: | ---: | ---: | --- |",
+    ]
+    steps = {(r["rule"], r["world"], r["path"]): r for r in rows}
+    for rule in dict.fromkeys(r["rule"] for r in rows):
+        for path in dict.fromkeys(r["path"] for r in rows):
+            intact, limp = steps.get((rule, "nominal", path)), steps.get((rule, LEG_LIMP, path))
+            if intact and limp:
+                lines.append(
+                    f"| {rule} | {path} | {intact['steps']} | {limp['steps']} | "
+                    f"{limp['steps'] / intact['steps']:.2f} | {'yes' if limp['reached'] else 'no'} |"
+                )
+    lines += ["", "Per world (ok runs of the paths):", ""]
+    worlds = list(dict.fromkeys(r["world"] for r in rows))
+    names = list(dict.fromkeys(r["rule"] for r in rows))
+    lines += ["| world | " + " | ".join(names) + " |", "| --- |" + " ---: |" * len(names)]
+    for world in worlds:
+        cells = []
+        for rule in names:
+            runs = [r for r in rows if r["world"] == world and r["rule"] == rule]
+            median = statistics.median(r["steps"] for r in runs)
+            cells.append(f"{sum(r['ok'] for r in runs)}/{len(runs)} ok, {median:g} steps")
+        lines.append(f"| {world} | " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--nominal", type=Path, default=RESULTS / "beyond" / "primitives.yaml")
+    parser.add_argument("--robust", type=Path, default=RESULTS / "robustness" / "primitives.yaml")
+    parser.add_argument("--worlds", type=Path, default=HERE / "worlds" / "study.yaml")
+    default_paths = [HERE / "paths" / f"{p}.yaml" for p in PATHS]
+    parser.add_argument("--paths", nargs="+", type=Path, default=default_paths)
+    parser.add_argument("--out", type=Path, default=RESULTS / "robustness" / "study")
+    parser.add_argument("--workers", type=int, default=min(2, os.cpu_count() or 1))
+    parser.add_argument("--resume", action="store_true")
+    args = parser.parse_args(argv)
+    scenario = load_scenario()
+    for path in args.paths:
+        load_path(path)
+    for library in (args.nominal, args.robust):
+        load_library(library, scenario.module_count, scenario.fitness.n_max, scenario.states.levels)
+    worlds = load_worlds(args.worlds, scenario)
+    rows = []
+    backend = make_backend(scenario, args.workers)
+    try:
+        for name, library, rule in controllers(args.nominal, args.robust):
+            print(f"{name}: {len(worlds)} worlds x {len(args.paths)} paths", flush=True)
+            found = run_all(args.out / name, library, args.paths, [rule], worlds, backend, print, args.resume)
+            rows += [{**r, "rule": name} for r in found]
+    finally:
+        backend.close()
+    buffer = io.StringIO()
+    writer = csv.DictWriter(buffer, fieldnames=COLUMNS, lineterminator="\n")
+    writer.writeheader()
+    writer.writerows(rows)
+    write_text_atomic(args.out / "robustness.csv", buffer.getvalue())
+    text = study_markdown(rows, args.nominal, args.robust)
+    write_text_atomic(args.out / "robustness.md", text)
+    title = f"Robustness: {len(args.paths)} paths x {len(worlds)} worlds x 3 controllers"
+    robustness_grid(rows, args.out / "robustness", title, STEP_END_TOLERANCE_MM)
+    print(text)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(report_errors(main, "robustness.py"))
