@@ -19,6 +19,12 @@ robot:
   servo_kd: 1.0               # N m s / rad
   servo_speed: 5.2            # rad/s (assumed: ~0.2 s per 60 deg)
   friction: 0.8
+faults: []                    # broken modules, e.g. {leg: 2, module: all, mode: limp} (docs/model.md)
+sensing:                      # noise on what the robot measures (docs/path-following.md)
+  pose_noise_mm: 0.0
+  heading_noise_deg: 0.0
+  touch_dropout: 0.0
+  seed: 0
 states:
   levels: 16
   angle_max: 1.0471975511965976   # pi/3
