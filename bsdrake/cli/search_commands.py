@@ -226,7 +226,8 @@ def cmd_run(args) -> int:
     from bsdrake.following.paths import load_path
     from bsdrake.library.primitives import load_library
 
-    args.scenario_files = [("profile", args.profile)]
+    configs = [("config", path) for path in args.config]
+    args.scenario_files = [("profile", args.profile), *configs]
     args.workers = args.workers or min(2, os.cpu_count() or 1)
     args.dask_scheduler, args.directions, args.assemble_only = None, None, False
     args.rotations, args.trial_seeds, args.trial_directions = False, None, None
@@ -238,7 +239,7 @@ def cmd_run(args) -> int:
     print(
         f"following {os.path.relpath(MAIN_JOB_PATH)} with {os.path.relpath(MAIN_JOB_LIBRARY)} ...", flush=True
     )
-    result, _ = follow_path(load_scenario(), path, library, out, out / "replay.html")
+    result, _ = follow_path(load_scenario(args.config), path, library, out, out / "replay.html")
     print(follow_summary(path, result))
     print(
         f"wrote {out}/ (result.json, trajectory.csv, decisions.json, follow.png/svg) and "
@@ -250,6 +251,14 @@ def cmd_run(args) -> int:
 def add_commands(sub) -> None:
     run = sub.add_parser("run", help="the main job: the quick Table 2 on the default robot")
     run.add_argument("--profile", default="quick", help="GA profile (default: quick)")
+    run.add_argument(
+        "--config",
+        type=Path,
+        action="append",
+        default=[],
+        metavar="FILE",
+        help="scenario YAML over the profile (a robot, faults, sensing); may repeat",
+    )
     run.add_argument("--seed", type=int, default=1)
     run.add_argument("--workers", type=int, default=None, help="default: 2 (or the cores)")
     run.add_argument("--out", type=Path, default=Path("runs/table2-quick"), help="run folder")
