@@ -196,7 +196,6 @@ def choose_adaptive(
     recent_s: Sequence[float] = (),
     allowed: Sequence[int] | None = None,
     extra_cost_m: dict[int, float] | None = None,
-    good_advance_m: float = GOOD_ADVANCE_M,
 ) -> Decision:
     """The adaptive rule: the next primitive, or why the robot stops.
 
@@ -226,7 +225,7 @@ def choose_adaptive(
             if advancing:
                 i, p, _, deviation, _ = min(
                     advancing,
-                    key=lambda x: (x[3] + max(0.0, good_advance_m - x[2]) + extra.get(x[0], 0.0), x[0]),
+                    key=lambda x: (x[3] + max(0.0, GOOD_ADVANCE_M - x[2]) + extra.get(x[0], 0.0), x[0]),
                 )
                 return Decision(i, "advance", (float(p[0]), float(p[1])), deviation)
     # Recover: land as close as possible to a point a step ahead on the path,
@@ -326,9 +325,6 @@ def choose_heading(
 # An untried alternative's predicted move is a guess: it must look this much
 # better than what is known to be chosen [m].
 TRIAL_COST_M = 0.004
-# On a damaged robot the steps that still advance far are worth more: the
-# recovery rule counts a shortfall from this advance, not GOOD_ADVANCE_M's.
-RECOVERY_ADVANCE_M = 0.010
 
 
 def choose_recovery(
@@ -371,6 +367,5 @@ def choose_recovery(
         return choose_adaptive(memory, xy, heading_rad, path, s_now, steps_taken, previous, recent_s, allowed)
     extra = {i: TRIAL_COST_M for i in translations if memory.counts[i] <= 1 and i >= library_size}
     return choose_adaptive(
-        memory, xy, heading_rad, path, s_now, steps_taken, previous, recent_s, translations, extra,
-        RECOVERY_ADVANCE_M,
-    )  # fmt: skip
+        memory, xy, heading_rad, path, s_now, steps_taken, previous, recent_s, translations, extra
+    )
