@@ -270,15 +270,7 @@ def add_commands(sub) -> None:
     evo.add_argument("--seed", type=int, default=1)
     evo.add_argument("--out", type=Path, default=None, help="run folder")
     evo.add_argument("--resume", type=Path, default=None, metavar="RUN_DIR")
-    evo.add_argument(
-        "--from",
-        dest="starts_from",
-        nargs="+",
-        type=Path,
-        default=None,
-        metavar="RUN_DIR",
-        help="ga.search local: start from these runs' best records (runs of the same goal)",
-    )
+    add_from_option(evo, "RUN_DIR", "start from these runs' best records (runs of the same goal)")
     add_engine(evo)
     evo.set_defaults(func=cmd_evolve)
 
@@ -300,6 +292,19 @@ def add_commands(sub) -> None:
     camp.add_argument("--resume", action="store_true", help="continue the campaign in --out")
     add_engine(camp)
     camp.set_defaults(func=cmd_campaign)
+
+
+def add_from_option(p, metavar: str, what: str) -> None:
+    """--from: where a local search (ga.search local) starts."""
+    p.add_argument(
+        "--from",
+        dest="starts_from",
+        nargs="+",
+        type=Path,
+        default=None,
+        metavar=metavar,
+        help=f"ga.search local: {what}",
+    )
 
 
 def add_table2_parser(sub) -> None:
@@ -347,14 +352,6 @@ def add_table2_parser(sub) -> None:
         metavar="DIR",
         help="another Table 2 folder whose F goes beside this one's in table2.md/.csv",
     )
-    t2.add_argument(
-        "--from",
-        dest="starts_from",
-        nargs="+",
-        type=Path,
-        default=None,
-        metavar="DIR",
-        help="ga.search local: start each goal from its runs' best records, found in these folders",
-    )
+    add_from_option(t2, "DIR", "start each goal from its runs' best records, found in these folders")
     add_engine(t2)
     t2.set_defaults(func=cmd_table2)
