@@ -122,11 +122,12 @@ def test_the_readme_table2_is_what_the_committed_results_hold():
     for c, folder in (("100", "table2-paper"), ("30", "table2-paper-c30")):
         best, chained = table2_fitness(results / folder)
         expected[f"F, C = {c} (best of the run)"] = best
-        expected[f"F, C = {c} (library that chains)"] = chained
+    expected["F, C = 30 (library that chains)"] = table2_fitness(results / "table2-paper-c30")[1]
+    expected["F, local search (ours)"] = table2_fitness(results / "beyond")[0]
     for label, values in expected.items():
         assert readme_table_row(text, label) == [f"{values[d]:.2f}" for d in DIRECTIONS_DEG], label
     results_page = (ROOT / "docs" / "results.md").read_text()
-    for folder in ("table2-paper", "table2-paper-c30"):
+    for folder in ("table2-paper", "table2-paper-c30", "beyond"):
         rows = [line for line in (results / folder / "table2.md").read_text().splitlines() if "°" in line]
         assert len(rows) == 8 and all(row in results_page for row in rows), folder
 

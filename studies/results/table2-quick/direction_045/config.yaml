@@ -17,6 +17,12 @@ robot:
   servo_kd: 1.0
   servo_speed: 5.2
   friction: 0.8
+faults: []
+sensing:
+  pose_noise_mm: 0.0
+  heading_noise_deg: 0.0
+  touch_dropout: 0.0
+  seed: 0
 states:
   levels: 16
   angle_max: 1.0471975511965976
@@ -47,6 +53,8 @@ fitness:
   n_max: 6
   off_home_penalty_mm: 10.0
   failure_fitness: 1000.0
+  swing_weight: 0.0
+  swing_free_mm: 0.0
 rotation:
   target_deg: 10.0
   yaw_weight_mm_per_deg: null
@@ -55,6 +63,9 @@ library:
   tolerance_deg: 2.0
   candidates: 10
   max_swaps: 6
+  max_swing_mm: null
+  repertoire: 0
+  symmetric_repertoire: false
 ga:
   population: 16
   generations: 6
@@ -67,6 +78,15 @@ ga:
   min_weight: 1.0e-06
   elitism: 1
   search: ga
+local_search:
+  budget: 3000
+  batch: 8
+  patience: 32
+  max_modules: 4
+  max_step: 2
+  state_move_probability: 0.1
+  starts: 3
+  mirror: false
 demo:
   chromosome:
   - f00000777777777777777777777777
