@@ -188,3 +188,34 @@ def test_the_builder_rejects_a_primitive_that_consistently_does_less_when_chaine
     )
     assert result.log[0]["bad_pairs"] == [] and result.log[0]["drifted"] == ["90"]
     assert result.chains and result.library[1].chromosome[0] == "c" * 30
+
+
+# The first turn the local search found (beyond/rotation_ccw): +10.9 deg
+# from the initial posture, about nothing when played again.
+PRISTINE_TURN = ("6c8c23642950ba48df336094749a1d", "5c8c24653a607649cf626094739a4c")
+
+
+def test_fitness_plays_scores_the_worse_play_in_its_own_frame(scenario):
+    """On the plant: with fitness.plays 2 a record is the worse of two
+    back-to-back plays, and that play's move is the one play_chain measures."""
+    import dataclasses
+
+    from bsdrake.core.planar import move_in_frame
+    from bsdrake.evaluation.evaluator import Evaluator
+    from bsdrake.evaluation.goals import Rotation
+
+    twice = dataclasses.replace(scenario, fitness=dataclasses.replace(scenario.fitness, plays=2))
+    once_evaluator, twice_evaluator = Evaluator(scenario), Evaluator(twice)
+    turn = chromosome_from_hex(PRISTINE_TURN, 30, 1, 6)
+    once = once_evaluator.evaluate(turn, Rotation("ccw"))
+    both = twice_evaluator.evaluate(turn, Rotation("ccw"))
+    poses, _ = twice_evaluator.play_chain([turn, turn])
+    second = move_in_frame(poses[1], poses[2])
+    assert once.yaw_deg > 10.0 and abs(second[2]) < 5.0  # it turns only from the initial posture
+    assert both.fitness > once.fitness + 5.0
+    assert math.hypot(both.dx_mm - second[0], both.dy_mm - second[1]) < 0.2
+    assert abs(both.yaw_deg - second[2]) < 0.1
+    assert any(f.startswith("play2:") for f in both.faults)
+    # A primitive that repeats its move keeps about its F.
+    step = chromosome_from_hex(PRIMITIVE, 30, 1, 6)
+    assert abs(twice_evaluator.evaluate(step, 0.0).fitness - once_evaluator.evaluate(step, 0.0).fitness) < 3.0

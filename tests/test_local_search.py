@@ -210,6 +210,7 @@ def test_ctrl_c_then_resume_gives_the_uninterrupted_search(profile, reference, t
     [
         ("ga: {search: annealing}\n", "ga.search = 'annealing': must be ga, random, local or hybrid"),
         ("fitness: {swing_weight: -0.5}\n", "fitness.swing_weight = -0.5: must be >= 0"),
+        ("fitness: {plays: 0}\n", "fitness.plays = 0: must be 1 to 5"),
         ("ga: {search: local}\nlocal_search: {budget: -10}\n", "local_search.budget = -10: must be >= 1"),
     ],
 )

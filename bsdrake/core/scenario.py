@@ -141,6 +141,13 @@ class FitnessConfig:
     swing_weight: float = 0.0
     # The swing that costs nothing [mm].
     swing_free_mm: float = 0.0
+    # Ours: how often a chromosome is played back to back from the initial
+    # posture in one evaluation, never resetting, as path following plays
+    # it; each play is scored in its own start frame and the record is the
+    # worst play's.  A primitive that works only from the pristine posture
+    # (the legs' contacts as the settling left them) scores badly.  1: the
+    # paper's single play.
+    plays: int = 1
 
 
 @dataclasses.dataclass
@@ -479,6 +486,7 @@ def validate_scenario(s: Scenario, source: str, sources: dict[str, str] | None =
     )
     ok(f.swing_weight >= 0, "fitness.swing_weight", f.swing_weight, "must be >= 0")
     ok(f.swing_free_mm >= 0, "fitness.swing_free_mm", f.swing_free_mm, "must be >= 0")
+    ok(1 <= f.plays <= 5, "fitness.plays", f.plays, "must be 1 to 5")
     ok(f.n_min >= 1, "fitness.n_min", f.n_min, "must be >= 1")
     ok(f.n_max >= f.n_min, "fitness.n_max", f.n_max, f"must be >= fitness.n_min ({f.n_min})")
     lib = s.library

@@ -20,7 +20,7 @@ from pydrake.systems.framework import Context
 
 from bsdrake.core.planar import yaw_of_quaternion
 from bsdrake.core.scenario import Scenario
-from bsdrake.evaluation.fitness import fitness_terms, rotation_terms
+from bsdrake.evaluation.fitness import FitnessTerms, fitness_terms, rotation_terms
 from bsdrake.evaluation.goals import Goal, Rotation, goal_of
 from bsdrake.evaluation.record import EvaluationRecord
 from bsdrake.robot import fsm
@@ -42,6 +42,28 @@ class Trajectory:
     xy: np.ndarray  # (n, 2) [m]
     yaw: np.ndarray  # (n,) [rad]
     joint_q: np.ndarray  # (n, modules) [rad]
+
+    def plays(self, starts: Sequence[float]) -> list[Trajectory]:
+        """The run cut where each play started (fitness.plays), each later
+        play moved into the frame of its first sample; the first play is
+        the run from the origin as it stands."""
+        if len(starts) <= 1:
+            return [self]
+        cuts = [int(np.searchsorted(self.t, s)) for s in starts[1:]]
+        bounds = list(zip([0, *cuts], [*cuts, len(self.t)], strict=True))
+        out = [self._piece(0, bounds[0][1])]
+        for lo, hi in bounds[1:]:
+            if hi - lo < 1:
+                continue
+            yaw0 = float(self.yaw[lo])
+            c, s = math.cos(yaw0), math.sin(yaw0)
+            rel = self.xy[lo:hi] - self.xy[lo]
+            xy = np.column_stack([c * rel[:, 0] + s * rel[:, 1], -s * rel[:, 0] + c * rel[:, 1]])
+            out.append(Trajectory(self.t[lo:hi], xy, self.yaw[lo:hi], self.joint_q[lo:hi]))
+        return out
+
+    def _piece(self, lo: int, hi: int) -> Trajectory:
+        return Trajectory(self.t[lo:hi], self.xy[lo:hi], self.yaw[lo:hi], self.joint_q[lo:hi])
 
 
 class Evaluator:
@@ -154,8 +176,15 @@ class Evaluator:
         frames the direction selector and the sequencer take to pass on a
         request).  Returns the body pose before the first program and after
         each, and each program's faults; stops early on a solver failure."""
+        poses, faults, _ = self._play_back_to_back(programs)
+        return poses, faults
+
+    def _play_back_to_back(
+        self, programs: Sequence[Sequence[fsm.RobotState]]
+    ) -> tuple[list[tuple[float, float, float]], list[list[str]], list[float]]:
+        """play_chain, and the time each program was loaded at."""
         frame = self.scenario.controller.servo_frame_period
-        poses, faults = [], []
+        poses, faults, starts = [], [], []
         for k, program in enumerate(programs):
             if k == 0:
                 self.start_program(program)
@@ -165,6 +194,7 @@ class Evaluator:
                 sequencer_context = self.robot.sequencer.GetMyMutableContextFromRoot(self.context)
                 self.robot.sequencer.load_program(sequencer_context, program)
                 self.simulator.Initialize()
+            starts.append(float(self.context.get_time()))
             try:
                 self.simulator.AdvanceTo(self.context.get_time() + self.max_duration(len(program)))
             except RuntimeError as e:
@@ -175,7 +205,19 @@ class Evaluator:
                 list(machine.faults) + ([] if machine.phase is fsm.SequencerPhase.DONE else ["not_done"])
             )
             poses.append(self.body_pose())
-        return poses, faults
+        return poses, faults, starts
+
+    def _run_plays(self, chromosome: Sequence[fsm.RobotState], plays: int) -> tuple[list[str], list[float]]:
+        """Play `chromosome` `plays` times back to back (fitness.plays); the
+        faults of every play, prefixed by its number after the first, and the
+        play start times."""
+        if plays == 1:
+            return self.run_program(chromosome), [0.0]
+        _, per_play, starts = self._play_back_to_back([chromosome] * plays)
+        faults = [x if k == 0 else f"play{k + 1}:{x}" for k, play in enumerate(per_play) for x in play]
+        if len(per_play) < plays and not any("solver_failure" in x for x in faults):
+            faults.append("solver_failure: a play did not run")
+        return faults, starts
 
     def trajectory(self) -> Trajectory:
         """The last run's logged trajectory."""
@@ -209,8 +251,8 @@ class Evaluator:
         degrees or a Translation (eq. 4), or a Rotation (fitness.rotation_terms)."""
         goal = goal_of(goal)
         f = self.scenario.fitness
-        faults = self.run_program(chromosome)
-        failed = any(x.startswith("solver_failure") for x in faults)
+        faults, starts = self._run_plays(chromosome, f.plays)
+        failed = any("solver_failure" in x for x in faults)
         machine = self.sequencer_state()
         rotation = goal.sense if isinstance(goal, Rotation) else None
         common = dict(
@@ -238,15 +280,32 @@ class Evaluator:
                 d_swing_mm=nan,
                 **{**common, "failed": True},
             )
-        n_off_home = self.modules_off_home(trajectory.joint_q[-1])
-        yaw_deg = float(math.degrees(trajectory.yaw[-1] - trajectory.yaw[0]))
-        if rotation:
+        plays = [self._score_play(play, goal, len(chromosome)) for play in trajectory.plays(starts)]
+        terms, play = max(plays, key=lambda scored: scored[0].objective)  # the worst play
+        return EvaluationRecord(
+            fitness=terms.fitness,
+            d_path_mm=terms.d_path_mm,
+            d_target_mm=terms.d_target_mm,
+            n_off_home=terms.n_off_home,
+            dx_mm=float(play.xy[-1, 0] * 1000.0),
+            dy_mm=float(play.xy[-1, 1] * 1000.0),
+            yaw_deg=float(math.degrees(play.yaw[-1] - play.yaw[0])),
+            d_swing_mm=terms.d_swing_mm,
+            objective=terms.objective if f.swing_weight > 0 else None,
+            **common,
+        )
+
+    def _score_play(self, play: Trajectory, goal: Goal, n_states: int) -> tuple[FitnessTerms, Trajectory]:
+        """Eq. (4)'s terms of one play, its trajectory in the frame it started in."""
+        f = self.scenario.fitness
+        n_off_home = self.modules_off_home(play.joint_q[-1])
+        if isinstance(goal, Rotation):
             terms = rotation_terms(
-                trajectory.xy,
-                yaw_deg,
+                play.xy,
+                float(math.degrees(play.yaw[-1] - play.yaw[0])),
                 goal.sign * self.scenario.rotation.target_deg,
                 self.scenario.yaw_weight_mm_per_deg,
-                len(chromosome),
+                n_states,
                 f.n_min,
                 n_off_home,
                 f.off_home_penalty_mm,
@@ -255,28 +314,17 @@ class Evaluator:
             )
         else:
             terms = fitness_terms(
-                trajectory.xy,
+                play.xy,
                 goal.direction_deg,
                 f.target_distance_mm,
-                len(chromosome),
+                n_states,
                 f.n_min,
                 n_off_home,
                 f.off_home_penalty_mm,
                 f.swing_weight,
                 f.swing_free_mm,
             )
-        return EvaluationRecord(
-            fitness=terms.fitness,
-            d_path_mm=terms.d_path_mm,
-            d_target_mm=terms.d_target_mm,
-            n_off_home=terms.n_off_home,
-            dx_mm=float(trajectory.xy[-1, 0] * 1000.0),
-            dy_mm=float(trajectory.xy[-1, 1] * 1000.0),
-            yaw_deg=yaw_deg,
-            d_swing_mm=terms.d_swing_mm,
-            objective=terms.objective if f.swing_weight > 0 else None,
-            **common,
-        )
+        return terms, play
 
 
 # One Evaluator per scenario in each process (a pool or Dask worker): built
