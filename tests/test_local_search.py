@@ -250,3 +250,31 @@ def test_from_a_folder_without_records_or_of_another_goal_is_refused(profile, tm
     assert ga.returncode == 2 and "--from: starting points are for ga.search local, not ga" in ga.stderr
     missing = run_bsdrake("evolve", "--config", profile, "--direction", "90", "--out", tmp_path / "o")
     assert missing.returncode == 2 and "give --from RUN_DIR" in missing.stderr
+
+
+def test_evolve_starts_from_the_mirrored_goals_run(tmp_path):
+    """With local_search.mirror a 270 deg search starts from a 90 deg run's
+    best records, mirrored; the mirror image of a real primitive goes the
+    mirrored way on the plant."""
+    from bsdrake.robot.encoding import chromosome_from_hex, chromosome_to_hex
+    from bsdrake.robot.symmetry import mirror_chromosome
+
+    profile = tmp_path / "mirror.yaml"
+    profile.write_text("ga: {search: local}\nlocal_search: {budget: 2, batch: 2, starts: 2, mirror: true}\n")
+    out = tmp_path / "out"
+    result = run_bsdrake(
+        "evolve", "--config", profile, "--direction", "270", "--from", QUICK_090, "--out", out
+    )
+    assert result.returncode == 0, result.stderr
+    scenario = load_scenario(profile)
+    expected = [
+        chromosome_to_hex(mirror_chromosome(chromosome_from_hex(c, 30, 1, 6), scenario))
+        for c in starting_points([QUICK_090], EvolutionRun.open(QUICK_090).goal, 2)
+    ]
+    records = [json.loads(line)["record"] for line in (out / "evaluations.jsonl").read_text().splitlines()]
+    assert [r["chromosome"] for r in records] == expected
+    source = json.loads((QUICK_090 / "best.json").read_text())["record"]
+    assert records[0]["chromosome"] == chromosome_to_hex(
+        mirror_chromosome(chromosome_from_hex(source["chromosome"], 30, 1, 6), scenario)
+    )
+    assert source["dy_mm"] > 5.0 and records[0]["dy_mm"] < -0.5 * source["dy_mm"]  # +y mirrored is -y

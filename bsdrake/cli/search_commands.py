@@ -43,11 +43,15 @@ def cmd_evolve(args) -> int:
         scenario = scenario_of(args)
         starts, origins = None, None
         if args.starts_from:
-            from bsdrake.search.starting_points import starting_points, with_mirrored
+            from bsdrake.search.starting_points import run_goal, starting_points, with_mirrored
 
             origins = [str(f) for f in args.starts_from]
-            starts = starting_points(args.starts_from, goal, scenario.local_search.starts)
-            if scenario.local_search.mirror:  # 0 and 180 deg mirror onto themselves
+            mirror = scenario.local_search.mirror
+            # With mirror on, runs of the mirrored goal give mirrored starts
+            # (0 and 180 deg mirror onto themselves).
+            own = [f for f in args.starts_from if not (mirror and run_goal(f) == goal.mirrored() != goal)]
+            starts = starting_points(own, goal, scenario.local_search.starts)
+            if mirror:
                 starts = with_mirrored(starts, args.starts_from, goal, scenario.local_search.starts, scenario)
         run = EvolutionRun.create(args.out, scenario, goal, args.seed, starts, origins)
     backend = make_backend(run.scenario, args.workers, args.dask_scheduler)
@@ -270,7 +274,12 @@ def add_commands(sub) -> None:
     evo.add_argument("--seed", type=int, default=1)
     evo.add_argument("--out", type=Path, default=None, help="run folder")
     evo.add_argument("--resume", type=Path, default=None, metavar="RUN_DIR")
-    add_from_option(evo, "RUN_DIR", "start from these runs' best records (runs of the same goal)")
+    add_from_option(
+        evo,
+        "RUN_DIR",
+        "start from these runs' best records (runs of the goal; with local_search.mirror, "
+        "of the mirrored goal too)",
+    )
     add_engine(evo)
     evo.set_defaults(func=cmd_evolve)
 
