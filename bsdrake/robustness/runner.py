@@ -75,13 +75,28 @@ def prepare(out: Path, plan: dict, resume: bool) -> None:
     if path.exists():
         if not resume:
             raise UserError(f"{out} already holds a robustness run; continue it with --resume")
-        if read_json_object(path) != plan:
+        if _normalised(read_json_object(path)) != _normalised(plan):
             raise UserError(
                 f"{path}: another library, paths, rules or worlds than given now; "
                 "resume with the same ones, or choose another --out"
             )
         return
     write_json_atomic(path, plan)
+
+
+def _normalised(plan: dict) -> dict:
+    """A manifest with every world's scenario read back with today's
+    defaults, so that a scenario key added since (at its default) does not
+    turn a resumable run into another one."""
+    from bsdrake.core.scenario import scenario_from_dict, scenario_to_dict
+
+    try:
+        worlds = [
+            {**w, "scenario": scenario_to_dict(scenario_from_dict(w["scenario"]))} for w in plan["worlds"]
+        ]
+    except (KeyError, TypeError, UserError):
+        return plan
+    return {**plan, "worlds": worlds}
 
 
 def row_of(world: World, path_name: str, rule: str, outcome: dict) -> dict:
