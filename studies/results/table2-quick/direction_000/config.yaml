@@ -55,6 +55,7 @@ fitness:
   failure_fitness: 1000.0
   swing_weight: 0.0
   swing_free_mm: 0.0
+  plays: 1
 rotation:
   target_deg: 10.0
   yaw_weight_mm_per_deg: null
