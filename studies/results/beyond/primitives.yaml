@@ -3,17 +3,17 @@ source: 'chosen to chain (bsdrake.library.builder): every pair within 3 mm and 2
 chain:
   chains: true
   bad_pairs: []
-  max_error_mm: 2.252645104731217
-  max_error_deg: 0.7642523644529453
-  rounds: 4
+  max_error_mm: 2.817457459439288
+  max_error_deg: 1.2297337800823063
+  rounds: 9
 primitives:
 - kind: translation
   direction_deg: 0.0
   chromosome:
   - 7d2198733f9e1b0937ce3b10b87800
   dx_mm: 20.254580606978855
-  dy_mm: 0.030104369146178454
-  yaw_deg: 0.087194433152553
+  dy_mm: 0.029271921302657544
+  yaw_deg: 0.08715554121958974
   fitness: 0.8116695921177636
   rank: 0
   run: direction_000
@@ -25,9 +25,9 @@ primitives:
   direction_deg: 45.0
   chromosome:
   - 03e129f66f9787b1e383cbacf0aa83
-  dx_mm: 14.4898860384043
-  dy_mm: 14.153467881484364
-  yaw_deg: 2.4791212495512642
+  dx_mm: 14.468104708021686
+  dy_mm: 14.159190099021306
+  yaw_deg: 2.4731366413544684
   fitness: 1.0329621798100705
   rank: 3
   run: direction_045
@@ -39,8 +39,8 @@ primitives:
   direction_deg: 90.0
   chromosome:
   - c1e3295bc8937d251642b963fb3cb6
-  dx_mm: 0.058592549675923075
-  dy_mm: 19.292078599394067
+  dx_mm: 0.058880449642747815
+  dy_mm: 19.29618339628197
   yaw_deg: 1.7431495087672033
   fitness: 0.9210530299070997
   rank: 0
@@ -53,8 +53,8 @@ primitives:
   direction_deg: 135.0
   chromosome:
   - 0376bc4b470a9526707f567bb55443
-  dx_mm: -13.993335417465504
-  dy_mm: 13.293308486139896
+  dx_mm: -13.99396772974719
+  dy_mm: 13.301342829686615
   yaw_deg: -0.6260295737239012
   fitness: 1.1853327504085387
   rank: 0
@@ -67,8 +67,8 @@ primitives:
   direction_deg: 180.0
   chromosome:
   - 7a5578f96a2f8ce5512ae01e088585
-  dx_mm: -19.489409437846355
-  dy_mm: 0.27143801871099626
+  dx_mm: -19.479333819890904
+  dy_mm: 0.2671803896421593
   yaw_deg: 0.02871246341002999
   fitness: 0.9256521509717403
   rank: 0
@@ -81,9 +81,9 @@ primitives:
   direction_deg: 225.0
   chromosome:
   - fc89544aabbb80a9a56ad97fb4b7f5
-  dx_mm: -14.208828671381319
-  dy_mm: -13.660098536210981
-  yaw_deg: 0.07571049991880546
+  dx_mm: -14.209139996609107
+  dy_mm: -13.661284825545202
+  yaw_deg: 0.0743171138089427
   fitness: 0.8812476183082203
   rank: 0
   run: direction_225
@@ -94,24 +94,24 @@ primitives:
 - kind: translation
   direction_deg: 270.0
   chromosome:
-  - 3e1bd604c259bd469b82ebf9a4366a
-  dx_mm: -0.14671383621997086
-  dy_mm: -19.853623505558378
-  yaw_deg: -1.4529015606633626
-  fitness: 0.8330775371221499
-  rank: 0
+  - 3e1bd604c259bd469c82ebf8a4366a
+  dx_mm: -0.19404164588460826
+  dy_mm: -19.774129728109905
+  yaw_deg: -1.4267887526284793
+  fitness: 0.9239152536785655
+  rank: 5
   run: direction_270
   from_initial:
-    dx_mm: -0.015921614778155322
-    dy_mm: -20.034690253133473
-    yaw_deg: -1.159524846894424
+    dx_mm: -0.036894092955042465
+    dy_mm: -20.09557468654038
+    yaw_deg: -1.1193133382647678
 - kind: translation
   direction_deg: 315.0
   chromosome:
   - fc0ed60f547a7c2462784e1d099178
-  dx_mm: 15.056032229462947
+  dx_mm: 14.974140365524017
   dy_mm: -14.397557676810191
-  yaw_deg: -2.2328977544057613
+  yaw_deg: -2.2336057795828377
   fitness: 0.9403680655731894
   rank: 0
   run: direction_315
@@ -119,3 +119,35 @@ primitives:
     dx_mm: 14.173656431421504
     dy_mm: -14.098842464847666
     yaw_deg: -2.3582195350799435
+- kind: rotation
+  rotation: cw
+  chromosome:
+  - 9373ca8b73d3bc8f6b46c4339ae4ae
+  - a472dc6b64c19e9e6b6987109bd5cf
+  - a472ce6b64b29e9f6c6787009be6ad
+  dx_mm: -0.8819687894486782
+  dy_mm: -0.16326929230583254
+  yaw_deg: -11.02684080282344
+  fitness: 7.536880003702404
+  rank: 0
+  run: chained/rotation_cw
+  from_initial:
+    dx_mm: 0.04694143784223423
+    dy_mm: -0.8686383910348844
+    yaw_deg: -11.097343962183366
+- kind: rotation
+  rotation: ccw
+  chromosome:
+  - 6c8c35651b51b93bdf337093748c3d
+  - 5b8c33642a309678ef606193949b3d
+  - 5b8d236419429689ff625095949a4c
+  dx_mm: 0.26397904317853793
+  dy_mm: 0.15894198862709297
+  yaw_deg: 10.818004304469818
+  fitness: 7.032363668589985
+  rank: 0
+  run: chained/stage2/rotation_ccw
+  from_initial:
+    dx_mm: 0.010855774363426897
+    dy_mm: 0.03818894132973144
+    yaw_deg: 10.953748725808667
