@@ -138,7 +138,7 @@ def test_sigint_then_resume_equals_separate_runs(separate_runs, profile, tmp_pat
     process.send_signal(signal.SIGINT)
     _, stderr = process.communicate(timeout=120)
     assert process.returncode == 130, stderr
-    assert f"Resume with: bsdrake campaign --resume {out}" in stderr and "Traceback" not in stderr
+    assert f"Resume with: bsdrake campaign --resume --out {out}" in stderr and "Traceback" not in stderr
     assert 3 <= generations_done() < 16
     result = bsdrake("campaign", "--resume", "--out", str(out), "--workers", "2")
     assert result.returncode == 0, result.stderr

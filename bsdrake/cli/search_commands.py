@@ -208,7 +208,7 @@ def cmd_campaign(args) -> int:
         print(
             f"campaign: {len(goals)} goals x {len(info['seeds'])} seeds, {len(runs)} runs to go", flush=True
         )
-        run_campaign(runs, backend, f"bsdrake campaign --resume {out}", len(info["seeds"]) > 1)
+        run_campaign(runs, backend, f"bsdrake campaign --resume --out {out}", len(info["seeds"]) > 1)
         written = write_trials(out, goals, info["seeds"], f"Trials ({len(info['seeds'])} seeds)")
         folders = [seed_layout(out, g, s) for s in info["seeds"] for g in goals]
         written += write_library(out, folders, backend, scenario.library)
