@@ -71,7 +71,7 @@ def draw(results: Path, stem: Path) -> None:
         ga_runs = [r for r in ga_runs if (r / "history.csv").exists()]
         styles = [
             ("paper GA, C = 30 (400 generations)", ga_runs, "tab:blue", 0),
-            ("random search", runs_of(results / "trials" / "random", d), "tab:gray", 0),
+            ("random search (runs at 90° only)", runs_of(results / "trials" / "random", d), "tab:gray", 0),
             ("hybrid (ours)", runs_of(results / "trials" / "hybrid", d), "tab:green", 0),
         ]
         for label, runs, colour, _ in styles:
@@ -97,7 +97,11 @@ def draw(results: Path, stem: Path) -> None:
         ax.set_title(f"{d:.0f}°")
         ax.grid(True, which="both", alpha=0.3)
     axes[0].set_ylabel("F of the best record so far [mm]")
-    axes[1].legend(fontsize=8, loc="upper right")
+    handles: dict = {}  # every variant once, from whichever panel has it (random search: 90 deg only)
+    for ax in axes:
+        for handle, label in zip(*ax.get_legend_handles_labels(), strict=True):
+            handles.setdefault(label, handle)
+    axes[1].legend(handles.values(), handles.keys(), fontsize=8, loc="upper right")
     figure.suptitle("F against simulations: the paper's GA, random search, the hybrid and the local search")
     figure.tight_layout()
     save_figure(figure, stem)
