@@ -138,5 +138,5 @@ def test_the_readme_trials_numbers_are_the_committed_study():
     paragraph = re.search(r"\*\*Trials\*\* .*?\n\n", text, flags=re.S).group(0)
     study = (ROOT / "studies" / "results" / "trials" / "trials_study.md").read_text()
     medians = [line.split("|")[6].strip() for line in study.splitlines()[2:]]
-    assert len(medians) == 5
+    assert len(medians) == 6
     assert re.findall(r"\d+\.\d\d", paragraph) == medians
