@@ -51,19 +51,23 @@ class Trajectory:
             return [self]
         cuts = [int(np.searchsorted(self.t, s)) for s in starts[1:]]
         bounds = list(zip([0, *cuts], [*cuts, len(self.t)], strict=True))
-        out = [self._piece(0, bounds[0][1])]
+        out = [self._slice(0, bounds[0][1])]
         for lo, hi in bounds[1:]:
-            if hi - lo < 1:
+            if hi == lo:  # a play that never logged a sample (a solver failure stops earlier)
                 continue
             yaw0 = float(self.yaw[lo])
             c, s = math.cos(yaw0), math.sin(yaw0)
             rel = self.xy[lo:hi] - self.xy[lo]
             xy = np.column_stack([c * rel[:, 0] + s * rel[:, 1], -s * rel[:, 0] + c * rel[:, 1]])
-            out.append(Trajectory(self.t[lo:hi], xy, self.yaw[lo:hi], self.joint_q[lo:hi]))
+            out.append(dataclasses.replace(self._slice(lo, hi), xy=xy))
         return out
 
-    def _piece(self, lo: int, hi: int) -> Trajectory:
+    def _slice(self, lo: int, hi: int) -> Trajectory:
         return Trajectory(self.t[lo:hi], self.xy[lo:hi], self.yaw[lo:hi], self.joint_q[lo:hi])
+
+    @property
+    def yaw_change_deg(self) -> float:
+        return float(math.degrees(self.yaw[-1] - self.yaw[0]))
 
 
 class Evaluator:
@@ -280,8 +284,8 @@ class Evaluator:
                 d_swing_mm=nan,
                 **{**common, "failed": True},
             )
-        plays = [self._score_play(play, goal, len(chromosome)) for play in trajectory.plays(starts)]
-        terms, play = max(plays, key=lambda scored: scored[0].objective)  # the worst play
+        scored = [(self._score_play(p, goal, len(chromosome)), p) for p in trajectory.plays(starts)]
+        terms, play = max(scored, key=lambda pair: pair[0].objective)  # the worst play
         return EvaluationRecord(
             fitness=terms.fitness,
             d_path_mm=terms.d_path_mm,
@@ -289,20 +293,20 @@ class Evaluator:
             n_off_home=terms.n_off_home,
             dx_mm=float(play.xy[-1, 0] * 1000.0),
             dy_mm=float(play.xy[-1, 1] * 1000.0),
-            yaw_deg=float(math.degrees(play.yaw[-1] - play.yaw[0])),
+            yaw_deg=play.yaw_change_deg,
             d_swing_mm=terms.d_swing_mm,
             objective=terms.objective if f.swing_weight > 0 else None,
             **common,
         )
 
-    def _score_play(self, play: Trajectory, goal: Goal, n_states: int) -> tuple[FitnessTerms, Trajectory]:
+    def _score_play(self, play: Trajectory, goal: Goal, n_states: int) -> FitnessTerms:
         """Eq. (4)'s terms of one play, its trajectory in the frame it started in."""
         f = self.scenario.fitness
         n_off_home = self.modules_off_home(play.joint_q[-1])
         if isinstance(goal, Rotation):
             terms = rotation_terms(
                 play.xy,
-                float(math.degrees(play.yaw[-1] - play.yaw[0])),
+                play.yaw_change_deg,
                 goal.sign * self.scenario.rotation.target_deg,
                 self.scenario.yaw_weight_mm_per_deg,
                 n_states,
@@ -324,7 +328,7 @@ class Evaluator:
                 f.swing_weight,
                 f.swing_free_mm,
             )
-        return terms, play
+        return terms
 
 
 # One Evaluator per scenario in each process (a pool or Dask worker): built
