@@ -105,6 +105,34 @@ def test_the_builder_prefers_a_chaining_candidate_over_a_better_f_one(tmp_path):
     assert backend.calls == 7 and again.calls == 0
 
 
+def test_a_bad_pair_swaps_its_second_whose_move_it_measured(tmp_path):
+    """Pure logic (a stand-in backend): 90 played after 0 is off, after 90 or
+    180 it is not.  0 and 90 are each in that one bad pair and both have a next
+    candidate; the pair measured 90's move, so 90 is swapped, although 0's F is
+    the smaller."""
+    zero = Candidate(primitive(0, 20, 0, 1.0, "a" * 30), "a" * 30)
+    other_zero = Candidate(primitive(0, 20, 0, 1.5, "d" * 30), "d" * 30)
+    best = Candidate(primitive(90, 0, 20, 2.0, "b" * 30), "b" * 30)
+    second = Candidate(primitive(90, 0, 20, 2.5, "c" * 30), "c" * 30)
+    back = Candidate(primitive(180, -20, 0, 2.0, "e" * 30), "e" * 30)
+    own = {"a": (20.0, 0.0, 0.0), "d": (20.0, 0.0, 0.0), "b": (0.0, 20.0, 0.0), "c": (0.0, 20.0, 0.0)}
+    own["e"] = (-20.0, 0.0, 0.0)
+
+    def moves(first, then):
+        return (5.0, 12.0, 0.0) if (first[0], then[0]) == ("a", "b") else own[then[0]]
+
+    result = build_chaining_library(
+        {"0": [zero, other_zero], "90": [best, second], "180": [back]},
+        MovesBackend(moves),
+        3.0,
+        2.0,
+        max_swaps=5,
+        progress=lambda line: None,
+    )
+    assert result.log[0]["bad_pairs"] == ["0->90"] and result.log[0]["swapped"] == "90"
+    assert result.chains and [p.chromosome[0] for p in result.library] == ["a" * 30, "c" * 30, "e" * 30]
+
+
 def test_candidates_are_the_runs_records_in_order_of_f(tmp_path):
     from bsdrake.evaluation.record import EvaluationRecord, append_log
 
@@ -123,6 +151,30 @@ def test_candidates_are_the_runs_records_in_order_of_f(tmp_path):
     candidates = read_candidates(tmp_path, 10, "run")
     assert [c.key for c in candidates] == ["3" * 30, "1" * 30]
     assert [(c.primitive.rank, c.primitive.run) for c in candidates] == [(0, "run"), (1, "run")]
+
+
+def test_a_swing_cap_leaves_out_lunges_and_ranks_the_rest_by_f(tmp_path):
+    """Pure logic (hand-made records): with library.max_swing_mm the cap stands in
+    for the swing term; without it, the run's objective ranks."""
+    from bsdrake.evaluation.record import EvaluationRecord, append_log
+
+    def record(digit: str, fitness: float, swing: float | None, objective: float | None) -> EvaluationRecord:
+        return EvaluationRecord(
+            45.0, [digit * 30], 1, fitness, 1.0, 1.0, 0, 0, 1.0, 1.0, 0.0, 2, 1.0, [], False,
+            d_swing_mm=swing, objective=objective,
+        )  # fmt: skip
+
+    records = [
+        record("1", 1.0, 30.0, 6.0),  # the best F, but a lunge
+        record("2", 3.0, 12.0, 3.5),
+        record("3", 2.0, 14.0, 4.0),  # a better F than "2", a worse objective
+        record("4", 0.5, None, None),  # no swing measured: cannot show it stays under
+    ]
+    append_log(tmp_path / "evaluations.jsonl", records)
+    assert [c.key[0] for c in read_candidates(tmp_path, 10, "run")] == ["4", "2", "3", "1"]
+    capped = read_candidates(tmp_path, 10, "run", max_swing_mm=15.0)
+    assert [c.key[0] for c in capped] == ["3", "2"]
+    assert [c.score for c in capped] == [2.0, 3.0]
 
 
 def test_a_real_primitive_repeats_its_move_when_chained(scenario):

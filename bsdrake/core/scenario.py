@@ -213,8 +213,9 @@ class LibraryConfig:
     candidates: int = 30
     # Candidate swaps before giving up (the set with fewest bad pairs is kept).
     max_swaps: int = 60
-    # Leave out candidates whose in-step swing (d_swing_mm) is above this [mm];
-    # None: keep all (records older than the swing measure are always kept).
+    # Leave out candidates whose in-step swing (d_swing_mm) is above this [mm]
+    # (and records older than the swing measure), and rank the rest by F;
+    # None: keep all, ranked by what their run minimised.
     max_swing_mm: float | None = None
     # Alternatives written beside the library (`repertoire`), for the recovery
     # rule: this many of each translation's best candidates after the chosen one ...

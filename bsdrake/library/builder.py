@@ -11,7 +11,8 @@ The search is a deterministic greedy repair.  Start from the best-F
 candidate of every goal; measure all pairs; while some pair is bad (or a
 primitive's chained move has drifted off the move it was chosen for, by
 more than the tolerances), give the primitive involved in most bad pairs
-(ties: the larger error, then the smaller F) its next candidate, and
+(ties: the one that is the second of more of them, whose move the pair
+measured; then the larger error, then the smaller F) its next candidate, and
 measure only the pairs that changed.
 Pair measurements are cached by chromosome in `chain/pairs.jsonl`, so a
 repeated or interrupted build simulates nothing twice.
@@ -59,18 +60,25 @@ def read_candidates(
     run_dir: Path, limit: int, label: str | None = None, max_swing_mm: float | None = None
 ) -> list[Candidate]:
     """The `limit` best distinct, successful records of a run that end with
-    every module back at HOME (and swing at most `max_swing_mm`, if given),
-    in order of what the run minimised (F, unless a swing term was on; ties
-    by chromosome)."""
+    every module back at HOME, in order of what the run minimised (F, unless a
+    swing term was on; ties by chromosome).  With `max_swing_mm`, only records
+    that swing at most that far (a record without the swing measure cannot
+    show it, so it is left out), in order of F: the cap stands in for the
+    swing term, and runs that weighed the swing differently compete on F."""
     seen: dict[str, EvaluationRecord] = {}
+    capped = max_swing_mm is not None
     for key, record in read_log(Path(run_dir) / LOG_FILE):
-        steady = max_swing_mm is None or record.d_swing_mm is None or record.d_swing_mm <= max_swing_mm
+        steady = not capped or (record.d_swing_mm is not None and record.d_swing_mm <= max_swing_mm)
         if not record.failed and record.n_off_home == 0 and steady:
             seen.setdefault(key, record)
-    ordered = sorted(seen.items(), key=lambda kv: (kv[1].score, kv[0]))[:limit]
+
+    def rank_by(record: EvaluationRecord) -> float:
+        return record.fitness if capped else record.score
+
+    ordered = sorted(seen.items(), key=lambda kv: (rank_by(kv[1]), kv[0]))[:limit]
     label = label or os.path.relpath(run_dir)
     return [
-        Candidate(primitive_from_record(r.to_json(), rank=i, run=label), k, r.objective)
+        Candidate(primitive_from_record(r.to_json(), rank=i, run=label), k, None if capped else r.objective)
         for i, (k, r) in enumerate(ordered)
     ]
 
@@ -240,17 +248,22 @@ def _blame(
     candidates: dict[str, list[Candidate]],
 ) -> str | None:
     """The goal to give its next candidate: the one in most bad pairs (ties:
-    the larger summed error, then the smaller F), if it has one left."""
+    the one that is the second of more of them, since a pair measures its
+    second's move; then the larger summed error, then the smaller F), if it
+    has one left."""
     by_name = {p.name: g for g, p in zip(goals, library, strict=True)}
     count: dict[str, int] = dict.fromkeys(goals, 0)
+    second: dict[str, int] = dict.fromkeys(goals, 0)
     error: dict[str, float] = dict.fromkeys(goals, 0.0)
     for pair in bad:
         for name in {pair.first, pair.second}:
             count[by_name[name]] += 1
             error[by_name[name]] += min(pair.error_mm, 1e6)
+        if pair.moves:  # a drifted primitive is its own pseudo-pair: no second
+            second[by_name[pair.second]] += 1
     ranked = sorted(
         (g for g in goals if count[g]),
-        key=lambda g: (-count[g], -error[g], candidates[g][choice[g]].score, g),
+        key=lambda g: (-count[g], -second[g], -error[g], candidates[g][choice[g]].score, g),
     )
     for g in ranked:
         if choice[g] + 1 < len(candidates[g]):
