@@ -140,3 +140,33 @@ def test_the_readme_trials_numbers_are_the_committed_study():
     medians = [line.split("|")[6].strip() for line in study.splitlines()[2:]]
     assert len(medians) == 6
     assert re.findall(r"\d+\.\d\d", paragraph) == medians
+
+
+def test_the_library_that_does_not_lunge_is_what_the_readme_says():
+    """The README's no-lunge figures are copied by hand; they must match the
+    committed library, its runs' records and the path suite run with it."""
+    import csv
+    import json
+    import os
+
+    import yaml
+
+    folder = ROOT / "studies" / "results" / "beyond" / "no-lunge"
+    library = yaml.safe_load((folder / "primitives.yaml").read_text())
+    assert library["chain"]["chains"] and library["chain"]["bad_pairs"] == []
+    kinds = [p.get("rotation") or p["direction_deg"] for p in library["primitives"]]
+    assert kinds == [0.0, 45.0, 90.0, 135.0, 180.0, 225.0, 270.0, 315.0, "cw", "ccw"]
+    for p in library["primitives"]:
+        run = Path(os.path.normpath(folder / p["run"]))
+        with open(run / "evaluations.jsonl") as f:
+            records = [json.loads(line)["record"] for line in f]
+        (record,) = {json.dumps(r): r for r in records if r["chromosome"] == p["chromosome"]}.values()
+        assert record["d_swing_mm"] <= 15.0, p["run"]
+    with open(ROOT / "studies" / "results" / "path-suite-no-lunge" / "suite.csv") as f:
+        adaptive = [r for r in csv.DictReader(f) if r["rule"] == "adaptive"]
+    assert len(adaptive) == 10 and all(r["reached"] == "True" for r in adaptive)
+    deviation = [float(r["max_cross_track_mm"]) for r in adaptive]
+    step_ends = [float(r["max_step_end_cross_track_mm"]) for r in adaptive]
+    text = (ROOT / "README.md").read_text()
+    assert f"within {min(deviation):.1f}-{max(deviation):.1f} mm of every path" in text
+    assert f"step ends within {max(step_ends):.1f} mm" in text
