@@ -3,17 +3,17 @@ source: 'chosen to chain (bsdrake.library.builder): every pair within 3 mm and 2
 chain:
   chains: true
   bad_pairs: []
-  max_error_mm: 2.4986155081116284
-  max_error_deg: 0.7345251528572948
+  max_error_mm: 2.750757829130168
+  max_error_deg: 0.8681812305490619
   rounds: 4
 primitives:
 - kind: translation
   direction_deg: 0.0
   chromosome:
   - 8cf02df34d64d46a810dcd8d576205
-  dx_mm: 9.050838678608773
+  dx_mm: 9.051360250025999
   dy_mm: -4.6699085314779865
-  yaw_deg: 0.19730478073021268
+  yaw_deg: 0.23618726063116102
   fitness: 22.454274765180664
   rank: 0
   run: direction_000
@@ -25,9 +25,9 @@ primitives:
   direction_deg: 45.0
   chromosome:
   - 03e118e5690085c06c8bda3cf0a2c4
-  dx_mm: 2.51976058109927
-  dy_mm: 7.4764906175332175
-  yaw_deg: -0.2695989704037611
+  dx_mm: 2.5219105369094867
+  dy_mm: 7.483713895964914
+  yaw_deg: -0.2674146451478878
   fitness: 19.763440442788166
   rank: 1
   run: direction_045
@@ -39,9 +39,9 @@ primitives:
   direction_deg: 90.0
   chromosome:
   - b25c8719d0837f8f14946f2a3ca99d
-  dx_mm: -1.5237285402610194
-  dy_mm: 8.24239266365328
-  yaw_deg: 0.21293201124082686
+  dx_mm: -1.5233905117943196
+  dy_mm: 8.24018900621892
+  yaw_deg: 0.2134308220594065
   fitness: 20.499255000323892
   rank: 0
   run: direction_090
@@ -56,9 +56,9 @@ primitives:
   - abf189b4bb631a22783e1f9a3e84d2
   - 4ff958e17897d35ee1cad775d07310
   - 5bd56b0471089b1b1095430d29d22f
-  dx_mm: -14.85598913038239
-  dy_mm: 13.028573229473771
-  yaw_deg: -1.3617266847619836
+  dx_mm: -14.854222241184168
+  dy_mm: 13.03087702694888
+  yaw_deg: -1.3599904601646058
   fitness: 23.083842369810398
   rank: 0
   run: direction_135
@@ -71,8 +71,8 @@ primitives:
   chromosome:
   - 4c8e4281e5424f6c48963e761fd849
   dx_mm: -1.81515027707464
-  dy_mm: -0.21207122861471378
-  yaw_deg: -0.6141806373695917
+  dy_mm: -0.21337279390445896
+  yaw_deg: -0.6139950826900975
   fitness: 24.01653758904647
   rank: 0
   run: direction_180
@@ -83,24 +83,24 @@ primitives:
 - kind: translation
   direction_deg: 225.0
   chromosome:
-  - 2c4ce20c28c72b323c35059072f7b3
-  dx_mm: 1.8872146782674335
-  dy_mm: 0.612229675385944
-  yaw_deg: -1.0369691935284369
-  fitness: 27.357611370399866
-  rank: 1
+  - 2c4ce20c20872b323c3505907ad7b7
+  dx_mm: 2.211374108219812
+  dy_mm: -1.957402734845104
+  yaw_deg: -3.530449740097744
+  fitness: 27.836628111345117
+  rank: 2
   run: direction_225
   from_initial:
-    dx_mm: 2.513352260867473
-    dy_mm: 0.7159084961085238
-    yaw_deg: -1.0300470142512594
+    dx_mm: 2.879088977550242
+    dy_mm: -1.6617232061275913
+    yaw_deg: -3.898912695606096
 - kind: translation
   direction_deg: 270.0
   chromosome:
   - c17d54d5b915c32125d1edc056bbfc
-  dx_mm: 0.5520538255504114
-  dy_mm: -8.954593739665217
-  yaw_deg: -1.2791761895930804
+  dx_mm: 0.5521259294790688
+  dy_mm: -8.954082950360986
+  yaw_deg: -1.280537838834028
   fitness: 19.478443694058498
   rank: 0
   run: direction_270
@@ -111,14 +111,16 @@ primitives:
 - kind: translation
   direction_deg: 315.0
   chromosome:
-  - a6e73e75a471fa4b94db2dde69ef97
-  dx_mm: 6.060317733910827
-  dy_mm: -8.958510591101664
-  yaw_deg: 3.689920411522187
-  fitness: 21.27835646504271
-  rank: 1
+  - db9628d3854d15f341a4ec24d31e84
+  - 8f960b8a342c9cc565cf26a4d31e84
+  - aa1f2353ebbd5252b45c13c342e0d1
+  dx_mm: 14.860528689954553
+  dy_mm: -11.17145907837853
+  yaw_deg: 2.3668006588902974
+  fitness: 20.50156508214289
+  rank: 0
   run: direction_315
   from_initial:
-    dx_mm: 5.806151906476034
-    dy_mm: -9.721498339201416
-    yaw_deg: 3.6206559672947045
+    dx_mm: 15.315069945326439
+    dy_mm: -11.75094820756792
+    yaw_deg: 2.326336144751235
