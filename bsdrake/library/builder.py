@@ -71,11 +71,7 @@ def read_candidates(
         steady = not capped or (record.d_swing_mm is not None and record.d_swing_mm <= max_swing_mm)
         if not record.failed and record.n_off_home == 0 and steady:
             seen.setdefault(key, record)
-
-    def rank_by(record: EvaluationRecord) -> float:
-        return record.fitness if capped else record.score
-
-    ordered = sorted(seen.items(), key=lambda kv: (rank_by(kv[1]), kv[0]))[:limit]
+    ordered = sorted(seen.items(), key=lambda kv: (kv[1].fitness if capped else kv[1].score, kv[0]))[:limit]
     label = label or os.path.relpath(run_dir)
     return [
         Candidate(primitive_from_record(r.to_json(), rank=i, run=label), k, None if capped else r.objective)
