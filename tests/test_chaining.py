@@ -177,6 +177,27 @@ def test_a_swing_cap_leaves_out_lunges_and_ranks_the_rest_by_f(tmp_path):
     assert [c.score for c in capped] == [2.0, 3.0]
 
 
+def test_a_swing_cap_that_empties_a_goal_is_a_user_error(tmp_path):
+    """Pure logic (hand-made records): a goal whose every record lunges must
+    not drop out of the library unnoticed."""
+    from bsdrake.core.errors import UserError
+    from bsdrake.evaluation.record import EvaluationRecord, append_log
+    from bsdrake.library.builder import candidates_by_goal
+
+    for direction, swing in ((45.0, 12.0), (180.0, 30.0)):
+        run = tmp_path / f"run_{int(direction)}"
+        run.mkdir()
+        (run / "run.json").write_text(json.dumps({"direction_deg": direction, "seed": 1}))
+        record = EvaluationRecord(
+            direction, ["1" * 30], 1, 1.0, 1.0, 1.0, 0, 0, 1.0, 1.0, 0.0, 2, 1.0, [], False, d_swing_mm=swing
+        )
+        append_log(run / "evaluations.jsonl", [record])
+    runs = sorted(tmp_path.glob("run_*"))
+    assert [len(c) for c in candidates_by_goal(tmp_path, runs, 10, 35.0).values()] == [1, 1]
+    with pytest.raises(UserError, match=r"library.max_swing_mm = 15: .*direction_180"):
+        candidates_by_goal(tmp_path, runs, 10, 15.0)
+
+
 def test_a_real_primitive_repeats_its_move_when_chained(scenario):
     """On the plant: the one-primitive library's matrix (the primitive after itself)."""
     from bsdrake.evaluation.evaluator import Evaluator

@@ -296,6 +296,13 @@ def candidates_by_goal(
             Candidate(dataclasses.replace(c.primitive, rank=i), c.key, c.objective)
             for i, c in enumerate(items)
         ]
+    left_out = sorted(name for name, items in merged.items() if not items)
+    if max_swing_mm is not None and left_out:
+        # A goal the cap empties would silently drop out of the library.
+        raise UserError(
+            f"library.max_swing_mm = {max_swing_mm:g}: no successful record of {', '.join(left_out)} "
+            f"swings at most that far and ends at HOME; raise the cap or add runs"
+        )
     return merged
 
 
