@@ -44,6 +44,17 @@ def primitive(name, dx, dy, fitness=1.0, chromosome=None):
     return Primitive(float(name), (chromosome or f"{int(name):030x}",), dx, dy, 0.0, fitness=fitness)
 
 
+def hand_record(
+    digit: str, fitness: float, direction: float = 45.0, failed: bool = False, off_home: int = 0, **extra
+):
+    """A made-up evaluation record (pure logic tests): one state of 30 `digit`s."""
+    from bsdrake.evaluation.record import EvaluationRecord
+
+    return EvaluationRecord(
+        direction, [digit * 30], 1, fitness, 1.0, 1.0, 0, off_home, 1.0, 1.0, 0.0, 2, 1.0, [], failed, **extra
+    )
+
+
 def test_a_synthetic_matrix_flags_the_pair_that_breaks(tmp_path):
     a, b = primitive(0, 20, 0), primitive(90, 0, 20)
 
@@ -134,18 +145,13 @@ def test_a_bad_pair_swaps_its_second_whose_move_it_measured(tmp_path):
 
 
 def test_candidates_are_the_runs_records_in_order_of_f(tmp_path):
-    from bsdrake.evaluation.record import EvaluationRecord, append_log
-
-    def record(digit: str, fitness: float, failed: bool, off_home: int) -> EvaluationRecord:
-        return EvaluationRecord(
-            45.0, [digit * 30], 1, fitness, 1.0, 1.0, 0, off_home, 1.0, 1.0, 0.0, 2, 1.0, [], failed
-        )
+    from bsdrake.evaluation.record import append_log
 
     records = [
-        record("1", 5.0, False, 0),
-        record("2", 3.0, False, 2),  # off HOME
-        record("3", 4.0, False, 0),
-        record("4", 1000.0, True, 30),
+        hand_record("1", 5.0),
+        hand_record("2", 3.0, off_home=2),  # off HOME
+        hand_record("3", 4.0),
+        hand_record("4", 1000.0, failed=True, off_home=30),
     ]
     append_log(tmp_path / "evaluations.jsonl", records)
     candidates = read_candidates(tmp_path, 10, "run")
@@ -156,19 +162,13 @@ def test_candidates_are_the_runs_records_in_order_of_f(tmp_path):
 def test_a_swing_cap_leaves_out_lunges_and_ranks_the_rest_by_f(tmp_path):
     """Pure logic (hand-made records): with library.max_swing_mm the cap stands in
     for the swing term; without it, the run's objective ranks."""
-    from bsdrake.evaluation.record import EvaluationRecord, append_log
-
-    def record(digit: str, fitness: float, swing: float | None, objective: float | None) -> EvaluationRecord:
-        return EvaluationRecord(
-            45.0, [digit * 30], 1, fitness, 1.0, 1.0, 0, 0, 1.0, 1.0, 0.0, 2, 1.0, [], False,
-            d_swing_mm=swing, objective=objective,
-        )  # fmt: skip
+    from bsdrake.evaluation.record import append_log
 
     records = [
-        record("1", 1.0, 30.0, 6.0),  # the best F, but a lunge
-        record("2", 3.0, 12.0, 3.5),
-        record("3", 2.0, 14.0, 4.0),  # a better F than "2", a worse objective
-        record("4", 0.5, None, None),  # no swing measured: cannot show it stays under
+        hand_record("1", 1.0, d_swing_mm=30.0, objective=6.0),  # the best F, but a lunge
+        hand_record("2", 3.0, d_swing_mm=12.0, objective=3.5),
+        hand_record("3", 2.0, d_swing_mm=14.0, objective=4.0),  # a better F than "2", a worse objective
+        hand_record("4", 0.5),  # no swing measured: cannot show it stays under
     ]
     append_log(tmp_path / "evaluations.jsonl", records)
     assert [c.key[0] for c in read_candidates(tmp_path, 10, "run")] == ["4", "2", "3", "1"]
@@ -181,17 +181,14 @@ def test_a_swing_cap_that_empties_a_goal_is_a_user_error(tmp_path):
     """Pure logic (hand-made records): a goal whose every record lunges must
     not drop out of the library unnoticed."""
     from bsdrake.core.errors import UserError
-    from bsdrake.evaluation.record import EvaluationRecord, append_log
+    from bsdrake.evaluation.record import append_log
     from bsdrake.library.builder import candidates_by_goal
 
     for direction, swing in ((45.0, 12.0), (180.0, 30.0)):
         run = tmp_path / f"run_{int(direction)}"
         run.mkdir()
         (run / "run.json").write_text(json.dumps({"direction_deg": direction, "seed": 1}))
-        record = EvaluationRecord(
-            direction, ["1" * 30], 1, 1.0, 1.0, 1.0, 0, 0, 1.0, 1.0, 0.0, 2, 1.0, [], False, d_swing_mm=swing
-        )
-        append_log(run / "evaluations.jsonl", [record])
+        append_log(run / "evaluations.jsonl", [hand_record("1", 1.0, direction, d_swing_mm=swing)])
     runs = sorted(tmp_path.glob("run_*"))
     assert [len(c) for c in candidates_by_goal(tmp_path, runs, 10, 35.0).values()] == [1, 1]
     with pytest.raises(UserError, match=r"library.max_swing_mm = 15: .*direction_180"):
