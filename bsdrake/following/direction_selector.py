@@ -30,6 +30,7 @@ from bsdrake.following.rules import (
     choose_primitive,
     choose_recovery,
     observe,
+    prior_weight_for_noise,
 )
 from bsdrake.library.primitives import Primitive
 from bsdrake.robot import fsm
@@ -154,8 +155,15 @@ class DirectionSelector(LeafSystem):
                 before = int(log[steps - 2, 0]) if steps >= 2 else None
                 start_xy, start_heading = self.measured(log[steps - 1, 1:3], log[steps - 1, 3], steps - 1)
                 observed = move_in_frame((*start_xy, start_heading), (xy[0], xy[1], heading))
-                trusted = self._path.selection != "recovery"
-                memory = observe(memory, before, previous, observed, steps, trust_prior=trusted)
+                if self._path.selection == "recovery":
+                    p = self._library[previous]
+                    memory = observe(
+                        memory, before, previous, observed, steps, trust_prior=False,
+                        prior=(p.dx_mm, p.dy_mm, p.yaw_deg),
+                        prior_weight=prior_weight_for_noise(self._sensing.pose_noise_mm),
+                    )  # fmt: skip
+                else:
+                    memory = observe(memory, before, previous, observed, steps)
                 state.get_mutable_discrete_state(self._memory).set_value(memory.to_vector())
             recent = [*log[:steps, 4], s_now]
             if self._path.selection == "heading":
@@ -165,7 +173,7 @@ class DirectionSelector(LeafSystem):
             elif self._path.selection == "recovery":
                 decision = choose_recovery(
                     memory, self._library, self._library_size, xy, heading, self._path, s_now, steps,
-                    previous, recent,
+                    previous, recent, self._sensing.pose_noise_mm,
                 )  # fmt: skip
             else:
                 decision = choose_adaptive(

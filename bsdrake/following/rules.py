@@ -133,33 +133,50 @@ def choose_primitive(
 
 @dataclasses.dataclass(frozen=True)
 class Memory:
-    """What the adaptive rule has learned so far on this path."""
+    """What the adaptive rule has learned so far on this path.
+
+    Beside each primitive's expected move it keeps what only the recovery
+    rule reads: the move of each (previous, next) pair, how far a
+    primitive's moves scatter round its expectation from one context to the
+    next, and how far the moves measured so far lie from the library's."""
 
     moves: np.ndarray  # (n, 3): expected dx_mm, dy_mm, dyaw_deg of each primitive
     counts: np.ndarray  # (n,): observations behind each expectation (the library's counts as one)
     pair_failed_at: np.ndarray  # (n, n): step at which (previous, next) last failed; -1 never
+    pair_moves: np.ndarray  # (n, n, 3): the learned move of next after previous
+    pair_counts: np.ndarray  # (n, n): observations behind each pair's move
+    scatter: np.ndarray  # (n, 2): sum of squared position errors [mm^2] against the expectation, count
+    pair_scatter: np.ndarray  # (n, n, 2): the same against each pair's measured move
+    discrepancy: np.ndarray  # (2,): sum of squared position errors [mm^2] against the library's move, count
 
     @classmethod
     def initial(cls, primitives: Sequence[Primitive]) -> Memory:
         n = len(primitives)
-        moves = np.array([[p.dx_mm, p.dy_mm, p.yaw_deg] for p in primitives], dtype=float)
-        return cls(moves.reshape(n, 3), np.ones(n), np.full((n, n), -1.0))
+        moves = np.array([[p.dx_mm, p.dy_mm, p.yaw_deg] for p in primitives], dtype=float).reshape(n, 3)
+        return cls(
+            moves, np.ones(n), np.full((n, n), -1.0), np.zeros((n, n, 3)), np.zeros((n, n)), np.zeros((n, 2)),
+            np.zeros((n, n, 2)), np.zeros(2),
+        )  # fmt: skip
 
     def to_vector(self) -> np.ndarray:
-        return np.concatenate([self.moves.ravel(), self.counts, self.pair_failed_at.ravel()])
+        return np.concatenate([np.ravel(getattr(self, f.name)) for f in dataclasses.fields(self)])
 
     @classmethod
     def from_vector(cls, v: np.ndarray, n: int) -> Memory:
-        v = np.asarray(v, dtype=float)
-        return cls(
-            v[: 3 * n].reshape(n, 3).copy(),
-            v[3 * n : 4 * n].copy(),
-            v[4 * n : 4 * n + n * n].reshape(n, n).copy(),
-        )
+        v, parts, start = np.asarray(v, dtype=float), [], 0
+        for shape in cls._shapes(n):
+            size = int(np.prod(shape))
+            parts.append(v[start : start + size].reshape(shape).copy())
+            start += size
+        return cls(*parts)
+
+    @staticmethod
+    def _shapes(n: int) -> list[tuple[int, ...]]:
+        return [(n, 3), (n,), (n, n), (n, n, 3), (n, n), (n, 2), (n, n, 2), (2,)]
 
     @staticmethod
     def size(n: int) -> int:
-        return 4 * n + n * n
+        return sum(int(np.prod(shape)) for shape in Memory._shapes(n))
 
 
 def observe(
@@ -169,20 +186,44 @@ def observe(
     observed: Sequence[float],
     step: int,
     trust_prior: bool = True,
+    prior: Sequence[float] | None = None,
+    prior_weight: float = 0.0,
 ) -> Memory:
     """Learn from primitive `index` having moved `observed` (robot frame) at
     `step`, after primitive `previous` (None for the first step).  The
     prior counts as one observation, unless not `trust_prior` (the recovery
-    rule's: on a changed robot the first measurement replaces it)."""
+    rule's: on a changed robot the first measurement replaces it).
+    `prior` is the primitive's move on the intact robot (its library move,
+    the default being the current expectation) and `prior_weight` the
+    observations it is worth besides: the recovery rule gives it more when
+    the pose it measures is noisy."""
     moves, counts, failed = memory.moves.copy(), memory.counts.copy(), memory.pair_failed_at.copy()
+    pair_moves, pair_counts = memory.pair_moves.copy(), memory.pair_counts.copy()
+    scatter, pair_scatter = memory.scatter.copy(), memory.pair_scatter.copy()
+    discrepancy = memory.discrepancy.copy()
+    observed = np.asarray(observed, dtype=float)
     error_mm, error_deg = move_error(moves[index], observed)
     if previous is not None and (error_mm > FAIL_TOLERANCE_MM or error_deg > FAIL_TOLERANCE_DEG):
         failed[previous, index] = step
     measured = counts[index] - 1.0  # observations so far, the prior aside
-    rate = max(1.0 / (counts[index] + 1.0 if trust_prior else measured + 1.0), MIN_LEARNING_RATE)
-    moves[index] = moves[index] + rate * (np.asarray(observed, dtype=float) - moves[index])
+    if measured >= 1:  # the scatter round an expectation already measured
+        scatter[index] += (error_mm**2, 1.0)
+    library_move = moves[index] if prior is None else np.asarray(prior, dtype=float)
+    discrepancy += (move_error(library_move, observed)[0] ** 2, 1.0)
+    weight = 1.0 / (counts[index] + 1.0 if trust_prior else measured + 1.0 + prior_weight)
+    rate = max(weight, MIN_LEARNING_RATE / (1.0 + prior_weight))
+    moves[index] = moves[index] + rate * (observed - moves[index])
     counts[index] += 1
-    return Memory(moves, counts, failed)
+    if previous is not None:  # a pair's first move starts from the primitive's expectation
+        k = pair_counts[previous, index]
+        if k == 0:
+            pair_moves[previous, index] = memory.moves[index]
+        else:
+            pair_scatter[previous, index] += (move_error(pair_moves[previous, index], observed)[0] ** 2, 1.0)
+        pair_rate = max(1.0 / (k + 1.0 + prior_weight), MIN_LEARNING_RATE / (1.0 + prior_weight))
+        pair_moves[previous, index] += pair_rate * (observed - pair_moves[previous, index])
+        pair_counts[previous, index] = k + 1
+    return Memory(moves, counts, failed, pair_moves, pair_counts, scatter, pair_scatter, discrepancy)
 
 
 def choose_adaptive(
@@ -325,6 +366,53 @@ def choose_heading(
 # An untried alternative's predicted move is a guess: it must look this much
 # better than what is known to be chosen [m].
 TRIAL_COST_M = 0.004
+# A move is chosen for where it is predicted to land plus this many times
+# the spread of that prediction: a move that lands 5 mm off the path every
+# time beats one that lands on it on average, 15 mm either side.
+SPREAD_WEIGHT = 1.0
+# The least spread of a measured pair's move [mm].
+PAIR_SPREAD_MM = 2.0
+# The noise of a measured move per unit of pose noise: both its ends are measured.
+MOVE_NOISE_PER_POSE_NOISE = math.sqrt(2.0)
+# With a noisy pose, the library's move is worth (move noise / this)^2
+# observations, so a few noisy measurements do not overturn it.
+NOISE_REFERENCE_MM = 3.0
+
+
+def prior_weight_for_noise(pose_noise_mm: float) -> float:
+    """The observations the library's move is worth when the pose is measured with this noise."""
+    return (MOVE_NOISE_PER_POSE_NOISE * pose_noise_mm / NOISE_REFERENCE_MM) ** 2
+
+
+def _rms(sum_and_count: np.ndarray) -> float | None:
+    return math.sqrt(sum_and_count[0] / sum_and_count[1]) if sum_and_count[1] > 0 else None
+
+
+def predictions(memory: Memory, previous: int | None, tried_floor_mm: float) -> tuple[np.ndarray, np.ndarray]:
+    """Each primitive's predicted move after `previous` and its spread [mm].
+
+    A measured primitive predicts with its expectation, spread as its moves
+    have scattered between contexts (shrunk toward the discrepancy below
+    by one observation's worth); a measured pair with its own move, spread
+    as its own moves have scattered (shrunk toward the primitive's spread,
+    never under PAIR_SPREAD_MM).  An untried one predicts with its library
+    move, spread as far as the moves measured so far lie from the library's:
+    the evidence of every trial is shared, so on a robot that walks as it
+    was made every alternative is trusted, and on one that does not, none
+    is trusted before it is tried."""
+    discrepancy = max(_rms(memory.discrepancy) or 0.0, tried_floor_mm)
+    moves, spreads = memory.moves.copy(), np.empty(len(memory.moves))
+    for i in range(len(moves)):
+        if memory.counts[i] > 1:
+            total, n = memory.scatter[i]
+            spreads[i] = max(math.sqrt((total + discrepancy**2) / (n + 1.0)), tried_floor_mm)
+        else:
+            spreads[i] = discrepancy
+        if previous is not None and memory.pair_counts[previous, i] > 0:
+            total, n = memory.pair_scatter[previous, i]
+            moves[i] = memory.pair_moves[previous, i]
+            spreads[i] = max(math.sqrt((total + spreads[i] ** 2) / (n + 1.0)), PAIR_SPREAD_MM, tried_floor_mm)
+    return moves, spreads
 
 
 def choose_recovery(
@@ -338,6 +426,7 @@ def choose_recovery(
     steps_taken: int,
     previous: int | None = None,
     recent_s: Sequence[float] = (),
+    pose_noise_mm: float = 0.0,
 ) -> Decision:
     """The recovery rule: the adaptive rule over the library's translations
     and, once the robot has shown it is not the robot the library was made
@@ -346,16 +435,20 @@ def choose_recovery(
     records).
 
     In the spirit of Intelligent Trial and Error: while every library move
-    holds (each learned move within FAIL_TOLERANCE_MM and FAIL_TOLERANCE_DEG
-    of the move it had on the intact robot), only the library is used, so an
-    intact robot walks as under `adaptive`.  Once one has not held, every
-    alternative competes: a tried one with the move it was measured to make,
-    an untried one with its move on the intact robot and TRIAL_COST_M added.
-    So alternatives are tried, measured and re-ranked as the walk goes on,
-    and those the damage spares take over."""
+    holds (each learned move within FAIL_TOLERANCE_MM, widened by the move
+    noise that `pose_noise_mm` brings, and FAIL_TOLERANCE_DEG of the move
+    it had on the intact robot), only the library is used, so an intact
+    robot walks as under `adaptive`.  Once one has not held, every
+    translation competes with its predicted landing plus SPREAD_WEIGHT
+    times its spread (`predictions`), and an untried one pays TRIAL_COST_M
+    besides.  On a damaged robot a primitive's move depends on the one
+    before it far more than on the intact one (the posture it leaves), so
+    the rule learns pairs, prefers what it has measured, and tries an
+    alternative only where what it knows is poor."""
     priors = np.array([[p.dx_mm, p.dy_mm, p.yaw_deg] for p in primitives], dtype=float)
     translations = [i for i, p in enumerate(primitives) if not p.rotation]
-    tolerances = (FAIL_TOLERANCE_MM, FAIL_TOLERANCE_DEG)
+    noise_mm = MOVE_NOISE_PER_POSE_NOISE * pose_noise_mm
+    tolerances = (FAIL_TOLERANCE_MM + 2.0 * noise_mm, FAIL_TOLERANCE_DEG)
 
     def held(i: int) -> bool:
         errors = move_error(priors[i], memory.moves[i])
@@ -365,7 +458,14 @@ def choose_recovery(
     if not damaged:
         allowed = [i for i in translations if i < library_size]
         return choose_adaptive(memory, xy, heading_rad, path, s_now, steps_taken, previous, recent_s, allowed)
-    extra = {i: TRIAL_COST_M for i in translations if memory.counts[i] <= 1 and i >= library_size}
+    moves, spreads = predictions(memory, previous, tried_floor_mm=noise_mm)
+    extra = {i: SPREAD_WEIGHT * spreads[i] / 1000.0 for i in translations}
+    for i in translations:
+        if memory.counts[i] <= 1 and i >= library_size:
+            extra[i] += TRIAL_COST_M
+    predicted = dataclasses.replace(memory, moves=moves)
+    # No stuck test: a primitive that fails to advance is learned (its pair's
+    # move) and so not predicted to advance again.
     return choose_adaptive(
-        memory, xy, heading_rad, path, s_now, steps_taken, previous, recent_s, translations, extra
+        predicted, xy, heading_rad, path, s_now, steps_taken, previous, (), translations, extra
     )
