@@ -11,12 +11,16 @@ from bsdrake.core.planar import predicted_pose
 from bsdrake.following.paths import PathSpec, load_path
 from bsdrake.following.rules import (
     AVOID_STEPS,
+    PAIR_SPREAD_MM,
     Memory,
     choose_adaptive,
     choose_heading,
     choose_primitive,
+    choose_recovery,
     observe,
     predicted_position,
+    predictions,
+    prior_weight_for_noise,
 )
 from bsdrake.library.primitives import Primitive
 from tests.conftest import run_bsdrake
@@ -353,3 +357,73 @@ def test_heading_rule_walks_a_line_between_the_compass_directions_straight():
         chosen.append(p.name)
     assert d.reason == "reached"
     assert chosen[:2] == ["ccw", "ccw"] and set(chosen[2:]) == {"0"}
+
+
+# -- the recovery rule's memory (pure logic: no plant) -------------------------
+
+
+def damaged_compass_memory():
+    """Eight ideal primitives (the library) and one untried alternative for
+    0 deg (index 8) on a robot whose 0 deg move has shrunk to (8, -1):
+    measured three times, each time after 0 deg (the repeat pair)."""
+    library = compass(20.0)
+    alternative = Primitive(0.0, ("0" * 30,), 20.0, 0.0, 0.0)
+    memory = Memory.initial([*library, alternative])
+    for step in range(3):
+        previous = None if step == 0 else 0
+        memory = observe(memory, previous, 0, (6.0, -2.0, 0.0), step, trust_prior=False, prior=(20.0, 0, 0))
+    return [*library, alternative], memory
+
+
+def test_observe_keeps_each_pairs_move_and_how_far_moves_scatter():
+    _, memory = damaged_compass_memory()
+    assert memory.pair_counts[0, 0] == 2 and memory.pair_moves[0, 0] == pytest.approx([6.0, -2.0, 0.0])
+    assert memory.pair_counts.sum() == 2  # the first step has no previous
+    # Every move lay 14.14 mm from the library's; once measured, 0 deg kept its move.
+    assert math.sqrt(memory.discrepancy[0] / memory.discrepancy[1]) == pytest.approx(math.hypot(14, 2))
+    assert memory.scatter[0] == pytest.approx([0.0, 2.0])
+    back = Memory.from_vector(memory.to_vector(), len(memory.moves))
+    for field in ("pair_moves", "pair_counts", "scatter", "pair_scatter", "discrepancy"):
+        assert (getattr(back, field) == getattr(memory, field)).all()
+    assert memory.to_vector().size == Memory.size(len(memory.moves))
+
+
+def test_recovery_predicts_a_measured_pair_and_doubts_what_it_has_not_tried():
+    _, memory = damaged_compass_memory()
+    moves, spreads = predictions(memory, previous=0, tried_floor_mm=0.0)
+    assert moves[0] == pytest.approx([6.0, -2.0, 0.0])
+    # Its spread: the damage's size, shrunk by each measurement that agreed
+    # (2 of 0 deg's moves, 1 of the pair's), never under PAIR_SPREAD_MM.
+    assert spreads[0] == pytest.approx(math.hypot(14, 2) / math.sqrt(3 * 2)) and spreads[0] > PAIR_SPREAD_MM
+    # The untried alternative keeps its library move, as uncertain as the
+    # library's moves have turned out to be.
+    assert moves[8] == pytest.approx([20.0, 0.0, 0.0]) and spreads[8] == pytest.approx(math.hypot(14, 2))
+
+
+def test_recovery_repeats_what_works_and_tries_an_alternative_where_nothing_does():
+    primitives, memory = damaged_compass_memory()
+    # On the line after 0 deg: the measured 6 mm repeat beats the untried
+    # 20 mm alternative, whose promise is as doubtful as the damage is large.
+    d = choose_recovery(memory, primitives, 8, [0.05, 0.0], 0.0, LINE, 0.05, 3, previous=0)
+    assert d.index == 0
+    # Once 0 deg after 0 deg no longer advances, the alternative is tried.
+    stalled = observe(memory, 0, 0, (0.0, -1.0, 0.0), 3, trust_prior=False, prior=(20.0, 0, 0))
+    stalled = observe(stalled, 0, 0, (0.0, -1.0, 0.0), 4, trust_prior=False, prior=(20.0, 0, 0))
+    d = choose_recovery(stalled, primitives, 8, [0.05, 0.0], 0.0, LINE, 0.05, 5, previous=0)
+    assert d.index == 8 and d.reason == "advance"
+    # An intact robot (no move has failed) only ever uses the library.
+    fresh = Memory.initial(primitives)
+    assert choose_recovery(fresh, primitives, 8, [0.05, 0.0], 0.0, LINE, 0.05, 0).index == 0
+
+
+def test_a_noisy_pose_makes_the_library_move_count_for_more():
+    library = compass(20.0)
+    quiet = observe(Memory.initial(library), None, 0, (8.0, 0.0, 0.0), 0, trust_prior=False, prior=(20, 0, 0))
+    assert quiet.moves[0][0] == pytest.approx(8.0)  # no noise: the measurement replaces the prior
+    weight = prior_weight_for_noise(3.0)
+    assert weight == pytest.approx(2.0)
+    noisy = observe(
+        Memory.initial(library), None, 0, (8.0, 0.0, 0.0), 0, trust_prior=False, prior=(20, 0, 0),
+        prior_weight=weight,
+    )  # fmt: skip
+    assert noisy.moves[0][0] == pytest.approx(20.0 - 12.0 / 3.0)  # worth two observations besides
