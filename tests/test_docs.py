@@ -170,3 +170,24 @@ def test_the_library_that_does_not_lunge_is_what_the_readme_says():
     text = (ROOT / "README.md").read_text()
     assert f"within {min(deviation):.1f}-{max(deviation):.1f} mm of every path" in text
     assert f"step ends within {max(step_ends):.1f} mm" in text
+
+
+def test_the_readme_robustness_figures_are_the_committed_study():
+    """The README's reached / ok of the no-lunge study and the limp-leg step
+    ratios of its recovery rule are copied by hand from the study's files."""
+    import csv
+
+    folder = ROOT / "studies" / "results" / "robustness" / "study-no-lunge"
+    with open(folder / "robustness.csv") as f:
+        rows = list(csv.DictReader(f))
+    figures = []
+    for rule in ("nominal+paper", "nominal+adaptive", "robust+recovery"):
+        runs = [r for r in rows if r["rule"] == rule]
+        assert len(runs) == 100
+        reached, ok = (sum(r[key] == "True" for r in runs) for key in ("reached", "ok"))
+        figures.append(f"{reached} / {ok}")
+    text = " ".join((ROOT / "README.md").read_text().split())
+    assert f"With the libraries that do not lunge: {figures[0]}, {figures[1]} and {figures[2]}" in text
+    steps = {(r["world"], r["path"]): int(r["steps"]) for r in rows if r["rule"] == "robust+recovery"}
+    ratios = [steps[("leg3_limp", p)] / steps[("nominal", p)] for w, p in steps if w == "leg3_limp"]
+    assert f"recovery in {min(ratios):.2f}x-{max(ratios):.2f}x the intact robot's steps" in text
