@@ -187,7 +187,10 @@ def test_the_readme_robustness_figures_are_the_committed_study():
         reached, ok = (sum(r[key] == "True" for r in runs) for key in ("reached", "ok"))
         figures.append(f"{reached} / {ok}")
     text = " ".join((ROOT / "README.md").read_text().split())
-    assert f"With the libraries that do not lunge: {figures[0]}, {figures[1]} and {figures[2]}" in text
+    assert (
+        f"the paper's rule {figures[0]}, the adaptive rule {figures[1]}, a robust library with the "
+        f"recovery rule {figures[2]}"
+    ) in text
     steps = {(r["world"], r["path"]): int(r["steps"]) for r in rows if r["rule"] == "robust+recovery"}
     ratios = [steps[("leg3_limp", p)] / steps[("nominal", p)] for w, p in steps if w == "leg3_limp"]
     assert f"recovery in {min(ratios):.2f}x-{max(ratios):.2f}x the intact robot's steps" in text
