@@ -36,6 +36,11 @@ chase the path's own curvature.  So the drift of the translations is corrected a
 and a path between the 8 directions is walked straight instead of in a
 zig-zag.  At the end, if the path sets `end_heading_deg`, it turns until
 the heading is within half a turn of it.
+
+`recovery` (needs a repertoire): the adaptive rule while the library's
+moves hold; once one has not, the library and the repertoire's
+alternatives compete by predicted landing plus spread, with each
+(previous, next) pair's move learned (`choose_recovery`).
 """
 
 from __future__ import annotations
@@ -243,7 +248,7 @@ def choose_adaptive(
     `recent_s` is the progress at the latest decision points, oldest first,
     ending with the current one (used to notice that the robot is stuck);
     `allowed` restricts the choice to some primitives (default: all);
-    `extra_cost_m` adds to some primitives' cost (the recovery rule's untried ones)."""
+    `extra_cost_m` adds to some primitives' cost (the recovery rule's spreads and trial costs)."""
     extra = extra_cost_m or {}
     if path.is_reached(xy, s_now):
         return Decision(None, "reached")
