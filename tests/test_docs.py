@@ -177,20 +177,25 @@ def test_the_readme_robustness_figures_are_the_committed_study():
     ratios of its recovery rule are copied by hand from the study's files."""
     import csv
 
-    folder = ROOT / "studies" / "results" / "robustness" / "study-no-lunge"
-    with open(folder / "robustness.csv") as f:
-        rows = list(csv.DictReader(f))
-    figures = []
-    for rule in ("nominal+paper", "nominal+adaptive", "robust+recovery"):
-        runs = [r for r in rows if r["rule"] == rule]
-        assert len(runs) == 100
-        reached, ok = (sum(r[key] == "True" for r in runs) for key in ("reached", "ok"))
-        figures.append(f"{reached} / {ok}")
+    def figures(study: str) -> tuple[list[str], list[dict]]:
+        with open(ROOT / "studies" / "results" / "robustness" / study / "robustness.csv") as f:
+            rows = list(csv.DictReader(f))
+        found = []
+        for rule in ("nominal+paper", "nominal+adaptive", "robust+recovery"):
+            runs = [r for r in rows if r["rule"] == rule]
+            assert len(runs) == 100
+            reached, ok = (sum(r[key] == "True" for r in runs) for key in ("reached", "ok"))
+            found.append(f"{reached} / {ok}")
+        return found, rows
+
     text = " ".join((ROOT / "README.md").read_text().split())
+    clean, rows = figures("study-no-lunge")
     assert (
-        f"the paper's rule {figures[0]}, the adaptive rule {figures[1]}, a robust library with the "
-        f"recovery rule {figures[2]}"
+        f"the paper's rule {clean[0]}, the adaptive rule {clean[1]}, a robust library with the "
+        f"recovery rule {clean[2]}"
     ) in text
+    lunging, _ = figures("study")
+    assert f"With the lunging libraries: {lunging[0]}, {lunging[1]} and {lunging[2]}." in text
     steps = {(r["world"], r["path"]): int(r["steps"]) for r in rows if r["rule"] == "robust+recovery"}
     ratios = [steps[("leg3_limp", p)] / steps[("nominal", p)] for w, p in steps if w == "leg3_limp"]
     assert f"recovery in {min(ratios):.2f}x-{max(ratios):.2f}x the intact robot's steps" in text
