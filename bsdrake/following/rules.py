@@ -198,10 +198,10 @@ def observe(
     `step`, after primitive `previous` (None for the first step).  The
     prior counts as one observation, unless not `trust_prior` (the recovery
     rule's: on a changed robot the first measurement replaces it).
-    `prior` is the primitive's move on the intact robot (its library move,
-    the default being the current expectation) and `prior_weight` the
-    observations it is worth besides: the recovery rule gives it more when
-    the pose it measures is noisy."""
+    `prior`, the primitive's move on the intact robot (its library move),
+    is what the discrepancy is measured against (None: none is kept), and
+    `prior_weight` the observations it is worth besides: the recovery rule
+    gives it more when the pose it measures is noisy."""
     moves, counts, failed = memory.moves.copy(), memory.counts.copy(), memory.pair_failed_at.copy()
     pair_moves, pair_counts = memory.pair_moves.copy(), memory.pair_counts.copy()
     scatter, pair_scatter = memory.scatter.copy(), memory.pair_scatter.copy()
@@ -213,8 +213,8 @@ def observe(
     measured = counts[index] - 1.0  # observations so far, the prior aside
     if measured >= 1:  # the scatter round an expectation already measured
         scatter[index] += (error_mm**2, 1.0)
-    library_move = moves[index] if prior is None else np.asarray(prior, dtype=float)
-    discrepancy += (move_error(library_move, observed)[0] ** 2, 1.0)
+    if prior is not None:
+        discrepancy += (move_error(prior, observed)[0] ** 2, 1.0)
     weight = 1.0 / (counts[index] + 1.0 if trust_prior else measured + 1.0 + prior_weight)
     rate = max(weight, MIN_LEARNING_RATE / (1.0 + prior_weight))
     moves[index] = moves[index] + rate * (observed - moves[index])
