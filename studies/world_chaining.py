@@ -24,7 +24,6 @@ studies/results/robustness/world_chaining/).
 from __future__ import annotations
 
 import argparse
-import math
 import os
 import statistics
 import sys
@@ -35,6 +34,7 @@ import numpy as np
 from bsdrake.cli.main import report_errors
 from bsdrake.core.atomic import write_json_atomic, write_text_atomic
 from bsdrake.core.errors import UserError
+from bsdrake.core.planar import move_error
 from bsdrake.core.scenario import load_scenario
 from bsdrake.library.chaining import chain_matrix, chain_task
 from bsdrake.library.primitives import load_library
@@ -53,19 +53,15 @@ DEFAULT_WORLDS = [
 ]
 
 
-def _distance(a, b) -> float:
-    return math.hypot(a[0] - b[0], a[1] - b[1])
-
-
 def world_row(name: str, library, first: list, matrix) -> dict:
     """The figures of one world (see the module docstring)."""
-    shift = [_distance(f, (p.dx_mm, p.dy_mm)) for p, f in zip(library, first, strict=True)]
+    shift = [move_error((p.dx_mm, p.dy_mm, p.yaw_deg), f)[0] for p, f in zip(library, first, strict=True)]
     repeat, spread = [], []
     for b in library:
         after = [matrix.pairs[(a.name, b.name)].moves for a in library]
         again = matrix.pairs[(b.name, b.name)].moves
         if len(again) >= 2:
-            repeat.append(_distance(again[0], again[1]))
+            repeat.append(move_error(again[0], again[1])[0])
         moves = np.array([m[0][:2] for m in after if m])
         if len(moves) >= 2:
             spread.append(float(np.sqrt(np.mean(np.sum((moves - moves.mean(axis=0)) ** 2, axis=1)))))
