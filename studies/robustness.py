@@ -5,6 +5,12 @@ library with the recovery rule.
 
 Usage: python studies/robustness.py [--nominal LIB] [--robust LIB] [--worlds FILE]
            [--paths FILE ...] [--out DIR] [--workers N] [--resume]
+           [--config FILE | --profile NAME ...] [--controllers NAME ...]
+
+--config/--profile give the base scenario every world overlays (the default
+robot without), e.g. `--profile leg_bumpers`; --controllers runs only those
+named (the tables then cover only them; a later run of all with --resume
+reuses what they wrote).
 
 Each controller is one `bsdrake robustness` run in OUT/CONTROLLER/ (resumable
 with --resume); OUT/robustness.md and .csv put them side by side, with the
@@ -20,11 +26,12 @@ import io
 import os
 import statistics
 import sys
+from collections.abc import Sequence
 from pathlib import Path
 
 from bsdrake.cli.main import report_errors
+from bsdrake.cli.options import add_scenario_options, scenario_files, scenario_of
 from bsdrake.core.atomic import write_text_atomic
-from bsdrake.core.scenario import load_scenario
 from bsdrake.following.paths import load_path
 from bsdrake.library.primitives import load_library
 from bsdrake.output.plots import robustness_grid
@@ -47,11 +54,13 @@ def controllers(nominal: Path, robust: Path) -> list[tuple[str, Path, str]]:
     ]
 
 
-def study_markdown(rows: list[dict], nominal: Path, robust: Path) -> str:
+def study_markdown(rows: list[dict], nominal: Path, robust: Path, base: Sequence[Path] = ()) -> str:
+    robot = ", ".join(f"`{os.path.relpath(p)}`" for p in base) or "the default robot"
     lines = [
         "### Robustness study",
         "",
-        f"Nominal library `{os.path.relpath(nominal)}`, robust library `{os.path.relpath(robust)}`. "
+        f"Nominal library `{os.path.relpath(nominal)}`, robust library `{os.path.relpath(robust)}`; "
+        f"the worlds overlay {robot}. "
         f"A run is ok when it reaches the end with every step end within {STEP_END_TOLERANCE_MM:g} mm.",
         "",
         "| controller | runs | reached | ok | median steps | worst step end mm | worst deviation mm |",
@@ -100,8 +109,11 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--out", type=Path, default=RESULTS / "robustness" / "study")
     parser.add_argument("--workers", type=int, default=min(2, os.cpu_count() or 1))
     parser.add_argument("--resume", action="store_true")
+    names = [name for name, _, _ in controllers(Path(), Path())]
+    parser.add_argument("--controllers", nargs="+", choices=names, default=names)
+    add_scenario_options(parser)
     args = parser.parse_args(argv)
-    scenario = load_scenario()
+    scenario = scenario_of(args)
     for path in args.paths:
         load_path(path)
     for library in (args.nominal, args.robust):
@@ -111,6 +123,8 @@ def main(argv: list[str] | None = None) -> int:
     backend = make_backend(scenario, args.workers)
     try:
         for name, library, rule in controllers(args.nominal, args.robust):
+            if name not in args.controllers:
+                continue
             print(f"{name}: {len(worlds)} worlds x {len(args.paths)} paths", flush=True)
             found = run_all(args.out / name, library, args.paths, [rule], worlds, backend, print, args.resume)
             rows += [{**r, "rule": name} for r in found]
@@ -121,9 +135,10 @@ def main(argv: list[str] | None = None) -> int:
     writer.writeheader()
     writer.writerows(rows)
     write_text_atomic(args.out / "robustness.csv", buffer.getvalue())
-    text = study_markdown(rows, args.nominal, args.robust)
+    text = study_markdown(rows, args.nominal, args.robust, scenario_files(args))
     write_text_atomic(args.out / "robustness.md", text)
-    title = f"Robustness: {len(args.paths)} paths x {len(worlds)} worlds x 3 controllers"
+    shape = f"{len(args.paths)} paths x {len(worlds)} worlds x {len(args.controllers)} controllers"
+    title = f"Robustness: {shape}"
     robustness_grid(rows, args.out / "robustness", title, STEP_END_TOLERANCE_MM)
     print(text)
     return 0

@@ -55,6 +55,10 @@ class RobotConfig:
     spheres_per_module: int = 1
     # Thickness of the left/right touch-sensor pads on each module [m].
     touch_pad_thickness: float = 0.004
+    # Upright cylinders round every module pivot and each leg's tip, as high
+    # and wide as the pads (docs/model.md): without them a leg can slip into
+    # the pad-free gap at a neighbour's joint and lock there.
+    leg_bumpers: bool = False
     # Hard joint limit beyond the commanded range [rad], so that a command
     # of exactly +-angle_max never presses the servo into its stop.
     joint_limit_margin: float = 0.05

@@ -181,8 +181,27 @@ def _module_link(robot: RobotConfig, leg: int, module: int) -> str:
                 "<material><diffuse>0.9 0.9 0.9 1</diffuse></material>",
             )
         )
+    if robot.leg_bumpers:
+        parts += _bumpers(robot, name, module, pad_height, width / 2 + pad)
     parts.append("    </link>")
     return "\n".join(parts)
+
+
+def _bumpers(robot: RobotConfig, name: str, module: int, height: float, radius: float) -> list[str]:
+    """Upright cylinders round the module's pivot (and the leg's tip), as wide
+    as the pads and as high: they close the pad-free ends of the modules, so
+    that a neighbouring leg cannot slip in between two pads and lock there.
+    A pivot's cylinder is round about the joint axis, so its own leg's
+    modules never touch it."""
+    xs = [0.0] + ([robot.module_length] if module == robot.modules_per_leg - 1 else [])
+    return [
+        f"""      <collision name="{escape(name)}_bumper{k}">
+        <pose>{_fmt(x, 0, 0, 0, 0, 0)}</pose>
+        <geometry><cylinder><radius>{radius:.9g}</radius><length>{height:.9g}</length></cylinder></geometry>
+        {_friction(robot.friction)}
+      </collision>"""
+        for k, x in enumerate(xs)
+    ]
 
 
 def _module_joint(robot: RobotConfig, states: StateSpaceConfig, leg: int, module: int) -> str:
