@@ -12,10 +12,17 @@ bsdrake.library.chaining, in that world).  Per world it reports:
   first (a steady repeat is predictable);
 - context spread: how far a primitive's moves after each translation
   scatter round their mean, which is what a rule that learns one move per
-  primitive cannot predict.
+  primitive cannot predict;
+- caught: the share of the chain's plays that end with touch pads pressed
+  together (a leg caught in its neighbour), and off HOME: that end with a
+  joint more than OFF_HOME_RAD from HOME.
 
 Usage: python studies/world_chaining.py [--library LIB] [--worlds FILE]
            [--only NAME ...] [--out DIR] [--workers N]
+           [--config FILE | --profile NAME ...]
+
+--config/--profile give the base scenario the worlds overlay (e.g.
+`--profile leg_bumpers`).
 
 Writes OUT/world_chaining.md and .json (default
 studies/results/robustness/world_chaining/).
@@ -31,11 +38,11 @@ from pathlib import Path
 
 import numpy as np
 
+from bsdrake.cli import options
 from bsdrake.cli.main import report_errors
 from bsdrake.core.atomic import write_json_atomic, write_text_atomic
 from bsdrake.core.errors import UserError
 from bsdrake.core.planar import move_error
-from bsdrake.core.scenario import load_scenario
 from bsdrake.library.chaining import chain_matrix, chain_task
 from bsdrake.library.primitives import load_library
 from bsdrake.robustness.worlds import load_worlds, scenario_of
@@ -43,6 +50,9 @@ from bsdrake.search.executors import make_backend
 
 HERE = Path(__file__).resolve().parent
 RESULTS = HERE / "results"
+# A play ends "off HOME" when a joint is further than this from HOME [rad]
+# (twice the settle tolerance).
+OFF_HOME_RAD = 0.1
 DEFAULT_WORLDS = [
     "nominal",
     "friction_0.4",
@@ -65,6 +75,7 @@ def world_row(name: str, library, first: list, matrix) -> dict:
         moves = np.array([m[0][:2] for m in after if m])
         if len(moves) >= 2:
             spread.append(float(np.sqrt(np.mean(np.sum((moves - moves.mean(axis=0)) ** 2, axis=1)))))
+    postures = [p for pair in matrix.pairs.values() for p in pair.postures]
     return {
         "world": name,
         "shift_median_mm": statistics.median(shift),
@@ -72,11 +83,15 @@ def world_row(name: str, library, first: list, matrix) -> dict:
         "repeat_median_mm": statistics.median(repeat),
         "context_spread_median_mm": statistics.median(spread),
         "context_spread_max_mm": max(spread),
+        "plays": len(postures),
+        "caught_pc": 100.0 * sum(touching > 0 for _, touching in postures) / len(postures),
+        "off_home_pc": 100.0 * sum(off > OFF_HOME_RAD for off, _ in postures) / len(postures),
         "first_moves": first,
     }
 
 
-def markdown(rows: list[dict], library: Path) -> str:
+def markdown(rows: list[dict], library: Path, base: list[Path]) -> str:
+    robot = ", ".join(f"`{os.path.relpath(p)}`" for p in base) or "the default robot"
     lines = [
         "### How the library's moves change from world to world",
         "",
@@ -84,17 +99,19 @@ def markdown(rows: list[dict], library: Path) -> str:
         "initial posture) against the library's move. Repeat: a primitive played twice after "
         "itself, the second move against the first. Context spread: a primitive's moves after each "
         "translation (itself included), RMS distance from their mean; a rule that learns one move "
-        "per primitive cannot predict this part.",
+        "per primitive cannot predict this part. Caught: the plays of the chains (every primitive "
+        "after every translation, then again) that end with touch pads pressed together; off HOME: "
+        f"that end with a joint more than {OFF_HOME_RAD:g} rad from HOME. The worlds overlay {robot}.",
         "",
         "| world | shift median mm | shift max mm | repeat median mm | context spread median mm "
-        "| context spread max mm |",
-        "| --- | ---: | ---: | ---: | ---: | ---: |",
+        "| context spread max mm | caught | off HOME |",
+        "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |",
     ]
     for r in rows:
         lines.append(
             f"| {r['world']} | {r['shift_median_mm']:.1f} | {r['shift_max_mm']:.1f} | "
             f"{r['repeat_median_mm']:.1f} | {r['context_spread_median_mm']:.1f} | "
-            f"{r['context_spread_max_mm']:.1f} |"
+            f"{r['context_spread_max_mm']:.1f} | {r['caught_pc']:.0f}% | {r['off_home_pc']:.0f}% |"
         )
     return "\n".join(lines) + "\n"
 
@@ -108,8 +125,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--only", nargs="+", default=DEFAULT_WORLDS, metavar="NAME")
     parser.add_argument("--out", type=Path, default=RESULTS / "robustness" / "world_chaining")
     parser.add_argument("--workers", type=int, default=min(2, os.cpu_count() or 1))
+    options.add_scenario_options(parser)
     args = parser.parse_args(argv)
-    base = load_scenario()
+    base = options.scenario_of(args)
     library = [
         p
         for p in load_library(args.library, base.module_count, base.fitness.n_max, base.states.levels)
@@ -131,8 +149,9 @@ def main(argv: list[str] | None = None) -> int:
             backend.close()
         rows.append(world_row(name, library, first, matrix))
         print(f"{name}: shift {rows[-1]['shift_median_mm']:.1f} mm, context spread "
-              f"{rows[-1]['context_spread_median_mm']:.1f} mm", flush=True)  # fmt: skip
-    text = markdown(rows, args.library)
+              f"{rows[-1]['context_spread_median_mm']:.1f} mm, caught {rows[-1]['caught_pc']:.0f}%",
+              flush=True)  # fmt: skip
+    text = markdown(rows, args.library, options.scenario_files(args))
     write_json_atomic(
         args.out / "world_chaining.json", {"library": os.path.relpath(args.library), "worlds": rows}
     )

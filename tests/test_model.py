@@ -1,5 +1,6 @@
 """The robot model (docs/model.md): the checked-in SDF and the plant built from it."""
 
+import dataclasses
 import math
 
 import numpy as np
@@ -47,3 +48,42 @@ def test_legs_point_along_72_degree_azimuths():
         tip = plant.GetBodyByName(f"leg{leg}_module5")
         p = plant.EvalBodyPoseInWorld(context, tip).translation()
         assert math.degrees(math.atan2(p[1], p[0])) % 360 == pytest.approx(72 * leg, abs=1e-6)
+
+
+# Two primitives of the committed robust library (0 and 270 deg): in friction
+# 0.4 the second swings leg 0's tip in between two pads of leg 1.
+LEG_CATCHING_CHAIN = ["7d126fc334cd3a0899c96c87b90823", "9d8d5bd143d6139f5192d4441ec51e"]
+
+
+def chain_end_posture(bumpers: bool) -> tuple[float, int]:
+    from bsdrake.core.scenario import load_scenario
+    from bsdrake.evaluation.evaluator import Evaluator
+    from bsdrake.robot.encoding import chromosome_from_hex
+
+    s = load_scenario(overrides={"robot": {"friction": 0.4, "leg_bumpers": bumpers}})
+    programs = [
+        chromosome_from_hex([h], s.module_count, 1, s.fitness.n_max, s.states.levels)
+        for h in LEG_CATCHING_CHAIN
+    ]
+    _, faults, postures = Evaluator(s).play_chain_with_postures(programs)
+    assert len(postures) == 2, faults
+    return postures[-1]
+
+
+def test_leg_bumpers_keep_a_leg_from_locking_in_its_neighbour():
+    """Without bumpers the leg is caught: a joint stays near its limit after
+    the final HOME, pads pressed together (the defect docs/model.md records);
+    with them every joint is back at HOME and no pad is touched."""
+    off, touching = chain_end_posture(bumpers=False)
+    assert off > 0.5 and touching >= 2
+    off, touching = chain_end_posture(bumpers=True)
+    assert off < 0.05 and touching == 0
+
+
+def test_leg_bumpers_are_a_cylinder_at_every_pivot_and_tip():
+    s = Scenario()
+    text = robot_sdf(s.robot, s.states)
+    assert "_bumper" not in text  # off by default: the committed results' robot
+    bumpered = robot_sdf(dataclasses.replace(s.robot, leg_bumpers=True), s.states)
+    assert bumpered.count("_bumper") == 5 * 6 + 5
+    assert bumpered.count("<cylinder>") == text.count("<cylinder>") + 5 * 6 + 5

@@ -180,15 +180,32 @@ class Evaluator:
         frames the direction selector and the sequencer take to pass on a
         request).  Returns the body pose before the first program and after
         each, and each program's faults; stops early on a solver failure."""
-        poses, faults, _ = self._play_back_to_back(programs)
+        poses, faults, _, _ = self._play_back_to_back(programs)
         return poses, faults
+
+    def play_chain_with_postures(
+        self, programs: Sequence[Sequence[fsm.RobotState]]
+    ) -> tuple[list, list, list]:
+        """play_chain's poses and faults, and the posture each program leaves (`end_posture`)."""
+        poses, faults, _, postures = self._play_back_to_back(programs)
+        return poses, faults, postures
+
+    def end_posture(self) -> tuple[float, int]:
+        """(largest joint angle off HOME [rad], touch pads reading contact) now:
+        a robot back at HOME has both near zero; a leg caught in another
+        leaves a joint off HOME and pads pressed together."""
+        plant = self.robot.plant
+        q = plant.GetPositions(plant.GetMyContextFromRoot(self.context))[self.robot.joint_q_indices]
+        touch = self.robot.touch_sensors
+        pads = touch.GetOutputPort("touch").Eval(touch.GetMyContextFromRoot(self.context))
+        return float(np.abs(q - self.robot.home_angles).max()), int(np.count_nonzero(pads))
 
     def _play_back_to_back(
         self, programs: Sequence[Sequence[fsm.RobotState]]
-    ) -> tuple[list[tuple[float, float, float]], list[list[str]], list[float]]:
-        """play_chain, and the time each program was loaded at."""
+    ) -> tuple[list, list, list, list]:
+        """play_chain, the time each program was loaded at and the posture each left."""
         frame = self.scenario.controller.servo_frame_period
-        poses, faults, starts = [], [], []
+        poses, faults, starts, postures = [], [], [], []
         for k, program in enumerate(programs):
             if k == 0:
                 self.start_program(program)
@@ -209,7 +226,8 @@ class Evaluator:
                 list(machine.faults) + ([] if machine.phase is fsm.SequencerPhase.DONE else ["not_done"])
             )
             poses.append(self.body_pose())
-        return poses, faults, starts
+            postures.append(self.end_posture())
+        return poses, faults, starts, postures
 
     def _run_plays(self, chromosome: Sequence[fsm.RobotState], plays: int) -> tuple[list[str], list[float]]:
         """Play `chromosome` `plays` times back to back (fitness.plays); the
@@ -217,7 +235,7 @@ class Evaluator:
         play start times."""
         if plays == 1:
             return self.run_program(chromosome), [0.0]
-        _, per_play, starts = self._play_back_to_back([chromosome] * plays)
+        _, per_play, starts, _ = self._play_back_to_back([chromosome] * plays)
         faults = [x if k == 0 else f"play{k + 1}:{x}" for k, play in enumerate(per_play) for x in play]
         if len(per_play) < plays and not any("solver_failure" in x for x in faults):
             faults.append("solver_failure: a play did not run")

@@ -30,15 +30,16 @@ SECOND_PLAYS = 2  # how often j is played after i
 
 
 def chain_task(evaluator, programs: Sequence[Sequence[str]]) -> dict:
-    """Play hex programs back to back on a worker's Evaluator; each move in its own frame."""
+    """Play hex programs back to back on a worker's Evaluator; each move in its
+    own frame, and the posture each program leaves (Evaluator.end_posture)."""
     s = evaluator.scenario
     decoded = [
         chromosome_from_hex(list(p), s.module_count, s.fitness.n_min, s.fitness.n_max, s.states.levels)
         for p in programs
     ]
-    poses, faults = evaluator.play_chain(decoded)
+    poses, faults, postures = evaluator.play_chain_with_postures(decoded)
     moves = [list(move_in_frame(a, b)) for a, b in zip(poses, poses[1:], strict=False)]
-    return {"moves": moves, "faults": faults}
+    return {"moves": moves, "faults": faults, "postures": [list(p) for p in postures]}
 
 
 @dataclasses.dataclass(frozen=True)
@@ -51,6 +52,8 @@ class PairResult:
     error_mm: float  # the largest position error of those moves against the library move
     error_deg: float  # the largest heading error
     faults: list  # faults of every program played: first, then each play of second
+    # (joint off HOME [rad], pads touching) each program left, as `faults`
+    postures: list = dataclasses.field(default_factory=list)
 
     def is_bad(self, tolerance_mm: float, tolerance_deg: float) -> bool:
         return not (self.error_mm <= tolerance_mm and self.error_deg <= tolerance_deg)
@@ -65,11 +68,12 @@ class PairResult:
 def pair_result(first: Primitive, second: Primitive, measured: dict) -> PairResult:
     """Score a chain_task result of [first, second, second, ...] against second's library move."""
     moves = measured["moves"][1:]
+    postures = measured.get("postures", [])  # pair logs written before postures have none
     if len(moves) < SECOND_PLAYS:  # a solver failure stopped the chain
-        return PairResult(first.name, second.name, moves, math.inf, math.inf, measured["faults"])
+        return PairResult(first.name, second.name, moves, math.inf, math.inf, measured["faults"], postures)
     error_mm = max(math.hypot(m[0] - second.dx_mm, m[1] - second.dy_mm) for m in moves)
     error_deg = max(abs(m[2] - second.yaw_deg) for m in moves)
-    return PairResult(first.name, second.name, moves, error_mm, error_deg, measured["faults"])
+    return PairResult(first.name, second.name, moves, error_mm, error_deg, measured["faults"], postures)
 
 
 def measure_pairs(backend, pairs: Sequence[tuple[Primitive, Primitive]]) -> list[PairResult]:
