@@ -11,12 +11,15 @@ from bsdrake.core.planar import predicted_pose
 from bsdrake.following.paths import PathSpec, load_path
 from bsdrake.following.rules import (
     AVOID_STEPS,
+    FAIL_TOLERANCE_DEG,
+    FAIL_TOLERANCE_MM,
     PAIR_SPREAD_MM,
     Memory,
     choose_adaptive,
     choose_heading,
     choose_primitive,
     choose_recovery,
+    fail_tolerances_for_noise,
     observe,
     predicted_position,
     predictions,
@@ -221,6 +224,20 @@ def test_adaptive_avoids_a_pair_that_just_failed_and_predicts_with_what_it_learn
     assert d.reason == "advance" and library[d.index].direction_deg in (45.0, 315.0)
     # After AVOID_STEPS more steps the pair is tried again.
     assert choose_adaptive(failed, [0.05, 0.0], 0.0, LINE, 0.05, 4 + AVOID_STEPS, previous=0).index == 0
+
+
+def test_measurement_noise_alone_does_not_mark_a_pair_failed():
+    """Pure logic: with pose noise sigma, a measured move is off by about
+    1.41 sigma per axis from noise alone; the recovery rule's tolerance
+    widens with it, so a move 7 mm off (4.2 mm noise per axis at 3 mm) is
+    not a failure there, but is on a noiseless robot."""
+    memory = Memory.initial(compass(20.0))
+    off = (20.0 + 5.0, 5.0, 0.0)
+    assert observe(memory, 0, 0, off, step=3).pair_failed_at[0, 0] == 3
+    noisy = fail_tolerances_for_noise(3.0, 1.5)
+    assert noisy[0] > 13.0 and noisy[1] > 7.0
+    assert observe(memory, 0, 0, off, step=3, fail_tolerances=noisy).pair_failed_at[0, 0] == -1
+    assert fail_tolerances_for_noise(0.0, 0.0) == (FAIL_TOLERANCE_MM, FAIL_TOLERANCE_DEG)
 
 
 def test_adaptive_prefers_a_useful_step_to_a_creep_on_the_line():

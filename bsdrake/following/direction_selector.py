@@ -29,6 +29,7 @@ from bsdrake.following.rules import (
     choose_heading,
     choose_primitive,
     choose_recovery,
+    fail_tolerances_for_noise,
     observe,
     prior_weight_for_noise,
 )
@@ -161,6 +162,9 @@ class DirectionSelector(LeafSystem):
                         memory, before, previous, observed, steps, trust_prior=False,
                         prior=(p.dx_mm, p.dy_mm, p.yaw_deg),
                         prior_weight=prior_weight_for_noise(self._sensing.pose_noise_mm),
+                        fail_tolerances=fail_tolerances_for_noise(
+                            self._sensing.pose_noise_mm, self._sensing.heading_noise_deg
+                        ),
                     )  # fmt: skip
                 else:
                     memory = observe(memory, before, previous, observed, steps)
@@ -173,7 +177,7 @@ class DirectionSelector(LeafSystem):
             elif self._path.selection == "recovery":
                 decision = choose_recovery(
                     memory, self._library, self._library_size, xy, heading, self._path, s_now, steps,
-                    previous, recent, self._sensing.pose_noise_mm,
+                    previous, recent, self._sensing.pose_noise_mm, self._sensing.heading_noise_deg,
                 )  # fmt: skip
             else:
                 decision = choose_adaptive(

@@ -193,6 +193,7 @@ def observe(
     trust_prior: bool = True,
     prior: Sequence[float] | None = None,
     prior_weight: float = 0.0,
+    fail_tolerances: tuple[float, float] = (FAIL_TOLERANCE_MM, FAIL_TOLERANCE_DEG),
 ) -> Memory:
     """Learn from primitive `index` having moved `observed` (robot frame) at
     `step`, after primitive `previous` (None for the first step).  The
@@ -201,14 +202,16 @@ def observe(
     `prior`, the primitive's move on the intact robot (its library move),
     is what the discrepancy is measured against (None: none is kept), and
     `prior_weight` the observations it is worth besides: the recovery rule
-    gives it more when the pose it measures is noisy."""
+    gives it more when the pose it measures is noisy, and widens
+    `fail_tolerances` [mm, deg], beyond which the pair (previous, index) is
+    marked failed, by the noise of a measured move (`fail_tolerances_for_noise`)."""
     moves, counts, failed = memory.moves.copy(), memory.counts.copy(), memory.pair_failed_at.copy()
     pair_moves, pair_counts = memory.pair_moves.copy(), memory.pair_counts.copy()
     scatter, pair_scatter = memory.scatter.copy(), memory.pair_scatter.copy()
     discrepancy = memory.discrepancy.copy()
     observed = np.asarray(observed, dtype=float)
     error_mm, error_deg = move_error(moves[index], observed)
-    if previous is not None and (error_mm > FAIL_TOLERANCE_MM or error_deg > FAIL_TOLERANCE_DEG):
+    if previous is not None and (error_mm > fail_tolerances[0] or error_deg > fail_tolerances[1]):
         failed[previous, index] = step
     measured = counts[index] - 1.0  # observations so far, the prior aside
     if measured >= 1:  # the scatter round an expectation already measured
@@ -384,6 +387,16 @@ MOVE_NOISE_PER_POSE_NOISE = math.sqrt(2.0)
 NOISE_REFERENCE_MM = 3.0
 
 
+def fail_tolerances_for_noise(pose_noise_mm: float, heading_noise_deg: float) -> tuple[float, float]:
+    """A move's tolerances [mm, deg] when the pose is measured with this
+    noise: FAIL_TOLERANCE_MM and _DEG widened by twice a measured move's
+    noise (both of its ends are measured)."""
+    return (
+        FAIL_TOLERANCE_MM + 2.0 * MOVE_NOISE_PER_POSE_NOISE * pose_noise_mm,
+        FAIL_TOLERANCE_DEG + 2.0 * MOVE_NOISE_PER_POSE_NOISE * heading_noise_deg,
+    )
+
+
 def prior_weight_for_noise(pose_noise_mm: float) -> float:
     """The observations the library's move is worth when the pose is measured with this noise."""
     return (MOVE_NOISE_PER_POSE_NOISE * pose_noise_mm / NOISE_REFERENCE_MM) ** 2
@@ -432,6 +445,7 @@ def choose_recovery(
     previous: int | None = None,
     recent_s: Sequence[float] = (),
     pose_noise_mm: float = 0.0,
+    heading_noise_deg: float = 0.0,
 ) -> Decision:
     """The recovery rule: the adaptive rule over the library's translations
     and, once the robot has shown it is not the robot the library was made
@@ -440,9 +454,9 @@ def choose_recovery(
     records).
 
     In the spirit of Intelligent Trial and Error: while every library move
-    holds (each learned move within FAIL_TOLERANCE_MM, widened by the move
-    noise that `pose_noise_mm` brings, and FAIL_TOLERANCE_DEG of the move
-    it had on the intact robot), only the library is used, so an intact
+    holds (each learned move within FAIL_TOLERANCE_MM and FAIL_TOLERANCE_DEG
+    of the move it had on the intact robot, both widened by the move noise
+    that `pose_noise_mm` and `heading_noise_deg` bring), only the library is used, so an intact
     robot walks as under `adaptive`.  Once one has not held, every
     translation competes with its predicted landing plus SPREAD_WEIGHT
     times its spread (`predictions`), and an untried one pays TRIAL_COST_M
@@ -453,7 +467,7 @@ def choose_recovery(
     priors = np.array([[p.dx_mm, p.dy_mm, p.yaw_deg] for p in primitives], dtype=float)
     translations = [i for i, p in enumerate(primitives) if not p.rotation]
     noise_mm = MOVE_NOISE_PER_POSE_NOISE * pose_noise_mm
-    tolerances = (FAIL_TOLERANCE_MM + 2.0 * noise_mm, FAIL_TOLERANCE_DEG)
+    tolerances = fail_tolerances_for_noise(pose_noise_mm, heading_noise_deg)
 
     def held(i: int) -> bool:
         errors = move_error(priors[i], memory.moves[i])
