@@ -117,9 +117,9 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     files = options.scenario_files(args)
     if not files:
-        raise UserError("model_change.py: give the change with --config FILE or --profile NAME")
+        raise UserError("give the change with --config FILE or --profile NAME")
     if args.per_run < 1:
-        raise UserError(f"model_change.py: --per-run must be >= 1, got {args.per_run}")
+        raise UserError(f"--per-run must be >= 1, got {args.per_run}")
     for run in args.runs:
         for name in ("run.json", "config.yaml", "evaluations.jsonl"):
             if not (run / name).exists():
