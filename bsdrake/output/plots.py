@@ -327,7 +327,7 @@ def robustness_grid(rows: list[dict], stem: Path, title: str, tolerance_mm: floa
         ax.axvline(k * len(columns) / len(rules) - 0.5, color="black", linewidth=1.5)
     reached_ok = sum(r["reached"] and r["max_step_end_cross_track_mm"] <= tolerance_mm for r in rows)
     ax.set_title(
-        f"{title}\n{reached_ok} of {len(rows)} runs reached with every step end within {tolerance_mm:g} mm "
+        f"{title}\n{reached_ok} of {len(rows)} runs reached with every step end within {tolerance_mm:g} mm\n"
         "(green; orange: reached, strayed further; red: not reached; number: steps)",
         fontsize=8,
     )
