@@ -12,6 +12,7 @@ robot:
   contact_sphere_radius: 0.01 # m
   spheres_per_module: 1
   touch_pad_thickness: 0.004  # m
+  leg_bumpers: false          # true closes the pad-free module ends (docs/model.md); the committed results are without
   joint_limit_margin: 0.05    # rad beyond +-angle_max
   effort_limit: 3.0           # N m (1.0 stalls every base servo: docs/model.md)
   servo_reflected_inertia: 0.001  # kg m^2

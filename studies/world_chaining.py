@@ -144,7 +144,7 @@ def main(argv: list[str] | None = None) -> int:
             first = [
                 m["moves"][0] for m in backend.map(chain_task, [([list(p.chromosome)],) for p in library])
             ]
-            matrix = chain_matrix(backend, library)
+            matrix = chain_matrix(backend, library, with_postures=True)
         finally:
             backend.close()
         rows.append(world_row(name, library, first, matrix))

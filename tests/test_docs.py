@@ -173,8 +173,9 @@ def test_the_library_that_does_not_lunge_is_what_the_readme_says():
 
 
 def test_the_readme_robustness_figures_are_the_committed_study():
-    """The README's reached / ok of the no-lunge study and the limp-leg step
-    ratios of its recovery rule are copied by hand from the study's files."""
+    """The README's reached / ok of the no-lunge study on the default robot
+    and with leg bumpers, and the limp-leg step ratios of the recovery rule
+    with bumpers, are copied by hand from the studies' files."""
     import csv
 
     def figures(study: str) -> tuple[list[str], list[dict]]:
@@ -189,13 +190,17 @@ def test_the_readme_robustness_figures_are_the_committed_study():
         return found, rows
 
     text = " ".join((ROOT / "README.md").read_text().split())
-    clean, rows = figures("study-no-lunge")
+    clean, _ = figures("study-no-lunge")
     assert (
         f"the paper's rule {clean[0]}, the adaptive rule {clean[1]}, a robust library with the "
-        f"recovery rule {clean[2]}"
+        f"recovery rule {clean[2]}."
     ) in text
-    lunging, _ = figures("study")
-    assert f"With the lunging libraries: {lunging[0]}, {lunging[1]} and {lunging[2]}." in text
-    steps = {(r["world"], r["path"]): int(r["steps"]) for r in rows if r["rule"] == "robust+recovery"}
-    ratios = [steps[("leg3_limp", p)] / steps[("nominal", p)] for w, p in steps if w == "leg3_limp"]
-    assert f"recovery in {min(ratios):.2f}x-{max(ratios):.2f}x the intact robot's steps" in text
+    bumpers, rows = figures("study-bumpers")
+    assert f"(docs/model.md): {bumpers[0]}, {bumpers[1]} and {bumpers[2]}." in text
+    recovery = {(r["world"], r["path"]): r for r in rows if r["rule"] == "robust+recovery"}
+    limp = [(r, recovery[("nominal", p)]) for (w, p), r in recovery.items() if w == "leg3_limp"]
+    ratios = [int(r["steps"]) / int(intact["steps"]) for r, intact in limp if r["reached"] == "True"]
+    assert (
+        f"recovery reaches {len(ratios)} of {len(limp)} paths, in "
+        f"{min(ratios):.2f}x-{max(ratios):.2f}x the intact robot's steps"
+    ) in text

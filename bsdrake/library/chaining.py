@@ -29,9 +29,10 @@ DEFAULT_TOLERANCE_DEG = 2.0
 SECOND_PLAYS = 2  # how often j is played after i
 
 
-def chain_task(evaluator, programs: Sequence[Sequence[str]]) -> dict:
+def chain_task(evaluator, programs: Sequence[Sequence[str]], with_postures: bool = False) -> dict:
     """Play hex programs back to back on a worker's Evaluator; each move in its
-    own frame, and the posture each program leaves (Evaluator.end_posture)."""
+    own frame and, `with_postures`, the posture each program leaves
+    (Evaluator.end_posture; the pair logs and chain.json keep without)."""
     s = evaluator.scenario
     decoded = [
         chromosome_from_hex(list(p), s.module_count, s.fitness.n_min, s.fitness.n_max, s.states.levels)
@@ -39,7 +40,10 @@ def chain_task(evaluator, programs: Sequence[Sequence[str]]) -> dict:
     ]
     poses, faults, postures = evaluator.play_chain_with_postures(decoded)
     moves = [list(move_in_frame(a, b)) for a, b in zip(poses, poses[1:], strict=False)]
-    return {"moves": moves, "faults": faults, "postures": [list(p) for p in postures]}
+    measured = {"moves": moves, "faults": faults}
+    if with_postures:
+        measured["postures"] = [list(p) for p in postures]
+    return measured
 
 
 @dataclasses.dataclass(frozen=True)
@@ -60,6 +64,8 @@ class PairResult:
 
     def to_json(self) -> dict:
         data = dataclasses.asdict(self)
+        if not data["postures"]:  # measured only on request (chain_task)
+            del data["postures"]
         for key in ("error_mm", "error_deg"):  # a failed chain has no error to give
             data[key] = data[key] if math.isfinite(data[key]) else None
         return data
@@ -76,9 +82,12 @@ def pair_result(first: Primitive, second: Primitive, measured: dict) -> PairResu
     return PairResult(first.name, second.name, moves, error_mm, error_deg, measured["faults"], postures)
 
 
-def measure_pairs(backend, pairs: Sequence[tuple[Primitive, Primitive]]) -> list[PairResult]:
+def measure_pairs(
+    backend, pairs: Sequence[tuple[Primitive, Primitive]], with_postures: bool = False
+) -> list[PairResult]:
     """Simulate each (first, second) pair on the back end's workers."""
-    programs = [([list(a.chromosome)] + [list(b.chromosome)] * SECOND_PLAYS,) for a, b in pairs]
+    flag = (True,) if with_postures else ()
+    programs = [([list(a.chromosome)] + [list(b.chromosome)] * SECOND_PLAYS, *flag) for a, b in pairs]
     measured = backend.map(chain_task, programs)
     return [pair_result(a, b, m) for (a, b), m in zip(pairs, measured, strict=True)]
 
@@ -114,9 +123,9 @@ class ChainMatrix:
         }
 
 
-def chain_matrix(backend, library: Sequence[Primitive]) -> ChainMatrix:
+def chain_matrix(backend, library: Sequence[Primitive], with_postures: bool = False) -> ChainMatrix:
     pairs = [(a, b) for a in library for b in library]
-    results = measure_pairs(backend, pairs)
+    results = measure_pairs(backend, pairs, with_postures)
     return ChainMatrix([p.name for p in library], {(r.first, r.second): r for r in results})
 
 
