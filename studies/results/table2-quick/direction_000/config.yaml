@@ -10,6 +10,7 @@ robot:
   contact_sphere_radius: 0.01
   spheres_per_module: 1
   touch_pad_thickness: 0.004
+  leg_bumpers: false
   joint_limit_margin: 0.05
   effort_limit: 3.0
   servo_reflected_inertia: 0.001
