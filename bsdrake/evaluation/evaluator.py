@@ -187,7 +187,7 @@ class Evaluator:
         self, programs: Sequence[Sequence[fsm.RobotState]]
     ) -> tuple[list, list, list]:
         """play_chain's poses and faults, and the posture each program leaves (`end_posture`)."""
-        poses, faults, _, postures = self._play_back_to_back(programs)
+        poses, faults, _, postures = self._play_back_to_back(programs, with_postures=True)
         return poses, faults, postures
 
     def end_posture(self) -> tuple[float, int]:
@@ -201,9 +201,10 @@ class Evaluator:
         return float(np.abs(q - self.robot.home_angles).max()), int(np.count_nonzero(pads))
 
     def _play_back_to_back(
-        self, programs: Sequence[Sequence[fsm.RobotState]]
+        self, programs: Sequence[Sequence[fsm.RobotState]], with_postures: bool = False
     ) -> tuple[list, list, list, list]:
-        """play_chain, the time each program was loaded at and the posture each left."""
+        """play_chain, the time each program was loaded at and, `with_postures`,
+        the posture each left (not for the GA's repeated plays)."""
         frame = self.scenario.controller.servo_frame_period
         poses, faults, starts, postures = [], [], [], []
         for k, program in enumerate(programs):
@@ -226,7 +227,8 @@ class Evaluator:
                 list(machine.faults) + ([] if machine.phase is fsm.SequencerPhase.DONE else ["not_done"])
             )
             poses.append(self.body_pose())
-            postures.append(self.end_posture())
+            if with_postures:
+                postures.append(self.end_posture())
         return poses, faults, starts, postures
 
     def _run_plays(self, chromosome: Sequence[fsm.RobotState], plays: int) -> tuple[list[str], list[float]]:
