@@ -64,10 +64,9 @@ def run_row(run: Path, files: list[Path], per_run: int, workers: int) -> dict:
         again = backend.map(evaluate_task, [(c, goal) for c in chromosomes])
     finally:
         backend.close()
-    df = [abs(a["fitness"] - r.fitness) for a, r in zip(again, records, strict=True)]
-    dmove = [
-        math.hypot(a["dx_mm"] - r.dx_mm, a["dy_mm"] - r.dy_mm) for a, r in zip(again, records, strict=True)
-    ]
+    pairs = list(zip(again, records, strict=True))
+    df = [abs(a["fitness"] - r.fitness) for a, r in pairs]
+    dmove = [math.hypot(a["dx_mm"] - r.dx_mm, a["dy_mm"] - r.dy_mm) for a, r in pairs]
     best_before = min(r.fitness for r in records[:per_run])
     best_after = min(a["fitness"] for a in again[:per_run])
     return {

@@ -30,7 +30,7 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from bsdrake.cli.main import report_errors
-from bsdrake.cli.options import add_scenario_options, scenario_files, scenario_of
+from bsdrake.cli.options import add_scenario_options, scenario_files, scenario_files_label, scenario_of
 from bsdrake.core.atomic import write_text_atomic
 from bsdrake.following.paths import load_path
 from bsdrake.library.primitives import load_library
@@ -55,7 +55,7 @@ def controllers(nominal: Path, robust: Path) -> list[tuple[str, Path, str]]:
 
 
 def study_markdown(rows: list[dict], nominal: Path, robust: Path, base: Sequence[Path] = ()) -> str:
-    robot = ", ".join(f"`{os.path.relpath(p)}`" for p in base) or "the default robot"
+    robot = scenario_files_label(list(base))
     lines = [
         "### Robustness study",
         "",

@@ -91,7 +91,7 @@ def world_row(name: str, library, first: list, matrix) -> dict:
 
 
 def markdown(rows: list[dict], library: Path, base: list[Path]) -> str:
-    robot = ", ".join(f"`{os.path.relpath(p)}`" for p in base) or "the default robot"
+    robot = options.scenario_files_label(base)
     lines = [
         "### How the library's moves change from world to world",
         "",

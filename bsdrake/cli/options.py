@@ -8,6 +8,7 @@ import argparse
 import csv
 import io
 import math
+import os
 from pathlib import Path
 
 from bsdrake.core.errors import UserError
@@ -88,6 +89,11 @@ def add_scenario_options(p: argparse.ArgumentParser) -> None:
 def scenario_files(args) -> list[Path]:
     """The scenario files of --config and --profile, in the order given."""
     return [profile_path(v) if kind == "profile" else v for kind, v in args.scenario_files]
+
+
+def scenario_files_label(files: list[Path]) -> str:
+    """The scenario files as a study's markdown names them (none: the default robot)."""
+    return ", ".join(f"`{os.path.relpath(p)}`" for p in files) or "the default robot"
 
 
 def scenario_of(args) -> Scenario:

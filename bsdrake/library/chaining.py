@@ -38,12 +38,16 @@ def chain_task(evaluator, programs: Sequence[Sequence[str]], with_postures: bool
         chromosome_from_hex(list(p), s.module_count, s.fitness.n_min, s.fitness.n_max, s.states.levels)
         for p in programs
     ]
+    if not with_postures:
+        poses, faults = evaluator.play_chain(decoded)
+        return {"moves": _moves(poses), "faults": faults}
     poses, faults, postures = evaluator.play_chain_with_postures(decoded)
-    moves = [list(move_in_frame(a, b)) for a, b in zip(poses, poses[1:], strict=False)]
-    measured = {"moves": moves, "faults": faults}
-    if with_postures:
-        measured["postures"] = [list(p) for p in postures]
-    return measured
+    return {"moves": _moves(poses), "faults": faults, "postures": [list(p) for p in postures]}
+
+
+def _moves(poses) -> list[list[float]]:
+    """Each move between consecutive poses, in the frame of its start."""
+    return [list(move_in_frame(a, b)) for a, b in zip(poses, poses[1:], strict=False)]
 
 
 @dataclasses.dataclass(frozen=True)
