@@ -1,7 +1,8 @@
 # Worlds written after the leg bumpers were added, to check them on cases
 # nothing was chosen on: other sizes of the perturbations that caught legs
 # (lower friction, lighter robots, both at once), other broken modules, and
-# samples of another seed.
+# samples of another seed (4242 was the robust library's: its samples drew
+# the same frictions, masses and servos, so it was replaced by 6151).
 worlds:
   - name: friction_0.3
     scenario: {robot: {friction: 0.3}}
@@ -21,7 +22,7 @@ worlds:
     scenario: {faults: [{leg: 2, module: all, mode: limp}]}
 samples:
   count: 4
-  seed: 4242
+  seed: 6151
   friction: [0.4, 1.2]
   mass_scale: [0.7, 1.3]
   servo_gain_scale: [0.6, 1.4]
