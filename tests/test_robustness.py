@@ -151,3 +151,18 @@ def test_bad_worlds_files_are_one_line_errors_with_nothing_written(inputs, tmp_p
     assert result.returncode == 2 and "Traceback" not in result.stderr
     assert result.stderr.count("\n") == 1 and str(bad) in result.stderr and fragment in result.stderr
     assert not out.exists()
+
+
+def test_the_studies_worlds_files_draw_their_samples_from_different_seeds():
+    """The tuning, robust-library, study and fresh worlds must not share
+    samples: a sample's values depend only on (seed, index), so two files
+    with one seed and the same ranges would hold the same worlds."""
+    import yaml
+
+    seeds = {}
+    for path in sorted((Path(__file__).resolve().parents[1] / "studies" / "worlds").glob("*.yaml")):
+        samples = (yaml.safe_load(path.read_text()) or {}).get("samples")
+        if samples:
+            seeds.setdefault(samples["seed"], []).append(path.name)
+    assert len(seeds) >= 4
+    assert all(len(files) == 1 for files in seeds.values()), seeds
