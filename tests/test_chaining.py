@@ -116,6 +116,28 @@ def test_the_builder_prefers_a_chaining_candidate_over_a_better_f_one(tmp_path):
     assert backend.calls == 7 and again.calls == 0
 
 
+def test_a_pair_log_measured_on_another_robot_stops_the_build(tmp_path):
+    """Pure logic (a stand-in backend): the pair log names the robot its
+    moves were measured on; a build on another robot in the same folder is
+    a one-line error naming the log and the first key that differs, not a
+    library chosen by moves of the other robot."""
+    from bsdrake.core.errors import UserError
+    from bsdrake.core.scenario import load_scenario
+    from bsdrake.library.builder import measured_on
+
+    zero = Candidate(primitive(0, 20, 0, 1.0, "a" * 30), "a" * 30)
+    log = tmp_path / "pairs.jsonl"
+    own = measured_on(load_scenario())
+    args = ({"0": [zero]}, MovesBackend(lambda first, then: (20.0, 0.0, 0.0)), 3.0, 2.0, 5, log)
+    build_chaining_library(*args, progress=lambda line: None, scenario=own)
+    assert json.loads(log.read_text().splitlines()[0]) == {"measured_on": own}
+    build_chaining_library(*args, progress=lambda line: None, scenario=own)  # the same robot: reused
+    other = measured_on(load_scenario(overrides={"robot": {"leg_bumpers": True}}))
+    with pytest.raises(UserError, match="robot.leg_bumpers = False there, True here") as error:
+        build_chaining_library(*args, progress=lambda line: None, scenario=other)
+    assert str(log) in str(error.value) and "\n" not in str(error.value)
+
+
 def test_a_bad_pair_swaps_its_second_whose_move_it_measured(tmp_path):
     """Pure logic (a stand-in backend): 90 played after 0 is off, after 90 or
     180 it is not.  0 and 90 are each in that one bad pair and both have a next

@@ -211,7 +211,7 @@ def cmd_campaign(args) -> int:
         run_campaign(runs, backend, f"bsdrake campaign --resume --out {out}", len(info["seeds"]) > 1)
         written = write_trials(out, goals, info["seeds"], f"Trials ({len(info['seeds'])} seeds)")
         folders = [seed_layout(out, g, s) for s in info["seeds"] for g in goals]
-        written += write_library(out, folders, backend, scenario.library)
+        written += write_library(out, folders, backend, scenario.library, scenario=scenario)
     finally:
         backend.close()
     print((out / "trials.md").read_text())

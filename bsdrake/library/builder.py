@@ -15,7 +15,9 @@ more than the tolerances), give the primitive involved in most bad pairs
 measured; then the larger error, then the smaller F) its next candidate, and
 measure only the pairs that changed.
 Pair measurements are cached by chromosome in `chain/pairs.jsonl`, so a
-repeated or interrupted build simulates nothing twice.
+repeated or interrupted build simulates nothing twice.  Its first line
+names the robot and simulation they were measured on, so that a build with
+another robot in the same folder stops instead of reusing them.
 
 A library's move is what the primitive does when chained: the median of
 its measured moves over all predecessors.  The move from the pristine
@@ -39,6 +41,25 @@ from bsdrake.library.chaining import SECOND_PLAYS, ChainMatrix, PairResult, chai
 from bsdrake.library.primitives import Primitive, primitive_from_record
 
 PAIRS_FILE = "pairs.jsonl"
+# The scenario's parts that change a measured move (not the GA's, the
+# fitness's or the library's settings).
+MEASURED_ON_KEYS = ("robot", "faults", "sensing", "states", "plant", "controller")
+
+
+def measured_on(scenario) -> dict:
+    """What a pair log records of the scenario its moves were measured on."""
+    from bsdrake.core.scenario import scenario_to_dict
+
+    data = scenario_to_dict(scenario)
+    return {k: data[k] for k in MEASURED_ON_KEYS}
+
+
+def _first_difference(a, b, prefix: str = "") -> str:
+    if isinstance(a, dict) and isinstance(b, dict):
+        for k in sorted(set(a) | set(b)):
+            if a.get(k) != b.get(k):
+                return _first_difference(a.get(k), b.get(k), f"{prefix}{k}.")
+    return f"{prefix.rstrip('.')} = {a!r} there, {b!r} here"
 
 
 @dataclasses.dataclass(frozen=True)
@@ -83,14 +104,18 @@ class PairStore:
     """Pair measurements by (first, second) chromosome key, kept in a JSONL
     file so that a build resumes where it stopped."""
 
-    def __init__(self, path: Path | None):
+    def __init__(self, path: Path | None, scenario: dict | None = None):
         self.path = path
+        self.scenario = scenario  # measured_on(...): checked against the log's, written first
         self.measured: dict[tuple[str, str], dict] = {}
         if path is not None and path.exists():
             with open(path) as f:
                 for number, line in enumerate(f, start=1):
                     try:
                         item = json.loads(line)
+                        if number == 1 and "measured_on" in item:
+                            self._check(item["measured_on"])
+                            continue
                         self.measured[(item["first"], item["second"])] = item["measured"]
                     except (ValueError, KeyError, TypeError):
                         # A line cut short by a kill is the last one: drop it and what follows.
@@ -99,6 +124,13 @@ class PairStore:
                                 f"{path}: corrupt pair log (line {number}); delete it to measure again"
                             ) from None
                         break
+
+    def _check(self, logged: dict) -> None:
+        if self.scenario is not None and logged != self.scenario:
+            raise UserError(
+                f"{self.path}: measured on another robot or simulation "
+                f"({_first_difference(logged, self.scenario)}); delete it or choose another --out"
+            )
 
     def measure(self, backend, pairs: Sequence[tuple[Candidate, Candidate]]) -> None:
         missing = [(a, b) for a, b in dict.fromkeys(pairs) if (a.key, b.key) not in self.measured]
@@ -117,6 +149,8 @@ class PairStore:
             )
         if self.path is not None:
             self.path.parent.mkdir(parents=True, exist_ok=True)
+            if self.scenario is not None and not self.path.exists():
+                lines.insert(0, json.dumps({"measured_on": self.scenario}, sort_keys=True) + "\n")
             with open(self.path, "a") as f:
                 f.writelines(lines)
                 f.flush()
@@ -174,13 +208,15 @@ def build_chaining_library(
     max_swaps: int,
     pairs_file: Path | None = None,
     progress: Callable[[str], None] = print,
+    scenario: dict | None = None,
 ) -> BuildResult:
     """Choose one candidate per goal (keys in library order) so that every
-    pair chains; the best set found if none within `max_swaps` does."""
+    pair chains; the best set found if none within `max_swaps` does.
+    `scenario` (measured_on) stamps the pair log and is checked against it."""
     goals = [g for g in candidates if candidates[g]]
     if not goals:
         raise UserError("no candidates: every run's records failed or left modules off HOME")
-    store = PairStore(pairs_file)
+    store = PairStore(pairs_file, scenario)
     choice = {g: 0 for g in goals}
     log: list[dict] = []
     best: tuple | None = None
@@ -320,8 +356,9 @@ def write_library(
     chain/ (its matrix, the search, the pair log) and chain_best_f/ (the
     best-F library's matrix, against its moves from the initial posture).
     `rank` re-orders each goal's candidates first (the robust library's
-    worlds); `about` goes into the file's header.  A symmetric repertoire
-    (settings.symmetric_repertoire) needs the `scenario` (the robot's shape)."""
+    worlds); `about` goes into the file's header.  The `scenario` stamps
+    the pair log (a build on another robot in the same folder stops), and a
+    symmetric repertoire (settings.symmetric_repertoire) needs it (the robot's shape)."""
     from bsdrake.core.atomic import write_json_atomic, write_text_atomic
     from bsdrake.library.chaining import write_chain
     from bsdrake.library.primitives import library_yaml
@@ -337,6 +374,7 @@ def write_library(
         settings.tolerance_deg,
         settings.max_swaps,
         out / "chain" / PAIRS_FILE,
+        scenario=None if scenario is None else measured_on(scenario),
     )
     tol = (settings.tolerance_mm, settings.tolerance_deg)
     summary = result.matrix.summary(*tol)
