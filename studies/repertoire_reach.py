@@ -39,7 +39,7 @@ from bsdrake.core.atomic import write_json_atomic, write_text_atomic
 from bsdrake.core.errors import UserError
 from bsdrake.library.chaining import chain_task
 from bsdrake.library.primitives import load_library, load_repertoire
-from bsdrake.robustness.worlds import load_worlds, scenario_of
+from bsdrake.robustness.worlds import named_worlds, scenario_of
 from bsdrake.search.executors import make_backend
 
 HERE = Path(__file__).resolve().parent
@@ -173,13 +173,10 @@ def main(argv: list[str] | None = None) -> int:
     repertoire = [p for p in load_repertoire(args.library, *shape) if not p.rotation]
     if not repertoire:
         raise UserError(f"{args.library}: repertoire = none: nothing to compare the library with")
-    worlds = {w.name: w for w in load_worlds(args.worlds, base)}
-    for name in args.only:
-        if name not in worlds:
-            raise UserError(f"{args.worlds}: no world named {name!r} (--only)")
     rows = []
-    for name in args.only:
-        backend = make_backend(scenario_of(worlds[name]), args.workers)
+    for world in named_worlds(args.worlds, base, args.only):
+        name = world.name
+        backend = make_backend(scenario_of(world), args.workers)
         try:
             plays = backend.map(chain_task, [([list(p.chromosome)] * PLAYS,) for p in library + repertoire])
         finally:

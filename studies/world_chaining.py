@@ -41,11 +41,10 @@ import numpy as np
 from bsdrake.cli import options
 from bsdrake.cli.main import report_errors
 from bsdrake.core.atomic import write_json_atomic, write_text_atomic
-from bsdrake.core.errors import UserError
 from bsdrake.core.planar import move_error
 from bsdrake.library.chaining import chain_matrix, chain_task
 from bsdrake.library.primitives import load_library
-from bsdrake.robustness.worlds import load_worlds, scenario_of
+from bsdrake.robustness.worlds import named_worlds, scenario_of
 from bsdrake.search.executors import make_backend
 
 HERE = Path(__file__).resolve().parent
@@ -133,13 +132,10 @@ def main(argv: list[str] | None = None) -> int:
         for p in load_library(args.library, base.module_count, base.fitness.n_max, base.states.levels)
         if not p.rotation
     ]
-    worlds = {w.name: w for w in load_worlds(args.worlds, base)}
-    for name in args.only:
-        if name not in worlds:
-            raise UserError(f"{args.worlds}: no world named {name!r} (--only)")
     rows = []
-    for name in args.only:
-        backend = make_backend(scenario_of(worlds[name]), args.workers)
+    for world in named_worlds(args.worlds, base, args.only):
+        name = world.name
+        backend = make_backend(scenario_of(world), args.workers)
         try:
             first = [
                 m["moves"][0] for m in backend.map(chain_task, [([list(p.chromosome)],) for p in library])

@@ -35,7 +35,7 @@ from pathlib import Path
 
 import numpy as np
 
-from bsdrake.core.errors import MISSING, ConfigError
+from bsdrake.core.errors import MISSING, ConfigError, UserError
 from bsdrake.core.scenario import Scenario, scenario_from_dict, scenario_to_dict, validate_scenario
 from bsdrake.core.typed_yaml import check, load_struct, read_yaml_mapping
 
@@ -176,6 +176,16 @@ def load_worlds(path: Path, base: Scenario) -> list[World]:
     if not worlds:
         raise ConfigError(source, "", None, "no worlds (give worlds: or samples: with count >= 1)")
     return worlds
+
+
+def named_worlds(path: Path, base: Scenario, names: list[str], option: str = "--only") -> list[World]:
+    """The worlds of a worlds file called `names`, in that order; a name it
+    does not hold is a one-line error naming the file and the `option`."""
+    worlds = {w.name: w for w in load_worlds(path, base)}
+    for name in names:
+        if name not in worlds:
+            raise UserError(f"{path}: no world named {name!r} ({option})")
+    return [worlds[name] for name in names]
 
 
 def scenario_of(world: World) -> Scenario:
