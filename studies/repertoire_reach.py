@@ -31,14 +31,12 @@ import statistics
 import sys
 from pathlib import Path
 
-import numpy as np
-
 from bsdrake.cli import options
 from bsdrake.cli.main import report_errors
 from bsdrake.core.atomic import write_json_atomic, write_text_atomic
 from bsdrake.core.errors import UserError
-from bsdrake.library.chaining import chain_task
 from bsdrake.library.primitives import load_library, load_repertoire
+from bsdrake.robustness.reach import PLAYS, STEP_LATERAL_MM, played_moves, reach
 from bsdrake.robustness.worlds import named_worlds, scenario_of
 from bsdrake.search.executors import make_backend
 
@@ -48,33 +46,6 @@ DIRECTIONS_DEG = list(range(0, 360, 15))
 DEFAULT_WORLDS = ["nominal", "leg3_limp", "leg1_base_limp", "legs_1_and_4_limp", "servo_effort_minus_40pc"]
 # A direction is "short" when its reach is under this [mm] (half the 20 mm step).
 SHORT_MM = 10.0
-# In a zig-zag each single move must end within this of the direction [mm]
-# (the robustness study's step-end tolerance).
-STEP_LATERAL_MM = 15.0
-# Each primitive is played this many times in a row: the moves after the
-# first are what it does repeated (its own posture before it).
-PLAYS = 3
-
-
-def reach(moves: list[list[float]], direction_deg: float, lateral_mm: float) -> float:
-    """The longest mean advance per step along `direction_deg` [mm] of a
-    primitive played again and again, or of two played in turn (the zig-zag
-    by which 8 directions walk the ones between them): their mean move must
-    end within `lateral_mm` of the direction, and each single move within
-    STEP_LATERAL_MM; 0 if none advances."""
-    c, s = math.cos(math.radians(direction_deg)), math.sin(math.radians(direction_deg))
-    along = [dx * c + dy * s for dx, dy, _ in moves]
-    across = [-dx * s + dy * c for dx, dy, _ in moves]
-    usable = [i for i in range(len(moves)) if abs(across[i]) <= STEP_LATERAL_MM]
-    best = 0.0
-    for a in usable:
-        for b in usable:
-            if b < a:
-                continue
-            mean_along, mean_across = (along[a] + along[b]) / 2, (across[a] + across[b]) / 2
-            if abs(mean_across) <= lateral_mm and mean_along > best:
-                best = mean_along
-    return best
 
 
 def world_row(name: str, first: list, repeated: list, library_size: int, lateral_mm: float) -> dict:
@@ -178,11 +149,9 @@ def main(argv: list[str] | None = None) -> int:
         name = world.name
         backend = make_backend(scenario_of(world), args.workers)
         try:
-            plays = backend.map(chain_task, [([list(p.chromosome)] * PLAYS,) for p in library + repertoire])
+            first, repeated = played_moves(backend, library + repertoire)
         finally:
             backend.close()
-        first = [m["moves"][0] for m in plays]
-        repeated = [list(np.mean(m["moves"][1:], axis=0)) for m in plays]
         rows.append(world_row(name, first, repeated, len(library), args.lateral_mm))
         r = rows[-1]
         print(f"{name}: reach (median / least mm) library {_median_least(r['library_reach_mm'])}, "

@@ -175,7 +175,8 @@ def test_the_library_that_does_not_lunge_is_what_the_readme_says():
 def test_the_readme_robustness_figures_are_the_committed_study():
     """The README's reached / ok of the no-lunge study on the default robot
     and with leg bumpers, and the limp-leg step ratios of the recovery rule
-    with bumpers, are copied by hand from the studies' files."""
+    with bumpers and of the library chosen again for the damage, are copied
+    by hand from the studies' files."""
     import csv
 
     def figures(study: str) -> tuple[list[str], list[dict]]:
@@ -204,3 +205,8 @@ def test_the_readme_robustness_figures_are_the_committed_study():
         f"recovery reaches {len(ratios)} of {len(limp)} paths, in "
         f"{min(ratios):.2f}x-{max(ratios):.2f}x the intact robot's steps"
     ) in text
+    with open(ROOT / "studies" / "results" / "robustness" / "damage_library" / "damage_library.csv") as f:
+        again = [r for r in csv.DictReader(f) if r["world"] == "leg3_limp"]
+    assert len(again) == 5 and all(r["chosen_again_reached"] == "True" for r in again)
+    ratios = [float(r["chosen_again_ratio"]) for r in again]
+    assert f"the library walks all 5 in {min(ratios):.2f}x-{max(ratios):.2f}x." in text

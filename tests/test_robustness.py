@@ -166,3 +166,34 @@ def test_the_studies_worlds_files_draw_their_samples_from_different_seeds():
             seeds.setdefault(samples["seed"], []).append(path.name)
     assert len(seeds) >= 4
     assert all(len(files) == 1 for files in seeds.values()), seeds
+
+
+def test_reach_counts_a_zig_zag_of_two_moves_but_not_a_move_too_far_off():
+    """Pure logic (made-up moves): two moves 10 mm either side of 0° walk it
+    at 20 mm a step in turn, though neither alone ends within 5 mm of it; a
+    pair 20 mm either side does not count, each step end being too far off."""
+    from bsdrake.robustness.reach import reach
+
+    assert reach([[20.0, 10.0, 0.0], [20.0, -10.0, 0.0]], 0.0, 5.0) == pytest.approx(20.0)
+    assert reach([[20.0, 10.0, 0.0]], 0.0, 5.0) == 0.0
+    assert reach([[30.0, 20.0, 0.0], [30.0, -20.0, 0.0], [8.0, 1.0, 0.0]], 0.0, 5.0) == pytest.approx(8.0)
+    assert reach([[0.0, 15.0, 0.0]], 90.0, 5.0) == pytest.approx(15.0)
+
+
+def test_a_library_chosen_again_takes_per_direction_the_furthest_repeated_move():
+    """Pure logic (made-up moves): the repertoire's alternative that moves 18 mm
+    along 90° on the damaged robot replaces the library's 90° primitive that
+    creeps 3 mm there; every move becomes the repeated one; the turn is kept."""
+    from bsdrake.library.primitives import Primitive
+    from bsdrake.robustness.reach import rechosen_library
+
+    east = Primitive(0.0, ("a" * 30,), 20.0, 0.0, 0.0)
+    north = Primitive(90.0, ("b" * 30,), 0.0, 20.0, 0.0)
+    turn = Primitive(None, ("c" * 30,), 0.0, 0.0, 10.0, rotation="ccw")
+    alternative = Primitive(72.0, ("d" * 30,), 6.0, 19.0, 1.0)
+    repeated = [[19.0, 1.0, 0.5], [0.5, 3.0, 0.0], [2.0, 18.0, 2.0]]
+    chosen, rest = rechosen_library([east, north, turn], [alternative], repeated, 5.0)
+    assert [p.chromosome[0][0] for p in chosen] == ["a", "d", "c"]
+    assert [p.direction_deg for p in chosen[:2]] == [0.0, 90.0]
+    assert (chosen[1].dx_mm, chosen[1].dy_mm, chosen[1].yaw_deg) == (2.0, 18.0, 2.0)
+    assert [(p.chromosome[0][0], p.dy_mm) for p in rest] == [("b", 3.0)]
