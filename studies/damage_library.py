@@ -131,18 +131,17 @@ def markdown(rows: list[dict], library: Path, base: list) -> str:
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument(
-        "--library", type=Path, default=RESULTS / "robustness" / "no-lunge" / "primitives.yaml"
+    options.add_world_study_options(
+        parser,
+        RESULTS / "robustness" / "no-lunge" / "primitives.yaml",
+        HERE / "worlds" / "study.yaml",
+        DEFAULT_WORLDS,
+        RESULTS / "robustness" / "damage_library",
     )
-    parser.add_argument("--worlds", type=Path, default=HERE / "worlds" / "study.yaml")
-    parser.add_argument("--only", nargs="+", default=DEFAULT_WORLDS, metavar="NAME")
     parser.add_argument(
         "--paths", nargs="+", type=Path, default=[HERE / "paths" / f"{p}.yaml" for p in PATHS]
     )
-    parser.add_argument("--out", type=Path, default=RESULTS / "robustness" / "damage_library")
-    parser.add_argument("--workers", type=int, default=min(2, os.cpu_count() or 1))
     parser.add_argument("--resume", action="store_true", help="continue the runs in --out")
-    options.add_scenario_options(parser)
     args = parser.parse_args(argv)
     base = options.scenario_of(args)
     intact, *damaged = named_worlds(args.worlds, base, ["nominal", *args.only])

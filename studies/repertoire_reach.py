@@ -128,15 +128,14 @@ def figure(rows: list[dict], out: Path) -> list[Path]:
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument(
-        "--library", type=Path, default=RESULTS / "robustness" / "no-lunge" / "primitives.yaml"
+    options.add_world_study_options(
+        parser,
+        RESULTS / "robustness" / "no-lunge" / "primitives.yaml",
+        HERE / "worlds" / "study.yaml",
+        DEFAULT_WORLDS,
+        RESULTS / "robustness" / "reach",
     )
-    parser.add_argument("--worlds", type=Path, default=HERE / "worlds" / "study.yaml")
-    parser.add_argument("--only", nargs="+", default=DEFAULT_WORLDS, metavar="NAME")
     parser.add_argument("--lateral-mm", type=options.positive_float, default=5.0)
-    parser.add_argument("--out", type=Path, default=RESULTS / "robustness" / "reach")
-    parser.add_argument("--workers", type=int, default=min(2, os.cpu_count() or 1))
-    options.add_scenario_options(parser)
     args = parser.parse_args(argv)
     base = options.scenario_of(args)
     shape = (base.module_count, base.fitness.n_max, base.states.levels)

@@ -117,14 +117,13 @@ def markdown(rows: list[dict], library: Path, base: list[Path]) -> str:
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument(
-        "--library", type=Path, default=RESULTS / "robustness" / "no-lunge" / "primitives.yaml"
+    options.add_world_study_options(
+        parser,
+        RESULTS / "robustness" / "no-lunge" / "primitives.yaml",
+        HERE / "worlds" / "study.yaml",
+        DEFAULT_WORLDS,
+        RESULTS / "robustness" / "world_chaining",
     )
-    parser.add_argument("--worlds", type=Path, default=HERE / "worlds" / "study.yaml")
-    parser.add_argument("--only", nargs="+", default=DEFAULT_WORLDS, metavar="NAME")
-    parser.add_argument("--out", type=Path, default=RESULTS / "robustness" / "world_chaining")
-    parser.add_argument("--workers", type=int, default=min(2, os.cpu_count() or 1))
-    options.add_scenario_options(parser)
     args = parser.parse_args(argv)
     base = options.scenario_of(args)
     library = [

@@ -86,6 +86,19 @@ def add_scenario_options(p: argparse.ArgumentParser) -> None:
     )
 
 
+def add_world_study_options(
+    p: argparse.ArgumentParser, library: Path, worlds: Path, only: list[str], out: Path
+) -> None:
+    """A study of a library in some worlds of a worlds file: --library,
+    --worlds, --only NAME ..., --out, --workers and the scenario's options."""
+    p.add_argument("--library", type=Path, default=library, help="primitives.yaml")
+    p.add_argument("--worlds", type=Path, default=worlds, help="the worlds file")
+    p.add_argument("--only", nargs="+", default=only, metavar="NAME", help="the worlds to study")
+    p.add_argument("--out", type=Path, default=out, help="output folder")
+    p.add_argument("--workers", type=int, default=min(2, os.cpu_count() or 1), help="local worker processes")
+    add_scenario_options(p)
+
+
 def scenario_files(args) -> list[Path]:
     """The scenario files of --config and --profile, in the order given."""
     return [profile_path(v) if kind == "profile" else v for kind, v in args.scenario_files]
