@@ -106,7 +106,8 @@ class PairStore:
 
     def __init__(self, path: Path | None, scenario: dict | None = None):
         self.path = path
-        self.scenario = scenario  # measured_on(...): checked against the log's, written first
+        # measured_on(...), as JSON reads it back: checked against the log's, written first
+        self.scenario = None if scenario is None else json.loads(json.dumps(scenario, sort_keys=True))
         self.measured: dict[tuple[str, str], dict] = {}
         if path is not None and path.exists():
             with open(path) as f:
