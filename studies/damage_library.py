@@ -131,13 +131,7 @@ def markdown(rows: list[dict], library: Path, base: list) -> str:
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    options.add_world_study_options(
-        parser,
-        RESULTS / "robustness" / "no-lunge" / "primitives.yaml",
-        HERE / "worlds" / "study.yaml",
-        DEFAULT_WORLDS,
-        RESULTS / "robustness" / "damage_library",
-    )
+    options.add_world_study_options(parser, DEFAULT_WORLDS, RESULTS / "robustness" / "damage_library")
     parser.add_argument(
         "--paths", nargs="+", type=Path, default=[HERE / "paths" / f"{p}.yaml" for p in PATHS]
     )

@@ -128,13 +128,7 @@ def figure(rows: list[dict], out: Path) -> list[Path]:
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    options.add_world_study_options(
-        parser,
-        RESULTS / "robustness" / "no-lunge" / "primitives.yaml",
-        HERE / "worlds" / "study.yaml",
-        DEFAULT_WORLDS,
-        RESULTS / "robustness" / "reach",
-    )
+    options.add_world_study_options(parser, DEFAULT_WORLDS, RESULTS / "robustness" / "reach")
     parser.add_argument("--lateral-mm", type=options.positive_float, default=5.0)
     args = parser.parse_args(argv)
     base = options.scenario_of(args)

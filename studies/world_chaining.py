@@ -117,13 +117,7 @@ def markdown(rows: list[dict], library: Path, base: list[Path]) -> str:
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    options.add_world_study_options(
-        parser,
-        RESULTS / "robustness" / "no-lunge" / "primitives.yaml",
-        HERE / "worlds" / "study.yaml",
-        DEFAULT_WORLDS,
-        RESULTS / "robustness" / "world_chaining",
-    )
+    options.add_world_study_options(parser, DEFAULT_WORLDS, RESULTS / "robustness" / "world_chaining")
     args = parser.parse_args(argv)
     base = options.scenario_of(args)
     library = [

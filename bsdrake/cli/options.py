@@ -12,7 +12,7 @@ import os
 from pathlib import Path
 
 from bsdrake.core.errors import UserError
-from bsdrake.core.scenario import Scenario, load_scenario, profile_path
+from bsdrake.core.scenario import PROFILES_DIR, Scenario, load_scenario, profile_path
 from bsdrake.evaluation.goals import ROTATIONS, Goal, Rotation, Translation
 from bsdrake.evaluation.record import EvaluationRecord
 
@@ -86,13 +86,17 @@ def add_scenario_options(p: argparse.ArgumentParser) -> None:
     )
 
 
-def add_world_study_options(
-    p: argparse.ArgumentParser, library: Path, worlds: Path, only: list[str], out: Path
-) -> None:
-    """A study of a library in some worlds of a worlds file: --library,
-    --worlds, --only NAME ..., --out, --workers and the scenario's options."""
-    p.add_argument("--library", type=Path, default=library, help="primitives.yaml")
-    p.add_argument("--worlds", type=Path, default=worlds, help="the worlds file")
+# The world studies' defaults: the robust library that does not lunge, in the study's worlds.
+STUDY_LIBRARY = PROFILES_DIR.parent / "results" / "robustness" / "no-lunge" / "primitives.yaml"
+STUDY_WORLDS = PROFILES_DIR.parent / "worlds" / "study.yaml"
+
+
+def add_world_study_options(p: argparse.ArgumentParser, only: list[str], out: Path) -> None:
+    """A study of a library in some worlds of a worlds file: --library
+    (STUDY_LIBRARY), --worlds (STUDY_WORLDS), --only NAME ... (`only`),
+    --out (`out`), --workers and the scenario's options."""
+    p.add_argument("--library", type=Path, default=STUDY_LIBRARY, help="primitives.yaml")
+    p.add_argument("--worlds", type=Path, default=STUDY_WORLDS, help="the worlds file")
     p.add_argument("--only", nargs="+", default=only, metavar="NAME", help="the worlds to study")
     p.add_argument("--out", type=Path, default=out, help="output folder")
     p.add_argument("--workers", type=int, default=min(2, os.cpu_count() or 1), help="local worker processes")
