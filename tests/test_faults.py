@@ -20,25 +20,30 @@ DRAGGED = [tuple([7] * 6 + [3, 12, 3, 12, 3, 12] * 4)]
 LEG0_LIMP = {"faults": [{"leg": 0, "module": "all", "mode": "limp"}]}
 
 
-def leg0_excursion(overrides: dict) -> tuple[np.ndarray, list[str]]:
-    """How far each of leg 0's joints moves from where it starts [rad], and the faults."""
+def leg0_excursion(overrides: dict) -> tuple[np.ndarray, list[str], np.ndarray]:
+    """How far each of leg 0's joints moves from where it starts [rad], the
+    faults, and each module's timed-out steps (the sequencer's unsettled_modules)."""
     evaluator = Evaluator(load_scenario(overrides=overrides))
     faults = evaluator.run_program(DRAGGED)
     q = evaluator.trajectory().joint_q[:, :6]
-    return np.abs(q - q[0]).max(axis=0), faults
+    return np.abs(q - q[0]).max(axis=0), faults, evaluator.unsettled_modules()
 
 
 def test_a_limp_leg_swings_free_and_the_step_timeout_governs():
-    nominal, nominal_faults = leg0_excursion({})
-    limp, limp_faults = leg0_excursion(LEG0_LIMP)
+    nominal, nominal_faults, nominal_unsettled = leg0_excursion({})
+    limp, limp_faults, limp_unsettled = leg0_excursion(LEG0_LIMP)
     assert nominal.max() < 0.2 and not nominal_faults  # held by its servos
     assert limp[0] > 0.3 and limp[0] > 2 * nominal[0]  # dragged round by the others
     assert "timeout:R1" in limp_faults  # a limp module never settles at its command
+    # The sequencer tells which: leg 0's modules, and no other (what diagnosis reads).
+    assert not nominal_unsettled.any()
+    assert (limp_unsettled[:6] >= 1).sum() >= 5 and not limp_unsettled[6:].any()
 
 
 def test_a_locked_module_stays_put_at_home_or_at_its_angle():
-    held, faults = leg0_excursion({"faults": [{"leg": 0, "module": "all", "mode": "locked"}]})
+    held, faults, unsettled = leg0_excursion({"faults": [{"leg": 0, "module": "all", "mode": "locked"}]})
     assert held.max() < 0.02 and "timeout:R1" in faults
+    assert (unsettled[:6] >= 1).all()  # held at HOME, commanded to level 7: never there
     evaluator = Evaluator(
         load_scenario(overrides={"faults": [{"leg": 1, "module": 0, "mode": "locked", "angle": 0.5}]})
     )

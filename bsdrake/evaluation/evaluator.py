@@ -264,6 +264,11 @@ class Evaluator:
     def sequencer_state(self) -> fsm.SequencerState:
         return self.robot.sequencer.machine(self.robot.sequencer.GetMyContextFromRoot(self.context))
 
+    def unsettled_modules(self) -> np.ndarray:
+        """Per module, the steps of the program just played that timed out with it unsettled."""
+        sequencer = self.robot.sequencer
+        return sequencer.GetOutputPort("unsettled_modules").Eval(sequencer.GetMyContextFromRoot(self.context))
+
     def module_states(self) -> list[fsm.ModuleState]:
         states: list[fsm.ModuleState] = []
         for system in self.robot.module_machines:

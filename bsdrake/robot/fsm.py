@@ -152,6 +152,16 @@ def sequencer_command(state: SequencerState, program: Sequence[RobotState]) -> R
     return home_robot_state(len(program[-1]))
 
 
+def unsettled_modules(modes: Sequence[float], targets: Sequence[float], command: RobotState) -> list[int]:
+    """The modules not yet settled at the commanded state: still MOVING, or
+    not yet targeting it.  A step whose modules are all settled may advance;
+    those left when it times out are the ones whose servos did not get there
+    (a limp module never settles: the diagnosis of damage reads them)."""
+    return [
+        i for i, c in enumerate(command) if int(modes[i]) == ModuleMode.MOVING or int(round(targets[i])) != c
+    ]
+
+
 def step_label(step: int, program_length: int) -> str:
     return "HOME" if step == program_length - 1 else f"R{step + 1}"
 

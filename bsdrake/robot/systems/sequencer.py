@@ -44,6 +44,8 @@ class Sequencer(LeafSystem):
       command: target code per module.
       status: [phase, transitions, fault count of the current program,
         id of the last request started].
+      unsettled_modules: per module, the steps of the current program that
+        timed out with it unsettled (fsm.unsettled_modules), for diagnosis.
     With `stop_when_done`, the update that reaches DONE ends the simulation
     (EventStatus.ReachedTermination), so an evaluation lasts as long as the
     robot needs and no longer.
@@ -83,8 +85,10 @@ class Sequencer(LeafSystem):
         self._program = self.DeclareDiscreteState(self._program_vector((home,)))
         self._command = self.DeclareDiscreteState(np.full(module_count, float(fsm.HOME_TARGET)))
         self._status = self.DeclareDiscreteState(np.zeros(4))
+        self._unsettled = self.DeclareDiscreteState(np.zeros(module_count))
         self.DeclareStateOutputPort("command", self._command)
         self.DeclareStateOutputPort("status", self._status)
+        self.DeclareStateOutputPort("unsettled_modules", self._unsettled)
         self.DeclarePeriodicUnrestrictedUpdateEvent(
             period_sec=frame_period, offset_sec=0.0, update=self._update
         )
@@ -159,6 +163,7 @@ class Sequencer(LeafSystem):
         state.get_mutable_discrete_state(self._program).set_value(self._program_vector(program))
         started = int(context.get_discrete_state(self._machine).value()[_STARTED])
         self._write(state, fsm.sequencer_start(context.get_time()), program, started)
+        state.get_mutable_discrete_state(self._unsettled).set_value(np.zeros(self._count))
 
     def machine(self, context: Context) -> fsm.SequencerState:
         return self._read(context)[0]
@@ -177,6 +182,7 @@ class Sequencer(LeafSystem):
         program = fsm.played_program(self._program_of(request[1:]))
         state.get_mutable_discrete_state(self._program).set_value(self._program_vector(program))
         self._write(state, fsm.sequencer_start(context.get_time(), machine), program, int(request[0]))
+        state.get_mutable_discrete_state(self._unsettled).set_value(np.zeros(self._count))
         return EventStatus.Succeeded()
 
     def _update(self, context: Context, state: State) -> EventStatus:
@@ -188,16 +194,19 @@ class Sequencer(LeafSystem):
         command = fsm.sequencer_command(machine, program)
         modes = self.get_input_port(0).Eval(context)
         targets = self.get_input_port(1).Eval(context)
-        all_settled = all(
-            int(modes[i]) != fsm.ModuleMode.MOVING and int(round(targets[i])) == command[i]
-            for i in range(self._count)
-        )
+        unsettled = fsm.unsettled_modules(modes, targets, command)
         v = self.get_input_port(2).Eval(context)[self._body_v]
         at_rest = bool(math.hypot(v[3], v[4]) < self._rest_linear and abs(v[2]) < self._rest_angular)
         updated = fsm.sequencer_transition(
-            machine, program, all_settled, at_rest, context.get_time(), self._timing
+            machine, program, not unsettled, at_rest, context.get_time(), self._timing
         )
         self._write(state, updated, program, int(m[_STARTED]))
+        step_ended = (updated.phase, updated.step) != (machine.phase, machine.step)
+        if unsettled and step_ended and machine.phase is fsm.SequencerPhase.STEPPING:
+            # The step timed out: these modules did not get there.
+            counts = context.get_discrete_state(self._unsettled).value().copy()
+            counts[unsettled] += 1.0
+            state.get_mutable_discrete_state(self._unsettled).set_value(counts)
         if updated.phase is fsm.SequencerPhase.DONE and self._stop_when_done:
             return EventStatus.ReachedTermination(self, "program done")
         return EventStatus.Succeeded()
