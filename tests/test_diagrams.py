@@ -29,6 +29,17 @@ def test_committed_package_diagram_is_current_and_points_only_downward():
     assert '"robot" -> "core"' in dot and '"cli" -> "search"' in dot
 
 
+def test_committed_following_diagram_is_current_and_wires_the_selector():
+    from bsdrake.following.follower import following_systems_dot
+
+    dot = following_systems_dot(Scenario())
+    assert (DIAGRAMS / "systems_following.dot").read_text() == dot, (
+        "diagrams/systems_following.dot is stale: run `bsdrake diagram --out diagrams`"
+    )
+    for name in ("name=direction_selector", "program_request", "unsettled_modules", "sequencer_status"):
+        assert name in dot, name
+
+
 def test_systems_diagram_shows_the_parts_with_named_ports():
     dot = current_dots()["systems"]
     for name in (

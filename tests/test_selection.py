@@ -14,6 +14,7 @@ from bsdrake.following.rules import (
     FAIL_TOLERANCE_DEG,
     FAIL_TOLERANCE_MM,
     PAIR_SPREAD_MM,
+    Candidates,
     Memory,
     choose_adaptive,
     choose_heading,
@@ -421,16 +422,16 @@ def test_recovery_repeats_what_works_and_tries_an_alternative_where_nothing_does
     primitives, memory = damaged_compass_memory()
     # On the line after 0 deg: the measured 6 mm repeat beats the untried
     # 20 mm alternative, whose promise is as doubtful as the damage is large.
-    d = choose_recovery(memory, primitives, 8, [0.05, 0.0], 0.0, LINE, 0.05, 3, previous=0)
+    d = choose_recovery(memory, Candidates.of(primitives, 8), [0.05, 0.0], 0.0, LINE, 0.05, 3, previous=0)
     assert d.index == 0
     # Once 0 deg after 0 deg no longer advances, the alternative is tried.
     stalled = observe(memory, 0, 0, (0.0, -1.0, 0.0), 3, trust_prior=False, prior=(20.0, 0, 0))
     stalled = observe(stalled, 0, 0, (0.0, -1.0, 0.0), 4, trust_prior=False, prior=(20.0, 0, 0))
-    d = choose_recovery(stalled, primitives, 8, [0.05, 0.0], 0.0, LINE, 0.05, 5, previous=0)
+    d = choose_recovery(stalled, Candidates.of(primitives, 8), [0.05, 0.0], 0.0, LINE, 0.05, 5, previous=0)
     assert d.index == 8 and d.reason == "advance"
     # An intact robot (no move has failed) only ever uses the library.
     fresh = Memory.initial(primitives)
-    assert choose_recovery(fresh, primitives, 8, [0.05, 0.0], 0.0, LINE, 0.05, 0).index == 0
+    assert choose_recovery(fresh, Candidates.of(primitives, 8), [0.05, 0.0], 0.0, LINE, 0.05, 0).index == 0
 
 
 def test_a_noisy_pose_makes_the_library_move_count_for_more():

@@ -10,14 +10,18 @@ from bsdrake.cli.options import add_output_options, add_scenario_options, scenar
 from bsdrake.following.paths import RULES
 
 
-def follow_path(scenario, path, library, out: Path, replay_file: Path | None = None, repertoire=()):
+def follow_path(
+    scenario, path, library, out: Path, replay_file: Path | None = None, repertoire=(), damage_maps=()
+):
     """Follow a path, write its outputs (and a replay); returns (result, files written)."""
     from bsdrake.cli.robot_commands import new_replay
     from bsdrake.following.follower import PathFollower, write_follow_outputs
 
     replay = new_replay(replay_file)
     meshcat = replay.meshcat if replay else None
-    follower = PathFollower(scenario, path, library, meshcat=meshcat, repertoire=repertoire)
+    follower = PathFollower(
+        scenario, path, library, meshcat=meshcat, repertoire=repertoire, damage_maps=damage_maps
+    )
     result, trajectory, log = replay.record(follower.run, path) if replay else follower.run()
     written = write_follow_outputs(Path(out), result, trajectory, log, path, follower.candidates)
     if replay is not None:
@@ -45,8 +49,8 @@ def cmd_follow(args) -> int:
     path = load_path(args.path)
     if args.selection:
         path = dataclasses.replace(path, selection=args.selection)
-    library, repertoire = load_primitives(args.library, scenario)
-    result, written = follow_path(scenario, path, library, Path(args.out), args.replay, repertoire)
+    library, repertoire, maps = load_primitives(args.library, scenario)
+    result, written = follow_path(scenario, path, library, Path(args.out), args.replay, repertoire, maps)
     if args.json:
         print(json.dumps(result.to_json(), sort_keys=True))
     else:

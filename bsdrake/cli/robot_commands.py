@@ -53,13 +53,16 @@ def new_replay(file: Path | None):
 def cmd_diagram(args) -> int:
     """The scenario's systems and state-machine diagrams, and the package diagram."""
     from bsdrake.core.atomic import write_text_atomic
+    from bsdrake.following.follower import following_systems_dot
     from bsdrake.output.diagram_svg import render_svg, write_diagrams
     from bsdrake.output.package_diagram import package_dot
 
     out = Path(args.out)
-    written = write_diagrams(scenario_of(args), out)
-    write_text_atomic(out / "packages.dot", package_dot())
-    written.append(render_svg(package_dot(), out / "packages.svg"))
+    scenario = scenario_of(args)
+    written = write_diagrams(scenario, out)
+    for stem, dot in (("systems_following", following_systems_dot(scenario)), ("packages", package_dot())):
+        write_text_atomic(out / f"{stem}.dot", dot)
+        written += [out / f"{stem}.dot", render_svg(dot, out / f"{stem}.svg")]
     for path in written:
         if path.suffix == ".svg":
             print(f"wrote {path}")

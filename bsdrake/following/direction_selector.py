@@ -20,9 +20,11 @@ from pydrake.systems.framework import Context, EventStatus, LeafSystem, State
 
 from bsdrake.core.planar import move_in_frame, yaw_of_quaternion
 from bsdrake.core.scenario import SensingConfig
+from bsdrake.following import diagnosis
 from bsdrake.following.paths import PathSpec
 from bsdrake.following.rules import (
     STOP_REASONS,
+    Candidates,
     Decision,
     Memory,
     choose_adaptive,
@@ -32,7 +34,9 @@ from bsdrake.following.rules import (
     fail_tolerances_for_noise,
     observe,
     prior_weight_for_noise,
+    rebased,
 )
+from bsdrake.library.damage_maps import DamageMap
 from bsdrake.library.primitives import Primitive
 from bsdrake.robot import fsm
 from bsdrake.robot.diagram import RobotLayout
@@ -41,16 +45,24 @@ from bsdrake.robot.systems.sequencer import program_vector
 
 # Layout of the status state and of one row of the decision log.
 _ENABLED, _FINISHED, _REASON, _STEPS, _FAULTS, _PROGRESS = range(6)
-LOG_COLUMNS = ("index", "x_m", "y_m", "heading_rad", "progress_m", "reason")
+LOG_COLUMNS = ("index", "x_m", "y_m", "heading_rad", "progress_m", "reason", "damage_map")
 
 
 class DirectionSelector(LeafSystem):
     """Input ports: sequencer_status [phase, transitions, faults, started id],
-    plant_state.  Output ports: program_request [id, q, states...],
-    selector_status.
+    unsettled_modules (the sequencer's, for diagnosis), plant_state.
+    Output ports: program_request [id, q, states...], selector_status.
 
     State (numeric, so Drake copies it in C++): the request, the status,
-    the adaptive rule's memory and the log of decisions (LOG_COLUMNS)."""
+    the adaptive rule's memory, the log of decisions (LOG_COLUMNS) and the
+    recovery rule's diagnosis (the timeouts of the last primitives, the
+    damage map in use and the step it was diagnosed at).
+
+    Under the recovery rule with `damage_maps`, the module timeouts are
+    diagnosed after every primitive (``bsdrake.following.diagnosis``); once
+    they match a map, the rule walks with the map's library and expects the
+    map's moves (`rules.rebased`).  A damage stays diagnosed until another
+    map matches better."""
 
     def __init__(
         self,
@@ -59,13 +71,21 @@ class DirectionSelector(LeafSystem):
         robot: RobotLayout,
         sensing: SensingConfig | None = None,
         repertoire: Sequence[Primitive] = (),
+        damage_maps: Sequence[DamageMap] = (),
     ):
         super().__init__()
         self._sensing = sensing or SensingConfig()
         # The recovery rule chooses among the library and, after it, the repertoire.
-        self._library_size = len(library)
+        library_size = len(library)
         if path.selection == "recovery":
             library = list(library) + list(repertoire)
+        else:
+            damage_maps = ()
+        intact = Candidates.of(library, library_size)
+        self._maps = list(damage_maps)
+        # What the recovery rule chooses among: intact, then with each map.
+        self._candidates = [intact] + [intact.with_priors(*m.priors(library)) for m in self._maps]
+        self._modules_per_leg = robot.modules_per_leg
         module_count, max_states, levels = robot.module_count, robot.max_states, robot.levels
         self._path, self._library = path, list(library)
         self._count, self._max_steps = module_count, max_states + 1
@@ -76,12 +96,17 @@ class DirectionSelector(LeafSystem):
         self._q0 = robot.body_q_start
         # The adaptive rule steps with translations only (turns are the heading rule's).
         self._translations = [i for i, p in enumerate(self._library) if not p.rotation]
-        self.DeclareVectorInputPort(name="sequencer_status", size=4)
-        self.DeclareVectorInputPort(name="plant_state", size=robot.plant_state_size)
+        self._status_port = self.DeclareVectorInputPort(name="sequencer_status", size=4)
+        self._unsettled_port = self.DeclareVectorInputPort(name="unsettled_modules", size=module_count)
+        self._plant_state_port = self.DeclareVectorInputPort(name="plant_state", size=robot.plant_state_size)
         self._request = self.DeclareDiscreteState(np.zeros(2 + self._max_steps * module_count))
         self._status = self.DeclareDiscreteState(np.zeros(6))
         self._memory = self.DeclareDiscreteState(Memory.initial(self._library).to_vector())
         self._log = self.DeclareDiscreteState(np.full(len(LOG_COLUMNS) * (path.max_primitives + 1), np.nan))
+        # [timeout flags of the last WINDOW primitives (rows), map in use + 1 (0: none), step diagnosed].
+        self._diagnosis = self.DeclareDiscreteState(
+            np.concatenate([np.zeros(diagnosis.WINDOW * module_count), [0.0, -1.0]])
+        )
         self.DeclareStateOutputPort("program_request", self._request)
         self.DeclareStateOutputPort("selector_status", self._status)
         self.DeclarePeriodicUnrestrictedUpdateEvent(
@@ -117,18 +142,43 @@ class DirectionSelector(LeafSystem):
         return [(int(r[0]), *map(float, r[1:4])) for r in self._log_rows(context) if not math.isnan(r[0])]
 
     def decision_log(self, context: Context) -> list[dict]:
-        """Every decision point: what was chosen and why, where, with what progress."""
+        """Every decision point: what was chosen and why, where, with what
+        progress, the damage map in use (None: none) and whether the choice
+        was from the library in use (not an alternative tried)."""
         rows = []
         for r in self._log_rows(context):
             if math.isnan(r[0]):
                 continue
             row = dict(zip(LOG_COLUMNS, map(float, r), strict=True))
             row["index"], row["reason"] = int(r[0]), STOP_REASONS[int(r[5])]
+            in_use = int(r[6])
+            row["damage_map"] = self._maps[in_use - 1].name if in_use else None
+            row["from_library"] = row["index"] < 0 or row["index"] in self._candidates[in_use].library
             rows.append(row)
         return rows
 
     def memory(self, context: Context) -> Memory:
         return Memory.from_vector(context.get_discrete_state(self._memory).value(), len(self._library))
+
+    def diagnosis(self, context: Context) -> tuple[str | None, int | None]:
+        """(the damage map in use, the step it was diagnosed at), or (None, None)."""
+        d = context.get_discrete_state(self._diagnosis).value()
+        in_use = int(d[-2])
+        return (self._maps[in_use - 1].name, int(d[-1])) if in_use else (None, None)
+
+    def _diagnosed(self, context: Context, memory, steps: int, in_use: int):
+        """The timeouts of the primitive just played added to the window, and
+        the map in use after them; the memory rebased if it changed."""
+        d = context.get_discrete_state(self._diagnosis).value().copy()
+        n = len(d) - 2
+        window = diagnosis.pushed(d[:n].reshape(diagnosis.WINDOW, -1), self._unsettled_port.Eval(context))
+        found = diagnosis.diagnose(diagnosis.broken_modules(window, self._modules_per_leg), self._maps)
+        if found is not None and found + 1 != in_use:
+            in_use = found + 1
+            memory = rebased(memory, self._candidates[in_use].priors)
+            d[-1] = steps
+        d[:n], d[-2] = window.reshape(-1), in_use
+        return d, memory, in_use
 
     def outcome(self, context: Context) -> tuple[bool, str, float]:
         """(finished, stop reason, faults seen over all played primitives)."""
@@ -139,33 +189,37 @@ class DirectionSelector(LeafSystem):
         status = context.get_discrete_state(self._status).value().copy()
         if not status[_ENABLED] or status[_FINISHED]:
             return EventStatus.DidNothing()
-        phase, _, faults, started = self.get_input_port(0).Eval(context)
+        phase, _, faults, started = self._status_port.Eval(context)
         request = context.get_discrete_state(self._request).value()
         waiting = int(started) != int(request[0])
         if waiting or int(phase) not in (fsm.SequencerPhase.IDLE, fsm.SequencerPhase.DONE):
             return EventStatus.DidNothing()
-        true_xy, true_heading = self.pose(self.get_input_port(1).Eval(context))
+        true_xy, true_heading = self.pose(self._plant_state_port.Eval(context))
         steps = int(status[_STEPS])
         xy, heading = self.measured(true_xy, true_heading, steps)
         s_now, _ = self._path.project(xy, near_s=float(status[_PROGRESS]))
         log = self._log_rows(context).copy()
         previous = int(log[steps - 1, 0]) if steps else None
+        in_use = 0  # the damage map in use (0: none; only the recovery rule diagnoses)
         if self._path.selection in ("adaptive", "heading", "recovery"):
             memory = self.memory(context)
+            in_use = int(context.get_discrete_state(self._diagnosis).value()[-2])
             if previous is not None:
                 before = int(log[steps - 2, 0]) if steps >= 2 else None
                 start_xy, start_heading = self.measured(log[steps - 1, 1:3], log[steps - 1, 3], steps - 1)
                 observed = move_in_frame((*start_xy, start_heading), (xy[0], xy[1], heading))
                 if self._path.selection == "recovery":
-                    p = self._library[previous]
                     memory = observe(
                         memory, before, previous, observed, steps, trust_prior=False,
-                        prior=(p.dx_mm, p.dy_mm, p.yaw_deg),
+                        prior=self._candidates[in_use].priors[previous],
                         prior_weight=prior_weight_for_noise(self._sensing.pose_noise_mm),
                         fail_tolerances=fail_tolerances_for_noise(
                             self._sensing.pose_noise_mm, self._sensing.heading_noise_deg
                         ),
                     )  # fmt: skip
+                    if self._maps:
+                        diagnosed, memory, in_use = self._diagnosed(context, memory, steps, in_use)
+                        state.get_mutable_discrete_state(self._diagnosis).set_value(diagnosed)
                 else:
                     memory = observe(memory, before, previous, observed, steps)
                 state.get_mutable_discrete_state(self._memory).set_value(memory.to_vector())
@@ -176,7 +230,7 @@ class DirectionSelector(LeafSystem):
                 )
             elif self._path.selection == "recovery":
                 decision = choose_recovery(
-                    memory, self._library, self._library_size, xy, heading, self._path, s_now, steps,
+                    memory, self._candidates[in_use], xy, heading, self._path, s_now, steps,
                     previous, recent, self._sensing.pose_noise_mm, self._sensing.heading_noise_deg,
                 )  # fmt: skip
             else:
@@ -194,6 +248,7 @@ class DirectionSelector(LeafSystem):
             true_heading,
             s_now,
             STOP_REASONS.index(decision.reason),
+            in_use,
         ]
         state.get_mutable_discrete_state(self._log).set_value(log.reshape(-1))
         if decision.index is None:

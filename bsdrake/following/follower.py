@@ -21,6 +21,7 @@ from bsdrake.core.scenario import Scenario
 from bsdrake.evaluation.evaluator import Evaluator, Trajectory
 from bsdrake.following.direction_selector import DirectionSelector
 from bsdrake.following.paths import PathSpec
+from bsdrake.library.damage_maps import DamageMap, library_damage_maps
 from bsdrake.library.primitives import Primitive
 
 
@@ -42,8 +43,12 @@ class FollowResult:
     recoveries: int
     # Rotation primitives the heading rule played.
     turns: int
-    # Alternatives of the repertoire the recovery rule tried (0 under the other rules).
+    # Alternatives the recovery rule tried, outside the library in use (0 under the other rules).
     trials: int
+    # The damage map the recovery rule diagnosed and walked with at the end
+    # ("" none), and the step it was diagnosed at (-1 none).
+    diagnosis: str
+    diagnosed_at_step: int
     faults: int
     sim_time_s: float
     path_length_mm: float
@@ -73,6 +78,7 @@ class PathFollower:
         library: Sequence[Primitive],
         meshcat=None,
         repertoire: Sequence[Primitive] = (),
+        damage_maps: Sequence[DamageMap] = (),
     ):
         self.path, self.library = path, list(library)
         # What the selector chooses among: the library, and the recovery rule's repertoire.
@@ -80,7 +86,7 @@ class PathFollower:
         self.evaluator = Evaluator(
             scenario,
             program_source=lambda robot: DirectionSelector(
-                path, self.library, robot, scenario.sensing, repertoire
+                path, self.library, robot, scenario.sensing, repertoire, damage_maps
             ),
             meshcat=meshcat,
         )
@@ -96,6 +102,7 @@ class PathFollower:
         ev.simulator.AdvanceTo((self.path.max_primitives + 1) * per_primitive)
         trajectory = ev.trajectory()
         finished, reason, faults = self.selector.outcome(selector_context)
+        diagnosed, diagnosed_at = self.selector.diagnosis(selector_context)
         decisions = self.selector.decisions(selector_context)
         log = self.selector.decision_log(selector_context)
         chosen = [d[0] for d in decisions if d[0] >= 0]
@@ -117,7 +124,9 @@ class PathFollower:
             steps=len(chosen),
             recoveries=sum(row["reason"] == "recover" for row in log),
             turns=sum(row["reason"] == "turn" for row in log),
-            trials=len({i for i in chosen if i >= len(self.library)}),
+            trials=len({row["index"] for row in log if not row["from_library"]}),
+            diagnosis=diagnosed or "",
+            diagnosed_at_step=-1 if diagnosed_at is None else diagnosed_at,
             faults=int(faults),
             sim_time_s=float(ev.context.get_time()),
             path_length_mm=self.path.length * 1000.0,
@@ -189,15 +198,32 @@ def follow_task(
     path = load_path(path_file)
     if selection:
         path = dataclasses.replace(path, selection=selection)
-    library, repertoire = load_primitives(library_file, s)
-    result, trajectory, log = PathFollower(s, path, library, repertoire=repertoire).run()
+    library, repertoire, maps = load_primitives(library_file, s)
+    result, trajectory, log = PathFollower(s, path, library, repertoire=repertoire, damage_maps=maps).run()
     return {"result": result.to_json(), "xy": trajectory.xy.tolist(), "decisions": log}
 
 
-def load_primitives(library_file, scenario: Scenario) -> tuple[list[Primitive], list[Primitive]]:
-    """A library file's primitives and its repertoire (for the recovery rule)."""
+def following_systems_dot(scenario: Scenario) -> str:
+    """The systems diagram path following builds (the direction selector
+    wired to the sequencer and the plant), as Graphviz.  A line and a
+    one-primitive library stand in: neither shows in the diagram."""
+    from bsdrake.following.paths import path_from_data
+    from bsdrake.output.diagram_svg import systems_dot
+
+    line = {"path": {"type": "line", "length": 0.1, "heading_deg": 0.0}, "selection": "recovery"}
+    step = Primitive(0.0, ("7" * scenario.module_count,), 20.0, 0.0, 0.0)
+    follower = PathFollower(scenario, path_from_data(line, "<diagram>"), [step])
+    return systems_dot(follower.evaluator.robot.diagram)
+
+
+def load_primitives(
+    library_file, scenario: Scenario
+) -> tuple[list[Primitive], list[Primitive], list[DamageMap]]:
+    """A library file's primitives, its repertoire and the damage maps it
+    names (the last two for the recovery rule)."""
     from bsdrake.library.primitives import load_library, load_repertoire
 
     s = scenario
     shape = (s.module_count, s.fitness.n_max, s.states.levels)
-    return load_library(library_file, *shape), load_repertoire(library_file, *shape)
+    maps = library_damage_maps(library_file, s.robot.legs, s.robot.modules_per_leg)
+    return load_library(library_file, *shape), load_repertoire(library_file, *shape), maps

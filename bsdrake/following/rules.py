@@ -433,10 +433,39 @@ def predictions(memory: Memory, previous: int | None, tried_floor_mm: float) -> 
     return moves, spreads
 
 
+@dataclasses.dataclass(frozen=True)
+class Candidates:
+    """What the recovery rule chooses among: each candidate's prior move
+    (the move it is made to do: its library move, or a damage map's), which
+    candidates are translations, and which of them make the library."""
+
+    priors: np.ndarray  # (n, 3): dx_mm, dy_mm, dyaw_deg
+    translations: tuple[int, ...]
+    library: tuple[int, ...]
+
+    @classmethod
+    def of(cls, primitives: Sequence[Primitive], library_size: int) -> Candidates:
+        """The library (the first `library_size` primitives) and, after it, its repertoire."""
+        priors = np.array([[p.dx_mm, p.dy_mm, p.yaw_deg] for p in primitives], dtype=float).reshape(-1, 3)
+        translations = tuple(i for i, p in enumerate(primitives) if not p.rotation)
+        return cls(priors, translations, tuple(range(library_size)))
+
+    def with_priors(self, priors: Sequence[Sequence[float]], library: Sequence[int]) -> Candidates:
+        return Candidates(np.asarray(priors, dtype=float).reshape(-1, 3), self.translations, tuple(library))
+
+
+def rebased(memory: Memory, priors: np.ndarray) -> Memory:
+    """The memory once the prior moves change (a damage diagnosed): what was
+    measured on this robot stays, what was not is expected as the new
+    priors say, and the discrepancy is measured against them from now on."""
+    unmeasured = memory.counts <= 1
+    moves = np.where(unmeasured[:, None], np.asarray(priors, dtype=float), memory.moves)
+    return dataclasses.replace(memory, moves=moves, discrepancy=np.zeros(2))
+
+
 def choose_recovery(
     memory: Memory,
-    primitives: Sequence[Primitive],
-    library_size: int,
+    candidates: Candidates,
     xy,
     heading_rad: float,
     path: PathSpec,
@@ -449,9 +478,10 @@ def choose_recovery(
 ) -> Decision:
     """The recovery rule: the adaptive rule over the library's translations
     and, once the robot has shown it is not the robot the library was made
-    on, the repertoire's alternatives too (`primitives` after the first
-    `library_size`: the library's mirror images and rotations, and other
-    records).
+    on, the repertoire's alternatives too (the candidates outside
+    `candidates.library`: the library's mirror images and rotations, and
+    other records).  `candidates.priors` are the moves they are made to do:
+    the library's, or a damage map's once a damage is diagnosed.
 
     In the spirit of Intelligent Trial and Error: while every library move
     holds (each learned move within FAIL_TOLERANCE_MM and FAIL_TOLERANCE_DEG
@@ -464,8 +494,8 @@ def choose_recovery(
     before it far more than on the intact one (the posture it leaves), so
     the rule learns pairs, prefers what it has measured, and tries an
     alternative only where what it knows is poor."""
-    priors = np.array([[p.dx_mm, p.dy_mm, p.yaw_deg] for p in primitives], dtype=float)
-    translations = [i for i, p in enumerate(primitives) if not p.rotation]
+    priors, translations = candidates.priors, list(candidates.translations)
+    library = set(candidates.library)
     noise_mm = MOVE_NOISE_PER_POSE_NOISE * pose_noise_mm
     tolerances = fail_tolerances_for_noise(pose_noise_mm, heading_noise_deg)
 
@@ -473,14 +503,14 @@ def choose_recovery(
         errors = move_error(priors[i], memory.moves[i])
         return all(e <= tol for e, tol in zip(errors, tolerances, strict=True))
 
-    damaged = any(memory.counts[i] > 1 and not held(i) for i in translations if i < library_size)
+    damaged = any(memory.counts[i] > 1 and not held(i) for i in translations if i in library)
     if not damaged:
-        allowed = [i for i in translations if i < library_size]
+        allowed = [i for i in translations if i in library]
         return choose_adaptive(memory, xy, heading_rad, path, s_now, steps_taken, previous, recent_s, allowed)
     moves, spreads = predictions(memory, previous, tried_floor_mm=noise_mm)
     extra = {i: SPREAD_WEIGHT * spreads[i] / 1000.0 for i in translations}
     for i in translations:
-        if memory.counts[i] <= 1 and i >= library_size:
+        if memory.counts[i] <= 1 and i not in library:
             extra[i] += TRIAL_COST_M
     predicted = dataclasses.replace(memory, moves=moves)
     # No stuck test: a primitive that fails to advance is learned (its pair's

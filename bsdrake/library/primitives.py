@@ -183,7 +183,7 @@ def _entry(item, source: str, where: str) -> Primitive:
     )
 
 
-TOP_LEVEL_KEYS = ("chain", "primitives", "repertoire", "robust", "source")
+TOP_LEVEL_KEYS = ("chain", "damage_maps", "primitives", "repertoire", "robust", "source")
 
 
 def _entries(

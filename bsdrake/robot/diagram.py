@@ -63,10 +63,11 @@ class RobotLayout:
     body_q_start: int  # the body's floating-base positions: q[start:start+4] wxyz, then xyz
     frame_period: float  # the state machines' decision period [s]
     levels: int
+    modules_per_leg: int  # module index = leg * modules_per_leg + module
 
 
 # A program source: built from the robot's layout; it must have input ports
-# `sequencer_status` and `plant_state` and output ports `program_request`
+# `sequencer_status`, `unsettled_modules` and `plant_state` and output ports `program_request`
 # (the Sequencer's input of that name) and `selector_status`.
 ProgramSourceFactory = Callable[[RobotLayout], LeafSystem]
 
@@ -328,10 +329,14 @@ def build_robot_diagram(
             body.floating_positions_start(),
             c.servo_frame_period,
             st.levels,
+            scenario.robot.modules_per_leg,
         )
         selector = builder.AddNamedSystem("direction_selector", program_source(layout))
         builder.Connect(selector.GetOutputPort("program_request"), sequencer.GetInputPort("program_request"))
         builder.Connect(sequencer.GetOutputPort("status"), selector.GetInputPort("sequencer_status"))
+        builder.Connect(
+            sequencer.GetOutputPort("unsettled_modules"), selector.GetInputPort("unsettled_modules")
+        )
         builder.Connect(plant.get_state_output_port(), selector.GetInputPort("plant_state"))
         builder.ExportOutput(selector.GetOutputPort("selector_status"), "selector_status")
 

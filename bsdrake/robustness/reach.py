@@ -20,12 +20,14 @@ from __future__ import annotations
 import dataclasses
 import math
 from collections.abc import Sequence
+from typing import TypeVar
 
 import numpy as np
 
 from bsdrake.library.chaining import chain_task
 from bsdrake.library.primitives import Primitive
 
+T = TypeVar("T")
 PLAYS = 3
 # In a zig-zag each single move must end within this of the direction [mm]
 # (the robustness study's step-end tolerance).
@@ -40,7 +42,7 @@ def played_moves(backend, primitives: Sequence[Primitive]) -> tuple[list[list[fl
     return first, repeated
 
 
-def _along_across(move: Sequence[float], direction_deg: float) -> tuple[float, float]:
+def along_across(move: Sequence[float], direction_deg: float) -> tuple[float, float]:
     c, s = math.cos(math.radians(direction_deg)), math.sin(math.radians(direction_deg))
     return move[0] * c + move[1] * s, -move[0] * s + move[1] * c
 
@@ -48,7 +50,7 @@ def _along_across(move: Sequence[float], direction_deg: float) -> tuple[float, f
 def reach(moves: Sequence[Sequence[float]], direction_deg: float, lateral_mm: float) -> float:
     """The longest mean advance per step along `direction_deg` [mm] of one of
     `moves` repeated or two in turn (see the module's docstring); 0 if none advances."""
-    parts = [_along_across(m, direction_deg) for m in moves]
+    parts = [along_across(m, direction_deg) for m in moves]
     usable = [p for p in parts if abs(p[1]) <= STEP_LATERAL_MM]
     best = 0.0
     for i, (along_a, across_a) in enumerate(usable):
@@ -56,6 +58,19 @@ def reach(moves: Sequence[Sequence[float]], direction_deg: float, lateral_mm: fl
             if abs(across_a + across_b) / 2 <= lateral_mm:
                 best = max(best, (along_a + along_b) / 2)
     return best
+
+
+def furthest_within(options: Sequence[tuple[float, float, T]], lateral_mm: float) -> T | None:
+    """The item of the (along, across, item) options that advances furthest
+    (the first of equals) with |across| within `lateral_mm`, the tolerance
+    doubled until one does, up to STEP_LATERAL_MM; None if none does."""
+    tolerance = lateral_mm
+    while tolerance <= STEP_LATERAL_MM:
+        fits = [o for o in options if o[0] > 0 and abs(o[1]) <= tolerance]
+        if fits:
+            return max(fits, key=lambda o: o[0])[2]
+        tolerance *= 2
+    return None
 
 
 def rechosen_library(
@@ -81,16 +96,11 @@ def rechosen_library(
     for p in library:
         if p.rotation:
             continue
-        tolerance, best = lateral_mm, None
-        while best is None and tolerance <= STEP_LATERAL_MM:
-            for q in moved:
-                along, across = _along_across((q.dx_mm, q.dy_mm), p.direction_deg)
-                if abs(across) <= tolerance and along > 0 and (best is None or along > best[0]):
-                    best = (along, q)
-            tolerance *= 2
+        options = [(*along_across((q.dx_mm, q.dy_mm), p.direction_deg), q) for q in moved]
+        best = furthest_within(options, lateral_mm)
         if best is None:
             raise ValueError(f"no translation advances along {p.direction_deg:g} deg in this world")
-        chosen.append(dataclasses.replace(best[1], direction_deg=p.direction_deg, rank=None))
+        chosen.append(dataclasses.replace(best, direction_deg=p.direction_deg, rank=None))
     taken = {q.chromosome for q in chosen}
     rest = [q for q in moved if q.chromosome not in taken]
     return chosen + [p for p in library if p.rotation], rest

@@ -44,6 +44,7 @@ COLUMNS = [
     "faults",
     "recoveries",
     "trials",
+    "diagnosis",
 ]
 
 
@@ -118,6 +119,7 @@ def row_of(world: World, path_name: str, rule: str, outcome: dict) -> dict:
         "faults": r["faults"],
         "recoveries": r["recoveries"],
         "trials": r["trials"],
+        "diagnosis": r.get("diagnosis", ""),  # results written before diagnosis have none
     }
 
 

@@ -1,0 +1,51 @@
+"""Diagnosis of damage from the module state machines, as pure functions.
+
+A module whose servo cannot reach its set point never settles, so every
+step that commands it somewhere new ends on the step timeout with it still
+MOVING (the sequencer's `unsettled_modules`).  On the intact robot a module
+times out now and then, when a leg is held by contact (measured with the
+robust library: the +x leg's base module in about half the primitives, no
+other module in more than a quarter).  A limp or locked module times out in
+nearly every primitive.  So a module is diagnosed broken when it timed out
+in at least BROKEN_IN of the last WINDOW primitives, and the robot is
+diagnosed with the damage map whose broken modules overlap the diagnosed
+ones most (their Jaccard index above MIN_OVERLAP), if any.  The diagnosis
+is made again after every primitive, so it follows a damage that appears
+or spreads on the way.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+
+from bsdrake.library.damage_maps import DamageMap
+
+WINDOW = 4
+BROKEN_IN = 3
+MIN_OVERLAP = 0.5
+
+
+def pushed(window: np.ndarray, unsettled: Sequence[float]) -> np.ndarray:
+    """The window (WINDOW x modules, oldest row first) with one more
+    primitive's timeouts: 1 where a module timed out at least once."""
+    flags = (np.asarray(unsettled, dtype=float) > 0).astype(float)
+    return np.vstack([window[1:], flags])
+
+
+def broken_modules(window: np.ndarray, modules_per_leg: int) -> set[tuple[int, int]]:
+    """The (leg, module) of each module that timed out in BROKEN_IN primitives of the window."""
+    counts = np.nansum(window, axis=0)
+    return {divmod(int(i), modules_per_leg) for i in np.flatnonzero(counts >= BROKEN_IN)}
+
+
+def diagnose(broken: set[tuple[int, int]], maps: Sequence[DamageMap]) -> int | None:
+    """The index of the map that explains the broken modules best, or None."""
+    best, best_overlap = None, MIN_OVERLAP
+    for k, damage in enumerate(maps):
+        mapped = set(damage.modules)
+        overlap = len(mapped & broken) / len(mapped | broken) if broken else 0.0
+        if overlap > best_overlap:
+            best, best_overlap = k, overlap
+    return best
