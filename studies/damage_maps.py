@@ -1,0 +1,122 @@
+"""Damage maps for diagnosis: what the library's translations do on a robot
+with a limp leg, or two, simulated in advance.
+
+For each damage, every translation of the library and its repertoire is
+played repeated in each world of --worlds with that damage
+(bsdrake.robustness.damage_mapping); the map keeps their mean moves and a
+library chosen by them.  The recovery rule reads the maps a library names:
+once the module state machines' timeouts show which modules are broken
+(bsdrake.following.diagnosis), it walks with that damage's map.
+
+Usage: python studies/damage_maps.py [--library LIB] [--worlds FILE]
+           [--damages NAME ...] [--out DIR] [--workers N]
+           [--config FILE | --profile NAME ...]
+
+Writes OUT/moves/DAMAGE/WORLD.json (each world's moves, reused when run
+again, so a stopped run goes on where it stopped), OUT/damage_maps.yaml and
+OUT/primitives.yaml: the library and its repertoire, naming the maps
+(default studies/results/robustness/diagnosis/).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import sys
+from pathlib import Path
+
+from bsdrake.cli import options
+from bsdrake.cli.main import report_errors
+from bsdrake.core.atomic import write_json_atomic, write_text_atomic
+from bsdrake.core.errors import Interrupted, UserError
+from bsdrake.core.json_files import read_json_object
+from bsdrake.library.damage_maps import damage_maps_yaml
+from bsdrake.library.primitives import library_yaml, load_library, load_repertoire
+from bsdrake.robustness.damage_mapping import damage_map, damaged_world, limp_leg_damages
+from bsdrake.robustness.reach import played_moves
+from bsdrake.robustness.worlds import load_worlds, scenario_of
+from bsdrake.search.executors import make_backend
+
+HERE = Path(__file__).resolve().parent
+RESULTS = HERE / "results" / "robustness" / "diagnosis"
+WORLDS = HERE / "worlds" / "damage_maps.yaml"
+
+
+def world_moves(path: Path, world, translations, workers: int) -> list[list[float]]:
+    """The translations' repeated moves in `world`, simulated or read from `path`."""
+    keys = ["-".join(p.chromosome) for p in translations]
+    if path.exists():
+        data = read_json_object(path)
+        if data.get("scenario") != json.loads(json.dumps(world.scenario)) or data.get("chromosomes") != keys:
+            raise UserError(
+                f"{path}: measured on another robot, world or library; delete it or choose another --out"
+            )
+        repeated = data.get("repeated")
+        if not isinstance(repeated, list) or len(repeated) != len(keys):
+            raise UserError(f"{path}: repeated = {repeated!r:.40}: expected one move per translation")
+        return repeated
+    backend = make_backend(scenario_of(world), workers)
+    try:
+        first, repeated = played_moves(backend, translations)
+    finally:
+        backend.close()
+    write_json_atomic(
+        path, {"scenario": world.scenario, "chromosomes": keys, "first": first, "repeated": repeated}
+    )
+    return repeated
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--library", type=Path, default=options.STUDY_LIBRARY, help="primitives.yaml")
+    parser.add_argument("--worlds", type=Path, default=WORLDS, help="the worlds the maps are simulated in")
+    parser.add_argument("--damages", nargs="+", metavar="NAME", help="the damages to map (default: all)")
+    parser.add_argument("--out", type=Path, default=RESULTS, help="output folder")
+    parser.add_argument(
+        "--workers", type=int, default=min(2, os.cpu_count() or 1), help="local worker processes"
+    )
+    options.add_scenario_options(parser)
+    args = parser.parse_args(argv)
+    base = options.scenario_of(args)
+    shape = (base.module_count, base.fitness.n_max, base.states.levels)
+    library, repertoire = load_library(args.library, *shape), load_repertoire(args.library, *shape)
+    translations = [p for p in [*library, *repertoire] if not p.rotation]
+    damages = limp_leg_damages(base.robot.legs)
+    known = [d.name for d in damages]
+    for name in args.damages or []:
+        if name not in known:
+            raise UserError(f"--damages: no damage named {name!r} (known: {', '.join(known)})")
+    damages = [d for d in damages if not args.damages or d.name in args.damages]
+    worlds = load_worlds(args.worlds, base)
+    maps = []
+    try:
+        for damage in damages:
+            moves = []
+            for world in worlds:
+                path = args.out / "moves" / damage.name / f"{world.name}.json"
+                moves.append(world_moves(path, damaged_world(world, damage), translations, args.workers))
+                print(f"{damage.name}: {world.name} done", flush=True)
+            maps.append(damage_map(damage, base.robot.modules_per_leg, library, translations, moves))
+    except KeyboardInterrupt:
+        raise Interrupted(
+            f"interrupted; the worlds done are kept in {args.out / 'moves'}: run the same command to go on"
+        ) from None
+    worlds_label = ", ".join(w.name for w in worlds)
+    header = {
+        "source": f"{os.path.relpath(args.library)}'s translations and repertoire played repeated "
+        f"(studies/damage_maps.py) in {os.path.relpath(args.worlds)} ({worlds_label}) over "
+        f"{options.scenario_files_label(options.scenario_files(args))}, with each damage",
+    }
+    write_text_atomic(args.out / "damage_maps.yaml", damage_maps_yaml(maps, header))
+    library_header = {
+        "source": f"{os.path.relpath(args.library)}, naming its damage maps (studies/damage_maps.py)",
+        "damage_maps": "damage_maps.yaml",
+    }
+    write_text_atomic(args.out / "primitives.yaml", library_yaml(library, library_header, repertoire))
+    print(f"wrote {args.out / 'damage_maps.yaml'} ({len(maps)} maps) and {args.out / 'primitives.yaml'}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(report_errors(main, "damage_maps.py"))
