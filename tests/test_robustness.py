@@ -197,3 +197,36 @@ def test_a_library_chosen_again_takes_per_direction_the_furthest_repeated_move()
     assert [p.direction_deg for p in chosen[:2]] == [0.0, 90.0]
     assert (chosen[1].dx_mm, chosen[1].dy_mm, chosen[1].yaw_deg) == (2.0, 18.0, 2.0)
     assert [(p.chromosome[0][0], p.dy_mm) for p in rest] == [("b", 3.0)]
+
+
+DIAGNOSIS_LIBRARY = ROOT / "studies" / "results" / "robustness" / "diagnosis" / "primitives.yaml"
+
+
+def diagnosed_walk(faults: list, maps: bool = True) -> dict:
+    """A 100 mm line at 45 deg on the robot with leg bumpers, under the
+    recovery rule with the committed damage maps (or without any)."""
+    from bsdrake.cli.options import profile_path
+    from bsdrake.following.follower import PathFollower, load_primitives
+    from bsdrake.following.paths import path_from_data
+
+    scenario = load_scenario([profile_path("leg_bumpers")], overrides={"faults": faults})
+    library, repertoire, damage_maps = load_primitives(DIAGNOSIS_LIBRARY, scenario)
+    line = {"path": {"type": "line", "length": 0.1, "heading_deg": 45}, "max_primitives": 30}
+    path = path_from_data(line | {"selection": "recovery"}, "<test>")
+    follower = PathFollower(
+        scenario, path, library, repertoire=repertoire, damage_maps=damage_maps if maps else ()
+    )
+    result, _, log = follower.run()
+    return {"result": result, "decisions": log}
+
+
+def test_a_limp_leg_is_diagnosed_from_its_timeouts_and_walked_with_its_map():
+    """The real plant: with leg 2 limp the module machines' timeouts name it
+    within the first primitives and the rule walks with its map to the end;
+    on the intact robot nothing is diagnosed and the maps change no decision."""
+    limp = diagnosed_walk([{"leg": 2, "module": "all", "mode": "limp"}])["result"]
+    assert limp.diagnosis == "leg2_limp" and 3 <= limp.diagnosed_at_step <= 5
+    assert limp.reached and limp.max_step_end_cross_track_mm < 15.0
+    intact = diagnosed_walk([])
+    assert intact["result"].diagnosis == "" and intact["result"].reached
+    assert intact["decisions"] == diagnosed_walk([], maps=False)["decisions"]
