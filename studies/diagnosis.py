@@ -50,7 +50,7 @@ def intact_world(name: str) -> str:
 def table_rows(found: dict[str, list[dict]]) -> list[dict]:
     runs = {k: {(r["world"], r["path"]): r for r in rows} for k, rows in found.items()}
     worlds = list(dict.fromkeys(r["world"] for r in found["robust"]))
-    damaged = [w for w in worlds if intact_world(w) != w and intact_world(w) in worlds]
+    damaged = [w for w in worlds if intact_world(w) in worlds and w not in {intact_world(v) for v in worlds}]
     rows = []
     for world in damaged:
         for path in dict.fromkeys(r["path"] for r in found["robust"]):
@@ -72,7 +72,9 @@ def table_rows(found: dict[str, list[dict]]) -> list[dict]:
 def intact_alike(found: dict[str, list[dict]]) -> tuple[int, int]:
     """(intact runs the maps left unchanged: same steps and step ends, intact runs)."""
     with_maps = {(r["world"], r["path"]): r for r in found["diagnosis"]}
-    intact = [r for r in found["robust"] if intact_world(r["world"]) == r["world"]]
+    worlds = {r["world"] for r in found["robust"]}
+    references = {intact_world(w) for w in worlds} & worlds
+    intact = [r for r in found["robust"] if r["world"] in references]
     keys = ("steps", "max_step_end_cross_track_mm", "diagnosis")
     same = sum(all(r[k] == with_maps[(r["world"], r["path"])][k] for k in keys) for r in intact)
     return same, len(intact)
