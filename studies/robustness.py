@@ -137,7 +137,8 @@ def main(argv: list[str] | None = None) -> int:
     write_text_atomic(args.out / "robustness.csv", buffer.getvalue())
     text = study_markdown(rows, args.nominal, args.robust, scenario_files(args))
     write_text_atomic(args.out / "robustness.md", text)
-    shape = f"{len(args.paths)} paths x {len(worlds)} worlds x {len(args.controllers)} controllers"
+    n = len(args.controllers)
+    shape = f"{len(args.paths)} paths x {len(worlds)} worlds x {n} controller{'s' if n > 1 else ''}"
     title = f"Robustness: {shape}"
     robustness_grid(rows, args.out / "robustness", title, STEP_END_TOLERANCE_MM)
     print(text)
