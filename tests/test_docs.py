@@ -173,17 +173,17 @@ def test_the_library_that_does_not_lunge_is_what_the_readme_says():
 
 
 def test_the_readme_robustness_figures_are_the_committed_study():
-    """The README's reached / ok of the no-lunge study on the default robot
-    and with leg bumpers, and the limp-leg step ratios of the recovery rule
-    with bumpers and of the library chosen again for the damage, are copied
-    by hand from the studies' files."""
+    """The README's reached / ok of the no-lunge study on the default robot,
+    with leg bumpers and with diagnosis, the limp-leg step ratios of the
+    recovery rule with bumpers and with diagnosis, and the perturbed limp
+    legs within 1.5x, are copied by hand from the studies' files."""
     import csv
 
-    def figures(study: str) -> tuple[list[str], list[dict]]:
+    def figures(study: str, rules=("nominal+paper", "nominal+adaptive", "robust+recovery")):
         with open(ROOT / "studies" / "results" / "robustness" / study / "robustness.csv") as f:
             rows = list(csv.DictReader(f))
         found = []
-        for rule in ("nominal+paper", "nominal+adaptive", "robust+recovery"):
+        for rule in rules:
             runs = [r for r in rows if r["rule"] == rule]
             assert len(runs) == 100
             reached, ok = (sum(r[key] == "True" for r in runs) for key in ("reached", "ok"))
@@ -205,8 +205,19 @@ def test_the_readme_robustness_figures_are_the_committed_study():
         f"recovery reaches {len(ratios)} of {len(limp)} paths, in "
         f"{min(ratios):.2f}x-{max(ratios):.2f}x the intact robot's steps"
     ) in text
-    with open(ROOT / "studies" / "results" / "robustness" / "damage_library" / "damage_library.csv") as f:
-        again = [r for r in csv.DictReader(f) if r["world"] == "leg3_limp"]
-    assert len(again) == 5 and all(r["chosen_again_reached"] == "True" for r in again)
-    ratios = [float(r["chosen_again_ratio"]) for r in again]
-    assert f"the library walks all 5 in {min(ratios):.2f}x-{max(ratios):.2f}x." in text
+    diagnosed, rows = figures("study-diagnosis", ("robust+recovery",))
+    recovery = {(r["world"], r["path"]): r for r in rows}
+    limp = [(r, recovery[("nominal", p)]) for (w, p), r in recovery.items() if w == "leg3_limp"]
+    ok = sum(r["ok"] == "True" for r, _ in limp)
+    ratios = [int(r["steps"]) / int(intact["steps"]) for r, intact in limp]
+    assert (
+        f"simulated for it: {diagnosed[0]}; leg 3 limp, {ok} of {len(limp)} ok in "
+        f"{min(ratios):.2f}x-{max(ratios):.2f}x;"
+    ) in text
+    with open(ROOT / "studies" / "results" / "robustness" / "limp_legs_perturbed" / "diagnosis.csv") as f:
+        perturbed = list(csv.DictReader(f))
+    within = [
+        sum(r[f"{k}_reached"] == "True" and float(r[f"{k}_ratio"]) <= 1.5 for r in perturbed)
+        for k in ("diagnosis", "robust")
+    ]
+    assert f"{within[0]} of {len(perturbed)} paths within 1.5x ({within[1]} without)" in text
