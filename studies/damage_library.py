@@ -28,15 +28,13 @@ studies/results/robustness/damage_library/).
 from __future__ import annotations
 
 import argparse
-import csv
-import io
 import os
 import sys
 from pathlib import Path
 
 from bsdrake.cli import options
 from bsdrake.cli.main import report_errors
-from bsdrake.core.atomic import write_text_atomic
+from bsdrake.core.atomic import write_csv_atomic, write_text_atomic
 from bsdrake.library.primitives import library_yaml, load_library, load_repertoire
 from bsdrake.robustness.reach import played_moves, rechosen_library
 from bsdrake.robustness.runner import run_all
@@ -166,11 +164,7 @@ def main(argv: list[str] | None = None) -> int:
         again,
     )
     text = markdown(rows, args.library, options.scenario_files(args))
-    buffer = io.StringIO()
-    writer = csv.DictWriter(buffer, fieldnames=list(rows[0]), lineterminator="\n")
-    writer.writeheader()
-    writer.writerows(rows)
-    write_text_atomic(args.out / "damage_library.csv", buffer.getvalue())
+    write_csv_atomic(args.out / "damage_library.csv", rows)
     write_text_atomic(args.out / "damage_library.md", text)
     print(text)
     return 0

@@ -19,15 +19,13 @@ OUT/diagnosis (resumable with --resume), and OUT/diagnosis.md and .csv
 from __future__ import annotations
 
 import argparse
-import csv
-import io
 import os
 import sys
 from pathlib import Path
 
 from bsdrake.cli import options
 from bsdrake.cli.main import report_errors
-from bsdrake.core.atomic import write_text_atomic
+from bsdrake.core.atomic import write_csv_atomic, write_text_atomic
 from bsdrake.core.errors import UserError
 from bsdrake.robustness.runner import run_all
 from bsdrake.robustness.worlds import load_worlds
@@ -151,11 +149,7 @@ def main(argv: list[str] | None = None) -> int:
         backend.close()
     rows = table_rows(found)
     text = markdown(rows, intact_alike(found), libraries, args.worlds, options.scenario_files(args))
-    buffer = io.StringIO()
-    writer = csv.DictWriter(buffer, fieldnames=list(rows[0]), lineterminator="\n")
-    writer.writeheader()
-    writer.writerows(rows)
-    write_text_atomic(args.out / "diagnosis.csv", buffer.getvalue())
+    write_csv_atomic(args.out / "diagnosis.csv", rows)
     write_text_atomic(args.out / "diagnosis.md", text)
     print(text)
     return 0
