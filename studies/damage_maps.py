@@ -13,7 +13,8 @@ Usage: python studies/damage_maps.py [--library LIB] [--worlds FILE]
            [--config FILE | --profile NAME ...]
 
 Writes OUT/moves/DAMAGE/WORLD.json (each world's moves, reused when run
-again, so a stopped run goes on where it stopped), OUT/damage_maps.yaml and
+again, per translation: a stopped run goes on where it stopped, and a
+library with more translations simulates only those), OUT/damage_maps.yaml and
 OUT/primitives.yaml: the library and its repertoire, naming the maps
 (default studies/results/robustness/diagnosis/).
 """
@@ -44,27 +45,41 @@ WORLDS = HERE / "worlds" / "damage_maps.yaml"
 
 
 def world_moves(path: Path, world, translations, workers: int) -> list[list[float]]:
-    """The translations' repeated moves in `world`, simulated or read from `path`."""
+    """The translations' repeated moves in `world`: read from `path` for those
+    measured there already (in this world), simulated for the rest, and all
+    written back in the translations' order, so a run with more translations
+    simulates only the new ones and ends as a fresh run would."""
     keys = ["-".join(p.chromosome) for p in translations]
+    known: dict[str, tuple[list[float], list[float]]] = {}
     if path.exists():
         data = read_json_object(path)
-        if data.get("scenario") != json.loads(json.dumps(world.scenario)) or data.get("chromosomes") != keys:
-            raise UserError(
-                f"{path}: measured on another robot, world or library; delete it or choose another --out"
-            )
-        repeated = data.get("repeated")
-        if not isinstance(repeated, list) or len(repeated) != len(keys):
-            raise UserError(f"{path}: repeated = {repeated!r:.40}: expected one move per translation")
-        return repeated
-    backend = make_backend(scenario_of(world), workers)
-    try:
-        first, repeated = played_moves(backend, translations)
-    finally:
-        backend.close()
-    write_json_atomic(
-        path, {"scenario": world.scenario, "chromosomes": keys, "first": first, "repeated": repeated}
-    )
-    return repeated
+        if data.get("scenario") != json.loads(json.dumps(world.scenario)):
+            raise UserError(f"{path}: measured on another robot or world; delete it or choose another --out")
+        chromosomes, first, repeated = data.get("chromosomes"), data.get("first"), data.get("repeated")
+        if not all(isinstance(v, list) for v in (chromosomes, first, repeated)) or not (
+            len(chromosomes) == len(first) == len(repeated)
+        ):
+            raise UserError(f"{path}: repeated = {repeated!r:.40}: expected one move per chromosome")
+        known = {k: (f, r) for k, f, r in zip(chromosomes, first, repeated, strict=True)}
+    missing = [p for p, k in zip(translations, keys, strict=True) if k not in known]
+    if missing or list(known) != keys:
+        if missing:
+            backend = make_backend(scenario_of(world), workers)
+            try:
+                first, repeated = played_moves(backend, missing)
+            finally:
+                backend.close()
+            known |= {"-".join(p.chromosome): m for p, *m in zip(missing, first, repeated, strict=True)}
+        write_json_atomic(
+            path,
+            {
+                "scenario": world.scenario,
+                "chromosomes": keys,
+                "first": [known[k][0] for k in keys],
+                "repeated": [known[k][1] for k in keys],
+            },
+        )
+    return [known[k][1] for k in keys]
 
 
 def main(argv: list[str] | None = None) -> int:
