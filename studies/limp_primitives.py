@@ -66,7 +66,10 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     scenario = options.scenario_of(args)
     if scenario.faults:
-        raise UserError("--config: the scenario must be the intact robot (it has faults:)")
+        raise UserError(
+            f"{options.scenario_files_label(options.scenario_files(args))}: faults = "
+            f"{len(scenario.faults)} fault(s): must be none (the moves wanted are the intact robot's)"
+        )
     shape = (scenario.module_count, scenario.fitness.n_max, scenario.states.levels)
     library, repertoire = load_library(args.library, *shape), load_repertoire(args.library, *shape)
     found = evolved(args.runs)
