@@ -32,7 +32,7 @@ from bsdrake.cli.main import report_errors
 from bsdrake.core.atomic import write_json_atomic, write_text_atomic
 from bsdrake.core.errors import Interrupted, UserError
 from bsdrake.core.json_files import read_json_object
-from bsdrake.library.damage_maps import damage_maps_yaml
+from bsdrake.library.damage_maps import chromosome_key, damage_maps_yaml
 from bsdrake.library.primitives import library_yaml, load_library, load_repertoire
 from bsdrake.robustness.damage_mapping import damage_map, damaged_world, limp_leg_damages
 from bsdrake.robustness.reach import played_moves
@@ -49,7 +49,7 @@ def world_moves(path: Path, world, translations, workers: int) -> list[list[floa
     measured there already (in this world), simulated for the rest, and all
     written back in the translations' order, so a run with more translations
     simulates only the new ones and ends as a fresh run would."""
-    keys = ["-".join(p.chromosome) for p in translations]
+    keys = [chromosome_key(p) for p in translations]
     known: dict[str, tuple[list[float], list[float]]] = {}
     if path.exists():
         data = read_json_object(path)
@@ -69,7 +69,7 @@ def world_moves(path: Path, world, translations, workers: int) -> list[list[floa
                 first, repeated = played_moves(backend, missing)
             finally:
                 backend.close()
-            known |= {"-".join(p.chromosome): m for p, *m in zip(missing, first, repeated, strict=True)}
+            known |= {chromosome_key(p): m for p, *m in zip(missing, first, repeated, strict=True)}
         write_json_atomic(
             path,
             {

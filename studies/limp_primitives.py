@@ -34,14 +34,20 @@ from bsdrake.core.errors import UserError
 from bsdrake.core.json_files import read_json_object
 from bsdrake.library.builder import symmetric_variants
 from bsdrake.library.chaining import chain_task
-from bsdrake.library.primitives import library_yaml, load_library, load_repertoire, primitive_from_record
+from bsdrake.library.primitives import (
+    Primitive,
+    library_yaml,
+    load_library,
+    load_repertoire,
+    primitive_from_record,
+)
 from bsdrake.search.executors import make_backend
 
 HERE = Path(__file__).resolve().parent
 RESULTS = HERE / "results" / "robustness" / "evolved"
 
 
-def evolved(runs: Path) -> list:
+def evolved(runs: Path) -> list[Primitive]:
     """The best record of each direction's run in `runs`, as primitives."""
     found = []
     for best in sorted(runs.glob("direction_*/best.json")):
