@@ -11,8 +11,6 @@ suite.png/svg (one panel per path, the rules' centre paths over the path).
 from __future__ import annotations
 
 import argparse
-import csv
-import io
 import os
 import sys
 from pathlib import Path
@@ -20,7 +18,7 @@ from pathlib import Path
 import numpy as np
 
 from bsdrake.cli.main import report_errors
-from bsdrake.core.atomic import write_json_atomic, write_text_atomic
+from bsdrake.core.atomic import write_csv_atomic, write_json_atomic, write_text_atomic
 from bsdrake.core.scenario import load_scenario
 from bsdrake.following.follower import follow_task
 from bsdrake.following.paths import RULES, load_path
@@ -95,12 +93,8 @@ def main(argv: list[str] | None = None) -> int:
     ):
         rows.append({"path": path.name, "rule": rule, **{k: outcome["result"][k] for k in COLUMNS[2:]}})
         runs.setdefault(path.name, (path, {}))[1][rule] = (np.array(outcome["xy"]), outcome["decisions"])
-    buffer = io.StringIO()
-    writer = csv.DictWriter(buffer, fieldnames=COLUMNS, lineterminator="\n")
-    writer.writeheader()
-    writer.writerows(rows)
     table = suite_table(rows)
-    write_text_atomic(args.out / "suite.csv", buffer.getvalue())
+    write_csv_atomic(args.out / "suite.csv", rows, COLUMNS)
     write_text_atomic(args.out / "suite.md", table)
     write_json_atomic(
         args.out / "suite.json",

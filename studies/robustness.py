@@ -21,8 +21,6 @@ draws every run.
 from __future__ import annotations
 
 import argparse
-import csv
-import io
 import os
 import statistics
 import sys
@@ -31,7 +29,7 @@ from pathlib import Path
 
 from bsdrake.cli.main import report_errors
 from bsdrake.cli.options import add_scenario_options, scenario_files, scenario_files_label, scenario_of
-from bsdrake.core.atomic import write_text_atomic
+from bsdrake.core.atomic import write_csv_atomic, write_text_atomic
 from bsdrake.following.paths import load_path
 from bsdrake.library.primitives import load_library
 from bsdrake.output.plots import robustness_grid
@@ -130,11 +128,7 @@ def main(argv: list[str] | None = None) -> int:
             rows += [{**r, "rule": name} for r in found]
     finally:
         backend.close()
-    buffer = io.StringIO()
-    writer = csv.DictWriter(buffer, fieldnames=COLUMNS, lineterminator="\n")
-    writer.writeheader()
-    writer.writerows(rows)
-    write_text_atomic(args.out / "robustness.csv", buffer.getvalue())
+    write_csv_atomic(args.out / "robustness.csv", rows, COLUMNS)
     text = study_markdown(rows, args.nominal, args.robust, scenario_files(args))
     write_text_atomic(args.out / "robustness.md", text)
     n = len(args.controllers)

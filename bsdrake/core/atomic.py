@@ -43,10 +43,14 @@ def write_json_atomic(path: Path, data: Any) -> None:
     write_text_atomic(path, json.dumps(data, indent=2, sort_keys=True) + "\n")
 
 
-def write_csv_atomic(path: Path, rows: Sequence[dict], columns: Sequence[str] | None = None) -> None:
+def csv_text(rows: Sequence[dict], columns: Sequence[str] | None = None) -> str:
     """Rows as CSV with a header (`columns`, default the first row's keys)."""
     buffer = io.StringIO()
     writer = csv.DictWriter(buffer, fieldnames=list(columns or rows[0]), lineterminator="\n")
     writer.writeheader()
     writer.writerows(rows)
-    write_text_atomic(path, buffer.getvalue())
+    return buffer.getvalue()
+
+
+def write_csv_atomic(path: Path, rows: Sequence[dict], columns: Sequence[str] | None = None) -> None:
+    write_text_atomic(path, csv_text(rows, columns))

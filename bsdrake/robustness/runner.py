@@ -13,13 +13,11 @@ Ctrl-C and `--resume`: finished runs are kept, the others run again.
 
 from __future__ import annotations
 
-import csv
-import io
 import os
 from collections.abc import Callable, Sequence
 from pathlib import Path
 
-from bsdrake.core.atomic import write_json_atomic, write_text_atomic
+from bsdrake.core.atomic import write_csv_atomic, write_json_atomic, write_text_atomic
 from bsdrake.core.errors import Interrupted, UserError
 from bsdrake.core.json_files import read_json_object
 from bsdrake.following.follower import follow_task
@@ -171,11 +169,7 @@ def run_all(
 
 
 def write_tables(out: Path, rows: list[dict], title: str) -> list[Path]:
-    buffer = io.StringIO()
-    writer = csv.DictWriter(buffer, fieldnames=COLUMNS, lineterminator="\n")
-    writer.writeheader()
-    writer.writerows(rows)
-    write_text_atomic(Path(out) / "robustness.csv", buffer.getvalue())
+    write_csv_atomic(Path(out) / "robustness.csv", rows, COLUMNS)
     write_text_atomic(Path(out) / "robustness.md", markdown(rows, title))
     return [Path(out) / "robustness.csv", Path(out) / "robustness.md"]
 

@@ -25,7 +25,7 @@ from pathlib import Path
 
 import yaml
 
-from bsdrake.core.atomic import write_json_atomic, write_text_atomic
+from bsdrake.core.atomic import write_csv_atomic, write_json_atomic, write_text_atomic
 from bsdrake.core.errors import Interrupted, UserError
 from bsdrake.core.json_files import read_json_object
 from bsdrake.core.scenario import Scenario, load_scenario, scenario_differences, scenario_to_dict
@@ -319,14 +319,7 @@ def trials_markdown(rows: list[dict], title: str) -> str:
 def write_trials(
     out: Path, goals: Sequence[Goal], seeds: Sequence[int], title: str, layout: Layout = seed_layout
 ) -> list[Path]:
-    import csv
-    import io
-
     rows = trials_rows(out, goals, seeds, layout)
-    buffer = io.StringIO()
-    writer = csv.DictWriter(buffer, fieldnames=TRIALS_COLUMNS, lineterminator="\n")
-    writer.writeheader()
-    writer.writerows(rows)
-    write_text_atomic(Path(out) / "trials.csv", buffer.getvalue())
+    write_csv_atomic(Path(out) / "trials.csv", rows, TRIALS_COLUMNS)
     write_text_atomic(Path(out) / "trials.md", trials_markdown(rows, title))
     return [Path(out) / "trials.csv", Path(out) / "trials.md"]

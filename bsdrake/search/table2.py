@@ -10,13 +10,12 @@ committed, one run at a time; `assemble` only reads run folders, and
 from __future__ import annotations
 
 import csv
-import io
 import json
 import math
 from collections.abc import Sequence
 from pathlib import Path
 
-from bsdrake.core.atomic import write_text_atomic
+from bsdrake.core.atomic import csv_text, write_text_atomic
 from bsdrake.core.errors import UserError
 from bsdrake.core.scenario import LibraryConfig
 from bsdrake.evaluation.goals import Rotation
@@ -126,7 +125,7 @@ def table_rows(out: Path, directions=DIRECTIONS_DEG, compare: Path | None = None
 
 def table_csv(rows: list[dict]) -> str:
     compared = rows and "compare_fitness" in rows[0]
-    return _csv(rows, TABLE_COLUMNS + (["compare_fitness"] if compared else []))
+    return csv_text(rows, TABLE_COLUMNS + (["compare_fitness"] if compared else []))
 
 
 def table_markdown(rows: list[dict], title: str, compare_label: str | None = None) -> str:
@@ -209,14 +208,6 @@ def rotation_markdown(rows: list[dict], title: str) -> str:
     return "\n".join(lines) + "\n"
 
 
-def _csv(rows: list[dict], columns: list[str]) -> str:
-    buffer = io.StringIO()
-    writer = csv.DictWriter(buffer, fieldnames=columns, lineterminator="\n")
-    writer.writeheader()
-    writer.writerows(rows)
-    return buffer.getvalue()
-
-
 def run_folders(out: Path, directions: Sequence[float], rotations: Sequence[str]) -> list[Path]:
     return [direction_dir(out, d) for d in directions] + [Path(out) / Rotation(r).folder for r in rotations]
 
@@ -249,7 +240,7 @@ def assemble(
     if rotations:
         rot = rotation_rows(out, rotations, target_deg)
         outputs += [
-            ("rotations.csv", _csv(rot, ROTATION_COLUMNS)),
+            ("rotations.csv", csv_text(rot, ROTATION_COLUMNS)),
             ("rotations.md", rotation_markdown(rot, f"Rotations, {title[0].lower()}{title[1:]}")),
         ]
     outputs.append(
