@@ -1,5 +1,5 @@
 """Damage maps for diagnosis: what the library's translations do on a robot
-with a limp leg, or two, simulated in advance.
+with a limp leg, or two, or a limp base module, simulated in advance.
 
 For each damage, every translation of the library and its repertoire is
 played repeated in each world of --worlds with that damage
@@ -34,7 +34,12 @@ from bsdrake.core.errors import Interrupted, UserError
 from bsdrake.core.json_files import read_json_object
 from bsdrake.library.damage_maps import chromosome_key, damage_maps_yaml
 from bsdrake.library.primitives import library_yaml, load_library, load_repertoire
-from bsdrake.robustness.damage_mapping import damage_map, damaged_world, limp_leg_damages
+from bsdrake.robustness.damage_mapping import (
+    base_module_damages,
+    damage_map,
+    damaged_world,
+    limp_leg_damages,
+)
 from bsdrake.robustness.reach import played_moves
 from bsdrake.robustness.worlds import load_worlds, scenario_of
 from bsdrake.search.executors import make_backend
@@ -97,7 +102,7 @@ def main(argv: list[str] | None = None) -> int:
     shape = (base.module_count, base.fitness.n_max, base.states.levels)
     library, repertoire = load_library(args.library, *shape), load_repertoire(args.library, *shape)
     translations = [p for p in [*library, *repertoire] if not p.rotation]
-    damages = limp_leg_damages(base.robot.legs)
+    damages = limp_leg_damages(base.robot.legs) + base_module_damages(base.robot.legs)
     known = [d.name for d in damages]
     for name in args.damages or []:
         if name not in known:

@@ -57,6 +57,14 @@ def limp_leg_damages(legs: int, pairs: bool = True) -> list[Damage]:
     return out
 
 
+def base_module_damages(legs: int) -> list[Damage]:
+    """Each leg's base module limp.  The diagnosis sees a limp and a weak
+    base module alike (it times out, the rest of the leg does not), so one
+    map serves both; limp is the worse of the two."""
+    limp_base = [{"leg": leg, "module": 0, "mode": "limp"} for leg in range(legs)]
+    return [Damage(f"leg{f['leg']}_base_limp", (f,)) for f in limp_base]
+
+
 def damaged_world(world: World, damage: Damage) -> World:
     """`world` with its own faults replaced by `damage`'s (checked as a scenario)."""
     scenario = {**world.scenario, "faults": [dict(f) for f in damage.faults]}
