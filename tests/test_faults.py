@@ -51,6 +51,10 @@ def test_a_locked_module_stays_put_at_home_or_at_its_angle():
     q = evaluator.trajectory().joint_q
     assert np.abs(q[:, 6] - 0.5).max() < 0.02  # leg 1's base, locked at 0.5 rad from the start
     assert q[-1, 7] < 0.1 and np.abs(q[:, 0]).max() > 0.9  # the others moved and came home
+    # F's off-HOME term leaves the locked module out (no command brings it
+    # HOME); counted as the intact robot counts, it is one module more.
+    intact_count = Evaluator(load_scenario()).modules_off_home(q[-1])
+    assert evaluator.modules_off_home(q[-1]) == intact_count - 1
 
 
 def test_a_weak_servo_has_its_share_of_the_effort_and_a_limp_one_none():

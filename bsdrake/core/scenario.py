@@ -134,7 +134,8 @@ class FitnessConfig:
     # Added to F for each module whose angle is more than
     # controller.settle_angle_tolerance from HOME at the end [mm].  Ours, not
     # the paper's: a primitive must return to the initial posture to be
-    # chained.  0 gives eq. (4) exactly.
+    # chained.  A limp or locked module (faults:) is not counted: no command
+    # brings it HOME.  0 gives eq. (4) exactly.
     off_home_penalty_mm: float = 10.0
     # Fitness given to an evaluation whose simulation failed (large, finite).
     failure_fitness: float = 1000.0
@@ -551,6 +552,13 @@ def faulted_modules(s: Scenario) -> dict[tuple[int, int], FaultConfig]:
         modules = range(s.robot.modules_per_leg) if fault.module == "all" else [fault.module]
         out |= {(fault.leg, m): fault for m in modules}
     return out
+
+
+def commanded_modules(s: Scenario) -> tuple[bool, ...]:
+    """Per module (leg-major, as the joints), False for a limp or locked one:
+    no command moves it, so the off-HOME term of F leaves it out."""
+    stuck = {k for k, fault in faulted_modules(s).items() if fault.mode in ("limp", "locked")}
+    return tuple(divmod(i, s.robot.modules_per_leg) not in stuck for i in range(s.module_count))
 
 
 def load_scenario(

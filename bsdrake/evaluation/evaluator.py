@@ -19,7 +19,7 @@ from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import Context
 
 from bsdrake.core.planar import yaw_of_quaternion
-from bsdrake.core.scenario import Scenario
+from bsdrake.core.scenario import Scenario, commanded_modules
 from bsdrake.evaluation.fitness import FitnessTerms, fitness_terms, rotation_terms
 from bsdrake.evaluation.goals import Goal, Rotation, goal_of
 from bsdrake.evaluation.record import EvaluationRecord
@@ -88,6 +88,7 @@ class Evaluator:
         meshcat=None,
     ):
         self.scenario = scenario
+        self._commanded = np.asarray(commanded_modules(scenario), dtype=bool)
         self.robot: RobotDiagram = build_robot_diagram(
             scenario,
             obstacles,
@@ -257,9 +258,11 @@ class Evaluator:
         )
 
     def modules_off_home(self, joint_q: np.ndarray) -> int:
-        """How many modules are further than the settle tolerance from HOME."""
+        """How many modules a command could bring HOME (not limp, not locked)
+        are further than the settle tolerance from it."""
         tolerance = self.scenario.controller.settle_angle_tolerance
-        return int(np.count_nonzero(np.abs(joint_q - self.robot.home_angles) > tolerance))
+        off = np.abs(joint_q - self.robot.home_angles) > tolerance
+        return int(np.count_nonzero(off & self._commanded))
 
     def sequencer_state(self) -> fsm.SequencerState:
         return self.robot.sequencer.machine(self.robot.sequencer.GetMyContextFromRoot(self.context))
