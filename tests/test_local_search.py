@@ -17,12 +17,15 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from bsdrake.core.errors import UserError
 from bsdrake.core.scenario import LocalSearchConfig, load_scenario
 from bsdrake.evaluation.fitness import fitness_terms, rotation_terms, swing_mm
+from bsdrake.evaluation.goals import Rotation, Translation
+from bsdrake.library.damage_maps import DamageMap
 from bsdrake.search import local_search
 from bsdrake.search.executors import ProcessPoolBackend, SerialBackend
 from bsdrake.search.runs import CHECKPOINT, EvolutionRun
-from bsdrake.search.starting_points import starting_points
+from bsdrake.search.starting_points import starting_points, starting_points_from_map
 from tests.conftest import run_bsdrake
 
 # Its tests share the reference search: one test process runs them all.
@@ -128,6 +131,29 @@ def test_the_swing_term_leaves_f_unchanged_at_weight_zero():
     assert math.isclose(weighted.objective, plain.fitness + 0.25 * (plain.d_swing_mm - 10.0))
     within = fitness_terms(line([[0, 0], [20, 3]]), 0.0, 20.0, 1, 1, swing_weight=0.25, swing_free_mm=10.0)
     assert within.objective == within.fitness  # a swing under the free 10 mm costs nothing
+
+
+def test_a_map_start_is_the_translation_landing_nearest_the_target():
+    """Pure logic: ranked by where each move lands against the 20 mm target,
+    whatever it was evolved for (a hand-made map)."""
+    moves = {"a0-b1": (19.0, 1.0, 0.0), "c2": (0.5, 14.0, 0.0), "d3": (2.0, 21.0, 3.0)}
+    moves["e4"] = (-20.0, 0.0, 0.0)
+    damage = DamageMap("leg0_limp", ((0, 0),), ("a0-b1",), moves)
+    assert starting_points_from_map(damage, Translation(90.0), 2, 20.0) == [["d3"], ["c2"]]
+    assert starting_points_from_map(damage, Translation(0.0), 1, 20.0) == [["a0", "b1"]]
+    assert starting_points_from_map(damage, Translation(180.0), 9, 20.0)[0] == ["e4"]
+    with pytest.raises(UserError, match="translations"):
+        starting_points_from_map(damage, Rotation("ccw"), 1, 20.0)
+
+
+def test_from_an_unknown_map_is_one_line_with_nothing_written(profile, tmp_path):
+    maps = ROOT / "studies" / "results" / "robustness" / "base_maps" / "damage_maps.yaml"
+    out = tmp_path / "t"
+    result = run_bsdrake(
+        "table2", "--config", profile, "--directions", "90", "--from-map", maps, "leg9_limp", "--out", out
+    )
+    assert result.returncode == 2 and result.stderr.count("\n") == 1, result.stderr
+    assert "no map named 'leg9_limp' (known: leg0_limp, " in result.stderr and not out.exists()
 
 
 # -- on the plant ------------------------------------------------------------------

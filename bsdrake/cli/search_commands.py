@@ -141,13 +141,29 @@ def cmd_table2(args) -> int:
 
 
 def table2_starts(args, scenario, goals) -> dict | None:
-    """--from DIR ...: each goal's starting points, for a local search."""
-    if not args.starts_from:
+    """--from DIR ... and --from-map MAPS NAME: each goal's starting points,
+    for a local search (the runs' first, then the map's not among them)."""
+    if not args.starts_from and not args.from_map:
         return None
-    from bsdrake.search.starting_points import starting_points_by_goal
+    from bsdrake.library.damage_maps import load_damage_maps
+    from bsdrake.search.starting_points import starting_points_by_goal, starting_points_from_map
 
     goals = list(dict.fromkeys(goals))
-    return starting_points_by_goal(args.starts_from, goals, scenario.local_search.starts, scenario)
+    count = scenario.local_search.starts
+    out = {g: ([], []) for g in goals}
+    if args.starts_from:
+        out = starting_points_by_goal(args.starts_from, goals, count, scenario)
+    if args.from_map:
+        path, name = args.from_map
+        robot = scenario.robot
+        maps = {m.name: m for m in load_damage_maps(path, robot.legs, robot.modules_per_leg)}
+        if name not in maps:
+            raise UserError(f"--from-map {path}: no map named {name!r} (known: {', '.join(maps)})")
+        for goal in goals:
+            starts, origins = out[goal]
+            found = starting_points_from_map(maps[name], goal, count, scenario.fitness.target_distance_mm)
+            out[goal] = (starts + [c for c in found if c not in starts], [*origins, f"map {name}: {path}"])
+    return out
 
 
 def run_campaign(runs, backend, resume_command: str, label_seed: bool) -> None:
@@ -235,7 +251,7 @@ def cmd_run(args) -> int:
     args.workers = args.workers or min(2, os.cpu_count() or 1)
     args.dask_scheduler, args.directions, args.assemble_only = None, None, False
     args.rotations, args.trial_seeds, args.trial_directions = False, None, None
-    args.starts_from, args.compare = None, None
+    args.starts_from, args.from_map, args.compare = None, None, None
     cmd_table2(args)
     path = dataclasses.replace(load_path(MAIN_JOB_PATH), selection="adaptive")
     library = load_library(MAIN_JOB_LIBRARY)
@@ -362,5 +378,13 @@ def add_table2_parser(sub) -> None:
         help="another Table 2 folder whose F goes beside this one's in table2.md/.csv",
     )
     add_from_option(t2, "DIR", "start each goal from its runs' best records, found in these folders")
+    t2.add_argument(
+        "--from-map",
+        nargs=2,
+        metavar=("MAPS", "NAME"),
+        default=None,
+        help="ga.search local: also start each direction from the translations whose move on "
+        "the damaged robot of map NAME in MAPS (a damage_maps.yaml) lands nearest its target",
+    )
     add_engine(t2)
     t2.set_defaults(func=cmd_table2)

@@ -1,14 +1,21 @@
-"""Where a local search starts: the best records of earlier runs for the same goal.
+"""Where a local search starts: the best records of earlier runs for the
+same goal, or what walks best on a damaged robot.
 
 `bsdrake evolve --from RUN_DIR ...` takes run folders of the goal it
 searches; `bsdrake table2 --from DIR ...` takes run folders or folders of
 them (a Table 2 folder, a campaign) and finds each goal's own.  A run
 folder is anything with a run.json and an evaluations.jsonl: a GA run, a
 local search, a rescored candidate folder.
+
+`bsdrake table2 --from-map MAPS.yaml NAME` starts each direction from the
+translations whose repeated move on that map's damaged robot lands nearest
+its target, whatever goal they were evolved for: on a robot with a limp leg
+the intact robot's best records for a direction are seldom what walks there.
 """
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from pathlib import Path
 
@@ -17,6 +24,7 @@ from bsdrake.core.json_files import read_json_object
 from bsdrake.core.scenario import Scenario
 from bsdrake.evaluation.goals import Goal, goal_from_run_info
 from bsdrake.evaluation.record import LOG_FILE, read_log
+from bsdrake.library.damage_maps import DamageMap
 from bsdrake.robot.encoding import chromosome_from_hex, chromosome_to_hex
 from bsdrake.robot.symmetry import has_mirror, mirror_chromosome
 
@@ -121,3 +129,18 @@ def starting_points_by_goal(
             origins += [f"mirrored: {f}" for f in by_goal.get(goal.mirrored(), []) if str(f) not in origins]
         out[goal] = (starts, origins)
     return out
+
+
+def starting_points_from_map(damage: DamageMap, goal: Goal, count: int, target_mm: float) -> list[list[str]]:
+    """The `count` translations of `damage`'s map whose move there lands
+    nearest `goal`'s target (`target_mm` along its direction), nearest first."""
+    if goal.kind == "rotation":
+        raise UserError(f"--from-map: a map's moves are translations; no starting points for {goal.name}")
+    angle = math.radians(goal.direction_deg)
+    target = (target_mm * math.cos(angle), target_mm * math.sin(angle))
+
+    def miss(item: tuple[str, tuple[float, float, float]]) -> tuple[float, str]:
+        key, (dx, dy, _) = item
+        return (math.hypot(dx - target[0], dy - target[1]), key)
+
+    return [key.split("-") for key, _ in sorted(damage.moves.items(), key=miss)[:count]]
