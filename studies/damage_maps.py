@@ -1,5 +1,6 @@
 """Damage maps for diagnosis: what the library's translations do on a robot
-with a limp leg, or two, or a limp base module, simulated in advance.
+with a limp leg, or two (or, named with --damages, a limp base module),
+simulated in advance.
 
 For each damage, every translation of the library and its repertoire is
 played repeated in each world of --worlds with that damage
@@ -91,7 +92,9 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--library", type=Path, default=options.STUDY_LIBRARY, help="primitives.yaml")
     parser.add_argument("--worlds", type=Path, default=WORLDS, help="the worlds the maps are simulated in")
-    parser.add_argument("--damages", nargs="+", metavar="NAME", help="the damages to map (default: all)")
+    parser.add_argument(
+        "--damages", nargs="+", metavar="NAME", help="the damages to map (default: every limp leg and pair)"
+    )
     parser.add_argument("--out", type=Path, default=RESULTS, help="output folder")
     parser.add_argument(
         "--workers", type=int, default=min(2, os.cpu_count() or 1), help="local worker processes"
@@ -102,12 +105,15 @@ def main(argv: list[str] | None = None) -> int:
     shape = (base.module_count, base.fitness.n_max, base.states.levels)
     library, repertoire = load_library(args.library, *shape), load_repertoire(args.library, *shape)
     translations = [p for p in [*library, *repertoire] if not p.rotation]
-    damages = limp_leg_damages(base.robot.legs) + base_module_damages(base.robot.legs)
-    known = [d.name for d in damages]
+    # The limp legs by default; a base module limp only when named (its maps
+    # mislead the diagnosis: docs/results.md).
+    damages = limp_leg_damages(base.robot.legs)
+    known = damages + base_module_damages(base.robot.legs)
+    names = [d.name for d in known]
     for name in args.damages or []:
-        if name not in known:
-            raise UserError(f"--damages: no damage named {name!r} (known: {', '.join(known)})")
-    damages = [d for d in damages if not args.damages or d.name in args.damages]
+        if name not in names:
+            raise UserError(f"--damages: no damage named {name!r} (known: {', '.join(names)})")
+    damages = [d for d in known if d.name in args.damages] if args.damages else damages
     worlds = load_worlds(args.worlds, base)
     maps = []
     try:

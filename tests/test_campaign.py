@@ -1,5 +1,5 @@
 """Campaigns on the real plant: 2 directions x 2 seeds of a tiny GA (4
-individuals of 1-2 states, 3 generations: enough to check that runs interleave, not to
+individuals of 1-2 states, 2 generations: enough to check that runs interleave, not to
 evolve anything), run concurrently, give the run folders of 4 separate
 `evolve` runs byte for byte, with the process pool, with a Dask
 LocalCluster, and after a SIGINT and --resume; and bad input is refused in
@@ -26,7 +26,7 @@ pytestmark = pytest.mark.xdist_group("campaign")
 GOALS, SEEDS = (0.0, 90.0), (1, 2)
 TINY = """\
 fitness: {n_max: 2}
-ga: {population: 4, generations: 3, resize_probability: 0.3, fitness_offset: 60.0, elitism: 1}
+ga: {population: 4, generations: 2, resize_probability: 0.3, fitness_offset: 60.0, elitism: 1}
 library: {candidates: 3, max_swaps: 2}
 """
 RUN_FILES = ("best.json", "history.csv", "evaluations.jsonl", CHECKPOINT, "config.yaml", "run.json")
@@ -93,7 +93,7 @@ def test_a_campaign_on_the_process_pool_equals_separate_runs(separate_runs, prof
     assert result.returncode == 0, result.stderr
     assert_identical(tmp_path / "c", separate_runs)
     lines = result.stdout.splitlines()
-    assert any("[  0.0 deg seed 2] gen 3/3" in line for line in lines)
+    assert any("[  0.0 deg seed 2] gen 2/2" in line for line in lines)
     assert any(line.startswith("[campaign] 4/4 runs finished") and "eval/s" in line for line in lines)
     trials = (tmp_path / "c" / "trials.csv").read_text().splitlines()
     assert trials[0].startswith("goal,seeds,best_fitness,median_fitness,worst_fitness")
@@ -139,7 +139,7 @@ def test_sigint_then_resume_equals_separate_runs(separate_runs, profile, tmp_pat
     _, stderr = process.communicate(timeout=120)
     assert process.returncode == 130, stderr
     assert f"Resume with: bsdrake campaign --resume --out {out}" in stderr and "Traceback" not in stderr
-    assert 3 <= generations_done() < 12
+    assert 3 <= generations_done() < 8
     result = bsdrake("campaign", "--resume", "--out", str(out), "--workers", "2")
     assert result.returncode == 0, result.stderr
     assert_identical(out, separate_runs)

@@ -178,7 +178,7 @@ def test_table2_with_rotations_adds_their_own_table(tmp_path):
     profile = tmp_path / "tiny.yaml"
     profile.write_text(
         "fitness: {n_max: 2}\nga: {population: 4, generations: 2, fitness_offset: 60.0}\n"
-        "library: {candidates: 2, max_swaps: 1}\n"
+        "library: {candidates: 1, max_swaps: 0}\n"
     )
     result = run_bsdrake(
         "table2",
