@@ -79,7 +79,15 @@ def main(argv: list[str] | None = None) -> int:
     shape = (scenario.module_count, scenario.fitness.n_max, scenario.states.levels)
     library, repertoire = load_library(args.library, *shape), load_repertoire(args.library, *shape)
     found = evolved(args.runs)
-    variants = [*found, *symmetric_variants(found, scenario)]
+    # Those already in the library (one that holds an earlier search's
+    # variants) are not added again.
+    known = {p.chromosome for p in [*library, *repertoire]}
+    variants, skipped = [], 0
+    for p in [*found, *symmetric_variants(found, scenario)]:
+        skipped += p.chromosome in known
+        if p.chromosome not in known:
+            known.add(p.chromosome)
+            variants.append(p)
     backend = make_backend(scenario, args.workers)
     try:
         plays = backend.map(chain_task, [([list(p.chromosome)],) for p in variants])
@@ -96,7 +104,8 @@ def main(argv: list[str] | None = None) -> int:
         )  # fmt: skip
     header = {
         "source": f"{os.path.relpath(args.library)} with, in its repertoire, the {len(found)} primitives "
-        f"of {os.path.relpath(args.runs)} mirrored and turned to every leg ({len(added)}), "
+        f"of {os.path.relpath(args.runs)} mirrored and turned to every leg ({len(added)}"
+        f"{f'; {skipped} already there' if skipped else ''}), "
         f"moves on the intact robot of {options.scenario_files_label(options.scenario_files(args))} "
         "(studies/limp_primitives.py)",
     }
