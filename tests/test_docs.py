@@ -175,8 +175,9 @@ def test_the_library_that_does_not_lunge_is_what_the_readme_says():
 def test_the_readme_robustness_figures_are_the_committed_study():
     """The README's reached / ok of the no-lunge study on the default robot,
     with leg bumpers and with diagnosis, the limp-leg step ratios of the
-    recovery rule with bumpers and with diagnosis, and the perturbed limp
-    legs within 1.5x, are copied by hand from the studies' files."""
+    recovery rule with bumpers and with diagnosis, the perturbed limp legs
+    within 1.5x, and the ok runs on the unseen worlds, are copied by hand
+    from the studies' files."""
     import csv
 
     def figures(study: str, rules=("nominal+paper", "nominal+adaptive", "robust+recovery")):
@@ -221,3 +222,14 @@ def test_the_readme_robustness_figures_are_the_committed_study():
         for k in ("diagnosis", "robust")
     ]
     assert f"{within[0]} of {len(perturbed)} paths within 1.5x ({within[1]} without)" in text
+    with open(ROOT / "studies" / "results" / "robustness" / "unseen-diagnosis" / "robustness.csv") as f:
+        unseen = list(csv.DictReader(f))
+    ok = {
+        rule: sum(r["ok"] == "True" for r in unseen if r["rule"] == rule)
+        for rule in ("robust+recovery", "nominal+paper")
+    }
+    runs = sum(r["rule"] == "robust+recovery" for r in unseen)
+    assert (
+        f"worlds written later, {ok['robust+recovery']} of {runs} ok "
+        f"(the paper's rule: {ok['nominal+paper']})"
+    ) in text
