@@ -174,10 +174,10 @@ def test_the_library_that_does_not_lunge_is_what_the_readme_says():
 
 def test_the_readme_robustness_figures_are_the_committed_study():
     """The README's reached / ok of the no-lunge study on the default robot,
-    with leg bumpers and with diagnosis, the limp-leg step ratios of the
-    recovery rule with bumpers and with diagnosis, the perturbed limp legs
-    within 1.5x, and the ok runs on the unseen worlds, are copied by hand
-    from the studies' files."""
+    with leg bumpers and with diagnosis (the second limp-leg search's maps),
+    the limp-leg step ratios with diagnosis, the perturbed limp legs within
+    1.5x, and the ok runs on the unseen worlds, are copied by hand from the
+    studies' files."""
     import csv
 
     def figures(study: str, rules=("nominal+paper", "nominal+adaptive", "robust+recovery")):
@@ -197,39 +197,30 @@ def test_the_readme_robustness_figures_are_the_committed_study():
         f"the paper's rule {clean[0]}, the adaptive rule {clean[1]}, a robust library with the "
         f"recovery rule {clean[2]}."
     ) in text
-    bumpers, rows = figures("study-bumpers")
+    bumpers, _ = figures("study-bumpers")
     assert f"(docs/model.md): {bumpers[0]}, {bumpers[1]} and {bumpers[2]}." in text
-    recovery = {(r["world"], r["path"]): r for r in rows if r["rule"] == "robust+recovery"}
-    limp = [(r, recovery[("nominal", p)]) for (w, p), r in recovery.items() if w == "leg3_limp"]
-    ratios = [int(r["steps"]) / int(intact["steps"]) for r, intact in limp if r["reached"] == "True"]
-    assert (
-        f"recovery reaches {len(ratios)} of {len(limp)} paths, in "
-        f"{min(ratios):.2f}x-{max(ratios):.2f}x the intact robot's steps"
-    ) in text
-    diagnosed, rows = figures("study-diagnosis", ("robust+recovery",))
+    diagnosed, rows = figures("study-evolved2", ("robust+recovery",))
     recovery = {(r["world"], r["path"]): r for r in rows}
     limp = [(r, recovery[("nominal", p)]) for (w, p), r in recovery.items() if w == "leg3_limp"]
     ok = sum(r["ok"] == "True" for r, _ in limp)
     ratios = [int(r["steps"]) / int(intact["steps"]) for r, intact in limp]
     assert (
-        f"simulated for it: {diagnosed[0]}; leg 3 limp, {ok} of {len(limp)} ok in "
+        f"robot with a limp leg: {diagnosed[0]}; leg 3 limp, {ok} of {len(limp)} ok in "
         f"{min(ratios):.2f}x-{max(ratios):.2f}x;"
     ) in text
-    with open(ROOT / "studies" / "results" / "robustness" / "limp_legs_perturbed" / "diagnosis.csv") as f:
+    with open(ROOT / "studies" / "results" / "robustness" / "limp_legs_evolved2" / "diagnosis.csv") as f:
         perturbed = list(csv.DictReader(f))
     within = [
         sum(r[f"{k}_reached"] == "True" and float(r[f"{k}_ratio"]) <= 1.5 for r in perturbed)
         for k in ("diagnosis", "robust")
     ]
-    assert f"{within[0]} of {len(perturbed)} paths within 1.5x ({within[1]} without)" in text
-    with open(ROOT / "studies" / "results" / "robustness" / "unseen-diagnosis" / "robustness.csv") as f:
-        unseen = list(csv.DictReader(f))
-    ok = {
-        rule: sum(r["ok"] == "True" for r in unseen if r["rule"] == rule)
-        for rule in ("robust+recovery", "nominal+paper")
-    }
-    runs = sum(r["rule"] == "robust+recovery" for r in unseen)
+    ok = sum(r["diagnosis_ok"] == "True" for r in perturbed)
+    assert f"{within[0]} of {len(perturbed)} paths within 1.5x ({within[1]} without), {ok} ok." in text
+    ok = {}
+    for study, rule in (("unseen-evolved2", "robust+recovery"), ("unseen-diagnosis", "nominal+paper")):
+        with open(ROOT / "studies" / "results" / "robustness" / study / "robustness.csv") as f:
+            ok[rule] = [r["ok"] == "True" for r in csv.DictReader(f) if r["rule"] == rule]
     assert (
-        f"worlds written later, {ok['robust+recovery']} of {runs} ok "
-        f"(the paper's rule: {ok['nominal+paper']})"
+        f"worlds written later, {sum(ok['robust+recovery'])} of {len(ok['robust+recovery'])} ok "
+        f"(the paper's rule: {sum(ok['nominal+paper'])})"
     ) in text
