@@ -215,7 +215,13 @@ def test_the_readme_robustness_figures_are_the_committed_study():
         for k in ("diagnosis", "robust")
     ]
     ok = sum(r["diagnosis_ok"] == "True" for r in perturbed)
-    assert f"{within[0]} of {len(perturbed)} paths within 1.5x ({within[1]} without), {ok} ok." in text
+    assert f"{within[0]} of {len(perturbed)} paths within 1.5x ({within[1]} without), {ok} ok;" in text
+    with open(
+        ROOT / "studies" / "results" / "robustness" / "limp_legs_heldout_evolved2" / "diagnosis.csv"
+    ) as f:
+        heldout = list(csv.DictReader(f))
+    within = sum(r["diagnosis_reached"] == "True" and float(r["diagnosis_ratio"]) <= 1.5 for r in heldout)
+    assert f"on held-out paths, {within} of {len(heldout)}." in text
     ok = {}
     for study, rule in (("unseen-evolved2", "robust+recovery"), ("unseen-diagnosis", "nominal+paper")):
         with open(ROOT / "studies" / "results" / "robustness" / study / "robustness.csv") as f:
