@@ -84,8 +84,9 @@ def main(argv: list[str] | None = None) -> int:
     known = {p.chromosome for p in [*library, *repertoire]}
     variants, skipped = [], 0
     for p in [*found, *symmetric_variants(found, scenario)]:
-        skipped += p.chromosome in known
-        if p.chromosome not in known:
+        if p.chromosome in known:
+            skipped += 1
+        else:
             known.add(p.chromosome)
             variants.append(p)
     backend = make_backend(scenario, args.workers)

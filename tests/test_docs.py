@@ -222,11 +222,12 @@ def test_the_readme_robustness_figures_are_the_committed_study():
         heldout = list(csv.DictReader(f))
     within = sum(r["diagnosis_reached"] == "True" and float(r["diagnosis_ratio"]) <= 1.5 for r in heldout)
     assert f"on held-out paths, {within} of {len(heldout)}." in text
-    ok = {}
+    unseen = {}
     for study, rule in (("unseen-evolved2", "robust+recovery"), ("unseen-diagnosis", "nominal+paper")):
         with open(ROOT / "studies" / "results" / "robustness" / study / "robustness.csv") as f:
-            ok[rule] = [r["ok"] == "True" for r in csv.DictReader(f) if r["rule"] == rule]
+            unseen[rule] = [r["ok"] == "True" for r in csv.DictReader(f) if r["rule"] == rule]
+    recovery, paper = unseen["robust+recovery"], unseen["nominal+paper"]
     assert (
-        f"worlds written later, {sum(ok['robust+recovery'])} of {len(ok['robust+recovery'])} ok "
-        f"(the paper's rule: {sum(ok['nominal+paper'])})"
-    ) in text
+        f"worlds written later, {sum(recovery)} of {len(recovery)} ok (the paper's rule: {sum(paper)})"
+        in text
+    )
