@@ -175,14 +175,17 @@ def test_the_library_that_does_not_lunge_is_what_the_readme_says():
 def test_the_readme_robustness_figures_are_the_committed_study():
     """The README's reached / ok of the no-lunge study on the default robot,
     with leg bumpers and with diagnosis (the second limp-leg search's maps),
-    the limp-leg step ratios with diagnosis, the perturbed limp legs within
-    1.5x, and the ok runs on the unseen worlds, are copied by hand from the
-    studies' files."""
+    the limp-leg step ratios with diagnosis, the limp legs within 1.5x in
+    perturbed physics and on held-out paths, and the ok runs on the unseen
+    worlds, are copied by hand from the studies' files."""
     import csv
 
+    def rows_of(study: str, name: str = "robustness.csv") -> list[dict]:
+        with open(ROOT / "studies" / "results" / "robustness" / study / name) as f:
+            return list(csv.DictReader(f))
+
     def figures(study: str, rules=("nominal+paper", "nominal+adaptive", "robust+recovery")):
-        with open(ROOT / "studies" / "results" / "robustness" / study / "robustness.csv") as f:
-            rows = list(csv.DictReader(f))
+        rows = rows_of(study)
         found = []
         for rule in rules:
             runs = [r for r in rows if r["rule"] == rule]
@@ -190,6 +193,9 @@ def test_the_readme_robustness_figures_are_the_committed_study():
             reached, ok = (sum(r[key] == "True" for r in runs) for key in ("reached", "ok"))
             found.append(f"{reached} / {ok}")
         return found, rows
+
+    def within_1_5x(rows: list[dict], library: str) -> int:
+        return sum(r[f"{library}_reached"] == "True" and float(r[f"{library}_ratio"]) <= 1.5 for r in rows)
 
     text = " ".join((ROOT / "README.md").read_text().split())
     clean, _ = figures("study-no-lunge")
@@ -208,25 +214,16 @@ def test_the_readme_robustness_figures_are_the_committed_study():
         f"robot with a limp leg: {diagnosed[0]}; leg 3 limp, {ok} of {len(limp)} ok in "
         f"{min(ratios):.2f}x-{max(ratios):.2f}x;"
     ) in text
-    with open(ROOT / "studies" / "results" / "robustness" / "limp_legs_evolved2" / "diagnosis.csv") as f:
-        perturbed = list(csv.DictReader(f))
-    within = [
-        sum(r[f"{k}_reached"] == "True" and float(r[f"{k}_ratio"]) <= 1.5 for r in perturbed)
-        for k in ("diagnosis", "robust")
-    ]
+    perturbed = rows_of("limp_legs_evolved2", "diagnosis.csv")
     ok = sum(r["diagnosis_ok"] == "True" for r in perturbed)
-    assert f"{within[0]} of {len(perturbed)} paths within 1.5x ({within[1]} without), {ok} ok;" in text
-    with open(
-        ROOT / "studies" / "results" / "robustness" / "limp_legs_heldout_evolved2" / "diagnosis.csv"
-    ) as f:
-        heldout = list(csv.DictReader(f))
-    within = sum(r["diagnosis_reached"] == "True" and float(r["diagnosis_ratio"]) <= 1.5 for r in heldout)
-    assert f"on held-out paths, {within} of {len(heldout)}." in text
-    unseen = {}
-    for study, rule in (("unseen-evolved2", "robust+recovery"), ("unseen-diagnosis", "nominal+paper")):
-        with open(ROOT / "studies" / "results" / "robustness" / study / "robustness.csv") as f:
-            unseen[rule] = [r["ok"] == "True" for r in csv.DictReader(f) if r["rule"] == rule]
-    recovery, paper = unseen["robust+recovery"], unseen["nominal+paper"]
+    assert (
+        f"{within_1_5x(perturbed, 'diagnosis')} of {len(perturbed)} paths within 1.5x "
+        f"({within_1_5x(perturbed, 'robust')} without), {ok} ok;"
+    ) in text
+    heldout = rows_of("limp_legs_heldout_evolved2", "diagnosis.csv")
+    assert f"on held-out paths, {within_1_5x(heldout, 'diagnosis')} of {len(heldout)}." in text
+    recovery = [r["ok"] == "True" for r in rows_of("unseen-evolved2") if r["rule"] == "robust+recovery"]
+    paper = [r["ok"] == "True" for r in rows_of("unseen-diagnosis") if r["rule"] == "nominal+paper"]
     assert (
         f"worlds written later, {sum(recovery)} of {len(recovery)} ok (the paper's rule: {sum(paper)})"
         in text
