@@ -1,8 +1,8 @@
 """Campaigns on the real plant: 2 directions x 2 seeds of a tiny GA (4
 individuals of 1-2 states, 2 generations: enough to check that runs interleave, not to
 evolve anything), run concurrently, give the run folders of 4 separate
-`evolve` runs byte for byte, with the process pool, with a Dask
-LocalCluster, and after a SIGINT and --resume; and bad input is refused in
+`evolve` runs byte for byte, with the process pool (as `table2 --trial-seeds`),
+with a Dask LocalCluster, after a SIGINT and --resume, and with a worker killed; and bad input is refused in
 one line with nothing written."""
 
 import json
@@ -88,20 +88,6 @@ def assert_identical(out: Path, separate_runs):
         assert files(folder(out, d, seed)) == expected, (d, seed)
 
 
-def test_a_campaign_on_the_process_pool_equals_separate_runs(separate_runs, profile, tmp_path):
-    result = bsdrake(*campaign_args(tmp_path / "c", profile, "--workers", "2"))
-    assert result.returncode == 0, result.stderr
-    assert_identical(tmp_path / "c", separate_runs)
-    lines = result.stdout.splitlines()
-    assert any("[  0.0 deg seed 2] gen 2/2" in line for line in lines)
-    assert any(line.startswith("[campaign] 4/4 runs finished") and "eval/s" in line for line in lines)
-    trials = (tmp_path / "c" / "trials.csv").read_text().splitlines()
-    assert trials[0].startswith("goal,seeds,best_fitness,median_fitness,worst_fitness")
-    assert len(trials) == 3 and "1.32" in trials[2]  # the paper's F at 90 deg beside ours
-    library = (tmp_path / "c" / "primitives.yaml").read_text()
-    assert "run: seed_" in library  # each direction's primitive chosen over both seeds
-
-
 def test_a_campaign_on_a_dask_cluster_equals_separate_runs(separate_runs, profile, tmp_path):
     distributed = pytest.importorskip("distributed")
     with distributed.LocalCluster(
@@ -145,8 +131,11 @@ def test_sigint_then_resume_equals_separate_runs(separate_runs, profile, tmp_pat
     assert_identical(out, separate_runs)
 
 
-def test_table2_with_trial_seeds_is_one_campaign_of_the_same_runs(separate_runs, profile, tmp_path):
-    """The first seed's runs side by side (a Table 2 folder), the trial seed's in seed_2/."""
+def test_table2_with_trial_seeds_is_one_campaign_on_the_pool_of_the_same_runs(
+    separate_runs, profile, tmp_path
+):
+    """The first seed's runs side by side (a Table 2 folder), the trial seed's in seed_2/,
+    run concurrently on the process pool with the campaign's progress and trials."""
     out = tmp_path / "t"
     result = bsdrake(
         "table2", "--config", str(profile), "--directions", "0", "90", "--trial-seeds", "2",
@@ -156,6 +145,13 @@ def test_table2_with_trial_seeds_is_one_campaign_of_the_same_runs(separate_runs,
     for (d, seed), expected in separate_runs.items():
         run_dir = out / Translation(d).folder if seed == 1 else folder(out, d, seed)
         assert files(run_dir) == expected, (d, seed)
+    lines = result.stdout.splitlines()
+    assert any("[  0.0 deg seed 2] gen 2/2" in line for line in lines)
+    assert any(line.startswith("[campaign] 4/4 runs finished") and "eval/s" in line for line in lines)
+    csv_lines = (out / "trials.csv").read_text().splitlines()
+    assert csv_lines[0].startswith("goal,seeds,best_fitness,median_fitness,worst_fitness")
+    assert len(csv_lines) == 3 and "1.32" in csv_lines[2]  # the paper's F at 90 deg beside ours
+    assert "run: seed_2/" in (out / "primitives.yaml").read_text()  # chosen over both seeds
     trials = (out / "trials.md").read_text()
     for d in GOALS:
         fitness = [json.loads((f / "best.json").read_text())["record"]["fitness"]

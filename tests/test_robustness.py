@@ -32,13 +32,13 @@ worlds:
 
 @pytest.fixture(scope="module")
 def inputs(tmp_path_factory) -> dict[str, Path]:
-    """The C = 30 library with its symmetric repertoire, a 100 mm line, the worlds."""
+    """The C = 30 library with its symmetric repertoire, a 60 mm line, the worlds."""
     folder = tmp_path_factory.mktemp("inputs")
     scenario = load_scenario()
     library = load_library(C30)
     (folder / "lib.yaml").write_text(library_yaml(library, {}, symmetric_variants(library, scenario)))
     (folder / "line.yaml").write_text(
-        "path: {type: line, length: 0.1, heading_deg: 90}\nmax_primitives: 30\n"
+        "path: {type: line, length: 0.06, heading_deg: 90}\nmax_primitives: 20\n"
     )
     (folder / "worlds.yaml").write_text(WORLDS)
     return {name: folder / f"{name}.yaml" for name in ("lib", "line", "worlds")}

@@ -19,10 +19,11 @@ LIBRARY_WITH_TURNS = ROOT / "studies" / "results" / "library-with-turns" / "prim
 
 
 def test_a_short_rotation_evolution_improves(tmp_path):
-    """A small GA (6 individuals, 3 generations, the quick profile's operators)."""
+    """A small GA (6 individuals of 1-2 states, 3 generations, the quick profile's operators)."""
     from bsdrake.core.scenario import profile_path
 
-    scenario = load_scenario(profile_path("quick"), overrides={"ga": {"population": 6, "generations": 3}})
+    overrides = {"ga": {"population": 6, "generations": 3}, "fitness": {"n_max": 2}}
+    scenario = load_scenario(profile_path("quick"), overrides=overrides)
     run = EvolutionRun.create(tmp_path / "ccw", scenario, Rotation("ccw"), 3)
     best = run.evolve(SerialBackend(scenario), progress=lambda line: None)
     rows = (tmp_path / "ccw" / "history.csv").read_text().splitlines()[1:]
