@@ -23,7 +23,9 @@ def follow_path(
         scenario, path, library, meshcat=meshcat, repertoire=repertoire, damage_maps=damage_maps
     )
     result, trajectory, log = replay.record(follower.run, path) if replay else follower.run()
-    written = write_follow_outputs(Path(out), result, trajectory, log, path, follower.candidates)
+    written = write_follow_outputs(
+        Path(out), result, trajectory, log, path, follower.candidates, len(follower.library)
+    )
     if replay is not None:
         written.append(replay.save(replay_file))
     return result, written

@@ -160,6 +160,7 @@ def write_follow_outputs(
     log: list[dict],
     path: PathSpec,
     library: Sequence[Primitive],
+    library_size: int | None = None,
 ) -> list[Path]:
     from bsdrake.core.atomic import write_json_atomic, write_text_atomic
     from bsdrake.output.plots import follow_plot
@@ -177,6 +178,7 @@ def write_follow_outputs(
         library,
         out / "follow",
         f"{path.name}: centre of the robot over the path",
+        library_size,
     )
     return [out / "result.json", out / "trajectory.csv", out / "decisions.json", *plots]
 

@@ -113,12 +113,16 @@ def _primitive_label(primitive) -> str:
     return primitive.rotation if primitive.rotation else f"{primitive.direction_deg:g}°"
 
 
-def follow_plot(runs: dict, path, library, stem: Path, title: str) -> list[Path]:
+def follow_plot(
+    runs: dict, path, library, stem: Path, title: str, library_size: int | None = None
+) -> list[Path]:
     """Centre trajectories over the desired path (Fig. 6 / Fig. 7 style).
 
     `runs` maps a label to (xy array in m, decisions) where decisions are
     (primitive index or -1, x, y, heading) at each decision point; the
-    primitive chosen there is marked, coloured by its direction.
+    primitive chosen there is marked, coloured by its direction.  Indices
+    from `library_size` on are the recovery rule's repertoire: they share
+    one grey cross and one legend entry (there may be dozens of them).
     """
     figure, ax = plt.subplots(figsize=(8, 6))
     ax.plot(path.points[:, 0] * 1000, path.points[:, 1] * 1000, "k--", linewidth=1.5, label="desired path")
@@ -130,13 +134,18 @@ def follow_plot(runs: dict, path, library, stem: Path, title: str) -> list[Path]
         for index, x, y, _ in decisions or []:
             if index < 0:
                 continue
-            name = f"{_primitive_label(library[index])} primitive"
+            alternative = library_size is not None and index >= library_size
+            name = (
+                "alternative from the repertoire"
+                if alternative
+                else f"{_primitive_label(library[index])} primitive"
+            )
             ax.plot(
                 x * 1000,
                 y * 1000,
-                "o",
+                "x" if alternative else "o",
                 markersize=5,
-                color=colours((index + 3) % 10),
+                color="dimgray" if alternative else colours((index + 3) % 10),
                 label=None if name in shown else name,
             )
             shown.add(name)
