@@ -11,8 +11,6 @@ from bsdrake.core.planar import predicted_pose
 from bsdrake.following.paths import PathSpec, load_path
 from bsdrake.following.rules import (
     AVOID_STEPS,
-    CORRIDOR_M,
-    CORRIDOR_WEIGHT,
     FAIL_TOLERANCE_DEG,
     FAIL_TOLERANCE_MM,
     PAIR_SPREAD_MM,
@@ -22,7 +20,6 @@ from bsdrake.following.rules import (
     choose_heading,
     choose_primitive,
     choose_recovery,
-    corridor_cost,
     fail_tolerances_for_noise,
     observe,
     predicted_position,
@@ -250,22 +247,6 @@ def test_adaptive_prefers_a_useful_step_to_a_creep_on_the_line():
     memory = Memory.initial([creep, step])
     assert choose_primitive([0.05, 0.0], 0.0, LINE, [creep, step], 0, 0.05).index == 0  # the paper's
     assert choose_adaptive(memory, [0.05, 0.0], 0.0, LINE, 0.05, 0).index == 1
-
-
-def test_the_corridor_prefers_a_surer_step_to_a_long_one_that_may_stray():
-    """Spreads as the recovery rule passes them.  A 20 mm step 3 mm off the
-    line with a 6 mm spread costs 3 + 6 = 9 mm; a 4 mm step 1 mm off with a
-    3 mm spread costs 1 + 3 + 6 (short of a 10 mm advance) = 10 mm.  But the
-    long one may land 9 mm off, 1 mm past the corridor: 3 mm more, so the
-    sure step wins."""
-    long = Primitive(0.0, ("0" * 30,), 20.0, 3.0, 0.0)
-    sure = Primitive(45.0, ("0" * 30,), 4.0, 1.0, 0.0)
-    memory = Memory.initial([long, sure])
-    spreads = {0: 0.006, 1: 0.003}
-    assert choose_adaptive(memory, [0.05, 0.0], 0.0, LINE, 0.05, 0, extra_cost_m=spreads).index == 0
-    assert choose_adaptive(memory, [0.05, 0.0], 0.0, LINE, 0.05, 0, spread_m=spreads).index == 1
-    assert corridor_cost(CORRIDOR_M) == 0.0
-    assert corridor_cost(CORRIDOR_M + 0.001) == pytest.approx(CORRIDOR_WEIGHT * 0.001)
 
 
 def test_adaptive_recovers_when_stuck_instead_of_stopping():

@@ -40,8 +40,7 @@ the heading is within half a turn of it.
 `recovery` (needs a repertoire): the adaptive rule while the library's
 moves hold; once one has not, the library and the repertoire's
 alternatives compete by predicted landing plus spread, with each
-(previous, next) pair's move learned, and a landing that may stray past
-CORRIDOR_M from the path costs more (`choose_recovery`).
+(previous, next) pair's move learned (`choose_recovery`).
 """
 
 from __future__ import annotations
@@ -246,22 +245,14 @@ def choose_adaptive(
     recent_s: Sequence[float] = (),
     allowed: Sequence[int] | None = None,
     extra_cost_m: dict[int, float] | None = None,
-    spread_m: dict[int, float] | None = None,
 ) -> Decision:
     """The adaptive rule: the next primitive, or why the robot stops.
 
     `recent_s` is the progress at the latest decision points, oldest first,
     ending with the current one (used to notice that the robot is stuck);
     `allowed` restricts the choice to some primitives (default: all);
-    `extra_cost_m` adds to some primitives' cost (the recovery rule's trial costs);
-    `spread_m`, how far a primitive's landing may lie from its prediction
-    (the recovery rule's), adds to its cost SPREAD_WEIGHT times the spread,
-    and CORRIDOR_WEIGHT times however far its deviation plus spread reaches
-    past CORRIDOR_M."""
-    extra = dict(extra_cost_m or {})
-    corridor = spread_m is not None
-    for i, spread in (spread_m or {}).items():
-        extra[i] = extra.get(i, 0.0) + SPREAD_WEIGHT * spread
+    `extra_cost_m` adds to some primitives' cost (the recovery rule's spreads and trial costs)."""
+    extra = extra_cost_m or {}
     if path.is_reached(xy, s_now):
         return Decision(None, "reached")
     if steps_taken >= path.max_primitives:
@@ -283,13 +274,7 @@ def choose_adaptive(
             if advancing:
                 i, p, _, deviation, _ = min(
                     advancing,
-                    key=lambda x: (
-                        x[3]
-                        + max(0.0, GOOD_ADVANCE_M - x[2])
-                        + extra.get(x[0], 0.0)
-                        + (corridor_cost(x[3] + spread_m.get(x[0], 0.0)) if corridor else 0.0),
-                        x[0],
-                    ),
+                    key=lambda x: (x[3] + max(0.0, GOOD_ADVANCE_M - x[2]) + extra.get(x[0], 0.0), x[0]),
                 )
                 return Decision(i, "advance", (float(p[0]), float(p[1])), deviation)
     # Recover: land as close as possible to a point a step ahead on the path,
@@ -300,12 +285,6 @@ def choose_adaptive(
         options, key=lambda x: (portable_math.norm2(x[1] - goal) + extra.get(x[0], 0.0), x[0])
     )
     return Decision(i, "recover", (float(p[0]), float(p[1])), deviation)
-
-
-def corridor_cost(reach_m: float) -> float:
-    """What a landing that may lie `reach_m` from the path costs beyond its
-    deviation: nothing inside CORRIDOR_M, CORRIDOR_WEIGHT per metre past it."""
-    return CORRIDOR_WEIGHT * max(0.0, reach_m - CORRIDOR_M)
 
 
 def _wrap(angle_rad: float) -> float:
@@ -399,12 +378,6 @@ TRIAL_COST_M = 0.004
 # the spread of that prediction: a move that lands 5 mm off the path every
 # time beats one that lands on it on average, 15 mm either side.
 SPREAD_WEIGHT = 1.0
-# A landing that may lie further than this from the path (its predicted
-# deviation plus its spread) pays CORRIDOR_WEIGHT per metre beyond [m]: the
-# robot keeps its step ends well inside the 15 mm a run is judged by, and
-# takes a shorter, surer step there rather than a long one that may stray.
-CORRIDOR_M = 0.008
-CORRIDOR_WEIGHT = 3.0
 # The least spread of a measured pair's move [mm].
 PAIR_SPREAD_MM = 2.0
 # The noise of a measured move per unit of pose noise: both its ends are measured.
@@ -516,10 +489,9 @@ def choose_recovery(
     that `pose_noise_mm` and `heading_noise_deg` bring), only the library is used, so an intact
     robot walks as under `adaptive`.  Once one has not held, every
     translation competes with its predicted landing plus SPREAD_WEIGHT
-    times its spread (`predictions`), plus `corridor_cost` of the two
-    summed, and an untried one pays TRIAL_COST_M besides.  On a damaged
-    robot a primitive's move depends on the one before it far more than on
-    the intact one (the posture it leaves), so
+    times its spread (`predictions`), and an untried one pays TRIAL_COST_M
+    besides.  On a damaged robot a primitive's move depends on the one
+    before it far more than on the intact one (the posture it leaves), so
     the rule learns pairs, prefers what it has measured, and tries an
     alternative only where what it knows is poor."""
     priors, translations = candidates.priors, list(candidates.translations)
@@ -536,11 +508,13 @@ def choose_recovery(
         allowed = [i for i in translations if i in library]
         return choose_adaptive(memory, xy, heading_rad, path, s_now, steps_taken, previous, recent_s, allowed)
     moves, spreads = predictions(memory, previous, tried_floor_mm=noise_mm)
-    spread_m = {i: spreads[i] / 1000.0 for i in translations}
-    trial_cost = {i: TRIAL_COST_M for i in translations if memory.counts[i] <= 1 and i not in library}
+    extra = {i: SPREAD_WEIGHT * spreads[i] / 1000.0 for i in translations}
+    for i in translations:
+        if memory.counts[i] <= 1 and i not in library:
+            extra[i] += TRIAL_COST_M
     predicted = dataclasses.replace(memory, moves=moves)
     # No stuck test: a primitive that fails to advance is learned (its pair's
     # move) and so not predicted to advance again.
     return choose_adaptive(
-        predicted, xy, heading_rad, path, s_now, steps_taken, previous, (), translations, trial_cost, spread_m
+        predicted, xy, heading_rad, path, s_now, steps_taken, previous, (), translations, extra
     )
