@@ -97,3 +97,25 @@ def test_a_primitive_back_at_home_repeats_its_move_and_hooked_legs_do_not(traced
     hooked = _chained_step_errors_mm(traced_evaluator, HOOKED_LEGS, 4)
     assert hooked[0] < 0.1  # the first step starts from the initial posture ...
     assert min(hooked[1:]) > 8.0  # ... the later ones from legs still hooked
+
+
+def test_the_follow_plot_groups_the_repertoires_alternatives_in_one_legend_entry(tmp_path):
+    """Plotting only (no plant): a recovery run may try dozens of
+    alternatives; they share one legend entry, the library's are named."""
+    import matplotlib
+    import numpy as np
+
+    from bsdrake.following.paths import PathSpec
+    from bsdrake.library.primitives import Primitive
+    from bsdrake.output.plots import follow_plot
+
+    library = [Primitive(float(d), ("0" * 30,), 20.0, 0.0, 0.0) for d in (0, 90)]
+    repertoire = [Primitive(float(d), ("1" * 30,), 20.0, 0.0, 0.0) for d in range(5, 360, 13)]
+    path = PathSpec(np.array([[0.0, 0.0], [0.1, 0.0]]), end_tolerance_m=0.01, max_primitives=40)
+    decisions = [(i, 0.003 * i, 0.0, 0.0) for i in range(len(library) + len(repertoire))]
+    xy = np.array([[0.0, 0.0], [0.1, 0.0]])
+    with matplotlib.rc_context({"svg.fonttype": "none"}):  # legend text kept as text
+        follow_plot({"run": (xy, decisions)}, path, library + repertoire, tmp_path / "f", "t", len(library))
+    svg = (tmp_path / "f.svg").read_text()
+    assert svg.count("alternative from the repertoire") == 1
+    assert "0° primitive" in svg and "90° primitive" in svg and "5° primitive" not in svg
