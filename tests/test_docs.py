@@ -177,7 +177,7 @@ def test_the_readme_robustness_figures_are_the_committed_study():
     with leg bumpers and with diagnosis (the second limp-leg search's maps),
     the limp-leg step ratios with diagnosis, the limp legs within 1.5x in
     perturbed physics and on held-out paths, and the ok runs on the unseen
-    worlds, are copied by hand from the studies' files."""
+    and the held-out worlds, are copied by hand from the studies' files."""
     import csv
 
     def rows_of(study: str, name: str = "robustness.csv") -> list[dict]:
@@ -228,3 +228,7 @@ def test_the_readme_robustness_figures_are_the_committed_study():
         f"worlds written later, {sum(recovery)} of {len(recovery)} ok (the paper's rule: {sum(paper)})"
         in text
     )
+    holdout = rows_of("holdout")
+    recovery = [r["ok"] == "True" for r in holdout if r["rule"] == "robust+recovery"]
+    paper = [r["ok"] == "True" for r in holdout if r["rule"] == "nominal+paper"]
+    assert f"on 12 more, {sum(recovery)} of {len(recovery)} ({sum(paper)})." in text
