@@ -63,6 +63,25 @@ def test_a_module_timing_out_in_most_recent_primitives_is_broken():
     assert diagnosis.broken_modules(window_of([leg3, leg3, leg3, [], []]), 6) == set()
 
 
+def test_a_timeout_the_intact_robot_shows_too_is_no_evidence():
+    """The +x base module (module 0) times out in three of four primitives,
+    held by contact: broken, unless those primitives time it out on the
+    intact robot too; a limp leg 3 is still diagnosed beside it."""
+    leg3 = list(range(18, 24))
+    played = [[0, *leg3], [0, *leg3], leg3, [0, *leg3]]
+    expected = np.zeros(30, dtype=bool)
+    expected[0] = True
+    window = np.zeros((diagnosis.WINDOW, 30))
+    bare, masked = window.copy(), window.copy()
+    for i, modules in enumerate(played):
+        flags = np.zeros(30)
+        flags[modules] = 1
+        bare = diagnosis.pushed(bare, flags)
+        masked = diagnosis.pushed(masked, flags, expected if i != 2 else None)
+    assert diagnosis.broken_modules(bare, 6) == leg(3) | {(0, 0)}
+    assert diagnosis.broken_modules(masked, 6) == leg(3)
+
+
 def test_the_map_that_explains_the_broken_modules_best_is_diagnosed():
     assert diagnosis.diagnose(leg(1) | leg(4), MAPS) == 1
     assert diagnosis.diagnose(leg(1) | leg(4) - {(4, 5)}, MAPS) == 1
@@ -125,10 +144,13 @@ def write(path: Path, text: str) -> Path:
 
 def test_a_maps_file_round_trips_and_a_library_names_it(tmp_path):
     write(tmp_path / "maps.yaml", damage_maps_yaml(MAPS, {"source": "a test"}))
-    assert load_damage_maps(tmp_path / "maps.yaml") == MAPS
+    assert list(load_damage_maps(tmp_path / "maps.yaml")) == MAPS
     lib = write(tmp_path / "primitives.yaml", "damage_maps: maps.yaml\nprimitives: []\n")
-    assert library_damage_maps(lib) == MAPS
-    assert library_damage_maps(write(tmp_path / "plain.yaml", "primitives: []\n")) == []
+    assert list(library_damage_maps(lib)) == MAPS
+    assert list(library_damage_maps(write(tmp_path / "plain.yaml", "primitives: []\n"))) == []
+    with_timeouts = damage_maps_yaml(MAPS, {"intact_timeouts": {"k": [[0, 0], [4, 1]]}})
+    maps = load_damage_maps(write(tmp_path / "timeouts.yaml", with_timeouts))
+    assert list(maps) == MAPS and maps.intact_timeouts == {"k": ((0, 0), (4, 1))}
 
 
 ONE = "name: x, modules: [[0, 0]], library: [a], moves: {a: [1, 0, 0]}"
@@ -145,6 +167,8 @@ ONE = "name: x, modules: [[0, 0]], library: [a], moves: {a: [1, 0, 0]}"
         ("maps: [{name: x, modules: [[0, 0]], library: [a]}]", "maps[0].moves", "missing"),
         (f"maps: [{{{ONE}, colour: red}}]", "maps[0].colour", "red"),
         (f"maps: [{{{ONE}}}, {{{ONE}}}]", "maps[1].name", "x"),
+        (f"maps: [{{{ONE}}}]\nintact_timeouts: {{a: [[0, 6]]}}", "intact_timeouts.a[0]", "[0, 6]"),
+        (f"maps: [{{{ONE}}}]\nintact_timeouts: [a]", "intact_timeouts", "['a']"),
     ],
 )  # fmt: skip
 def test_a_bad_maps_file_names_file_key_and_value(tmp_path, text, key, value):

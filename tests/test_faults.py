@@ -142,3 +142,17 @@ def test_bad_fault_and_sensing_keys_are_one_line_errors(tmp_path, text, fragment
     result = run_bsdrake("simulate", "--direction", "0", "--chromosome", "7" * 30, "--config", path)
     assert result.returncode == 2 and "Traceback" not in result.stderr
     assert result.stderr.count("\n") == 1 and str(path) in result.stderr and fragment in result.stderr
+
+
+def test_a_repeated_primitive_times_out_only_the_broken_module():
+    """The data a per-primitive diagnosis reads (studies/intact_timeouts.py):
+    played a second time after itself, a primitive that swings leg 0's base
+    module times that module out when it is limp, and nothing on the intact robot."""
+    from bsdrake.robustness.damage_mapping import repeated_timeouts_task
+
+    program = ["f00000777777777777777777777777"]
+    intact = repeated_timeouts_task(Evaluator(load_scenario()), program)
+    limp_base = {"faults": [{"leg": 0, "module": 0, "mode": "limp"}]}
+    broken = repeated_timeouts_task(Evaluator(load_scenario(overrides=limp_base)), program)
+    assert not any(intact)
+    assert broken[0] >= 1 and not any(broken[1:])

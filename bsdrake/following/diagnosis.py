@@ -7,7 +7,9 @@ times out now and then, when a leg is held by contact (measured with the
 robust library: the +x leg's base module in about half the primitives, no
 other module in more than a quarter).  A limp or locked module times out in
 nearly every primitive.  So a module is diagnosed broken when it timed out
-in at least BROKEN_IN of the last WINDOW primitives, and the robot is
+in at least BROKEN_IN of the last WINDOW primitives (not counting those
+that time it out on the intact robot too, when the maps file says which
+do: `DamageMaps.intact_timeouts`), and the robot is
 diagnosed with the damage map whose broken modules overlap the diagnosed
 ones most (their Jaccard index above MIN_OVERLAP), if any.  The diagnosis
 is made again after every primitive, so it follows a damage that appears
@@ -27,10 +29,16 @@ BROKEN_IN = 3
 MIN_OVERLAP = 0.5
 
 
-def pushed(window: np.ndarray, unsettled: Sequence[float]) -> np.ndarray:
+def pushed(
+    window: np.ndarray, unsettled: Sequence[float], expected: Sequence[bool] | None = None
+) -> np.ndarray:
     """The window (WINDOW x modules, oldest row first) with one more
-    primitive's timeouts: 1 where a module timed out at least once."""
+    primitive's timeouts: 1 where a module timed out at least once, and
+    NaN (no evidence either way) where `expected`: the intact robot's
+    same primitive times that module out too."""
     flags = (np.asarray(unsettled, dtype=float) > 0).astype(float)
+    if expected is not None:
+        flags[np.asarray(expected, dtype=bool)] = np.nan
     return np.vstack([window[1:], flags])
 
 

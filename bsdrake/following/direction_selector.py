@@ -36,7 +36,7 @@ from bsdrake.following.rules import (
     prior_weight_for_noise,
     rebased,
 )
-from bsdrake.library.damage_maps import DamageMap
+from bsdrake.library.damage_maps import DamageMap, DamageMaps, chromosome_key
 from bsdrake.library.primitives import Primitive
 from bsdrake.robot import fsm
 from bsdrake.robot.diagram import RobotLayout
@@ -71,7 +71,7 @@ class DirectionSelector(LeafSystem):
         robot: RobotLayout,
         sensing: SensingConfig | None = None,
         repertoire: Sequence[Primitive] = (),
-        damage_maps: Sequence[DamageMap] = (),
+        damage_maps: Sequence[DamageMap] | DamageMaps = (),
     ):
         super().__init__()
         self._sensing = sensing or SensingConfig()
@@ -83,6 +83,12 @@ class DirectionSelector(LeafSystem):
             damage_maps = ()
         intact = Candidates.of(library, library_size)
         self._maps = list(damage_maps)
+        # Per candidate, the modules it times out on the intact robot too (no evidence of damage).
+        timeouts = damage_maps.intact_timeouts if isinstance(damage_maps, DamageMaps) else {}
+        self._expected = np.zeros((len(library), robot.module_count), dtype=bool)
+        for i, p in enumerate(library):
+            for leg, module in timeouts.get(chromosome_key(p), ()):
+                self._expected[i, leg * robot.modules_per_leg + module] = True
         # What the recovery rule chooses among: intact, then with each map.
         self._candidates = [intact] + [intact.with_priors(*m.priors(library)) for m in self._maps]
         self._modules_per_leg = robot.modules_per_leg
@@ -166,12 +172,14 @@ class DirectionSelector(LeafSystem):
         in_use = int(d[-2])
         return (self._maps[in_use - 1].name, int(d[-1])) if in_use else (None, None)
 
-    def _diagnosed(self, context: Context, memory, steps: int, in_use: int):
-        """The timeouts of the primitive just played added to the window, and
-        the map in use after them; the memory rebased if it changed."""
+    def _diagnosed(self, context: Context, memory, steps: int, in_use: int, played: int):
+        """The timeouts of the primitive just played (`played`) added to the
+        window, and the map in use after them; the memory rebased if it changed."""
         d = context.get_discrete_state(self._diagnosis).value().copy()
         n = len(d) - 2
-        window = diagnosis.pushed(d[:n].reshape(diagnosis.WINDOW, -1), self._unsettled_port.Eval(context))
+        window = diagnosis.pushed(
+            d[:n].reshape(diagnosis.WINDOW, -1), self._unsettled_port.Eval(context), self._expected[played]
+        )
         found = diagnosis.diagnose(diagnosis.broken_modules(window, self._modules_per_leg), self._maps)
         if found is not None and found + 1 != in_use:
             in_use = found + 1
@@ -218,7 +226,7 @@ class DirectionSelector(LeafSystem):
                         ),
                     )  # fmt: skip
                     if self._maps:
-                        diagnosed, memory, in_use = self._diagnosed(context, memory, steps, in_use)
+                        diagnosed, memory, in_use = self._diagnosed(context, memory, steps, in_use, previous)
                         state.get_mutable_discrete_state(self._diagnosis).set_value(diagnosed)
                 else:
                     memory = observe(memory, before, previous, observed, steps)

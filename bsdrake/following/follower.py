@@ -21,7 +21,7 @@ from bsdrake.core.scenario import Scenario
 from bsdrake.evaluation.evaluator import Evaluator, Trajectory
 from bsdrake.following.direction_selector import DirectionSelector
 from bsdrake.following.paths import PathSpec
-from bsdrake.library.damage_maps import DamageMap, library_damage_maps
+from bsdrake.library.damage_maps import DamageMap, DamageMaps, library_damage_maps
 from bsdrake.library.primitives import Primitive
 
 
@@ -78,7 +78,7 @@ class PathFollower:
         library: Sequence[Primitive],
         meshcat=None,
         repertoire: Sequence[Primitive] = (),
-        damage_maps: Sequence[DamageMap] = (),
+        damage_maps: Sequence[DamageMap] | DamageMaps = (),
     ):
         self.path, self.library = path, list(library)
         # What the selector chooses among: the library, and the recovery rule's repertoire.
@@ -218,9 +218,7 @@ def following_systems_dot(scenario: Scenario) -> str:
     return systems_dot(follower.evaluator.robot.diagram)
 
 
-def load_primitives(
-    library_file, scenario: Scenario
-) -> tuple[list[Primitive], list[Primitive], list[DamageMap]]:
+def load_primitives(library_file, scenario: Scenario) -> tuple[list[Primitive], list[Primitive], DamageMaps]:
     """A library file's primitives, its repertoire and the damage maps it
     names (the last two for the recovery rule)."""
     from bsdrake.library.primitives import load_library, load_repertoire

@@ -20,6 +20,13 @@ and the maps file reads:
         0a1b..-77c0..: [12.1, -0.4, 0.8]
 
 A chromosome key is its robot states' hex strings joined by "-".
+
+The file may also say which modules time out on the intact robot when
+each translation is played again after itself (studies/intact_timeouts.py),
+so the diagnosis does not take a module held by contact for a broken one:
+
+    intact_timeouts:                   # chromosome key -> [[leg, module], ...]
+      0a1b..-77c0..: [[0, 0]]
 """
 
 from __future__ import annotations
@@ -71,6 +78,21 @@ class DamageMap:
         return moves, library
 
 
+@dataclasses.dataclass(frozen=True)
+class DamageMaps(Sequence):
+    """A maps file: its maps (the sequence) and the intact robot's timeouts
+    per translation (chromosome key -> the (leg, module) that time out)."""
+
+    maps: tuple[DamageMap, ...] = ()
+    intact_timeouts: dict[str, tuple[tuple[int, int], ...]] = dataclasses.field(default_factory=dict)
+
+    def __getitem__(self, index):
+        return self.maps[index]
+
+    def __len__(self) -> int:
+        return len(self.maps)
+
+
 def damage_maps_yaml(maps: Sequence[DamageMap], header: dict | None = None) -> str:
     return yaml.safe_dump({**(header or {}), "maps": [m.to_yaml() for m in maps]}, sort_keys=False)
 
@@ -101,17 +123,7 @@ def _map(item, source: str, where: str, legs: int, modules_per_leg: int) -> Dama
         raise ConfigError(source, f"{where}.name", name, "expected a name")
     if not isinstance(modules, list) or not modules:
         raise ConfigError(source, f"{where}.modules", modules, "expected a non-empty list of [leg, module]")
-    broken = []
-    for j, m in enumerate(modules):
-        ok = isinstance(m, list) and len(m) == 2 and all(type(v) is int for v in m)
-        if not ok or not (0 <= m[0] < legs and 0 <= m[1] < modules_per_leg):
-            raise ConfigError(
-                source,
-                f"{where}.modules[{j}]",
-                m,
-                f"expected [leg 0..{legs - 1}, module 0..{modules_per_leg - 1}]",
-            )
-        broken.append((m[0], m[1]))
+    broken = _modules(modules, source, f"{where}.modules", legs, modules_per_leg)
     if not isinstance(moves, dict) or not moves:
         raise ConfigError(source, f"{where}.moves", moves, "expected a mapping of chromosome key to move")
     parsed = {str(k): _move(v, source, f"{where}.moves.{k}") for k, v in moves.items()}
@@ -120,16 +132,33 @@ def _map(item, source: str, where: str, legs: int, modules_per_leg: int) -> Dama
     for j, k in enumerate(library):
         if k not in parsed:
             raise ConfigError(source, f"{where}.library[{j}]", k, "not among the map's moves")
-    return DamageMap(name, tuple(broken), tuple(library), parsed)
+    return DamageMap(name, broken, tuple(library), parsed)
 
 
-def load_damage_maps(path: Path | str, legs: int = 5, modules_per_leg: int = 6) -> list[DamageMap]:
+def _modules(value, source: str, key: str, legs: int, modules_per_leg: int) -> tuple[tuple[int, int], ...]:
+    """A list of [leg, module], checked."""
+    if not isinstance(value, list):
+        raise ConfigError(source, key, value, "expected a list of [leg, module]")
+    out = []
+    for j, m in enumerate(value):
+        ok = isinstance(m, list) and len(m) == 2 and all(type(v) is int for v in m)
+        if not ok or not (0 <= m[0] < legs and 0 <= m[1] < modules_per_leg):
+            raise ConfigError(
+                source, f"{key}[{j}]", m, f"expected [leg 0..{legs - 1}, module 0..{modules_per_leg - 1}]"
+            )
+        out.append((m[0], m[1]))
+    return tuple(out)
+
+
+def load_damage_maps(path: Path | str, legs: int = 5, modules_per_leg: int = 6) -> DamageMaps:
     """Read and check a maps file; errors name the file, key and value."""
     source = str(path)
     data = read_yaml_mapping(Path(path))
     for key in data:
-        if key not in ("source", "maps"):
-            raise ConfigError(source, str(key), data[key], "unknown key (known: source, maps)")
+        if key not in ("source", "maps", "intact_timeouts"):
+            raise ConfigError(
+                source, str(key), data[key], "unknown key (known: source, maps, intact_timeouts)"
+            )
     items = data.get("maps", MISSING)
     if not isinstance(items, list) or not items:
         raise ConfigError(source, "maps", items, "expected a non-empty list of damage maps")
@@ -138,15 +167,24 @@ def load_damage_maps(path: Path | str, legs: int = 5, modules_per_leg: int = 6) 
     for i, name in enumerate(names):
         if names.index(name) != i:
             raise ConfigError(source, f"maps[{i}].name", name, "a map name given twice")
-    return maps
+    timeouts = data.get("intact_timeouts", {})
+    if not isinstance(timeouts, dict):
+        raise ConfigError(
+            source, "intact_timeouts", timeouts, "expected a mapping of chromosome key to modules"
+        )
+    intact = {
+        str(k): _modules(v, source, f"intact_timeouts.{k}", legs, modules_per_leg)
+        for k, v in timeouts.items()
+    }
+    return DamageMaps(tuple(maps), intact)
 
 
-def library_damage_maps(library: Path | str, legs: int = 5, modules_per_leg: int = 6) -> list[DamageMap]:
-    """The maps a library file names (`damage_maps:`, relative to it); [] if none."""
+def library_damage_maps(library: Path | str, legs: int = 5, modules_per_leg: int = 6) -> DamageMaps:
+    """The maps a library file names (`damage_maps:`, relative to it); none if it names none."""
     source = str(library)
     name = read_yaml_mapping(Path(library)).get("damage_maps")
     if name is None:
-        return []
+        return DamageMaps()
     path = Path(library).parent / str(name)
     if not isinstance(name, str) or not path.is_file():
         raise ConfigError(source, "damage_maps", name, f"no such maps file ({path})")

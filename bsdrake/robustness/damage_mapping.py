@@ -65,6 +65,20 @@ def base_module_damages(legs: int) -> list[Damage]:
     return [Damage(f"leg{f['leg']}_base_limp", (f,)) for f in limp_base]
 
 
+def repeated_timeouts_task(evaluator, program: Sequence[str]) -> list[int]:
+    """Per module, the steps that timed out with it unsettled when the hex
+    `program` is played a second time after itself (the diagnosis's view of
+    a repeated primitive, `Evaluator.unsettled_modules`)."""
+    from bsdrake.robot.encoding import chromosome_from_hex
+
+    s = evaluator.scenario
+    decoded = chromosome_from_hex(
+        list(program), s.module_count, s.fitness.n_min, s.fitness.n_max, s.states.levels
+    )
+    evaluator.play_chain([decoded, decoded])
+    return [int(v) for v in evaluator.unsettled_modules()]
+
+
 def damaged_world(world: World, damage: Damage) -> World:
     """`world` with its own faults replaced by `damage`'s (checked as a scenario)."""
     scenario = {**world.scenario, "faults": [dict(f) for f in damage.faults]}
