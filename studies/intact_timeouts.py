@@ -21,9 +21,9 @@ steps per module) and OUT/timeouts.md (default
 studies/results/robustness/intact_timeouts/); run again, it reads
 timeouts.json instead of simulating.  With --maps and --library-out it
 also writes DIR/damage_maps.yaml, the maps of the --maps files (of two
-with one name, the first file's) with the
-intact robot's timeouts (`intact_timeouts:`, which the diagnosis then
-discounts), and DIR/primitives.yaml, the library naming them.
+with one name, the first file's) with the intact robot's timeouts
+(`intact_timeouts:`, which the diagnosis then discounts), and
+DIR/primitives.yaml, the library naming them.
 """
 
 from __future__ import annotations

@@ -69,13 +69,9 @@ def repeated_timeouts_task(evaluator, program: Sequence[str]) -> list[int]:
     """Per module, the steps that timed out with it unsettled when the hex
     `program` is played a second time after itself (the diagnosis's view of
     a repeated primitive, `Evaluator.unsettled_modules`)."""
-    from bsdrake.robot.encoding import chromosome_from_hex
+    from bsdrake.library.chaining import chain_task
 
-    s = evaluator.scenario
-    decoded = chromosome_from_hex(
-        list(program), s.module_count, s.fitness.n_min, s.fitness.n_max, s.states.levels
-    )
-    evaluator.play_chain([decoded, decoded])
+    chain_task(evaluator, [program, program])
     return [int(v) for v in evaluator.unsettled_modules()]
 
 
