@@ -19,7 +19,8 @@ Usage: python studies/intact_timeouts.py [--library LIB] [--damages NAME ...]
 Writes OUT/timeouts.json (per robot, per chromosome key, the timed-out
 steps per module) and OUT/timeouts.md (default
 studies/results/robustness/intact_timeouts/); run again, it reads
-timeouts.json instead of simulating.  With --maps and --library-out it
+timeouts.json instead of simulating (and refuses one measured on
+another robot).  With --maps and --library-out it
 also writes DIR/damage_maps.yaml, the maps of the --maps files (of two
 with one name, the first file's) with the intact robot's timeouts
 (`intact_timeouts:`, which the diagnosis then discounts), and
@@ -29,6 +30,7 @@ DIR/primitives.yaml, the library naming them.
 from __future__ import annotations
 
 import argparse
+import json
 import os
 import sys
 from pathlib import Path
@@ -99,43 +101,51 @@ def main(argv: list[str] | None = None) -> int:
     intact_world = World("intact", scenario_to_dict(base), "named")
     robots = [intact_world] + [damaged_world(intact_world, known[name]) for name in args.damages]
     keys = [chromosome_key(p) for p in translations]
-    found: dict[str, list[list[int]]] = {}
+    # A chromosome can be both a library primitive and a repertoire variant: play each once.
+    distinct = {k: p for k, p in zip(keys, translations, strict=True)}
+    per_robot: dict[str, dict[str, list[int]]] = {}
+    scenarios = {w.name.removeprefix("intact+"): json.loads(json.dumps(w.scenario)) for w in robots}
     saved = args.out / "timeouts.json"
-    if saved.exists():
+    if saved.exists():  # reuse what was measured on these robots; refuse to mix in another robot
         data = read_json_object(saved)
-        if data.get("library") == os.path.relpath(args.library):
-            for name, per_key in data.get("robots", {}).items():
-                if isinstance(per_key, dict) and list(per_key) == keys:
-                    found[name] = list(per_key.values())
+        if data.get("library") != os.path.relpath(args.library):
+            raise UserError(f"{saved}: measured with another library; delete it or choose another --out")
+        for name, per_key in data.get("robots", {}).items():
+            if name in scenarios and data.get("scenarios", {}).get(name) != scenarios[name]:
+                raise UserError(
+                    f"{saved}: {name} measured on another robot; delete it or choose another --out"
+                )
+            if name in scenarios and isinstance(per_key, dict) and sorted(per_key) == sorted(distinct):
+                per_robot[name] = per_key
     try:
         for world in robots:
             name = world.name.removeprefix("intact+")
-            if name in found:
+            if name in per_robot:
                 continue
             backend = make_backend(scenario_of(world), args.workers)
             try:
-                found[name] = backend.map(
-                    repeated_timeouts_task, [(list(p.chromosome),) for p in translations]
+                played = backend.map(
+                    repeated_timeouts_task, [(list(p.chromosome),) for p in distinct.values()]
                 )
             finally:
                 backend.close()
-            print(f"{name}: {len(translations)} primitives played", flush=True)
+            per_robot[name] = dict(zip(distinct, played, strict=True))
+            print(f"{name}: {len(distinct)} primitives played", flush=True)
     except KeyboardInterrupt:
         raise Interrupted("interrupted; nothing was written (a run takes minutes: run it again)") from None
+    used = {name: scenarios[name] for name in per_robot}
     write_json_atomic(
-        saved,
-        {
-            "library": os.path.relpath(args.library),
-            "robots": {n: dict(zip(keys, v, strict=True)) for n, v in found.items()},
-        },
+        saved, {"library": os.path.relpath(args.library), "scenarios": used, "robots": per_robot}
     )
+    found = {name: [per_key[k] for k in keys] for name, per_key in per_robot.items()}
     legs, per_leg = base.robot.legs, base.robot.modules_per_leg
     intact = np.array(found["intact"]) > 0
     lines = [
         "# Module timeouts, primitive by primitive",
         "",
         f"Every translation of `{os.path.relpath(args.library)}` and its repertoire "
-        f"({len(translations)}) played twice; a module counts when it timed out on the second play.",
+        f"({len(translations)}, {len(distinct)} distinct chromosomes, each simulated once), played twice "
+        "in a row; a module counts when it timed out on the second play.",
         "",
         *share_table(
             "The intact robot: share of primitives in which the module times out",
