@@ -1,6 +1,6 @@
 """Damage maps for diagnosis: what the library's translations do on a robot
-with a limp leg, or two (or, named with --damages, a limp base module),
-simulated in advance.
+with a limp leg, or two (or, named with --damages, a limp base module or
+every servo weak), simulated in advance.
 
 For each damage, every translation of the library and its repertoire is
 played repeated in each world of --worlds with that damage
@@ -10,14 +10,15 @@ once the module state machines' timeouts show which modules are broken
 (bsdrake.following.diagnosis), it walks with that damage's map.
 
 Usage: python studies/damage_maps.py [--library LIB] [--worlds FILE]
-           [--damages NAME ...] [--out DIR] [--workers N]
+           [--damages NAME ...] [--with-maps FILE ...] [--out DIR] [--workers N]
            [--config FILE | --profile NAME ...]
 
 Writes OUT/moves/DAMAGE/WORLD.json (each world's moves, reused when run
 again, per translation: a stopped run goes on where it stopped, and a
-library with more translations simulates only those), OUT/damage_maps.yaml and
-OUT/primitives.yaml: the library and its repertoire, naming the maps
-(default studies/results/robustness/diagnosis/).
+library with more translations simulates only those), OUT/damage_maps.yaml
+(with the maps of --with-maps after its own) and OUT/primitives.yaml: the
+library and its repertoire, naming the maps (default
+studies/results/robustness/diagnosis/).
 """
 
 from __future__ import annotations
@@ -33,13 +34,14 @@ from bsdrake.cli.main import report_errors
 from bsdrake.core.atomic import write_json_atomic, write_text_atomic
 from bsdrake.core.errors import Interrupted, UserError
 from bsdrake.core.json_files import read_json_object
-from bsdrake.library.damage_maps import chromosome_key, damage_maps_yaml
+from bsdrake.library.damage_maps import chromosome_key, damage_maps_yaml, merged_damage_maps
 from bsdrake.library.primitives import library_yaml, load_library, load_repertoire
 from bsdrake.robustness.damage_mapping import (
     base_module_damages,
     damage_map,
     damaged_world,
     limp_leg_damages,
+    weak_servo_damages,
 )
 from bsdrake.robustness.reach import played_moves
 from bsdrake.robustness.worlds import load_worlds, scenario_of
@@ -95,6 +97,14 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument(
         "--damages", nargs="+", metavar="NAME", help="the damages to map (default: every limp leg and pair)"
     )
+    parser.add_argument(
+        "--with-maps",
+        nargs="+",
+        type=Path,
+        default=[],
+        metavar="FILE",
+        help="maps files whose maps join the ones made here (a name made here wins)",
+    )
     parser.add_argument("--out", type=Path, default=RESULTS, help="output folder")
     parser.add_argument(
         "--workers", type=int, default=min(2, os.cpu_count() or 1), help="local worker processes"
@@ -108,13 +118,14 @@ def main(argv: list[str] | None = None) -> int:
     # The limp legs by default; a base module limp only when named (its maps
     # mislead the diagnosis: docs/results.md).
     damages = limp_leg_damages(base.robot.legs)
-    known = damages + base_module_damages(base.robot.legs)
+    known = damages + base_module_damages(base.robot.legs) + weak_servo_damages(base.robot.legs)
     names = [d.name for d in known]
     for name in args.damages or []:
         if name not in names:
             raise UserError(f"--damages: no damage named {name!r} (known: {', '.join(names)})")
     damages = [d for d in known if d.name in args.damages] if args.damages else damages
     worlds = load_worlds(args.worlds, base)
+    joining = merged_damage_maps(args.with_maps, base.robot.legs, base.robot.modules_per_leg)
     maps = []
     try:
         for damage in damages:
@@ -128,12 +139,16 @@ def main(argv: list[str] | None = None) -> int:
         raise Interrupted(
             f"interrupted; the worlds done are kept in {args.out / 'moves'}: run the same command to go on"
         ) from None
+    made = {m.name for m in maps}
+    maps += [m for m in joining if m.name not in made]
+    timeouts = {k: [list(m) for m in v] for k, v in joining.intact_timeouts.items()}
     worlds_label = ", ".join(w.name for w in worlds)
     header = {
         "source": f"{os.path.relpath(args.library)}'s translations and repertoire played repeated "
         f"(studies/damage_maps.py) in {os.path.relpath(args.worlds)} ({worlds_label}) over "
-        f"{options.scenario_files_label(options.scenario_files(args))}, with each damage",
-    }
+        f"{options.scenario_files_label(options.scenario_files(args))}, with each damage"
+        + (f"; and the maps of {', '.join(map(os.path.relpath, args.with_maps))}" if args.with_maps else ""),
+    } | ({"intact_timeouts": timeouts} if timeouts else {})
     write_text_atomic(args.out / "damage_maps.yaml", damage_maps_yaml(maps, header))
     library_header = {
         "source": f"{os.path.relpath(args.library)}, naming its damage maps (studies/damage_maps.py)",

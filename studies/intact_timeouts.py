@@ -45,7 +45,7 @@ from bsdrake.core.errors import Interrupted, UserError
 from bsdrake.core.json_files import read_json_object
 from bsdrake.core.scenario import scenario_to_dict
 from bsdrake.core.typed_yaml import read_yaml_mapping
-from bsdrake.library.damage_maps import chromosome_key, damage_maps_yaml, load_damage_maps
+from bsdrake.library.damage_maps import chromosome_key, damage_maps_yaml, merged_damage_maps
 from bsdrake.library.primitives import load_library, load_repertoire
 from bsdrake.robustness.damage_mapping import (
     base_module_damages,
@@ -89,7 +89,7 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     if bool(args.maps) != bool(args.library_out):
         raise UserError("--maps and --library-out go together")
-    maps = merged_maps(args.maps)  # checked before anything is simulated
+    maps = merged_damage_maps(args.maps)  # checked before anything is simulated
     base = options.scenario_of(args)
     shape = (base.module_count, base.fitness.n_max, base.states.levels)
     library = load_library(args.library, *shape)
@@ -167,15 +167,6 @@ def main(argv: list[str] | None = None) -> int:
     if args.library_out:
         write_library_with_maps(args, maps, keys, intact, per_leg)
     return 0
-
-
-def merged_maps(paths: list[Path]) -> list:
-    """The maps of the files, checked; of two with one name, the first file's."""
-    maps = {}
-    for path in paths:
-        for m in load_damage_maps(path):
-            maps.setdefault(m.name, m)
-    return list(maps.values())
 
 
 def write_library_with_maps(args, maps: list, keys: list[str], intact: np.ndarray, per_leg: int) -> None:

@@ -18,6 +18,7 @@ from bsdrake.library.damage_maps import (
     damage_maps_yaml,
     library_damage_maps,
     load_damage_maps,
+    merged_damage_maps,
 )
 from bsdrake.library.primitives import Primitive
 from bsdrake.robot import fsm
@@ -91,6 +92,32 @@ def test_the_map_that_explains_the_broken_modules_best_is_diagnosed():
     assert diagnosis.diagnose(leg(3), []) is None
 
 
+def test_the_map_whose_moves_explain_the_measured_ones_best_is_taken_if_better_than_intact():
+    intact = np.array([[20.0, 0, 0], [0, 20.0, 0]])
+    limp = np.array([[8.0, -4.0, 3.0], [0, 20.0, 0]])  # candidate 0 creeps, 1 moves as intact
+    weak = np.array([[12.0, 0, 0], [0, 12.0, 0]])  # everything shorter
+    creeping = [(0, (9.0, -3.0, 2.0)), (1, (0.5, 19.0, 0.0)), (0, (7.0, -5.0, 4.0))]
+    walking = [(0, (19.0, 1.0, 0.0)), (1, (0.5, 19.0, 0.0)), (0, (21.0, -1.0, 0.0))]
+    short = [(0, (11.0, 1.0, 0.0)), (1, (0.0, 13.0, 0.0))]
+    options = [(1, limp), (2, weak)]
+    assert diagnosis.explaining(creeping, options, intact) == 1
+    assert diagnosis.explaining(short, options, intact) == 2
+    assert diagnosis.explaining(walking, options, intact) is None
+    # Moves a map predicts as the intact robot's are no evidence: a tie keeps the intact robot.
+    assert diagnosis.explaining([(1, (3.0, 12.0, 0.0))], [(1, limp)], intact) is None
+    assert diagnosis.explaining([], options, intact) is None
+    assert diagnosis.explaining(creeping, [], intact) is None
+    assert diagnosis.squared_error(short, weak) == pytest.approx(1 + 1 + 1)
+
+
+def test_a_robot_wide_map_is_never_diagnosed_by_timeouts():
+    everywhere = DamageMap("servos_weak", tuple((leg, m) for leg in range(5) for m in range(6)), ("a",), {})
+    assert diagnosis.robot_wide(everywhere, 30) and not diagnosis.robot_wide(MAPS[0], 30)
+    every_module = {(leg, m) for leg in range(5) for m in range(6)}
+    assert diagnosis.diagnose(every_module, [everywhere]) is None
+    assert diagnosis.diagnose(leg(3), [everywhere, *MAPS]) == 1
+
+
 def primitive(direction: float | None, key: str, move=(10.0, 0.0, 0.0), rotation=None) -> Primitive:
     return Primitive(direction, (key,), *move, rotation=rotation)
 
@@ -151,6 +178,20 @@ def test_a_maps_file_round_trips_and_a_library_names_it(tmp_path):
     with_timeouts = damage_maps_yaml(MAPS, {"intact_timeouts": {"k": [[0, 0], [4, 1]]}})
     maps = load_damage_maps(write(tmp_path / "timeouts.yaml", with_timeouts))
     assert list(maps) == MAPS and maps.intact_timeouts == {"k": ((0, 0), (4, 1))}
+
+
+def test_maps_files_merge_and_of_two_maps_with_one_name_the_first_file_wins(tmp_path):
+    other = DamageMap("leg3_limp", MAPS[0].modules, ("b",), {"b": (2.0, 0.0, 0.0)})
+    first = write(tmp_path / "first.yaml", damage_maps_yaml(MAPS[:1]))
+    second = write(tmp_path / "second.yaml", damage_maps_yaml([other, MAPS[1]]))
+    third = write(tmp_path / "third.yaml", damage_maps_yaml(MAPS, {"intact_timeouts": {"k": [[0, 0]]}}))
+    assert list(merged_damage_maps([first, second])) == MAPS
+    assert list(merged_damage_maps([second, first])) == [other, MAPS[1]]
+    merged = merged_damage_maps([second, third])
+    assert list(merged) == [other, MAPS[1]] and merged.intact_timeouts == {"k": ((0, 0),)}
+    assert list(merged_damage_maps([])) == []
+    with pytest.raises(ConfigError, match="maps"):
+        merged_damage_maps([first, write(tmp_path / "bad.yaml", "maps: []\n")])
 
 
 ONE = "name: x, modules: [[0, 0]], library: [a], moves: {a: [1, 0, 0]}"

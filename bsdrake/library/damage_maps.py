@@ -179,6 +179,20 @@ def load_damage_maps(path: Path | str, legs: int = 5, modules_per_leg: int = 6) 
     return DamageMaps(tuple(maps), intact)
 
 
+def merged_damage_maps(paths: Sequence[Path | str], legs: int = 5, modules_per_leg: int = 6) -> DamageMaps:
+    """The maps of the files, each checked, and their intact timeouts; of two
+    maps with one name, or two timeouts of one translation, the first file's."""
+    maps: dict[str, DamageMap] = {}
+    timeouts: dict[str, tuple[tuple[int, int], ...]] = {}
+    for path in paths:
+        loaded = load_damage_maps(path, legs, modules_per_leg)
+        for m in loaded:
+            maps.setdefault(m.name, m)
+        for key, modules in loaded.intact_timeouts.items():
+            timeouts.setdefault(key, modules)
+    return DamageMaps(tuple(maps.values()), timeouts)
+
+
 def library_damage_maps(library: Path | str, legs: int = 5, modules_per_leg: int = 6) -> DamageMaps:
     """The maps a library file names (`damage_maps:`, relative to it); none if it names none."""
     source = str(library)
