@@ -1,6 +1,6 @@
 """Damage maps for diagnosis: what the library's translations do on a robot
-with a limp leg, or two (or, named with --damages, a limp base module or
-every servo weak), simulated in advance.
+with a limp leg, or two (or, named with --damages, a limp base module),
+simulated in advance.
 
 For each damage, every translation of the library and its repertoire is
 played repeated in each world of --worlds with that damage
@@ -41,7 +41,6 @@ from bsdrake.robustness.damage_mapping import (
     damage_map,
     damaged_world,
     limp_leg_damages,
-    weak_servo_damages,
 )
 from bsdrake.robustness.reach import played_moves
 from bsdrake.robustness.worlds import load_worlds, scenario_of
@@ -118,7 +117,7 @@ def main(argv: list[str] | None = None) -> int:
     # The limp legs by default; a base module limp only when named (its maps
     # mislead the diagnosis: docs/results.md).
     damages = limp_leg_damages(base.robot.legs)
-    known = damages + base_module_damages(base.robot.legs) + weak_servo_damages(base.robot.legs)
+    known = damages + base_module_damages(base.robot.legs)
     names = [d.name for d in known]
     for name in args.damages or []:
         if name not in names:

@@ -92,32 +92,6 @@ def test_the_map_that_explains_the_broken_modules_best_is_diagnosed():
     assert diagnosis.diagnose(leg(3), []) is None
 
 
-def test_the_map_whose_moves_explain_the_measured_ones_best_is_taken_if_better_than_intact():
-    intact = np.array([[20.0, 0, 0], [0, 20.0, 0]])
-    limp = np.array([[8.0, -4.0, 3.0], [0, 20.0, 0]])  # candidate 0 creeps, 1 moves as intact
-    weak = np.array([[12.0, 0, 0], [0, 12.0, 0]])  # everything shorter
-    creeping = [(0, (9.0, -3.0, 2.0)), (1, (0.5, 19.0, 0.0)), (0, (7.0, -5.0, 4.0))]
-    walking = [(0, (19.0, 1.0, 0.0)), (1, (0.5, 19.0, 0.0)), (0, (21.0, -1.0, 0.0))]
-    short = [(0, (11.0, 1.0, 0.0)), (1, (0.0, 13.0, 0.0))]
-    options = [(1, limp), (2, weak)]
-    assert diagnosis.explaining(creeping, options, intact) == 1
-    assert diagnosis.explaining(short, options, intact) == 2
-    assert diagnosis.explaining(walking, options, intact) is None
-    # Moves a map predicts as the intact robot's are no evidence: a tie keeps the intact robot.
-    assert diagnosis.explaining([(1, (3.0, 12.0, 0.0))], [(1, limp)], intact) is None
-    assert diagnosis.explaining([], options, intact) is None
-    assert diagnosis.explaining(creeping, [], intact) is None
-    assert diagnosis.squared_error(short, weak) == pytest.approx(1 + 1 + 1)
-
-
-def test_a_robot_wide_map_is_never_diagnosed_by_timeouts():
-    everywhere = DamageMap("servos_weak", tuple((leg, m) for leg in range(5) for m in range(6)), ("a",), {})
-    assert diagnosis.robot_wide(everywhere, 30) and not diagnosis.robot_wide(MAPS[0], 30)
-    every_module = {(leg, m) for leg in range(5) for m in range(6)}
-    assert diagnosis.diagnose(every_module, [everywhere]) is None
-    assert diagnosis.diagnose(leg(3), [everywhere, *MAPS]) == 1
-
-
 def primitive(direction: float | None, key: str, move=(10.0, 0.0, 0.0), rotation=None) -> Primitive:
     return Primitive(direction, (key,), *move, rotation=rotation)
 

@@ -202,18 +202,15 @@ def test_a_library_chosen_again_takes_per_direction_the_furthest_repeated_move()
 DIAGNOSIS_LIBRARY = ROOT / "studies" / "results" / "robustness" / "diagnosis" / "primitives.yaml"
 
 
-WEAK_DIAGNOSIS_LIBRARY = ROOT / "studies" / "results" / "robustness" / "weak_diagnosis" / "primitives.yaml"
-
-
-def diagnosed_walk(faults: list, maps: bool = True, library: Path = DIAGNOSIS_LIBRARY) -> dict:
+def diagnosed_walk(faults: list, maps: bool = True) -> dict:
     """A 100 mm line at 45 deg on the robot with leg bumpers, under the
-    recovery rule with a committed library's damage maps (or without any)."""
+    recovery rule with the committed damage maps (or without any)."""
     from bsdrake.cli.options import profile_path
     from bsdrake.following.follower import PathFollower, load_primitives
     from bsdrake.following.paths import path_from_data
 
     scenario = load_scenario([profile_path("leg_bumpers")], overrides={"faults": faults})
-    library, repertoire, damage_maps = load_primitives(library, scenario)
+    library, repertoire, damage_maps = load_primitives(DIAGNOSIS_LIBRARY, scenario)
     line = {"path": {"type": "line", "length": 0.1, "heading_deg": 45}, "max_primitives": 30}
     path = path_from_data(line | {"selection": "recovery"}, "<test>")
     follower = PathFollower(
@@ -225,21 +222,11 @@ def diagnosed_walk(faults: list, maps: bool = True, library: Path = DIAGNOSIS_LI
 
 def test_a_limp_leg_is_diagnosed_from_its_timeouts_and_walked_with_its_map():
     """The real plant: with leg 2 limp the module machines' timeouts name it
-    within the first primitives and the rule walks with its map to the end
-    (the intact robot: the next test)."""
+    within the first primitives and the rule walks with its map to the end;
+    on the intact robot nothing is diagnosed and the maps change no decision."""
     limp = diagnosed_walk([{"leg": 2, "module": "all", "mode": "limp"}])["result"]
     assert limp.diagnosis == "leg2_limp" and 3 <= limp.diagnosed_at_step <= 5
     assert limp.reached and limp.max_step_end_cross_track_mm < 15.0
-
-
-def test_servos_weak_everywhere_are_diagnosed_by_their_moves_and_the_intact_robot_is_not():
-    """The real plant: with every servo at the robot-wide map's 62% effort,
-    no module's timeouts name the damage, but the moves measured match that
-    map's better than the intact robot's, and the rule walks with it; on the
-    intact robot the maps, robot-wide one included, change no decision."""
-    weak = [{"leg": leg, "module": "all", "mode": "weak", "effort_scale": 0.62} for leg in range(5)]
-    walk = diagnosed_walk(weak, library=WEAK_DIAGNOSIS_LIBRARY)
-    assert walk["result"].diagnosis == "servos_weak" and walk["result"].reached
-    intact = diagnosed_walk([], library=WEAK_DIAGNOSIS_LIBRARY)
+    intact = diagnosed_walk([])
     assert intact["result"].diagnosis == "" and intact["result"].reached
-    assert intact["decisions"] == diagnosed_walk([], maps=False, library=WEAK_DIAGNOSIS_LIBRARY)["decisions"]
+    assert intact["decisions"] == diagnosed_walk([], maps=False)["decisions"]

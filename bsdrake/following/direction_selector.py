@@ -62,8 +62,7 @@ class DirectionSelector(LeafSystem):
     diagnosed after every primitive (``bsdrake.following.diagnosis``); once
     they match a map, the rule walks with the map's library and expects the
     map's moves (`rules.rebased`).  A damage stays diagnosed until another
-    map explains the measured moves better, or the intact robot's moves do
-    (`diagnosis.explaining`)."""
+    map matches better."""
 
     def __init__(
         self,
@@ -93,10 +92,6 @@ class DirectionSelector(LeafSystem):
         # What the recovery rule chooses among: intact, then with each map.
         self._candidates = [intact] + [intact.with_priors(*m.priors(library)) for m in self._maps]
         self._modules_per_leg = robot.modules_per_leg
-        # The maps (numbered from 1, 0 the intact robot) that only their moves can diagnose.
-        self._robot_wide = [
-            k + 1 for k, m in enumerate(self._maps) if diagnosis.robot_wide(m, robot.module_count)
-        ]
         module_count, max_states, levels = robot.module_count, robot.max_states, robot.levels
         self._path, self._library = path, list(library)
         self._count, self._max_steps = module_count, max_states + 1
@@ -177,39 +172,19 @@ class DirectionSelector(LeafSystem):
         in_use = int(d[-2])
         return (self._maps[in_use - 1].name, int(d[-1])) if in_use else (None, None)
 
-    def _window_moves(self, log: np.ndarray, steps: int, observed) -> list[tuple[int, tuple]]:
-        """(candidate played, its measured move) for the primitives of the
-        diagnosis window, ending with the one just played (`observed`)."""
-        moves = []
-        for k in range(max(0, steps - diagnosis.WINDOW), steps - 1):
-            start = self.measured(log[k, 1:3], log[k, 3], k)
-            end = self.measured(log[k + 1, 1:3], log[k + 1, 3], k + 1)
-            moves.append((int(log[k, 0]), move_in_frame((*start[0], start[1]), (*end[0], end[1]))))
-        return [*moves, (int(log[steps - 1, 0]), observed)]
-
-    def _diagnosed(self, context: Context, memory, steps: int, in_use: int, moves):
-        """The timeouts of the primitive just played (the last of `moves`) added to the
-        window, and the map in use after them: of the one the timeouts match,
-        the one in use and the robot-wide ones, the one whose moves explain
-        the window's measured `moves` best, if better than the intact
-        robot's (`diagnosis.explaining`), else none; the memory rebased if it
-        changed."""
+    def _diagnosed(self, context: Context, memory, steps: int, in_use: int, played: int):
+        """The timeouts of the primitive just played (`played`) added to the
+        window, and the map in use after them; the memory rebased if it changed."""
         d = context.get_discrete_state(self._diagnosis).value().copy()
         n = len(d) - 2
-        played = moves[-1][0]
         window = diagnosis.pushed(
             d[:n].reshape(diagnosis.WINDOW, -1), self._unsettled_port.Eval(context), self._expected[played]
         )
-        found = diagnosis.diagnose(
-            diagnosis.broken_modules(window, self._modules_per_leg), self._maps, self._count
-        )
-        nominated = ([] if found is None else [found + 1]) + [in_use] + self._robot_wide
-        options = [(k, self._candidates[k].priors) for k in dict.fromkeys(nominated) if k]
-        chosen = diagnosis.explaining(moves, options, self._candidates[0].priors) or 0
-        if chosen != in_use:
-            in_use = chosen
+        found = diagnosis.diagnose(diagnosis.broken_modules(window, self._modules_per_leg), self._maps)
+        if found is not None and found + 1 != in_use:
+            in_use = found + 1
             memory = rebased(memory, self._candidates[in_use].priors)
-            d[-1] = steps if in_use else -1
+            d[-1] = steps
         d[:n], d[-2] = window.reshape(-1), in_use
         return d, memory, in_use
 
@@ -251,8 +226,7 @@ class DirectionSelector(LeafSystem):
                         ),
                     )  # fmt: skip
                     if self._maps:
-                        moves = self._window_moves(log, steps, observed)
-                        diagnosed, memory, in_use = self._diagnosed(context, memory, steps, in_use, moves)
+                        diagnosed, memory, in_use = self._diagnosed(context, memory, steps, in_use, previous)
                         state.get_mutable_discrete_state(self._diagnosis).set_value(diagnosed)
                 else:
                     memory = observe(memory, before, previous, observed, steps)

@@ -65,22 +65,6 @@ def base_module_damages(legs: int) -> list[Damage]:
     return [Damage(f"leg{f['leg']}_base_limp", (f,)) for f in limp_base]
 
 
-# Servos weak everywhere: each at this share of its effort, below what
-# dragging a straight leg across the floor needs (docs/model.md).
-WEAK_SERVOS_EFFORT_SCALE = 0.62
-
-
-def weak_servo_damages(legs: int) -> list[Damage]:
-    """Every servo weak (`WEAK_SERVOS_EFFORT_SCALE`): a robot-wide damage
-    that timeouts cannot locate, diagnosed by its moves alone
-    (bsdrake.following.diagnosis.robot_wide)."""
-    faults = tuple(
-        {"leg": leg, "module": "all", "mode": "weak", "effort_scale": WEAK_SERVOS_EFFORT_SCALE}
-        for leg in range(legs)
-    )
-    return [Damage("servos_weak", faults)]
-
-
 def repeated_timeouts_task(evaluator, program: Sequence[str]) -> list[int]:
     """Per module, the steps that timed out with it unsettled when the hex
     `program` is played a second time after itself (the diagnosis's view of

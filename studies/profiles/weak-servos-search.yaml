@@ -1,10 +1,11 @@
-# Ours (docs/path-following.md, "Diagnosis and damage maps"): every servo
-# weak, at 62% of its effort (1.86 N m, under the ~1.9 N m that dragging a
-# straight leg across the floor at mu 0.8 needs), and a short local search
-# on that robot from the no-lunge search's records, for a damage map of a
-# robot whose servos stall under load: its primitives must leave the robot
-# at HOME to be played again (fitness.plays 2).  All legs alike keep the
-# robot's symmetry, so 0-180 deg give all 8 directions:
+# Ours, a trial (studies/results/robustness/tuning/README.md, "Servos weak
+# everywhere"): every servo weak, at 62% of its effort (1.86 N m, under the
+# ~1.9 N m that dragging a straight leg across the floor at mu 0.8 needs),
+# and a short local search on that robot from the no-lunge search's
+# records, for a damage map of a robot whose servos stall under load: its
+# primitives must leave the robot at HOME to be played again (fitness.plays
+# 2).  All legs alike keep the robot's symmetry, so 0-180 deg give all 8
+# directions:
 #   bsdrake table2 --profile local-steady --profile no-lunge --profile leg_bumpers \
 #     --profile weak-servos-search --from studies/results/beyond/steady \
 #     --directions 0 45 90 135 180 --out studies/results/robustness/weak_servos/search --workers 2
