@@ -32,6 +32,8 @@ def save_figure(figure, stem: Path) -> list[Path]:
 
 
 F_LABEL = "F = D_path + D_target + N + off-HOME penalty [mm]"
+# What a search with a swing term minimises and logs instead of F (docs/ga.md).
+OBJECTIVE_LABEL = "objective = F + w max(0, d_swing - s) [mm]"
 Q_LABEL = "mean chromosome length q"
 
 
@@ -75,10 +77,11 @@ def _draw(
     return twin
 
 
-def convergence_plot(history: list[dict], name: str, stem: Path) -> list[Path]:
-    """One run; `name` says what it evolved ("direction 90°", "rotation ccw")."""
+def convergence_plot(history: list[dict], name: str, stem: Path, value_label: str = F_LABEL) -> list[Path]:
+    """One run; `name` says what it evolved ("direction 90°", "rotation ccw"),
+    `value_label` what its history logs (F, or the objective with a swing term)."""
     figure, ax = plt.subplots(figsize=(7, 4.5))
-    twin = _draw(ax, history, name)
+    twin = _draw(ax, history, name, left_label=value_label)
     lines = ax.get_lines() + twin.get_lines()
     ax.legend(lines, [line.get_label() for line in lines], loc="upper right", fontsize=8)
     ax.set_title(f"GA convergence, {name}")
@@ -86,7 +89,9 @@ def convergence_plot(history: list[dict], name: str, stem: Path) -> list[Path]:
     return save_figure(figure, stem)
 
 
-def convergence_overview(histories: dict[float, list[dict]], stem: Path) -> list[Path]:
+def convergence_overview(
+    histories: dict[float, list[dict]], stem: Path, value_label: str = F_LABEL
+) -> list[Path]:
     """All directions on one page; panels past the finished ones are left blank."""
     figure, axes = plt.subplots(2, 4, figsize=(18, 8), sharey=True)
     twin = None
@@ -97,13 +102,13 @@ def convergence_overview(histories: dict[float, list[dict]], stem: Path) -> list
             ax,
             history,
             f"{direction:.0f}°",
-            left_label="F [mm]" if index % columns == 0 else None,
+            left_label=value_label.split(" = ")[0] + " [mm]" if index % columns == 0 else None,
             right_label="mean q" if index % columns == columns - 1 else None,
         )
     for ax in axes.flat[len(histories) :]:
         ax.set_axis_off()
     lines = axes.flat[0].get_lines() + (twin.get_lines() if twin else [])
-    figure.suptitle(f"GA convergence per direction: {F_LABEL}, and {Q_LABEL}")
+    figure.suptitle(f"GA convergence per direction: {value_label}, and {Q_LABEL}")
     figure.tight_layout(rect=(0, 0.05, 1, 0.97))
     figure.legend(lines, [line.get_label() for line in lines], loc="lower center", ncol=4)
     return save_figure(figure, stem)

@@ -17,7 +17,7 @@ from pathlib import Path
 
 from bsdrake.core.atomic import csv_text, write_text_atomic
 from bsdrake.core.errors import UserError
-from bsdrake.core.scenario import LibraryConfig
+from bsdrake.core.scenario import LibraryConfig, load_scenario
 from bsdrake.evaluation.goals import Rotation
 from bsdrake.library.primitives import Primitive, library_yaml, primitive_from_record
 
@@ -231,7 +231,7 @@ def assemble(
     """Write table2.csv, table2.md (and rotations.csv/.md), primitives_best_f.yaml
     and the convergence plots from finished runs; with `compare`, another
     Table 2 folder's F goes beside ours."""
-    from bsdrake.output.plots import convergence_overview, convergence_plot
+    from bsdrake.output.plots import F_LABEL, OBJECTIVE_LABEL, convergence_overview, convergence_plot
 
     out = Path(out)
     rows = table_rows(out, directions, compare)
@@ -257,17 +257,22 @@ def assemble(
         write_text_atomic(out / name, text)
         written.append(out / name)
     histories = {d: read_history(direction_dir(out, d)) for d in directions}
+    run_dirs = [direction_dir(out, d) for d in directions] + [out / Rotation(s).folder for s in rotations]
+    # The history logs what the search minimised: F, or F with a swing term.
+    swing = any(load_scenario(r / "config.yaml").fitness.swing_weight > 0 for r in run_dirs)
+    value_label = OBJECTIVE_LABEL if swing else F_LABEL
     for d, history in histories.items():
         written += convergence_plot(
-            history, f"direction {d:.0f}°", out / "plots" / f"convergence_{int(d):03d}"
+            history, f"direction {d:.0f}°", out / "plots" / f"convergence_{int(d):03d}", value_label
         )
     if histories:
-        written += convergence_overview(histories, out / "plots" / "convergence_overview")
+        written += convergence_overview(histories, out / "plots" / "convergence_overview", value_label)
     for sense in rotations:
         written += convergence_plot(
             read_history(out / Rotation(sense).folder),
             f"rotation {sense}",
             out / "plots" / f"convergence_{sense}",
+            value_label,
         )
     return written
 
