@@ -72,7 +72,8 @@ def test_two_workers_give_the_one_worker_files(inputs, reference, tmp_path):
     assert (reference / "robustness.png").stat().st_size > 5000
 
 
-def test_ctrl_c_then_resume_gives_the_same_files(inputs, reference, tmp_path):
+@pytest.mark.parametrize("stop", [signal.SIGINT, signal.SIGTERM], ids=["ctrl-c", "sigterm"])
+def test_ctrl_c_or_sigterm_then_resume_gives_the_same_files(inputs, reference, tmp_path, stop):
     out = tmp_path / "rob"
     process = subprocess.Popen(
         [sys.executable, "-m", "bsdrake", *command(inputs, out)],
@@ -83,7 +84,7 @@ def test_ctrl_c_then_resume_gives_the_same_files(inputs, reference, tmp_path):
     deadline = time.monotonic() + 120
     while not list((out / "runs").glob("*.json")) and time.monotonic() < deadline:
         time.sleep(0.05)
-    process.send_signal(signal.SIGINT)
+    process.send_signal(stop)
     _, stderr = process.communicate(timeout=60)
     assert process.returncode == 130 and "Traceback" not in stderr, stderr
     assert "--resume" in stderr

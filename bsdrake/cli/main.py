@@ -20,7 +20,7 @@ from bsdrake.cli import (
     search_commands,
 )
 from bsdrake.cli.options import Parser
-from bsdrake.core.errors import Interrupted, UserError
+from bsdrake.core.errors import Interrupted, UserError, interrupts_as_keyboard_interrupt
 
 COMMAND_GROUPS = (search_commands, library_commands, follow_commands, robustness_commands, robot_commands)
 
@@ -44,7 +44,8 @@ def report_errors(command: Callable[[], int], prog: str = "bsdrake") -> int:
     # ignored (as non-interactive shells do for background jobs).
     signal.signal(signal.SIGINT, signal.default_int_handler)
     try:
-        return command()
+        with interrupts_as_keyboard_interrupt():
+            return command()
     except UserError as e:
         print(f"{prog}: error: {e}", file=sys.stderr)
         return e.exit_code

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import contextlib
+import signal
 from typing import Any
 
 
@@ -31,3 +33,19 @@ class EncodingError(UserError):
 class Interrupted(Exception):
     """Ctrl-C or SIGTERM stopped a long run after it saved its state; the
     message says how to resume.  Entry points exit 130 with that message."""
+
+
+@contextlib.contextmanager
+def interrupts_as_keyboard_interrupt():
+    """SIGTERM raises KeyboardInterrupt, as Ctrl-C does, while in the block:
+    a killed command closes its worker pool and keeps what it saved."""
+    previous_handler = signal.getsignal(signal.SIGTERM)
+
+    def on_sigterm(signum, frame):
+        raise KeyboardInterrupt
+
+    signal.signal(signal.SIGTERM, on_sigterm)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, previous_handler)

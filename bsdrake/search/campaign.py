@@ -26,18 +26,13 @@ from pathlib import Path
 import yaml
 
 from bsdrake.core.atomic import write_csv_atomic, write_json_atomic, write_text_atomic
-from bsdrake.core.errors import Interrupted, UserError
+from bsdrake.core.errors import Interrupted, UserError, interrupts_as_keyboard_interrupt
 from bsdrake.core.json_files import read_json_object
 from bsdrake.core.scenario import Scenario, load_scenario, scenario_differences, scenario_to_dict
 from bsdrake.evaluation.goals import Goal, Rotation, Translation
 from bsdrake.evaluation.record import EvaluationRecord
 from bsdrake.search.executors import evaluate_task
-from bsdrake.search.runs import (
-    CHECKPOINT,
-    EvolutionRun,
-    format_duration,
-    interrupts_as_keyboard_interrupt,
-)
+from bsdrake.search.runs import CHECKPOINT, EvolutionRun, format_duration
 
 CAMPAIGN_FORMAT = "bsdrake-campaign/1"
 

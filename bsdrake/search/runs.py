@@ -13,12 +13,10 @@ checkpoint and ends bit-identical to a run that was never interrupted.
 
 from __future__ import annotations
 
-import contextlib
 import csv
 import dataclasses
 import io
 import math
-import signal
 import time
 from collections.abc import Callable
 from pathlib import Path
@@ -28,7 +26,7 @@ import yaml
 
 from bsdrake.core import portable_math
 from bsdrake.core.atomic import write_json_atomic, write_text_atomic
-from bsdrake.core.errors import Interrupted, UserError
+from bsdrake.core.errors import Interrupted, UserError, interrupts_as_keyboard_interrupt
 from bsdrake.core.json_files import read_json_object
 from bsdrake.core.scenario import Scenario, load_scenario, scenario_to_dict
 from bsdrake.evaluation.goals import Goal, goal_from_run_info, goal_of
@@ -506,21 +504,6 @@ class EvolutionRun:
             except KeyboardInterrupt:
                 raise RunInterrupted(self.dir, state.completed) from None
         return state.best
-
-
-@contextlib.contextmanager
-def interrupts_as_keyboard_interrupt():
-    """SIGTERM raises KeyboardInterrupt, as Ctrl-C does, while in the block."""
-    previous_handler = signal.getsignal(signal.SIGTERM)
-
-    def on_sigterm(signum, frame):
-        raise KeyboardInterrupt
-
-    signal.signal(signal.SIGTERM, on_sigterm)
-    try:
-        yield
-    finally:
-        signal.signal(signal.SIGTERM, previous_handler)
 
 
 def incumbent_curve(run_dir: Path) -> tuple[np.ndarray, np.ndarray, int]:
