@@ -228,7 +228,7 @@ def test_the_readme_robustness_figures_are_the_committed_study():
         f"worlds written later, {sum(recovery)} of {len(recovery)} ok (the paper's rule: {sum(paper)})"
         in text
     )
-    held_out = rows_of("holdout") + rows_of("holdout2")
+    held_out = rows_of("holdout") + rows_of("holdout2") + rows_of("holdout3")
     recovery = [r["ok"] == "True" for r in held_out if r["rule"] == "robust+recovery"]
     paper = [r["ok"] == "True" for r in held_out if r["rule"] == "nominal+paper"]
-    assert f"on 24 more, {sum(recovery)} of {len(recovery)} ({sum(paper)})." in text
+    assert f"on 36 more, {sum(recovery)} of {len(recovery)} ({sum(paper)})." in text
