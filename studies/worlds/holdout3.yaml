@@ -1,6 +1,7 @@
-# Worlds written on 2026-12-17 (session 12), before the diagnosis learned to
-# keep a damage map only while its moves explain the measured ones, and not
-# run until that was settled on the study's and the unseen worlds: friction
+# Worlds written on 2026-12-17, before a diagnosis that the measured moves
+# must confirm was tried (studies/results/robustness/tuning/README.md); that
+# trial lost on the unseen and holdout2 worlds, so these were run once with
+# the default controller (studies/results/robustness/holdout3/): friction
 # and servo changes of sizes no other file uses, a base module limp and one
 # weak, a middle and a tip module locked, another whole leg and another pair
 # of neighbouring legs limp, noisy poses and headings, and samples of a seed
