@@ -191,6 +191,32 @@ def test_a_worker_killed_between_generations_is_replaced(scenario, demo_chromoso
     assert [r.to_json() for r in again] == [r.to_json() for r in first]
 
 
+POOL_THEN_SLEEP = """
+import time
+from bsdrake.core.scenario import load_scenario
+from bsdrake.search.executors import ProcessPoolBackend
+from bsdrake.search.executors import evaluate_task
+from bsdrake.evaluation.goals import Translation
+backend = ProcessPoolBackend(load_scenario(), 2)
+backend.map(evaluate_task, [([[7] * 30], Translation(0.0))] * 2)
+print(*backend.worker_pids(), flush=True)
+time.sleep(600)
+"""
+
+
+def test_pool_workers_exit_when_their_parent_is_killed():
+    """SIGKILL leaves the parent no time to close its pool: the workers see
+    it gone and exit, instead of holding their memory forever."""
+    parent = subprocess.Popen([sys.executable, "-c", POOL_THEN_SLEEP], stdout=subprocess.PIPE, text=True)
+    try:
+        pids = [int(p) for p in parent.stdout.readline().split()]
+        assert len(pids) == 2 and all(Path(f"/proc/{pid}").exists() for pid in pids)
+    finally:
+        parent.kill()
+        parent.wait()
+    assert wait_for(lambda: not any(Path(f"/proc/{pid}").exists() for pid in pids), timeout=30)
+
+
 def test_dask_cluster_gives_the_local_result(tiny_profile, reference, tmp_path):
     distributed = pytest.importorskip("distributed")
     with distributed.LocalCluster(

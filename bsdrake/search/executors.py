@@ -13,7 +13,10 @@ from __future__ import annotations
 import concurrent.futures
 import dataclasses
 import multiprocessing
+import os
 import signal
+import threading
+import time
 from collections.abc import Callable, Sequence
 
 from bsdrake.core.scenario import Scenario, scenario_to_dict
@@ -31,9 +34,22 @@ def evaluate_task(evaluator: Evaluator, chromosome, goal: Goal) -> dict:
     return evaluator.evaluate(chromosome, goal).to_json()
 
 
+# How often a pool worker checks that the process that started it is alive [s].
+PARENT_CHECK_S = 1.0
+
+
+def _exit_with_parent(parent_pid: int) -> None:
+    """A worker whose parent died (killed with SIGKILL, say) exits: nothing
+    would ever collect its results, and it would hold its memory forever."""
+    while os.getppid() == parent_pid:
+        time.sleep(PARENT_CHECK_S)
+    os._exit(0)
+
+
 def _pool_initializer(scenario_data: dict) -> None:
     # Ctrl-C is the parent's to handle: it writes the checkpoint and stops us.
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    threading.Thread(target=_exit_with_parent, args=(os.getppid(),), daemon=True).start()
     evaluator_for(scenario_data)
 
 
@@ -100,7 +116,7 @@ class ProcessPoolBackend(Backend):
 
     A worker that dies (killed, out of memory) breaks the pool; the pool is
     then replaced and the evaluations that had not returned are run again,
-    so the result does not change.
+    so the result does not change.  A worker whose parent dies exits.
     """
 
     def __init__(self, scenario: Scenario, workers: int):
