@@ -194,9 +194,8 @@ def test_a_worker_killed_between_generations_is_replaced(scenario, demo_chromoso
 POOL_THEN_SLEEP = """
 import time
 from bsdrake.core.scenario import load_scenario
-from bsdrake.search.executors import ProcessPoolBackend
-from bsdrake.search.executors import evaluate_task
 from bsdrake.evaluation.goals import Translation
+from bsdrake.search.executors import ProcessPoolBackend, evaluate_task
 backend = ProcessPoolBackend(load_scenario(), 2)
 backend.map(evaluate_task, [([[7] * 30], Translation(0.0))] * 2)
 print(*backend.worker_pids(), flush=True)
