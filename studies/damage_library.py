@@ -35,10 +35,11 @@ from pathlib import Path
 from bsdrake.cli import options
 from bsdrake.cli.main import report_errors
 from bsdrake.core.atomic import write_csv_atomic, write_text_atomic
+from bsdrake.core.scenario import scenario_to_dict
 from bsdrake.library.primitives import library_yaml, load_library, load_repertoire
 from bsdrake.robustness.reach import played_moves, rechosen_library
 from bsdrake.robustness.runner import run_all
-from bsdrake.robustness.worlds import named_worlds, scenario_of
+from bsdrake.robustness.worlds import World, load_worlds, named_worlds, scenario_of
 from bsdrake.search.executors import make_backend
 
 HERE = Path(__file__).resolve().parent
@@ -71,6 +72,15 @@ def choose_again(library_file: Path, world, out: Path, workers: int, base) -> Pa
     }
     write_text_atomic(target, library_yaml(chosen, header, rest))
     return target
+
+
+def intact_and_damaged(worlds: Path, base, only: list[str]) -> list[World]:
+    """The worlds file's `nominal` world, or the robot of --config/--profile
+    for a file without one (the held-out files), then the worlds in `only`."""
+    names = {w.name for w in load_worlds(worlds, base)}
+    if "nominal" in names:
+        return named_worlds(worlds, base, ["nominal", *only])
+    return [World("nominal", scenario_to_dict(base), "named"), *named_worlds(worlds, base, only)]
 
 
 def table_rows(intact: list[dict], damaged: list[dict], again: dict[str, list[dict]]) -> list[dict]:
@@ -136,7 +146,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--resume", action="store_true", help="continue the runs in --out")
     args = parser.parse_args(argv)
     base = options.scenario_of(args)
-    intact, *damaged = named_worlds(args.worlds, base, ["nominal", *args.only])
+    intact, *damaged = intact_and_damaged(args.worlds, base, args.only)
     libraries = {w.name: choose_again(args.library, w, args.out, args.workers, base) for w in damaged}
     backend = make_backend(base, args.workers)
     try:

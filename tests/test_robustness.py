@@ -231,3 +231,29 @@ def test_a_limp_leg_is_diagnosed_from_its_timeouts_and_walked_with_its_map():
     intact = diagnosed_walk([])
     assert intact["result"].diagnosis == "" and intact["result"].reached
     assert intact["decisions"] == diagnosed_walk([], maps=False)["decisions"]
+
+
+def test_world_option_runs_a_command_in_one_world_of_a_worlds_file(inputs, tmp_path):
+    """--world FILE NAME gives a command the scenario `bsdrake robustness`
+    runs world NAME in (a sample as drawn), over --config/--profile; an
+    unknown name is a one-line error.  Pure logic: no simulation."""
+    from bsdrake.cli import options
+    from bsdrake.cli.main import build_parser
+    from bsdrake.core.scenario import scenario_to_dict
+    from bsdrake.robustness.worlds import load_worlds
+
+    worlds = tmp_path / "worlds.yaml"
+    worlds.write_text(WORLDS + "samples: {count: 1, seed: 3, friction: [0.4, 0.5], fault_probability: 0}\n")
+    parse = build_parser().parse_args
+    base = options.scenario_of(parse(["simulate", "--chromosome", "0" * 30, "--profile", "leg_bumpers"]))
+    expected = {w.name: w.scenario for w in load_worlds(worlds, base)}
+    for name in ("leg2_limp", "sample_00"):
+        args = parse(
+            ["simulate", "--chromosome", "0" * 30, "--profile", "leg_bumpers", "--world", str(worlds), name]
+        )
+        assert scenario_to_dict(options.scenario_of(args)) == expected[name]
+    assert expected["sample_00"]["robot"]["friction"] < 0.5 and expected["leg2_limp"]["faults"]
+    assert base.robot.leg_bumpers and expected["sample_00"]["robot"]["leg_bumpers"]
+    result = run_bsdrake("simulate", "--chromosome", "0" * 30, "--direction", "0", "--world", worlds, "leg_9")
+    assert result.returncode == 2 and "Traceback" not in result.stderr
+    assert result.stderr.count("\n") == 1 and f"{worlds}: no world named 'leg_9' (--world)" in result.stderr

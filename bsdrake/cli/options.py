@@ -84,6 +84,13 @@ def add_scenario_options(p: argparse.ArgumentParser) -> None:
         metavar="NAME",
         help="studies/profiles/NAME.yaml, applied where it stands among the --config files",
     )
+    p.add_argument(
+        "--world",
+        nargs=2,
+        default=None,
+        metavar=("WORLDS.yaml", "NAME"),
+        help="world NAME of a worlds file (a sample as drawn), applied over --config/--profile",
+    )
 
 
 # The world studies' defaults: the robust library that does not lunge, in the study's worlds.
@@ -114,12 +121,22 @@ def scenario_files_label(files: list[Path]) -> str:
 
 
 def scenario_of(args) -> Scenario:
-    """The scenario of --config/--profile; none given: models/default.yaml."""
-    return load_scenario(scenario_files(args))
+    """The scenario of --config/--profile (none given: models/default.yaml),
+    and over it --world's, as `bsdrake robustness` runs that world."""
+    scenario = load_scenario(scenario_files(args))
+    if getattr(args, "world", None):
+        from bsdrake.robustness.worlds import named_worlds
+        from bsdrake.robustness.worlds import scenario_of as scenario_of_world
+
+        path, name = args.world
+        scenario = scenario_of_world(named_worlds(Path(path), scenario, [name], "--world")[0])
+    return scenario
 
 
 def scenario_name(args) -> str:
-    """A short name of the scenario for table titles: the last file's."""
+    """A short name of the scenario for table titles: --world's, else the last file's."""
+    if getattr(args, "world", None):
+        return f"{Path(args.world[0]).stem} {args.world[1]}"
     files = args.scenario_files
     if not files:
         return "default"
