@@ -232,3 +232,16 @@ def test_the_readme_robustness_figures_are_the_committed_study():
     recovery = [r["ok"] == "True" for r in held_out if r["rule"] == "robust+recovery"]
     paper = [r["ok"] == "True" for r in held_out if r["rule"] == "nominal+paper"]
     assert f"on 36 more, {sum(recovery)} of {len(recovery)} ({sum(paper)})." in text
+    # Told its world: the better of the robust library and the library
+    # chosen again there, in each held-out world where a run failed.
+    told = [
+        r
+        for h in ("holdout", "holdout2", "holdout3")
+        for r in rows_of(f"damage_library-heldout/{h}", "damage_library.csv")
+    ]
+    better = sum("True" in (r["robust_ok"], r["chosen_again_ok"]) for r in told)
+    assert sum(r["robust_ok"] == "True" for r in told) == sum(recovery) - (len(recovery) - len(told))
+    assert (
+        f"Told its world, at most {sum(recovery) - sum(r['robust_ok'] == 'True' for r in told) + better}:"
+        in text
+    )
