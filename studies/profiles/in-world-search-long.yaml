@@ -1,0 +1,10 @@
+# Ours, a bound (studies/results/robustness/in_world/README.md): the
+# in-world-search profile's local search with 5x its budget, to tell a
+# world no short search walks from one no search of this kind walks.
+# Over `in-world-search`:
+#   bsdrake table2 --profile local-steady --profile no-lunge --profile leg_bumpers \
+#     --profile in-world-search --profile in-world-search-long \
+#     --world studies/worlds/holdout3.yaml sample_02 --directions 0 90 180 270 \
+#     --from studies/results/beyond/steady --out OUT --workers 2
+local_search:
+  budget: 1000
