@@ -240,8 +240,7 @@ def test_the_readme_robustness_figures_are_the_committed_study():
         for r in rows_of(f"damage_library-heldout/{h}", "damage_library.csv")
     ]
     better = sum("True" in (r["robust_ok"], r["chosen_again_ok"]) for r in told)
-    assert sum(r["robust_ok"] == "True" for r in told) == sum(recovery) - (len(recovery) - len(told))
-    assert (
-        f"Told its world, at most {sum(recovery) - sum(r['robust_ok'] == 'True' for r in told) + better}:"
-        in text
-    )
+    told_ok = sum(r["robust_ok"] == "True" for r in told)
+    # Every held-out run outside those worlds is ok, so the bound covers them all.
+    assert told_ok == sum(recovery) - (len(recovery) - len(told))
+    assert f"Told its world, at most {sum(recovery) - told_ok + better}:" in text
