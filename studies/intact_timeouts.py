@@ -45,7 +45,7 @@ from bsdrake.core.errors import Interrupted, UserError
 from bsdrake.core.json_files import read_json_object
 from bsdrake.core.scenario import scenario_to_dict
 from bsdrake.core.typed_yaml import read_yaml_mapping
-from bsdrake.library.damage_maps import chromosome_key, damage_maps_yaml, merged_damage_maps
+from bsdrake.library.damage_maps import DamageMaps, chromosome_key, damage_maps_yaml, merged_damage_maps
 from bsdrake.library.primitives import load_library, load_repertoire
 from bsdrake.robustness.damage_mapping import (
     base_module_damages,
@@ -169,7 +169,9 @@ def main(argv: list[str] | None = None) -> int:
     return 0
 
 
-def write_library_with_maps(args, maps: list, keys: list[str], intact: np.ndarray, per_leg: int) -> None:
+def write_library_with_maps(
+    args, maps: DamageMaps, keys: list[str], intact: np.ndarray, per_leg: int
+) -> None:
     """LIBRARY_OUT/damage_maps.yaml (the --maps files' maps, and the intact
     robot's timeouts) and LIBRARY_OUT/primitives.yaml (--library naming them)."""
     timeouts = {
