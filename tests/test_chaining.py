@@ -311,3 +311,32 @@ def test_fitness_plays_scores_the_worse_play_in_its_own_frame(scenario):
     # A primitive that repeats its move keeps about its F.
     step = chromosome_from_hex(PRIMITIVE, 30, 1, 6)
     assert abs(twice_evaluator.evaluate(step, 0.0).fitness - once_evaluator.evaluate(step, 0.0).fitness) < 3.0
+
+
+def test_fitness_played_after_scores_the_candidate_after_each_listed_chromosome(scenario):
+    """On the plant: with fitness.played_after a record is the worst of the
+    candidate's plays, its first and the one after each listed chromosome,
+    each in its own frame; the listed chromosome's own move is never scored."""
+    import dataclasses
+
+    from bsdrake.core.planar import move_in_frame
+    from bsdrake.evaluation.evaluator import Evaluator
+
+    after = dataclasses.replace(
+        scenario, fitness=dataclasses.replace(scenario.fitness, played_after=[list(PRISTINE_TURN)])
+    )
+    once_evaluator, after_evaluator = Evaluator(scenario), Evaluator(after)
+    step, turn = chromosome_from_hex(PRIMITIVE, 30, 1, 6), chromosome_from_hex(PRISTINE_TURN, 30, 1, 6)
+    once = once_evaluator.evaluate(step, 0.0)
+    scored = after_evaluator.evaluate(step, 0.0)
+    poses, _ = after_evaluator.play_chain([step, turn, step])
+    moves = [move_in_frame(poses[k], poses[k + 1]) for k in range(3)]
+    # the listed chromosome's move is told apart from the step's
+    assert min(math.hypot(moves[1][0] - m[0], moves[1][1] - m[1]) for m in (moves[0], moves[2])) > 5.0
+
+    def is_move(m) -> bool:
+        return math.hypot(scored.dx_mm - m[0], scored.dy_mm - m[1]) < 0.2 and abs(scored.yaw_deg - m[2]) < 0.1
+
+    assert (is_move(moves[0]) or is_move(moves[2])) and not is_move(moves[1])
+    assert scored.fitness >= once.fitness - 0.2  # the first play is the single play
+    assert scored.sim_time_s > 2.5 * once.sim_time_s

@@ -191,3 +191,25 @@ def test_config_and_profile_combine_in_the_order_given(tmp_path):
     assert merged["ga"]["resize_probability"] == 0.05  # the profile, after the robot file
     assert merged["ga"]["elitism"] == 1  # the profile's
     assert (merged["ga"]["population"], merged["ga"]["generations"]) == (2, 1)  # the last file
+
+
+def test_played_after_takes_a_librarys_translations_and_names_a_bad_file(tmp_path):
+    """--played-after LIB plays each of LIB's translations before another
+    play of the chromosome (fitness.played_after); a bad LIB is one line."""
+    import yaml
+
+    data = yaml.safe_load(Path("studies/results/table2-quick/primitives.yaml").read_text())
+    data["primitives"] = [p for p in data["primitives"] if p["kind"] == "translation"][:2]
+    library = tmp_path / "two.yaml"
+    library.write_text(yaml.safe_dump(data))
+    args = ("simulate", "--direction", "90", "--chromosome", DEMO_STATE, "--json")
+    once, after = bsdrake(*args), bsdrake(*args, "--played-after", library)
+    assert once.returncode == 0 and after.returncode == 0, after.stderr
+    once, after = json.loads(once.stdout), json.loads(after.stdout)
+    assert after["sim_time_s"] > 2.5 * once["sim_time_s"]  # 5 plays instead of 1
+    assert after["fitness"] >= once["fitness"] - 0.2  # the worst play, the first among them
+    data["primitives"][1]["chromosome"] = ["f00"]
+    library.write_text(yaml.safe_dump(data))
+    bad = bsdrake(*args, "--played-after", library)
+    assert bad.returncode == 2 and bad.stderr.count("\n") == 1 and "Traceback" not in bad.stderr
+    assert str(library) in bad.stderr and "f00" in bad.stderr

@@ -70,7 +70,9 @@ class _ScenarioFile(argparse.Action):
         namespace.scenario_files = files
 
 
-def add_scenario_options(p: argparse.ArgumentParser) -> None:
+def add_scenario_options(p: argparse.ArgumentParser, fitness: bool = False) -> None:
+    """--config, --profile and --world; with `fitness` (the commands that
+    score), --played-after too."""
     p.set_defaults(scenario_files=[])
     p.add_argument(
         "--config",
@@ -91,6 +93,14 @@ def add_scenario_options(p: argparse.ArgumentParser) -> None:
         metavar=("WORLDS.yaml", "NAME"),
         help="world NAME of a worlds file (a sample as drawn), applied over --config/--profile",
     )
+    if fitness:
+        p.add_argument(
+            "--played-after",
+            type=Path,
+            default=None,
+            metavar="LIB",
+            help="also score each candidate played after each translation of LIB (fitness.played_after)",
+        )
 
 
 # The world studies' defaults: the robust library that does not lunge, in the study's worlds.
@@ -122,8 +132,16 @@ def scenario_files_label(files: list[Path]) -> str:
 
 def scenario_of(args) -> Scenario:
     """The scenario of --config/--profile (none given: models/default.yaml),
-    and over it --world's, as `bsdrake robustness` runs that world."""
-    scenario = load_scenario(scenario_files(args))
+    and over it --world's, as `bsdrake robustness` runs that world;
+    --played-after sets fitness.played_after over the files."""
+    overrides = None
+    if getattr(args, "played_after", None):
+        from bsdrake.library.primitives import load_library
+
+        base = load_scenario(scenario_files(args))
+        library = load_library(args.played_after, base.module_count, base.fitness.n_max, base.states.levels)
+        overrides = {"fitness": {"played_after": [list(p.chromosome) for p in library if not p.rotation]}}
+    scenario = load_scenario(scenario_files(args), overrides)
     if getattr(args, "world", None):
         from bsdrake.robustness.worlds import named_worlds
         from bsdrake.robustness.worlds import scenario_of as scenario_of_world

@@ -130,7 +130,7 @@ def add_commands(sub) -> None:
     sim.add_argument(
         "--chromosome", nargs="+", required=True, metavar="HEX", help="robot states, one hex digit per module"
     )
-    add_scenario_options(sim)
+    add_scenario_options(sim, fitness=True)
     add_output_options(sim)
     sim.set_defaults(func=cmd_simulate)
 

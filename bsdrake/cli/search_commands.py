@@ -286,7 +286,7 @@ def add_commands(sub) -> None:
 
     evo = sub.add_parser("evolve", help="evolve one direction or rotation (resumable)")
     add_goal_options(evo, "evolve a turn on the spot instead of a direction")
-    add_scenario_options(evo)
+    add_scenario_options(evo, fitness=True)
     evo.add_argument("--seed", type=int, default=1)
     evo.add_argument("--out", type=Path, default=None, help="run folder")
     evo.add_argument("--resume", type=Path, default=None, metavar="RUN_DIR")
@@ -309,7 +309,7 @@ def add_commands(sub) -> None:
     add_table2_parser(sub)
 
     camp = sub.add_parser("campaign", help="many (direction, seed) runs at once over one executor")
-    add_scenario_options(camp)
+    add_scenario_options(camp, fitness=True)
     camp.add_argument("--directions", nargs="+", type=finite_float, default=None, metavar="DEG")
     camp.add_argument("--rotations", nargs="+", choices=ROTATIONS, default=None)
     camp.add_argument("--seeds", nargs="+", type=int, default=None, metavar="N")
@@ -334,7 +334,7 @@ def add_from_option(p, metavar: str, what: str) -> None:
 
 def add_table2_parser(sub) -> None:
     t2 = sub.add_parser("table2", help="evolve all 8 directions and write Table 2")
-    add_scenario_options(t2)
+    add_scenario_options(t2, fitness=True)
     t2.add_argument("--seed", type=int, default=1)
     t2.add_argument("--out", type=Path, required=True, help="study folder")
     t2.add_argument(

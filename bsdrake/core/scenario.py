@@ -153,6 +153,14 @@ class FitnessConfig:
     # (the legs' contacts as the settling left them) scores badly.  1: the
     # paper's single play.
     plays: int = 1
+    # Ours: chromosomes (each a list of robot-state hex strings, as a
+    # library's `chromosome:`), each played once after the `plays` and
+    # followed by one more play of the candidate, all back to back; those
+    # plays are scored too.  With legs limp, the posture a primitive leaves
+    # differs from one primitive to the next, and a primitive searched from
+    # HOME alone can move otherwise after another.  `--played-after LIB`
+    # fills it with a library's translations.  Empty: none.
+    played_after: list[list[str]] = dataclasses.field(default_factory=list)
 
 
 @dataclasses.dataclass
@@ -493,6 +501,14 @@ def validate_scenario(s: Scenario, source: str, sources: dict[str, str] | None =
     ok(f.swing_weight >= 0, "fitness.swing_weight", f.swing_weight, "must be >= 0")
     ok(f.swing_free_mm >= 0, "fitness.swing_free_mm", f.swing_free_mm, "must be >= 0")
     ok(1 <= f.plays <= 5, "fitness.plays", f.plays, "must be 1 to 5")
+    leads = len(f.played_after)
+    ok(leads <= 8, "fitness.played_after", leads, "must list at most 8 chromosomes")
+    for i, chromosome in enumerate(f.played_after):
+        key = f"fitness.played_after[{i}]"
+        ok(1 <= len(chromosome) <= f.n_max, key, chromosome, f"must have 1..fitness.n_max ({f.n_max}) states")
+        for state in chromosome:
+            well_formed = len(state) == s.module_count and all(c in "0123456789abcdefABCDEF" for c in state)
+            ok(well_formed, key, state, f"each state must be {s.module_count} hex digits, one per module")
     ok(f.n_min >= 1, "fitness.n_min", f.n_min, "must be >= 1")
     ok(f.n_max >= f.n_min, "fitness.n_max", f.n_max, f"must be >= fitness.n_min ({f.n_min})")
     lib = s.library

@@ -25,7 +25,7 @@ from bsdrake.evaluation.goals import Goal, Rotation, goal_of
 from bsdrake.evaluation.record import EvaluationRecord
 from bsdrake.robot import fsm
 from bsdrake.robot.diagram import Obstacle, ProgramSourceFactory, RobotDiagram, build_robot_diagram
-from bsdrake.robot.encoding import chromosome_to_hex
+from bsdrake.robot.encoding import chromosome_from_hex, chromosome_to_hex
 from bsdrake.robot.systems.servo_references import set_reference
 
 # How long the robot is left to settle under gravity before the first run.
@@ -100,6 +100,10 @@ class Evaluator:
         self.simulator = Simulator(self.robot.diagram)
         self.context = self.simulator.get_mutable_context()
         self._initial = self._settled_initial_context()
+        self._played_after = [
+            chromosome_from_hex(c, self.module_count, 1, len(c), scenario.states.levels)
+            for c in scenario.fitness.played_after
+        ]
 
     @property
     def module_count(self) -> int:
@@ -232,17 +236,23 @@ class Evaluator:
                 postures.append(self.end_posture())
         return poses, faults, starts, postures
 
-    def _run_plays(self, chromosome: Sequence[fsm.RobotState], plays: int) -> tuple[list[str], list[float]]:
-        """Play `chromosome` `plays` times back to back (fitness.plays); the
-        faults of every play, prefixed by its number after the first, and the
-        play start times."""
-        if plays == 1:
-            return self.run_program(chromosome), [0.0]
-        _, per_play, starts, _ = self._play_back_to_back([chromosome] * plays)
+    def _run_plays(
+        self, chromosome: Sequence[fsm.RobotState], plays: int
+    ) -> tuple[list[str], list[float], list[int]]:
+        """Play `chromosome` `plays` times back to back (fitness.plays), then
+        once after each of fitness.played_after; the faults of every program,
+        prefixed by its number after the first, the program start times and
+        which programs are the candidate's (the plays to score)."""
+        after = self._played_after
+        if plays == 1 and not after:
+            return self.run_program(chromosome), [0.0], [0]
+        programs = [chromosome] * plays + [p for lead in after for p in (lead, chromosome)]
+        scored = list(range(plays)) + [plays + 2 * k + 1 for k in range(len(after))]
+        _, per_play, starts, _ = self._play_back_to_back(programs)
         faults = [x if k == 0 else f"play{k + 1}:{x}" for k, play in enumerate(per_play) for x in play]
-        if len(per_play) < plays and not any("solver_failure" in x for x in faults):
+        if len(per_play) < len(programs) and not any("solver_failure" in x for x in faults):
             faults.append("solver_failure: a play did not run")
-        return faults, starts
+        return faults, starts, scored
 
     def trajectory(self) -> Trajectory:
         """The last run's logged trajectory."""
@@ -283,7 +293,7 @@ class Evaluator:
         degrees or a Translation (eq. 4), or a Rotation (fitness.rotation_terms)."""
         goal = goal_of(goal)
         f = self.scenario.fitness
-        faults, starts = self._run_plays(chromosome, f.plays)
+        faults, starts, scored_plays = self._run_plays(chromosome, f.plays)
         failed = any("solver_failure" in x for x in faults)
         machine = self.sequencer_state()
         rotation = goal.sense if isinstance(goal, Rotation) else None
@@ -312,7 +322,9 @@ class Evaluator:
                 d_swing_mm=nan,
                 **{**common, "failed": True},
             )
-        scored = [(self._score_play(p, goal, len(chromosome)), p) for p in trajectory.plays(starts)]
+        cut = trajectory.plays(starts)  # one per program: only a solver failure leaves one unlogged
+        plays = [cut[k] for k in scored_plays]
+        scored = [(self._score_play(p, goal, len(chromosome)), p) for p in plays]
         terms, play = max(scored, key=lambda pair: pair[0].objective)  # the worst play
         return EvaluationRecord(
             fitness=terms.fitness,
