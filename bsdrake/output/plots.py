@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 import matplotlib
@@ -92,8 +93,10 @@ def convergence_plot(history: list[dict], name: str, stem: Path, value_label: st
 def convergence_overview(
     histories: dict[float, list[dict]], stem: Path, value_label: str = F_LABEL
 ) -> list[Path]:
-    """All directions on one page; panels past the finished ones are left blank."""
-    figure, axes = plt.subplots(2, 4, figsize=(18, 8), sharey=True)
+    """All directions on one page, four to a row; panels past the finished
+    ones are left blank."""
+    rows = max(1, math.ceil(len(histories) / 4))
+    figure, axes = plt.subplots(rows, 4, figsize=(18, 4 * rows), sharey=True, squeeze=False)
     twin = None
     columns = axes.shape[1]
     for index, (ax, (direction, history)) in enumerate(zip(axes.flat, histories.items(), strict=False)):
@@ -109,7 +112,7 @@ def convergence_overview(
         ax.set_axis_off()
     lines = axes.flat[0].get_lines() + (twin.get_lines() if twin else [])
     figure.suptitle(f"GA convergence per direction: {value_label}, and {Q_LABEL}")
-    figure.tight_layout(rect=(0, 0.05, 1, 0.97))
+    figure.tight_layout(rect=(0, 0.1 / rows, 1, 1 - 0.03 / rows))
     figure.legend(lines, [line.get_label() for line in lines], loc="lower center", ncol=4)
     return save_figure(figure, stem)
 
