@@ -140,7 +140,10 @@ def scenario_of(args) -> Scenario:
 
         base = load_scenario(scenario_files(args))
         library = load_library(args.played_after, base.module_count, base.fitness.n_max, base.states.levels)
-        overrides = {"fitness": {"played_after": [list(p.chromosome) for p in library if not p.rotation]}}
+        leads = [list(p.chromosome) for p in library if not p.rotation]
+        if not leads:
+            raise UserError(f"--played-after {args.played_after}: the library has no translations")
+        overrides = {"fitness": {"played_after": leads}}
     scenario = load_scenario(scenario_files(args), overrides)
     if getattr(args, "world", None):
         from bsdrake.robustness.worlds import named_worlds
