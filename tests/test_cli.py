@@ -198,7 +198,7 @@ def test_played_after_takes_a_librarys_translations_and_names_a_bad_file(tmp_pat
     play of the chromosome (fitness.played_after); a bad LIB is one line."""
     import yaml
 
-    data = yaml.safe_load(Path("studies/results/table2-quick/primitives.yaml").read_text())
+    data = yaml.safe_load((STUDIES / "results/table2-quick/primitives.yaml").read_text())
     data["primitives"] = [p for p in data["primitives"] if p["kind"] == "translation"][:2]
     library = tmp_path / "two.yaml"
     library.write_text(yaml.safe_dump(data))
@@ -213,7 +213,7 @@ def test_played_after_takes_a_librarys_translations_and_names_a_bad_file(tmp_pat
     bad = bsdrake(*args, "--played-after", library)
     assert bad.returncode == 2 and bad.stderr.count("\n") == 1 and "Traceback" not in bad.stderr
     assert str(library) in bad.stderr and "f00" in bad.stderr
-    turns = yaml.safe_load(Path("studies/results/library-with-turns/primitives.yaml").read_text())
+    turns = yaml.safe_load((STUDIES / "results/library-with-turns/primitives.yaml").read_text())
     turns = {"primitives": [p for p in turns["primitives"] if p["kind"] == "rotation"]}
     library.write_text(yaml.safe_dump(turns))
     bad = bsdrake(*args, "--played-after", library)
