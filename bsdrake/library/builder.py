@@ -366,6 +366,11 @@ def write_library(
 
     out = Path(out)
     candidates = candidates_by_goal(out, run_dirs, settings.candidates, settings.max_swing_mm)
+    if not any(candidates.values()):
+        raise UserError(
+            f"{out}: no chaining library: every record of the {len(run_dirs)} runs "
+            "failed or left modules off HOME"
+        )
     if rank is not None:
         candidates = rank(candidates)
     result = build_chaining_library(
