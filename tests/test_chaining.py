@@ -217,6 +217,28 @@ def test_a_swing_cap_that_empties_a_goal_is_a_user_error(tmp_path):
         candidates_by_goal(tmp_path, runs, 10, 15.0)
 
 
+def test_runs_whose_records_all_left_modules_off_home_are_one_line_naming_the_folder(tmp_path):
+    """Pure logic (hand-made records): when no record of any run can be
+    chained, write_library names the library folder and writes nothing."""
+    from bsdrake.core.errors import UserError
+    from bsdrake.core.scenario import LibraryConfig
+    from bsdrake.evaluation.record import append_log
+    from bsdrake.library.builder import write_library
+
+    runs = []
+    for direction in (45.0, 135.0):
+        run = tmp_path / f"run_{int(direction)}"
+        run.mkdir()
+        (run / "run.json").write_text(json.dumps({"direction_deg": direction, "seed": 1}))
+        append_log(run / "evaluations.jsonl", [hand_record("1", 9.0, direction, off_home=2)])
+        append_log(run / "evaluations.jsonl", [hand_record("2", 1000.0, direction, failed=True)])
+        runs.append(run)
+    out = tmp_path / "library"
+    with pytest.raises(UserError, match=r"library: no chaining library: every record of the 2 runs"):
+        write_library(out, runs, None, LibraryConfig())
+    assert not (out / "primitives.yaml").exists()
+
+
 def test_a_real_primitive_repeats_its_move_when_chained(scenario):
     """On the plant: the one-primitive library's matrix (the primitive after itself)."""
     from bsdrake.evaluation.evaluator import Evaluator
