@@ -57,6 +57,7 @@ fitness:
   swing_weight: 0.0
   swing_free_mm: 0.0
   plays: 1
+  played_after: []
 rotation:
   target_deg: 10.0
   yaw_weight_mm_per_deg: null
