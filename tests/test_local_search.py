@@ -245,6 +245,11 @@ def test_ctrl_c_then_resume_gives_the_uninterrupted_search(profile, reference, t
             "fitness: {played_after: [[]]}\n",
             "fitness.played_after[0] = []: must have 1..fitness.n_max (6) states",
         ),
+        (
+            "states: {levels: 8}\nfitness: {played_after: [[f00000333333333333333333333333]]}\n",
+            "fitness.played_after[0] = 'f00000333333333333333333333333': each state must be 30 hex digits, "
+            "one per module, below states.levels",
+        ),
         ("ga: {search: local}\nlocal_search: {budget: -10}\n", "local_search.budget = -10: must be >= 1"),
     ],
 )

@@ -506,9 +506,15 @@ def validate_scenario(s: Scenario, source: str, sources: dict[str, str] | None =
     for i, chromosome in enumerate(f.played_after):
         key = f"fitness.played_after[{i}]"
         ok(1 <= len(chromosome) <= f.n_max, key, chromosome, f"must have 1..fitness.n_max ({f.n_max}) states")
+        digits = "0123456789abcdef"[: s.states.levels]  # as bsdrake.robot.encoding reads them
         for state in chromosome:
-            well_formed = len(state) == s.module_count and all(c in "0123456789abcdefABCDEF" for c in state)
-            ok(well_formed, key, state, f"each state must be {s.module_count} hex digits, one per module")
+            well_formed = len(state) == s.module_count and all(c in digits for c in state.lower())
+            ok(
+                well_formed,
+                key,
+                state,
+                f"each state must be {s.module_count} hex digits, one per module, below states.levels",
+            )
     ok(f.n_min >= 1, "fitness.n_min", f.n_min, "must be >= 1")
     ok(f.n_max >= f.n_min, "fitness.n_max", f.n_max, f"must be >= fitness.n_min ({f.n_min})")
     lib = s.library
