@@ -60,6 +60,7 @@ fitness:
   swing_free_mm: 0.0          # the swing that costs nothing
   plays: 1                    # ours: plays back to back per evaluation, the worst scored (1 = the paper's)
   played_after: []            # ours: chromosomes each played before one more scored play ([] = none)
+  plays_score: worst          # ours: how the plays make one record: worst or mean
 rotation:                     # turning on the spot (bsdrake evolve --rotation ccw|cw)
   target_deg: 10.0            # yaw to reach [deg], in (0, 90]
   yaw_weight_mm_per_deg: null # null: the body corners' arc, 1.745 mm per degree

@@ -362,3 +362,27 @@ def test_fitness_played_after_scores_the_candidate_after_each_listed_chromosome(
     assert (is_move(moves[0]) or is_move(moves[2])) and not is_move(moves[1])
     assert scored.fitness >= once.fitness - 0.2  # the first play is the single play
     assert scored.sim_time_s > 2.5 * once.sim_time_s
+
+
+def test_fitness_plays_score_mean_averages_the_plays(scenario):
+    """On the plant: with fitness.plays_score mean, the record of two plays
+    is their mean (F and move), not the worse one; the first play is the
+    single play and the worse is the second (the turn that turns only from
+    the initial posture)."""
+    import dataclasses
+
+    from bsdrake.evaluation.evaluator import Evaluator
+    from bsdrake.evaluation.goals import Rotation
+
+    def evaluator(**fitness) -> Evaluator:
+        fitness_config = dataclasses.replace(scenario.fitness, **fitness)
+        return Evaluator(dataclasses.replace(scenario, fitness=fitness_config))
+
+    turn = chromosome_from_hex(PRISTINE_TURN, 30, 1, 6)
+    once = evaluator().evaluate(turn, Rotation("ccw"))
+    worst = evaluator(plays=2).evaluate(turn, Rotation("ccw"))
+    mean = evaluator(plays=2, plays_score="mean").evaluate(turn, Rotation("ccw"))
+    assert worst.fitness > once.fitness + 5.0  # the second play is the worse
+    assert mean.fitness == pytest.approx((once.fitness + worst.fitness) / 2, abs=0.2)
+    assert mean.yaw_deg == pytest.approx((once.yaw_deg + worst.yaw_deg) / 2, abs=0.1)
+    assert mean.n_off_home == max(once.n_off_home, worst.n_off_home)

@@ -237,6 +237,7 @@ def test_ctrl_c_then_resume_gives_the_uninterrupted_search(profile, reference, t
         ("ga: {search: annealing}\n", "ga.search = 'annealing': must be ga, random, local or hybrid"),
         ("fitness: {swing_weight: -0.5}\n", "fitness.swing_weight = -0.5: must be >= 0"),
         ("fitness: {plays: 0}\n", "fitness.plays = 0: must be 1 to 5"),
+        ("fitness: {plays_score: best}\n", "fitness.plays_score = 'best': must be worst or mean"),
         (
             "fitness: {played_after: [[f0000077777777777777777777777]]}\n",
             "fitness.played_after[0] = 'f0000077777777777777777777777': each state must be 30 hex digits",

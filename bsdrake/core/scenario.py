@@ -161,6 +161,12 @@ class FitnessConfig:
     # HOME alone can move otherwise after another.  `--played-after LIB`
     # fills it with a library's translations.  Empty: none.
     played_after: list[list[str]] = dataclasses.field(default_factory=list)
+    # Ours: how the plays (fitness.plays and fitness.played_after) make one
+    # record: "worst", the worst play's F, terms and move; "mean", each
+    # averaged over the plays (the modules off HOME: the most any play
+    # left).  The worst favours a primitive that does little after every
+    # other over one that moves well after most.
+    plays_score: str = "worst"
 
 
 @dataclasses.dataclass
@@ -501,6 +507,7 @@ def validate_scenario(s: Scenario, source: str, sources: dict[str, str] | None =
     ok(f.swing_weight >= 0, "fitness.swing_weight", f.swing_weight, "must be >= 0")
     ok(f.swing_free_mm >= 0, "fitness.swing_free_mm", f.swing_free_mm, "must be >= 0")
     ok(1 <= f.plays <= 5, "fitness.plays", f.plays, "must be 1 to 5")
+    ok(f.plays_score in ("worst", "mean"), "fitness.plays_score", f.plays_score, "must be worst or mean")
     leads = len(f.played_after)
     ok(leads <= 8, "fitness.played_after", leads, "must list at most 8 chromosomes")
     for i, chromosome in enumerate(f.played_after):

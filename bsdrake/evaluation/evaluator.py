@@ -326,14 +326,17 @@ class Evaluator:
         plays = [cut[k] for k in scored_plays]
         scored = [(self._score_play(p, goal, len(chromosome)), p) for p in plays]
         terms, play = max(scored, key=lambda pair: pair[0].objective)  # the worst play
+        move = (float(play.xy[-1, 0] * 1000.0), float(play.xy[-1, 1] * 1000.0), play.yaw_change_deg)
+        if f.plays_score == "mean":
+            terms, move = _mean_play(scored)
         return EvaluationRecord(
             fitness=terms.fitness,
             d_path_mm=terms.d_path_mm,
             d_target_mm=terms.d_target_mm,
             n_off_home=terms.n_off_home,
-            dx_mm=float(play.xy[-1, 0] * 1000.0),
-            dy_mm=float(play.xy[-1, 1] * 1000.0),
-            yaw_deg=play.yaw_change_deg,
+            dx_mm=move[0],
+            dy_mm=move[1],
+            yaw_deg=move[2],
             d_swing_mm=terms.d_swing_mm,
             objective=terms.objective if f.swing_weight > 0 else None,
             **common,
@@ -386,3 +389,29 @@ def evaluator_for(scenario_data: dict) -> Evaluator:
     if key not in _EVALUATORS:
         _EVALUATORS[key] = Evaluator(scenario_from_dict(scenario_data))
     return _EVALUATORS[key]
+
+
+def _mean_play(
+    scored: list[tuple[FitnessTerms, Trajectory]],
+) -> tuple[FitnessTerms, tuple[float, float, float]]:
+    """fitness.plays_score mean: each term and the move averaged over the
+    plays, except the modules off HOME, the most any play left (a record off
+    HOME in one play is off HOME)."""
+
+    def mean(values) -> float:
+        values = list(values)
+        return float(sum(values) / len(values))
+
+    terms = [t for t, _ in scored]
+    averaged = FitnessTerms(
+        d_path_mm=mean(t.d_path_mm for t in terms),
+        d_target_mm=mean(t.d_target_mm for t in terms),
+        n_excess=terms[0].n_excess,
+        n_off_home=max(t.n_off_home for t in terms),
+        fitness=mean(t.fitness for t in terms),
+        d_swing_mm=mean(t.d_swing_mm for t in terms),
+        objective=mean(t.objective for t in terms),
+    )
+    moves = np.array([(p.xy[-1, 0] * 1000.0, p.xy[-1, 1] * 1000.0, p.yaw_change_deg) for _, p in scored])
+    dx, dy, yaw = (float(v) for v in moves.mean(axis=0))
+    return averaged, (dx, dy, yaw)
