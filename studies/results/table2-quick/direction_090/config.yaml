@@ -58,6 +58,7 @@ fitness:
   swing_free_mm: 0.0
   plays: 1
   played_after: []
+  plays_score: worst
 rotation:
   target_deg: 10.0
   yaw_weight_mm_per_deg: null
