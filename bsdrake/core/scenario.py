@@ -510,10 +510,10 @@ def validate_scenario(s: Scenario, source: str, sources: dict[str, str] | None =
     ok(f.plays_score in ("worst", "mean"), "fitness.plays_score", f.plays_score, "must be worst or mean")
     leads = len(f.played_after)
     ok(leads <= 8, "fitness.played_after", leads, "must list at most 8 chromosomes")
+    digits = "0123456789abcdef"[: s.states.levels]  # as bsdrake.robot.encoding reads them
     for i, chromosome in enumerate(f.played_after):
         key = f"fitness.played_after[{i}]"
         ok(1 <= len(chromosome) <= f.n_max, key, chromosome, f"must have 1..fitness.n_max ({f.n_max}) states")
-        digits = "0123456789abcdef"[: s.states.levels]  # as bsdrake.robot.encoding reads them
         for state in chromosome:
             well_formed = len(state) == s.module_count and all(c in digits for c in state.lower())
             ok(

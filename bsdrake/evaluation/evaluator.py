@@ -69,6 +69,10 @@ class Trajectory:
     def yaw_change_deg(self) -> float:
         return float(math.degrees(self.yaw[-1] - self.yaw[0]))
 
+    def end_move(self) -> tuple[float, float, float]:
+        """Where the play ended in its own frame: dx [mm], dy [mm], yaw change [deg]."""
+        return float(self.xy[-1, 0] * 1000.0), float(self.xy[-1, 1] * 1000.0), self.yaw_change_deg
+
 
 class Evaluator:
     """Simulates chromosomes on one reusable diagram.
@@ -325,10 +329,11 @@ class Evaluator:
         cut = trajectory.plays(starts)  # one per program: only a solver failure leaves one unlogged
         plays = [cut[k] for k in scored_plays]
         scored = [(self._score_play(p, goal, len(chromosome)), p) for p in plays]
-        terms, play = max(scored, key=lambda pair: pair[0].objective)  # the worst play
-        move = (float(play.xy[-1, 0] * 1000.0), float(play.xy[-1, 1] * 1000.0), play.yaw_change_deg)
         if f.plays_score == "mean":
             terms, move = _mean_play(scored)
+        else:
+            terms, play = max(scored, key=lambda pair: pair[0].objective)  # the worst play
+            move = play.end_move()
         return EvaluationRecord(
             fitness=terms.fitness,
             d_path_mm=terms.d_path_mm,
@@ -412,6 +417,5 @@ def _mean_play(
         d_swing_mm=mean(t.d_swing_mm for t in terms),
         objective=mean(t.objective for t in terms),
     )
-    moves = np.array([(p.xy[-1, 0] * 1000.0, p.xy[-1, 1] * 1000.0, p.yaw_change_deg) for _, p in scored])
-    dx, dy, yaw = (float(v) for v in moves.mean(axis=0))
+    dx, dy, yaw = (float(v) for v in np.mean([p.end_move() for _, p in scored], axis=0))
     return averaged, (dx, dy, yaw)
