@@ -26,6 +26,7 @@ sensing:                      # noise on what the robot measures (docs/path-foll
   heading_noise_deg: 0.0
   touch_dropout: 0.0
   seed: 0
+  pose_filter: false          # fuse the measured x, y with the expected move (docs/path-following.md)
 states:
   levels: 16
   angle_max: 1.0471975511965976   # pi/3

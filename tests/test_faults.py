@@ -106,6 +106,21 @@ def test_pose_noise_is_seeded_the_same_scenario_gives_the_same_walk(tmp_path):
     assert any(abs(d["progress_m"] - d["x_m"]) > 1e-4 for d in first)
 
 
+def test_the_pose_filter_changes_nothing_without_noise_and_is_seeded_with_it(tmp_path):
+    """On the plant: the learning rule decides from the estimate (the logged
+    progress is the estimate's), the same as from the measurement when the
+    pose is exact, and the same every time when it is not."""
+    quiet = follow(tmp_path, "a", "sensing: {pose_noise_mm: 0.0}\n")
+    quiet_filtered = follow(tmp_path, "b", "sensing: {pose_noise_mm: 0.0, pose_filter: true}\n")
+    noisy = "sensing: {pose_noise_mm: 4.0, seed: 3}\n"
+    filtered = noisy.replace("}", ", pose_filter: true}")
+    plain = follow(tmp_path, "c", noisy)
+    first, again = follow(tmp_path, "d", filtered), follow(tmp_path, "e", filtered)
+    assert quiet == quiet_filtered
+    assert first == again
+    assert [d["progress_m"] for d in first[1:]] != [d["progress_m"] for d in plain[1:]]
+
+
 def test_touch_dropout_is_seeded_and_loses_readings(scenario):
     def readings(dropout: float, seed: int = 0) -> np.ndarray:
         s = load_scenario(overrides={"sensing": {"touch_dropout": dropout, "seed": seed}})
@@ -133,6 +148,7 @@ def test_touch_dropout_is_seeded_and_loses_readings(scenario):
         ("faults: [{leg: 1, module: 2, mode: weak, effort_scale: 0}]", "faults[0].effort_scale = 0.0"),
         ("sensing: {pose_noise_mm: -2}", "sensing.pose_noise_mm = -2.0: must be >= 0"),
         ("sensing: {touch_dropout: 1.5}", "sensing.touch_dropout = 1.5: must be in [0, 1]"),
+        ("sensing: {pose_filter: 1}", "sensing.pose_filter = 1: expected true or false"),
         ("faults: [{leg: 1, mode: limp}]", "faults[0].module: missing"),
     ],
 )

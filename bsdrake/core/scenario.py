@@ -216,6 +216,9 @@ class SensingConfig:
     touch_dropout: float = 0.0
     # The noise's seed: the same scenario gives the same result.
     seed: int = 0
+    # Fuse each measured position with the move the learning rules expected
+    # (bsdrake.following.pose_filter); the paper's rule reads the measurement.
+    pose_filter: bool = False
 
 
 @dataclasses.dataclass

@@ -20,9 +20,10 @@ from pydrake.systems.framework import Context, EventStatus, LeafSystem, State
 
 from bsdrake.core.planar import move_in_frame, yaw_of_quaternion
 from bsdrake.core.scenario import SensingConfig
-from bsdrake.following import diagnosis
+from bsdrake.following import diagnosis, pose_filter
 from bsdrake.following.paths import PathSpec
 from bsdrake.following.rules import (
+    MIN_LEARNING_RATE,
     STOP_REASONS,
     Candidates,
     Decision,
@@ -33,6 +34,7 @@ from bsdrake.following.rules import (
     choose_recovery,
     fail_tolerances_for_noise,
     observe,
+    predictions,
     prior_weight_for_noise,
     rebased,
 )
@@ -43,6 +45,8 @@ from bsdrake.robot.diagram import RobotLayout
 from bsdrake.robot.encoding import chromosome_from_hex
 from bsdrake.robot.systems.sequencer import program_vector
 
+# The rules that learn their moves, and so can dead-reckon (the pose filter's).
+LEARNING_RULES = ("adaptive", "heading", "recovery")
 # Layout of the status state and of one row of the decision log.
 _ENABLED, _FINISHED, _REASON, _STEPS, _FAULTS, _PROGRESS = range(6)
 LOG_COLUMNS = ("index", "x_m", "y_m", "heading_rad", "progress_m", "reason", "damage_map")
@@ -54,9 +58,11 @@ class DirectionSelector(LeafSystem):
     Output ports: program_request [id, q, states...], selector_status.
 
     State (numeric, so Drake copies it in C++): the request, the status,
-    the adaptive rule's memory, the log of decisions (LOG_COLUMNS) and the
+    the adaptive rule's memory, the log of decisions (LOG_COLUMNS), the
     recovery rule's diagnosis (the timeouts of the last primitives, the
-    damage map in use and the step it was diagnosed at).
+    damage map in use and the step it was diagnosed at) and the pose
+    filter's estimate (``bsdrake.following.pose_filter``; used with
+    `sensing.pose_filter` under a learning rule).
 
     Under the recovery rule with `damage_maps`, the module timeouts are
     diagnosed after every primitive (``bsdrake.following.diagnosis``); once
@@ -113,6 +119,8 @@ class DirectionSelector(LeafSystem):
         self._diagnosis = self.DeclareDiscreteState(
             np.concatenate([np.zeros(diagnosis.WINDOW * module_count), [0.0, -1.0]])
         )
+        self._estimate = self.DeclareDiscreteState(np.full(pose_filter.PoseEstimate.SIZE, np.nan))
+        self._filtering = self._sensing.pose_filter and path.selection in LEARNING_RULES
         self.DeclareStateOutputPort("program_request", self._request)
         self.DeclareStateOutputPort("selector_status", self._status)
         self.DeclarePeriodicUnrestrictedUpdateEvent(
@@ -188,6 +196,17 @@ class DirectionSelector(LeafSystem):
         d[:n], d[-2] = window.reshape(-1), in_use
         return d, memory, in_use
 
+    def _predicting(self, estimate, memory: Memory, previous: int | None, decision: Decision, heading: float):
+        """The estimate with its prediction for the next decision point: the
+        chosen move, with the variance the rule's spread for it implies."""
+        noise = self._sensing.pose_noise_mm
+        spread = predictions(memory, previous, tried_floor_mm=0.0)[1][decision.index]
+        rate = MIN_LEARNING_RATE
+        if self._path.selection == "recovery":
+            rate /= 1.0 + prior_weight_for_noise(noise)
+        variance = pose_filter.move_variance_mm2(float(spread), noise, rate)
+        return pose_filter.predicting(estimate, heading, decision.move, variance)
+
     def outcome(self, context: Context) -> tuple[bool, str, float]:
         """(finished, stop reason, faults seen over all played primitives)."""
         s = context.get_discrete_state(self._status).value()
@@ -205,7 +224,13 @@ class DirectionSelector(LeafSystem):
         true_xy, true_heading = self.pose(self._plant_state_port.Eval(context))
         steps = int(status[_STEPS])
         xy, heading = self.measured(true_xy, true_heading, steps)
-        s_now, _ = self._path.project(xy, near_s=float(status[_PROGRESS]))
+        if self._filtering:  # decide from the estimate; moves are still learned as measured
+            last = pose_filter.PoseEstimate.from_vector(context.get_discrete_state(self._estimate).value())
+            estimate = pose_filter.corrected(last, xy, self._sensing.pose_noise_mm)
+            xy_seen = estimate.xy
+        else:
+            xy_seen = xy
+        s_now, _ = self._path.project(xy_seen, near_s=float(status[_PROGRESS]))
         log = self._log_rows(context).copy()
         previous = int(log[steps - 1, 0]) if steps else None
         in_use = 0  # the damage map in use (0: none; only the recovery rule diagnoses)
@@ -234,17 +259,21 @@ class DirectionSelector(LeafSystem):
             recent = [*log[:steps, 4], s_now]
             if self._path.selection == "heading":
                 decision: Decision = choose_heading(
-                    memory, self._library, xy, heading, self._path, s_now, steps, previous, recent
+                    memory, self._library, xy_seen, heading, self._path, s_now, steps, previous, recent
                 )
             elif self._path.selection == "recovery":
                 decision = choose_recovery(
-                    memory, self._candidates[in_use], xy, heading, self._path, s_now, steps,
+                    memory, self._candidates[in_use], xy_seen, heading, self._path, s_now, steps,
                     previous, recent, self._sensing.pose_noise_mm, self._sensing.heading_noise_deg,
                 )  # fmt: skip
             else:
                 decision = choose_adaptive(
-                    memory, xy, heading, self._path, s_now, steps, previous, recent, self._translations
+                    memory, xy_seen, heading, self._path, s_now, steps, previous, recent, self._translations
                 )
+            if self._filtering:
+                if decision.index is not None:
+                    estimate = self._predicting(estimate, memory, previous, decision, heading)
+                state.get_mutable_discrete_state(self._estimate).set_value(estimate.to_vector())
         else:
             decision = choose_primitive(xy, heading, self._path, self._library, steps, s_now)
         status[_FAULTS] = faults if steps == 0 else status[_FAULTS] + faults

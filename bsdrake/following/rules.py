@@ -78,6 +78,7 @@ class Decision:
     reason: str  # "advance", "recover", "reached", "no_primitive_advances", "max_primitives"
     predicted_xy: tuple[float, float] | None = None
     deviation_m: float | None = None
+    move: tuple[float, float, float] | None = None  # the move expected of it (dx_mm, dy_mm, dyaw_deg)
 
 
 STOP_REASONS = ("advance", "reached", "no_primitive_advances", "max_primitives", "recover", "turn")
@@ -129,7 +130,8 @@ def choose_primitive(
         if s_next - s_now < MIN_ADVANCE_M:
             continue  # does not advance in the direction of travel
         if best is None or deviation < best.deviation_m:
-            best = Decision(i, "advance", (float(p[0]), float(p[1])), deviation)
+            move = (primitive.dx_mm, primitive.dy_mm, primitive.yaw_deg)
+            best = Decision(i, "advance", (float(p[0]), float(p[1])), deviation, move)
     return best or Decision(None, "no_primitive_advances")
 
 
@@ -276,7 +278,7 @@ def choose_adaptive(
                     advancing,
                     key=lambda x: (x[3] + max(0.0, GOOD_ADVANCE_M - x[2]) + extra.get(x[0], 0.0), x[0]),
                 )
-                return Decision(i, "advance", (float(p[0]), float(p[1])), deviation)
+                return Decision(i, "advance", (float(p[0]), float(p[1])), deviation, _move(memory, i))
     # Recover: land as close as possible to a point a step ahead on the path,
     # trying something other than the primitive that just failed to progress.
     goal = path.point_at(min(s_now + LOOKAHEAD_M, path.length))
@@ -284,7 +286,11 @@ def choose_adaptive(
     i, p, _, deviation, _ = min(
         options, key=lambda x: (portable_math.norm2(x[1] - goal) + extra.get(x[0], 0.0), x[0])
     )
-    return Decision(i, "recover", (float(p[0]), float(p[1])), deviation)
+    return Decision(i, "recover", (float(p[0]), float(p[1])), deviation, _move(memory, i))
+
+
+def _move(memory: Memory, i: int) -> tuple[float, float, float]:
+    return tuple(float(v) for v in memory.moves[i])
 
 
 def _wrap(angle_rad: float) -> float:
@@ -333,7 +339,9 @@ def choose_heading(
         if path.end_heading_deg is None or steps_taken >= path.max_primitives:
             return Decision(None, "reached")
         turn = _best_turn(memory, rotations, _wrap(math.radians(path.end_heading_deg) - heading_rad))
-        return Decision(None, "reached") if turn is None else Decision(turn[0], "turn", tuple(xy))
+        if turn is None:
+            return Decision(None, "reached")
+        return Decision(turn[0], "turn", (float(xy[0]), float(xy[1])), move=_move(memory, turn[0]))
     if steps_taken >= path.max_primitives:
         return Decision(None, "max_primitives")
     direction = path_direction(path, s_now)
@@ -363,7 +371,7 @@ def choose_heading(
         )
         turn = _best_turn(memory, rotations, error) if abs(error) > limit else None
         if turn is not None:
-            return Decision(turn[0], "turn", (float(xy[0]), float(xy[1])))
+            return Decision(turn[0], "turn", (float(xy[0]), float(xy[1])), move=_move(memory, turn[0]))
     return choose_adaptive(
         memory, xy, heading_rad, path, s_now, steps_taken, previous, recent_s, allowed=translations or None
     )
