@@ -132,6 +132,9 @@ def test_a_pair_log_measured_on_another_robot_stops_the_build(tmp_path):
     build_chaining_library(*args, progress=lambda line: None, scenario=own)
     assert json.loads(log.read_text().splitlines()[0]) == {"measured_on": own}
     build_chaining_library(*args, progress=lambda line: None, scenario=own)  # the same robot: reused
+    # How the selector reads its pose does not change a pair's move: reused too.
+    filtered = measured_on(load_scenario(overrides={"sensing": {"pose_filter": True}}))
+    assert filtered == own
     other = measured_on(load_scenario(overrides={"robot": {"leg_bumpers": True}}))
     with pytest.raises(UserError, match="robot.leg_bumpers = False there, True here") as error:
         build_chaining_library(*args, progress=lambda line: None, scenario=other)

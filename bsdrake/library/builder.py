@@ -44,6 +44,8 @@ PAIRS_FILE = "pairs.jsonl"
 # The scenario's parts that change a measured move (not the GA's, the
 # fitness's or the library's settings).
 MEASURED_ON_KEYS = ("robot", "faults", "sensing", "states", "plant", "controller")
+# ... less how the direction selector reads its pose: pairs are played without it.
+SELECTOR_ONLY_KEYS = {"sensing": ("pose_filter",)}
 
 
 def measured_on(scenario) -> dict:
@@ -51,7 +53,10 @@ def measured_on(scenario) -> dict:
     from bsdrake.core.scenario import scenario_to_dict
 
     data = scenario_to_dict(scenario)
-    return {k: data[k] for k in MEASURED_ON_KEYS}
+    kept = {k: data[k] for k in MEASURED_ON_KEYS}
+    for part, keys in SELECTOR_ONLY_KEYS.items():
+        kept[part] = {k: v for k, v in kept[part].items() if k not in keys}
+    return kept
 
 
 def _first_difference(a, b, prefix: str = "") -> str:

@@ -24,6 +24,7 @@ sensing:
   heading_noise_deg: 0.0
   touch_dropout: 0.0
   seed: 0
+  pose_filter: false
 states:
   levels: 16
   angle_max: 1.0471975511965976
