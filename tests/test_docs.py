@@ -228,10 +228,17 @@ def test_the_readme_robustness_figures_are_the_committed_study():
         f"worlds written later, {sum(recovery)} of {len(recovery)} ok (the paper's rule: {sum(paper)})"
         in text
     )
-    held_out = rows_of("holdout") + rows_of("holdout2") + rows_of("holdout3")
-    recovery = [r["ok"] == "True" for r in held_out if r["rule"] == "robust+recovery"]
+    files = ("holdout", "holdout2", "holdout3", "holdout4")
+    held_out = [r for h in files for r in rows_of(h)]
+    every = [r["ok"] == "True" for r in held_out if r["rule"] == "robust+recovery"]
     paper = [r["ok"] == "True" for r in held_out if r["rule"] == "nominal+paper"]
-    assert f"on 36 more, {sum(recovery)} of {len(recovery)} ({sum(paper)})." in text
+    filtered = [r["ok"] == "True" for h in files for r in rows_of(f"{h}-pose-filter")]
+    assert len(filtered) == len(every)
+    held_out_figures = (
+        f"on {len(every)} held out, {sum(every)} ({sum(paper)}), {sum(filtered)} with a pose filter"
+    )
+    assert held_out_figures in text
+    recovery = [r["ok"] == "True" for h in files[:3] for r in rows_of(h) if r["rule"] == "robust+recovery"]
     # Told its world: the better of the robust library and the library
     # chosen again there, in each held-out world where a run failed.
     told = [
@@ -243,4 +250,4 @@ def test_the_readme_robustness_figures_are_the_committed_study():
     told_ok = sum(r["robust_ok"] == "True" for r in told)
     # Every held-out run outside those worlds is ok, so the bound covers them all.
     assert told_ok == sum(recovery) - (len(recovery) - len(told))
-    assert f"Told its world, at most {sum(recovery) - told_ok + better}:" in text
+    assert f"Told its world, at most {sum(recovery) - told_ok + better} of the first {len(recovery)}:" in text
