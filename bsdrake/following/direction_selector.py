@@ -196,7 +196,14 @@ class DirectionSelector(LeafSystem):
         d[:n], d[-2] = window.reshape(-1), in_use
         return d, memory, in_use
 
-    def _predicting(self, estimate, memory: Memory, previous: int | None, decision: Decision, heading: float):
+    def _predicting(
+        self,
+        estimate: pose_filter.PoseEstimate,
+        memory: Memory,
+        previous: int | None,
+        decision: Decision,
+        heading: float,
+    ) -> pose_filter.PoseEstimate:
         """The estimate with its prediction for the next decision point: the
         chosen move, with the variance the rule's spread for it implies."""
         noise = self._sensing.pose_noise_mm

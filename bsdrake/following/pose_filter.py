@@ -16,13 +16,12 @@ isotropic variance for x and y):
 
 A move's variance is the spread the rule learned for it with the
 measurement noise taken out (a measured move carries the noise of both
-its ends), never under PAIR_SPREAD_MM, plus what that noise leaves in
-a learned mean (`move_variance_mm2`).  A measurement more than
-GATE_SIGMAS from the prediction (in the spread the two give together) says
-the move went otherwise than the rule knew; the estimate is then the
-measurement alone.  The heading is not filtered: the
-rules do not learn how a move's yaw scatters.  With no noise the estimate
-is the measurement, bit for bit.
+its ends), never under PAIR_SPREAD_MM, plus what that noise leaves in a
+learned mean (`move_variance_mm2`).  A measurement more than GATE_SIGMAS
+from the prediction (in the spread the two give together) says the move
+went otherwise than the rule knew; the estimate is then the measurement
+alone.  The heading is not filtered: the rules do not learn how a move's
+yaw scatters.  With no noise the estimate is the measurement, bit for bit.
 """
 
 from __future__ import annotations
@@ -68,9 +67,9 @@ class PoseEstimate:
 def move_variance_mm2(spread_mm: float, pose_noise_mm: float, learning_rate: float) -> float:
     """The variance of a predicted move's error [mm^2]: its learned `spread_mm`
     with the noise of measuring it removed (never under PAIR_SPREAD_MM, the
-    least spread the recovery rule gives a measured move),
-    plus the noise that a running mean with `learning_rate` keeps
-    (rate / (2 - rate) of a measured move's noise variance)."""
+    least spread the recovery rule gives a measured move), plus the noise
+    that a running mean with `learning_rate` keeps (rate / (2 - rate) of a
+    measured move's noise variance)."""
     move_noise2 = (MOVE_NOISE_PER_POSE_NOISE * pose_noise_mm) ** 2
     scatter2 = max(spread_mm**2 - move_noise2, PAIR_SPREAD_MM**2)
     return float(scatter2 + learning_rate / (2.0 - learning_rate) * move_noise2)
