@@ -27,7 +27,6 @@ sensing:                      # noise on what the robot measures (docs/path-foll
   touch_dropout: 0.0
   seed: 0
   pose_filter: false          # fuse the measured x, y with the expected move (docs/path-following.md)
-  pose_filter_misfit: false   # ... learning how much further the moves stray than expected
 states:
   levels: 16
   angle_max: 1.0471975511965976   # pi/3

@@ -149,10 +149,6 @@ def test_touch_dropout_is_seeded_and_loses_readings(scenario):
         ("sensing: {pose_noise_mm: -2}", "sensing.pose_noise_mm = -2.0: must be >= 0"),
         ("sensing: {touch_dropout: 1.5}", "sensing.touch_dropout = 1.5: must be in [0, 1]"),
         ("sensing: {pose_filter: 1}", "sensing.pose_filter = 1: expected true or false"),
-        (
-            "sensing: {pose_filter_misfit: true}",
-            "sensing.pose_filter_misfit = True: needs sensing.pose_filter: true",
-        ),
         ("faults: [{leg: 1, mode: limp}]", "faults[0].module: missing"),
     ],
 )

@@ -51,39 +51,23 @@ def test_a_moves_variance_has_the_measurement_noise_taken_out():
 
 
 def test_on_a_synthetic_walk_the_estimate_is_nearer_the_truth_than_the_measurement():
-    measured, estimated, last = walk(noise_mm=4.5, scatter_mm=2.0, model_scatter_mm=2.0)
-    assert measured == pytest.approx(4.5 * np.sqrt(2), rel=0.05)
-    assert estimated < 0.75 * measured
-    # The variance it carries is the error it makes (per axis, isotropic).
-    assert last.variance_mm2 == pytest.approx((estimated / np.sqrt(2)) ** 2, rel=0.15)
-
-
-def walk(noise_mm: float, scatter_mm: float, model_scatter_mm: float, steps: int = 3000):
-    """A synthetic walk whose moves scatter by `scatter_mm` while the model
-    says `model_scatter_mm`: the RMS errors [mm] of measurement and estimate,
-    and the last estimate."""
     rng = np.random.default_rng(7)
+    noise_mm, scatter_mm, steps = 4.5, 2.0, 3000
     move = (20.0, 0.0, 0.0)
     truth = np.zeros(2)
     estimate = corrected(None, truth + rng.normal(size=2) * noise_mm / 1000, noise_mm)
-    errors = []
+    errors_measured, errors_estimated = [], []
     for _ in range(steps):
         heading = rng.uniform(-np.pi, np.pi)
-        estimate = predicting(estimate, heading, move, model_scatter_mm**2)
-        truth = truth + np.array([np.cos(heading), np.sin(heading)]) * move[0] / 1000
-        truth = truth + rng.normal(size=2) * scatter_mm / 1000
+        estimate = predicting(estimate, heading, move, move_variance_mm2(scatter_mm, 0.0, 0.0))
+        step = np.array([np.cos(heading), np.sin(heading)]) * move[0] / 1000
+        truth = truth + step + rng.normal(size=2) * scatter_mm / 1000
         measured = truth + rng.normal(size=2) * noise_mm / 1000
         estimate = corrected(estimate, measured, noise_mm)
-        errors.append((np.linalg.norm(measured - truth), np.linalg.norm(estimate.xy - truth)))
-    rms = np.sqrt(np.mean(np.square(errors), axis=0)) * 1000
-    return float(rms[0]), float(rms[1]), estimate
-
-
-def test_moves_that_stray_more_than_the_model_says_are_learned_as_misfit():
-    """A damaged robot's moves stray further than its rule expects: the
-    filter learns the misfit from its innovations and trusts the prediction
-    less, so it is never worse than the measurement alone."""
-    measured, estimated, last = walk(noise_mm=4.0, scatter_mm=8.0, model_scatter_mm=2.0)
-    assert last.misfit_mm2 == pytest.approx(8.0**2 - 2.0**2, rel=0.15)
-    assert estimated < measured
-    assert walk(noise_mm=4.0, scatter_mm=2.0, model_scatter_mm=2.0)[2].misfit_mm2 < 1.0
+        errors_measured.append(np.linalg.norm(measured - truth))
+        errors_estimated.append(np.linalg.norm(estimate.xy - truth))
+    rms = [float(np.sqrt(np.mean(np.square(e)))) * 1000 for e in (errors_measured, errors_estimated)]
+    assert rms[0] == pytest.approx(noise_mm * np.sqrt(2), rel=0.05)
+    assert rms[1] < 0.75 * rms[0]
+    # The variance it carries is the error it makes (per axis, isotropic).
+    assert estimate.variance_mm2 == pytest.approx((rms[1] / np.sqrt(2)) ** 2, rel=0.15)

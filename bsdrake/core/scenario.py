@@ -219,10 +219,6 @@ class SensingConfig:
     # Fuse each measured position with the move the learning rules expected
     # (bsdrake.following.pose_filter); the paper's rule reads the measurement.
     pose_filter: bool = False
-    # ... and learn, from how far each measurement lands from its prediction,
-    # how much further the moves stray than the rule expects (the filter then
-    # trusts its predictions less).
-    pose_filter_misfit: bool = False
 
 
 @dataclasses.dataclass
@@ -434,12 +430,6 @@ def validate_scenario(s: Scenario, source: str, sources: dict[str, str] | None =
     ok(se.pose_noise_mm >= 0, "sensing.pose_noise_mm", se.pose_noise_mm, "must be >= 0")
     ok(se.heading_noise_deg >= 0, "sensing.heading_noise_deg", se.heading_noise_deg, "must be >= 0")
     ok(0 <= se.touch_dropout <= 1, "sensing.touch_dropout", se.touch_dropout, "must be in [0, 1]")
-    ok(
-        se.pose_filter or not se.pose_filter_misfit,
-        "sensing.pose_filter_misfit",
-        se.pose_filter_misfit,
-        "needs sensing.pose_filter: true",
-    )
     st = s.states
     ok(
         2 <= st.levels <= 16,

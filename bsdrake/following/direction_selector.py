@@ -212,8 +212,7 @@ class DirectionSelector(LeafSystem):
         if self._path.selection == "recovery":
             rate /= 1.0 + prior_weight_for_noise(noise)
         variance = pose_filter.move_variance_mm2(float(spread), noise, rate)
-        misfit = self._sensing.pose_filter_misfit
-        return pose_filter.predicting(estimate, heading, decision.move, variance, with_misfit=misfit)
+        return pose_filter.predicting(estimate, heading, decision.move, variance)
 
     def outcome(self, context: Context) -> tuple[bool, str, float]:
         """(finished, stop reason, faults seen over all played primitives)."""

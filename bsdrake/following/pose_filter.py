@@ -40,28 +40,19 @@ GATE_SIGMAS = 3.0
 @dataclasses.dataclass(frozen=True)
 class PoseEstimate:
     """The estimated body position [m] and its variance [mm^2] at a decision
-    point, the prediction made there for the next one (its variance as the
-    model gives it, and with the misfit added), and the misfit so far: the
-    sum of (innovation^2 - its model variance) / 2 [mm^2] and its count."""
+    point, and the prediction made there for the next one."""
 
     xy: np.ndarray
     variance_mm2: float
     predicted_xy: np.ndarray | None = None
     predicted_variance_mm2: float | None = None
-    model_variance_mm2: float | None = None
-    misfit_sum_mm2: float = 0.0
-    misfit_count: int = 0
 
-    SIZE = 9  # to_vector's length
+    SIZE = 6  # to_vector's length
 
     def to_vector(self) -> np.ndarray:
         predicted = np.full(2, np.nan) if self.predicted_xy is None else self.predicted_xy
-        variances = [
-            np.nan if v is None else v for v in (self.predicted_variance_mm2, self.model_variance_mm2)
-        ]
-        return np.concatenate(
-            [self.xy, [self.variance_mm2], predicted, variances, [self.misfit_sum_mm2, self.misfit_count]]
-        )
+        variance = np.nan if self.predicted_variance_mm2 is None else self.predicted_variance_mm2
+        return np.concatenate([self.xy, [self.variance_mm2], predicted, [variance]])
 
     @classmethod
     def from_vector(cls, v: np.ndarray) -> PoseEstimate | None:
@@ -69,16 +60,8 @@ class PoseEstimate:
         if np.isnan(v[0]):
             return None
         predicted = None if np.isnan(v[3]) else np.array(v[3:5], dtype=float)
-        variance, model = (None if np.isnan(x) else float(x) for x in v[5:7])
-        return cls(
-            np.array(v[:2], dtype=float), float(v[2]), predicted, variance, model, float(v[7]), int(v[8])
-        )
-
-    @property
-    def misfit_mm2(self) -> float:
-        """The variance per axis the moves show beyond what the model gives
-        them (one observation of none as a prior), never negative."""
-        return max(self.misfit_sum_mm2 / (self.misfit_count + 1.0), 0.0)
+        variance = None if np.isnan(v[5]) else float(v[5])
+        return cls(np.array(v[:2], dtype=float), float(v[2]), predicted, variance)
 
 
 def move_variance_mm2(spread_mm: float, pose_noise_mm: float, learning_rate: float) -> float:
@@ -95,38 +78,24 @@ def move_variance_mm2(spread_mm: float, pose_noise_mm: float, learning_rate: flo
 def corrected(previous: PoseEstimate | None, measured_xy, pose_noise_mm: float) -> PoseEstimate:
     """The estimate at a decision point: `previous`'s prediction corrected by
     the measured position (the measurement alone at the first decision,
-    with nothing predicted, with no noise, or past the gate).  The
-    innovation also adds to the misfit, gated or not."""
+    with nothing predicted, with no noise, or past the gate)."""
     measured_xy = np.asarray(measured_xy, dtype=float)
     noise2 = pose_noise_mm**2
     if previous is None or previous.predicted_xy is None or noise2 == 0.0:
-        kept = (
-            {}
-            if previous is None
-            else {"misfit_sum_mm2": previous.misfit_sum_mm2, "misfit_count": previous.misfit_count}
-        )
-        return PoseEstimate(measured_xy.copy(), noise2, **kept)
+        return PoseEstimate(measured_xy.copy(), noise2)
     p = previous.predicted_variance_mm2
     # Per axis the innovation's variance is p + noise2, so its squared length is chi-square with 2 dof.
     innovation2 = float(np.sum(np.square((measured_xy - previous.predicted_xy) * 1000.0)))
-    misfit = previous.misfit_sum_mm2 + (innovation2 / 2.0 - previous.model_variance_mm2 - noise2)
-    count = previous.misfit_count + 1
     if innovation2 > GATE_SIGMAS**2 * (p + noise2):
-        return PoseEstimate(measured_xy.copy(), noise2, misfit_sum_mm2=misfit, misfit_count=count)
+        return PoseEstimate(measured_xy.copy(), noise2)
     gain = p / (p + noise2)
     xy = previous.predicted_xy + gain * (measured_xy - previous.predicted_xy)
-    return PoseEstimate(xy, (1.0 - gain) * p, misfit_sum_mm2=misfit, misfit_count=count)
+    return PoseEstimate(xy, (1.0 - gain) * p)
 
 
-def predicting(
-    estimate: PoseEstimate, heading_rad: float, move, move_variance: float, with_misfit: bool = True
-) -> PoseEstimate:
+def predicting(estimate: PoseEstimate, heading_rad: float, move, move_variance: float) -> PoseEstimate:
     """`estimate` with the prediction for the next decision point: `move`
-    (dx_mm, dy_mm, dyaw_deg in the robot's frame) played from it at
-    `heading_rad`, its variance the model's plus, `with_misfit`, the misfit so far."""
+    (dx_mm, dy_mm, dyaw_deg in the robot's frame) played from it at `heading_rad`."""
     xy = np.asarray(predicted_pose(estimate.xy, heading_rad, move)[0], dtype=float)
-    model = estimate.variance_mm2 + move_variance
-    variance = model + estimate.misfit_mm2 if with_misfit else model
-    return dataclasses.replace(
-        estimate, predicted_xy=xy, predicted_variance_mm2=variance, model_variance_mm2=model
-    )
+    variance = estimate.variance_mm2 + move_variance
+    return dataclasses.replace(estimate, predicted_xy=xy, predicted_variance_mm2=variance)

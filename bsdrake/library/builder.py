@@ -45,7 +45,7 @@ PAIRS_FILE = "pairs.jsonl"
 # fitness's or the library's settings).
 MEASURED_ON_KEYS = ("robot", "faults", "sensing", "states", "plant", "controller")
 # ... less how the direction selector reads its pose: pairs are played without it.
-SELECTOR_ONLY_KEYS = {"sensing": ("pose_filter", "pose_filter_misfit")}
+SELECTOR_ONLY_KEYS = {"sensing": ("pose_filter",)}
 
 
 def measured_on(scenario) -> dict:
