@@ -1,6 +1,8 @@
-# Worlds written on 2026-12-19, after the pose filter's first form was run
-# on the study's, the unseen and the four held-out files, and before any
-# change to it was built or tried: mostly noisy worlds (pose noise 2-5 mm,
+# Worlds written on 2026-12-19, after the pose filter was run on the
+# study's, the unseen and the four held-out files, and before a change to it
+# was built (learning how far the moves stray beyond its model; on the
+# study's noisy worlds it changed nothing, so it was dropped and these test
+# the filter as it was): mostly noisy worlds (pose noise 2-5 mm,
 # alone, with heading noise, with a broken module, with other physics),
 # some damage without noise, and samples of a seed no other worlds file
 # uses.  To be run on the held-out sine, figure-eight and 135-degree corner.
