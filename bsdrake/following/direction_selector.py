@@ -45,7 +45,7 @@ from bsdrake.robot.diagram import RobotLayout
 from bsdrake.robot.encoding import chromosome_from_hex
 from bsdrake.robot.systems.sequencer import program_vector
 
-# The rules that learn their moves, and so can dead-reckon (the pose filter's).
+# The rules that learn their moves (a memory), and so can dead-reckon for the pose filter.
 LEARNING_RULES = ("adaptive", "heading", "recovery")
 # Layout of the status state and of one row of the decision log.
 _ENABLED, _FINISHED, _REASON, _STEPS, _FAULTS, _PROGRESS = range(6)
@@ -241,7 +241,7 @@ class DirectionSelector(LeafSystem):
         log = self._log_rows(context).copy()
         previous = int(log[steps - 1, 0]) if steps else None
         in_use = 0  # the damage map in use (0: none; only the recovery rule diagnoses)
-        if self._path.selection in ("adaptive", "heading", "recovery"):
+        if self._path.selection in LEARNING_RULES:
             memory = self.memory(context)
             in_use = int(context.get_discrete_state(self._diagnosis).value()[-2])
             if previous is not None:
