@@ -78,7 +78,8 @@ class Decision:
     reason: str  # "advance", "recover", "reached", "no_primitive_advances", "max_primitives"
     predicted_xy: tuple[float, float] | None = None
     deviation_m: float | None = None
-    move: tuple[float, float, float] | None = None  # the move expected of it (dx_mm, dy_mm, dyaw_deg)
+    # The move a learning rule expects of it (dx_mm, dy_mm, dyaw_deg; the pose filter's).
+    move: tuple[float, float, float] | None = None
 
 
 STOP_REASONS = ("advance", "reached", "no_primitive_advances", "max_primitives", "recover", "turn")
@@ -130,8 +131,7 @@ def choose_primitive(
         if s_next - s_now < MIN_ADVANCE_M:
             continue  # does not advance in the direction of travel
         if best is None or deviation < best.deviation_m:
-            move = (primitive.dx_mm, primitive.dy_mm, primitive.yaw_deg)
-            best = Decision(i, "advance", (float(p[0]), float(p[1])), deviation, move)
+            best = Decision(i, "advance", (float(p[0]), float(p[1])), deviation)
     return best or Decision(None, "no_primitive_advances")
 
 
