@@ -33,15 +33,13 @@ from bsdrake.core.atomic import write_csv_atomic, write_text_atomic
 from bsdrake.following.paths import load_path
 from bsdrake.library.primitives import load_library
 from bsdrake.output.plots import robustness_grid
-from bsdrake.robustness.runner import COLUMNS, STEP_END_TOLERANCE_MM, run_all, summary_rows
-from bsdrake.robustness.worlds import load_worlds
+from bsdrake.robustness.runner import COLUMNS, STEP_END_TOLERANCE_MM, read_rows, run_all, summary_rows
+from bsdrake.robustness.worlds import limp_leg, load_worlds
 from bsdrake.search.executors import make_backend
 
 HERE = Path(__file__).resolve().parent
 RESULTS = HERE / "results"
 PATHS = ["corner_90", "s_curve", "zigzag", "u_turn", "random_curve"]
-# The world whose steps are compared with the intact robot's: one whole leg limp.
-LEG_LIMP = "leg3_limp"
 
 
 def controllers(nominal: Path, robust: Path) -> list[tuple[str, Path, str]]:
@@ -52,7 +50,17 @@ def controllers(nominal: Path, robust: Path) -> list[tuple[str, Path, str]]:
     ]
 
 
-def study_markdown(rows: list[dict], nominal: Path, robust: Path, base: Sequence[Path] = ()) -> str:
+def study_markdown(
+    rows: list[dict],
+    nominal: Path,
+    robust: Path,
+    base: Sequence[Path] = (),
+    limp_worlds: Sequence[str] = (),
+    intact_rows: Sequence[dict] = (),
+) -> str:
+    """The study's tables; `limp_worlds` (one whole leg limp, nothing else
+    changed) have their steps compared with the `nominal` world's, from
+    `rows` or, where they hold none, from `intact_rows` (another run's)."""
     robot = scenario_files_label(list(base))
     lines = [
         "### Robustness study",
@@ -69,20 +77,27 @@ def study_markdown(rows: list[dict], nominal: Path, robust: Path, base: Sequence
             f"| {rule} | {s['runs']} | {s['reached']} | {s['ok']} ({100 * s['ok'] / s['runs']:.0f}%) | "
             f"{s['median_steps']:g} | {s['worst_step_end_mm']:.1f} | {s['worst_deviation_mm']:.1f} |"
         )
-    lines += ["", f"Steps with {LEG_LIMP} against the intact robot (nominal world), per path:", ""]
+    lines += ["", "Steps with one whole leg limp against the intact robot (the nominal world), per path:", ""]
     lines += [
-        "| controller | path | nominal steps | limp-leg steps | ratio | reached |",
-        "| --- | --- | ---: | ---: | ---: | --- |",
+        "| controller | world | path | nominal steps | limp-leg steps | ratio | reached |",
+        "| --- | --- | --- | ---: | ---: | ---: | --- |",
     ]
-    steps = {(r["rule"], r["world"], r["path"]): r for r in rows}
+    steps = {(r["rule"], r["world"], r["path"]): r for r in [*intact_rows, *rows]}
+    compared = 0
     for rule in dict.fromkeys(r["rule"] for r in rows):
-        for path in dict.fromkeys(r["path"] for r in rows):
-            intact, limp = steps.get((rule, "nominal", path)), steps.get((rule, LEG_LIMP, path))
-            if intact and limp:
-                lines.append(
-                    f"| {rule} | {path} | {intact['steps']} | {limp['steps']} | "
-                    f"{limp['steps'] / intact['steps']:.2f} | {'yes' if limp['reached'] else 'no'} |"
-                )
+        for world in limp_worlds:
+            for path in dict.fromkeys(r["path"] for r in rows):
+                intact, limp = steps.get((rule, "nominal", path)), steps.get((rule, world, path))
+                if intact and limp:
+                    compared += 1
+                    lines.append(
+                        f"| {rule} | {world} | {path} | {intact['steps']} | {limp['steps']} | "
+                        f"{limp['steps'] / intact['steps']:.2f} | {'yes' if limp['reached'] else 'no'} |"
+                    )
+    if not compared:
+        lines.append(
+            "| (none: no world with one leg limp, or no `nominal` world; give --intact) | | | | | | |"
+        )
     lines += ["", "Per world (ok runs of the paths):", ""]
     worlds = list(dict.fromkeys(r["world"] for r in rows))
     names = list(dict.fromkeys(r["rule"] for r in rows))
@@ -107,6 +122,12 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--out", type=Path, default=RESULTS / "robustness" / "study")
     parser.add_argument("--workers", type=int, default=min(2, os.cpu_count() or 1))
     parser.add_argument("--resume", action="store_true")
+    parser.add_argument(
+        "--intact",
+        type=Path,
+        help="a robustness.csv with a `nominal` world on the same paths, for the limp-leg steps "
+        "when --worlds has none (e.g. a run of studies/worlds/intact.yaml)",
+    )
     names = [name for name, _, _ in controllers(Path(), Path())]
     parser.add_argument("--controllers", nargs="+", choices=names, default=names)
     add_scenario_options(parser)
@@ -117,6 +138,7 @@ def main(argv: list[str] | None = None) -> int:
     for library in (args.nominal, args.robust):
         load_library(library, scenario.module_count, scenario.fitness.n_max, scenario.states.levels)
     worlds = load_worlds(args.worlds, scenario)
+    intact_rows = read_rows(args.intact) if args.intact else []
     rows = []
     backend = make_backend(scenario, args.workers)
     try:
@@ -129,7 +151,8 @@ def main(argv: list[str] | None = None) -> int:
     finally:
         backend.close()
     write_csv_atomic(args.out / "robustness.csv", rows, COLUMNS)
-    text = study_markdown(rows, args.nominal, args.robust, scenario_files(args))
+    limp = [w.name for w in worlds if limp_leg(w, scenario) is not None]
+    text = study_markdown(rows, args.nominal, args.robust, scenario_files(args), limp, intact_rows)
     write_text_atomic(args.out / "robustness.md", text)
     n = len(args.controllers)
     shape = f"{len(args.paths)} paths x {len(worlds)} worlds x {n} controller{'s' if n > 1 else ''}"

@@ -257,3 +257,50 @@ def test_world_option_runs_a_command_in_one_world_of_a_worlds_file(inputs, tmp_p
     result = run_bsdrake("simulate", "--chromosome", "0" * 30, "--direction", "0", "--world", worlds, "leg_9")
     assert result.returncode == 2 and "Traceback" not in result.stderr
     assert result.stderr.count("\n") == 1 and f"{worlds}: no world named 'leg_9' (--world)" in result.stderr
+
+
+def test_the_limp_leg_worlds_are_those_with_one_whole_leg_limp_and_nothing_else_changed(tmp_path):
+    """Pure logic on scenarios (no plant): which worlds the study compares
+    with the intact robot's steps."""
+    from bsdrake.robustness.worlds import limp_leg, load_worlds
+
+    worlds_file = tmp_path / "worlds.yaml"
+    worlds_file.write_text(
+        "worlds:\n"
+        "  - {name: nominal, scenario: {}}\n"
+        "  - {name: leg1_limp, scenario: {faults: [{leg: 1, module: all, mode: limp}]}}\n"
+        "  - {name: leg1_base_limp, scenario: {faults: [{leg: 1, module: 0, mode: limp}]}}\n"
+        "  - {name: leg2_locked, scenario: {faults: [{leg: 2, module: all, mode: locked}]}}\n"
+        "  - {name: leg3_limp_icy, scenario: {faults: [{leg: 3, module: all, mode: limp}],"
+        " robot: {friction: 0.4}}}\n"
+        "  - {name: legs_limp, scenario: {faults: [{leg: 0, module: all, mode: limp},"
+        " {leg: 1, module: all, mode: limp}]}}\n"
+    )
+    base = load_scenario()
+    found = {w.name: limp_leg(w, base) for w in load_worlds(worlds_file, base)}
+    assert found == {
+        "nominal": None, "leg1_limp": 1, "leg1_base_limp": None, "leg2_locked": None,
+        "leg3_limp_icy": None, "legs_limp": None,
+    }  # fmt: skip
+
+
+def test_the_limp_leg_steps_are_compared_with_another_runs_intact_robot(tmp_path):
+    """The study's ratio table takes the intact steps from --intact when its worlds have no nominal."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("robustness_study", ROOT / "studies" / "robustness.py")
+    study = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(study)
+    rule = "robust+recovery"
+    rows = [{"world": "leg0_limp", "path": "sine", "rule": rule, "reached": True, "steps": 30, "ok": True,
+             "max_step_end_cross_track_mm": 9.0, "max_cross_track_mm": 12.0}]  # fmt: skip
+    csv_file = tmp_path / "robustness.csv"
+    csv_file.write_text(f"world,kind,path,rule,reached,steps\nnominal,named,sine,{rule},True,20\n")
+    intact = study.read_rows(csv_file)
+    text = study.study_markdown(rows, Path("a.yaml"), Path("b.yaml"), (), ["leg0_limp"], intact)
+    assert f"| {rule} | leg0_limp | sine | 20 | 30 | 1.50 | yes |" in text
+    assert "(none:" in study.study_markdown(rows, Path("a.yaml"), Path("b.yaml"), (), ["leg0_limp"], [])
+    bad = tmp_path / "bad.csv"
+    bad.write_text("a,b\n1,2\n")
+    with pytest.raises(Exception, match="bad.csv: not a robustness.csv"):
+        study.read_rows(bad)

@@ -315,8 +315,9 @@ def robustness_grid(rows: list[dict], stem: Path, title: str, tolerance_mm: floa
     columns = list(dict.fromkeys((r["rule"], r["path"]) for r in rows))
     cell = {(r["world"], r["rule"], r["path"]): r for r in rows}
     colours = np.ones((len(worlds), len(columns), 3))
-    # At least wide enough for the three-line title.
-    figure, ax = plt.subplots(figsize=(max(7.0, 2.0 + 0.55 * len(columns)), 1.2 + 0.32 * len(worlds)))
+    # At least wide enough for the three-line title, and tall enough for it and the column labels.
+    height = max(3.2, 1.2 + 0.32 * len(worlds))
+    figure, ax = plt.subplots(figsize=(max(7.0, 2.0 + 0.55 * len(columns)), height))
     for i, world in enumerate(worlds):
         for j, (rule, path) in enumerate(columns):
             r = cell.get((world, rule, path))

@@ -13,6 +13,7 @@ Ctrl-C and `--resume`: finished runs are kept, the others run again.
 
 from __future__ import annotations
 
+import csv
 import os
 from collections.abc import Callable, Sequence
 from pathlib import Path
@@ -166,6 +167,23 @@ def run_all(
         raise RobustnessInterrupted(out, len(done), total) from None
     by_name = {w.name: w for w in worlds}
     return [row_of(by_name[w.name], n, rule, done[run_name(w.name, n, rule)]) for w, _, n, rule in tasks]
+
+
+def read_rows(file: Path) -> list[dict]:
+    """The rows of a robustness.csv, with the steps and `reached` typed; a
+    file that is not one is a one-line error naming it."""
+    try:
+        with open(file, newline="") as f:
+            rows = list(csv.DictReader(f))
+    except OSError as e:
+        raise UserError(f"{file}: cannot read ({e.strerror})") from None
+    missing = [c for c in ("world", "path", "rule", "reached", "steps") if rows and c not in rows[0]]
+    if not rows or missing:
+        raise UserError(f"{file}: not a robustness.csv (no rows, or no column {', '.join(missing)})")
+    try:
+        return [{**r, "steps": int(r["steps"]), "reached": r["reached"] == "True"} for r in rows]
+    except ValueError:
+        raise UserError(f"{file}: a `steps` value is not a whole number") from None
 
 
 def write_tables(out: Path, rows: list[dict], title: str) -> list[Path]:

@@ -190,3 +190,14 @@ def named_worlds(path: Path, base: Scenario, names: list[str], option: str = "--
 
 def scenario_of(world: World) -> Scenario:
     return scenario_from_dict(world.scenario, f"<world {world.name}>")
+
+
+def limp_leg(world: World, base: Scenario) -> int | None:
+    """The leg that is limp when that is all that sets `world` apart from
+    `base` (one whole leg limp, nothing else changed); otherwise None."""
+    faults = world.scenario.get("faults", [])
+    if len(faults) != 1 or faults[0].get("module") != "all" or faults[0].get("mode") != "limp":
+        return None
+    others = {k: v for k, v in world.scenario.items() if k != "faults"}
+    intact = {k: v for k, v in scenario_to_dict(base).items() if k != "faults"}
+    return int(faults[0]["leg"]) if others == intact else None
