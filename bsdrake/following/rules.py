@@ -526,7 +526,7 @@ def choose_recovery(
     holds (each learned move within FAIL_TOLERANCE_MM and FAIL_TOLERANCE_DEG
     of the move it had on the intact robot, both widened by the move noise
     that `pose_noise_mm` and `heading_noise_deg` bring), only the library is used, so an intact
-    robot walks as under `adaptive` (but for the corridor, `Corridor`).  Once one has not held, every
+    robot walks as under `adaptive`.  Once one has not held, every
     translation competes with its predicted landing plus SPREAD_WEIGHT
     times its spread (`predictions`), and an untried one pays TRIAL_COST_M
     besides.  On a damaged robot a primitive's move depends on the one
