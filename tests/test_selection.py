@@ -15,7 +15,6 @@ from bsdrake.following.rules import (
     FAIL_TOLERANCE_MM,
     PAIR_SPREAD_MM,
     Candidates,
-    Corridor,
     Memory,
     choose_adaptive,
     choose_heading,
@@ -118,8 +117,6 @@ def test_ideal_primitives_follow_a_polyline_to_its_end():
         ("path: {type: spiral}\n", "path.type = 'spiral': must be line, polyline, arc or samples"),
         ("path: {type: arc, radius: 0.1}\n", "path.sweep_deg: missing"),
         ("path: {type: line, length: 0.1}\nspeed: 3\n", "speed = 3: unknown key"),
-        ("path: {type: line, length: 0.1}\ncorridor_mm: 0\n", "corridor_mm = 0.0: must be > 0"),
-        ("path: {type: line, length: 0.1}\ncorridor_mm: wide\n", "corridor_mm = 'wide': expected a"),
     ],
 )
 def test_bad_paths_are_one_line_errors(tmp_path, text, fragment):
@@ -250,22 +247,6 @@ def test_adaptive_prefers_a_useful_step_to_a_creep_on_the_line():
     memory = Memory.initial([creep, step])
     assert choose_primitive([0.05, 0.0], 0.0, LINE, [creep, step], 0, 0.05).index == 0  # the paper's
     assert choose_adaptive(memory, [0.05, 0.0], 0.0, LINE, 0.05, 0).index == 1
-
-
-def test_a_landing_that_risks_leaving_the_corridor_is_charged(tmp_path):
-    """A long step 2.5 mm off the line beats a 7 mm step on it, unless its
-    spread (7 mm: 2.5 + 2 x 7 > 15) risks leaving the 15 mm corridor."""
-    long_step = Primitive(0.0, ("0" * 30,), 20.0, 2.5, 0.0)
-    short_step = Primitive(0.0, ("0" * 30,), 7.0, 0.0, 0.0)
-    memory = Memory.initial([long_step, short_step])
-    spreads = np.array([0.007, 0.001])
-    at = ([0.05, 0.0], 0.0, LINE, 0.05, 0)
-    assert choose_adaptive(memory, *at).index == 0
-    assert choose_adaptive(memory, *at, corridor=Corridor(0.015, spreads)).index == 1
-    assert choose_adaptive(memory, *at, corridor=Corridor(0.030, spreads)).index == 0
-    f = tmp_path / "p.yaml"
-    f.write_text("path: {type: line, length: 0.1}\ncorridor_mm: 10\n")
-    assert load_path(f).corridor_m == pytest.approx(0.010) and LINE.corridor_m == pytest.approx(0.015)
 
 
 def test_adaptive_recovers_when_stuck_instead_of_stopping():

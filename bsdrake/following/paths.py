@@ -10,7 +10,6 @@ A path file is YAML:
     max_primitives: 200         # optional: give up after this many steps
     selection: adaptive         # optional: the selector's rule, paper (default) or adaptive
     end_heading_deg: 90         # optional: the heading to end with (rule `heading`)
-    corridor_mm: 15             # optional: the band the recovery rule keeps its step ends in
 
 A path whose end is its start (a full circle, a closed polyline) is walked
 round: progress is measured along the path, never as the distance to the end.
@@ -50,7 +49,6 @@ class PathSpec:
     name: str = "path"
     selection: str = "paper"  # the selector's rule, one of RULES
     end_heading_deg: float | None = None  # the heading to end with [deg], if any
-    corridor_m: float = 0.015  # the recovery rule keeps its step ends this close, as it can [m]
 
     def __post_init__(self):
         pts = np.asarray(self.points, dtype=float)
@@ -157,7 +155,7 @@ def _points(value, source: str, key: str) -> np.ndarray:
 
 def path_from_data(data: dict, source: str) -> PathSpec:
     """Build a PathSpec from a parsed path file; errors name file, key, value."""
-    known = {"path", "end_tolerance_mm", "max_primitives", "selection", "end_heading_deg", "corridor_mm"}
+    known = {"path", "end_tolerance_mm", "max_primitives", "selection", "end_heading_deg"}
     for key in data:
         if key not in known:
             raise ConfigError(source, str(key), data[key], f"unknown key (known: {', '.join(sorted(known))})")
@@ -212,17 +210,8 @@ def path_from_data(data: dict, source: str) -> PathSpec:
     end_heading = data.get("end_heading_deg")
     if end_heading is not None:
         end_heading = _number(end_heading, source, "end_heading_deg")
-    corridor = _number(data.get("corridor_mm", 15.0), source, "corridor_mm")
-    if corridor <= 0:
-        raise ConfigError(source, "corridor_mm", corridor, "must be > 0")
     spec_out = PathSpec(
-        points,
-        tolerance / 1000.0,
-        max_primitives,
-        FilePath(source).stem,
-        selection,
-        end_heading,
-        corridor / 1000.0,
+        points, tolerance / 1000.0, max_primitives, FilePath(source).stem, selection, end_heading
     )
     if spec_out.length <= 1e-9:
         raise ConfigError(source, "path", spec, "has zero length")

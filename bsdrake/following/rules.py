@@ -40,8 +40,7 @@ the heading is within half a turn of it.
 `recovery` (needs a repertoire): the adaptive rule while the library's
 moves hold; once one has not, the library and the repertoire's
 alternatives compete by predicted landing plus spread, with each
-(previous, next) pair's move learned (`choose_recovery`).  Either way a
-landing that risks leaving the path's corridor is charged (`Corridor`).
+(previous, next) pair's move learned (`choose_recovery`).
 """
 
 from __future__ import annotations
@@ -67,11 +66,6 @@ AVOID_STEPS = 3
 STUCK_STEPS = 3
 STUCK_PROGRESS_M = 0.006
 LOOKAHEAD_M = 0.020
-# The recovery rule's corridor (the path's `corridor_m`): a landing whose
-# predicted deviation plus CORRIDOR_SIGMAS spreads leaves it is charged
-# CORRIDOR_WEIGHT times as much as it leaves it by (`Corridor`).
-CORRIDOR_SIGMAS = 2.0
-CORRIDOR_WEIGHT = 2.0
 # The weight of a new observation never falls below this (the running mean keeps tracking).
 MIN_LEARNING_RATE = 0.25
 
@@ -242,21 +236,6 @@ def observe(
     return Memory(moves, counts, failed, pair_moves, pair_counts, scatter, pair_scatter, discrepancy)
 
 
-@dataclasses.dataclass(frozen=True)
-class Corridor:
-    """The band round the path that step ends are to stay in, and how far
-    each candidate's landing may stray from its prediction (its spread): a
-    step that lands on average 5 mm off with a 6 mm spread is a step that
-    leaves a 15 mm band one time in twenty, and is charged for it."""
-
-    half_width_m: float
-    spreads_m: np.ndarray  # (n,)
-
-    def cost(self, i: int, deviation_m: float) -> float:
-        outside = deviation_m + CORRIDOR_SIGMAS * float(self.spreads_m[i]) - self.half_width_m
-        return CORRIDOR_WEIGHT * max(0.0, outside)
-
-
 def choose_adaptive(
     memory: Memory,
     xy,
@@ -268,20 +247,14 @@ def choose_adaptive(
     recent_s: Sequence[float] = (),
     allowed: Sequence[int] | None = None,
     extra_cost_m: dict[int, float] | None = None,
-    corridor: Corridor | None = None,
 ) -> Decision:
     """The adaptive rule: the next primitive, or why the robot stops.
 
     `recent_s` is the progress at the latest decision points, oldest first,
     ending with the current one (used to notice that the robot is stuck);
     `allowed` restricts the choice to some primitives (default: all);
-    `extra_cost_m` adds to some primitives' cost (the recovery rule's spreads and trial costs);
-    `corridor` charges a landing that risks leaving the corridor round the path (the recovery rule's)."""
+    `extra_cost_m` adds to some primitives' cost (the recovery rule's spreads and trial costs)."""
     extra = extra_cost_m or {}
-
-    def risk(i: int, deviation: float) -> float:
-        return 0.0 if corridor is None else corridor.cost(i, deviation)
-
     if path.is_reached(xy, s_now):
         return Decision(None, "reached")
     if steps_taken >= path.max_primitives:
@@ -303,10 +276,7 @@ def choose_adaptive(
             if advancing:
                 i, p, _, deviation, _ = min(
                     advancing,
-                    key=lambda x: (
-                        x[3] + max(0.0, GOOD_ADVANCE_M - x[2]) + extra.get(x[0], 0.0) + risk(x[0], x[3]),
-                        x[0],
-                    ),
+                    key=lambda x: (x[3] + max(0.0, GOOD_ADVANCE_M - x[2]) + extra.get(x[0], 0.0), x[0]),
                 )
                 return Decision(i, "advance", (float(p[0]), float(p[1])), deviation, _move(memory, i))
     # Recover: land as close as possible to a point a step ahead on the path,
@@ -314,8 +284,7 @@ def choose_adaptive(
     goal = path.point_at(min(s_now + LOOKAHEAD_M, path.length))
     options = [x for x in predictions if x[0] != previous and not x[4]] or predictions
     i, p, _, deviation, _ = min(
-        options,
-        key=lambda x: (portable_math.norm2(x[1] - goal) + extra.get(x[0], 0.0) + risk(x[0], x[3]), x[0]),
+        options, key=lambda x: (portable_math.norm2(x[1] - goal) + extra.get(x[0], 0.0), x[0])
     )
     return Decision(i, "recover", (float(p[0]), float(p[1])), deviation, _move(memory, i))
 
@@ -545,11 +514,7 @@ def choose_recovery(
     damaged = any(memory.counts[i] > 1 and not held(i) for i in translations if i in library)
     if not damaged:
         allowed = [i for i in translations if i in library]
-        own = predictions(memory, None, tried_floor_mm=noise_mm)[1]  # each primitive's own spread
-        corridor = Corridor(path.corridor_m, own / 1000.0)
-        return choose_adaptive(
-            memory, xy, heading_rad, path, s_now, steps_taken, previous, recent_s, allowed, corridor=corridor
-        )
+        return choose_adaptive(memory, xy, heading_rad, path, s_now, steps_taken, previous, recent_s, allowed)
     moves, spreads = predictions(memory, previous, tried_floor_mm=noise_mm)
     extra = {i: SPREAD_WEIGHT * spreads[i] / 1000.0 for i in translations}
     for i in translations:
@@ -559,6 +524,5 @@ def choose_recovery(
     # No stuck test: a primitive that fails to advance is learned (its pair's
     # move) and so not predicted to advance again.
     return choose_adaptive(
-        predicted, xy, heading_rad, path, s_now, steps_taken, previous, (), translations, extra,
-        Corridor(path.corridor_m, spreads / 1000.0),
-    )  # fmt: skip
+        predicted, xy, heading_rad, path, s_now, steps_taken, previous, (), translations, extra
+    )
