@@ -82,7 +82,15 @@ def study_markdown(
         "| controller | world | path | nominal steps | limp-leg steps | ratio | reached |",
         "| --- | --- | --- | ---: | ---: | ---: | --- |",
     ]
-    steps = {(r["rule"], r["world"], r["path"]): r for r in [*intact_rows, *rows]}
+    # An intact row names a controller, or (from `bsdrake robustness`) only its rule.
+    names = list(dict.fromkeys(r["rule"] for r in rows))
+    steps = {
+        (name, r["world"], r["path"]): r
+        for r in intact_rows
+        for name in names
+        if r["rule"] in (name, name.split("+")[-1])
+    }
+    steps |= {(r["rule"], r["world"], r["path"]): r for r in rows}
     compared = 0
     for rule in dict.fromkeys(r["rule"] for r in rows):
         for world in limp_worlds:
@@ -126,7 +134,8 @@ def main(argv: list[str] | None = None) -> int:
         "--intact",
         type=Path,
         help="a robustness.csv with a `nominal` world on the same paths, for the limp-leg steps "
-        "when --worlds has none (e.g. a run of studies/worlds/intact.yaml)",
+        "when --worlds has none (e.g. a run of studies/worlds/intact.yaml; its rule may name the "
+        "controller, robust+recovery, or, from `bsdrake robustness`, only the rule, recovery)",
     )
     names = [name for name, _, _ in controllers(Path(), Path())]
     parser.add_argument("--controllers", nargs="+", choices=names, default=names)

@@ -300,6 +300,10 @@ def test_the_limp_leg_steps_are_compared_with_another_runs_intact_robot(tmp_path
     text = study.study_markdown(rows, Path("a.yaml"), Path("b.yaml"), (), ["leg0_limp"], intact)
     assert f"| {rule} | leg0_limp | sine | 20 | 30 | 1.50 | yes |" in text
     assert "(none:" in study.study_markdown(rows, Path("a.yaml"), Path("b.yaml"), (), ["leg0_limp"], [])
+    # From `bsdrake robustness`, whose rows name the rule alone.
+    by_rule = [{**intact[0], "rule": "recovery"}]
+    text = study.study_markdown(rows, Path("a.yaml"), Path("b.yaml"), (), ["leg0_limp"], by_rule)
+    assert f"| {rule} | leg0_limp | sine | 20 | 30 | 1.50 | yes |" in text
     bad = tmp_path / "bad.csv"
     bad.write_text("a,b\n1,2\n")
     with pytest.raises(Exception, match="bad.csv: not a robustness.csv"):
