@@ -378,3 +378,33 @@ def test_extend_checks_every_folder_before_changing_any(reference_dir, longer_di
     result = bsdrake("extend", "--generations", "4", str(out), str(longer))
     assert result.returncode == 2 and "must be more than the 5 generations" in result.stderr
     assert every_file(out) == before
+
+
+def _sleeps_after_touching(evaluator, marker: str, seconds: float) -> None:
+    Path(marker).touch()
+    time.sleep(seconds)
+
+
+def test_cancelling_a_queue_stops_its_running_tasks_at_once(scenario, tmp_path):
+    """Ctrl-C must not wait for a path follow that takes a minute: the
+    queue's cancel kills the workers mid-task, and the backend stays usable."""
+    backend = ProcessPoolBackend(scenario, 1)
+    try:
+        queue = backend.queue()
+        marker = tmp_path / "started"
+        queue.put("long", _sleeps_after_touching, (str(marker), 600.0))
+        assert wait_for(marker.exists, timeout=120), "the task never started"
+        (pid,) = backend.worker_pids()
+        started = time.monotonic()
+        queue.cancel()
+        assert time.monotonic() - started < 30
+        assert not Path(f"/proc/{pid}").exists() or "Z" in Path(f"/proc/{pid}/stat").read_text().split()[2]
+        assert not queue
+        assert backend.map(_sleeps_after_touching, [(str(tmp_path / "again"), 0.0)]) == [None]
+        queue.put("long", _sleeps_after_touching, (str(marker), 600.0))
+        queue.cancel()
+        started = time.monotonic()
+        backend.close()
+        assert time.monotonic() - started < 30
+    finally:
+        backend.close()

@@ -36,6 +36,8 @@ def evaluate_task(evaluator: Evaluator, chromosome, goal: Goal) -> dict:
 
 # How often a pool worker checks that the process that started it is alive [s].
 PARENT_CHECK_S = 1.0
+# How long a stopped worker is given to exit [s].
+STOP_TIMEOUT_S = 5.0
 
 
 def _exit_with_parent(parent_pid: int) -> None:
@@ -82,6 +84,9 @@ class Backend:
 
     def close(self) -> None:
         pass
+
+    def stop(self) -> None:
+        """Stop what runs now (Ctrl-C): its tasks are lost, and a resumed run redoes them."""
 
 
 class SerialBackend(Backend):
@@ -172,6 +177,18 @@ class ProcessPoolBackend(Backend):
 
     def close(self) -> None:
         self._pool.shutdown(wait=True, cancel_futures=True)
+
+    def stop(self) -> None:
+        """Kill the workers mid-task (a path follow can take a minute) and
+        leave a fresh pool (its workers start on first use), so that `close`
+        has nothing to wait for and the backend stays usable."""
+        processes = list(getattr(self._pool, "_processes", {}).values())
+        self._pool.shutdown(wait=False, cancel_futures=True)
+        for process in processes:
+            process.terminate()
+        for process in processes:
+            process.join(timeout=STOP_TIMEOUT_S)
+        self._pool = self._new_pool()
 
 
 class DaskBackend(Backend):
@@ -304,7 +321,9 @@ class TaskQueue:
             return tag, result
 
     def cancel(self) -> None:
+        """Drop every pending task and stop those running (Ctrl-C)."""
         for handle in self.pending:
             if hasattr(handle, "cancel"):
                 handle.cancel()
         self.pending.clear()
+        self.backend.stop()
