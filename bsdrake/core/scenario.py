@@ -17,6 +17,7 @@ from typing import Any
 from pydrake.multibody.plant import MultibodyPlantConfig
 
 from bsdrake.core.errors import MISSING, UserError
+from bsdrake.core.hex_states import hex_state_problem
 from bsdrake.core.typed_yaml import check, load_struct, read_yaml_mapping, struct_to_dict
 
 PACKAGE_ROOT = Path(__file__).resolve().parents[2]
@@ -513,14 +514,12 @@ def validate_scenario(s: Scenario, source: str, sources: dict[str, str] | None =
     ok(f.plays_score in ("worst", "mean"), "fitness.plays_score", f.plays_score, "must be worst or mean")
     leads = len(f.played_after)
     ok(leads <= 8, "fitness.played_after", leads, "must list at most 8 chromosomes")
-    digits = "0123456789abcdef"[: s.states.levels]  # as bsdrake.robot.encoding reads them
     for i, chromosome in enumerate(f.played_after):
         key = f"fitness.played_after[{i}]"
         ok(1 <= len(chromosome) <= f.n_max, key, chromosome, f"must have 1..fitness.n_max ({f.n_max}) states")
         for state in chromosome:
-            well_formed = len(state) == s.module_count and all(c in digits for c in state.lower())
             ok(
-                well_formed,
+                hex_state_problem(state, s.module_count, s.states.levels) is None,
                 key,
                 state,
                 f"each state must be {s.module_count} hex digits, one per module, below states.levels",

@@ -13,32 +13,17 @@ from collections.abc import Sequence
 import numpy as np
 
 from bsdrake.core.errors import EncodingError
+from bsdrake.core.hex_states import HEX_DIGITS, hex_state_problem
 
 BITS_PER_MODULE = 4
-HEX_DIGITS = "0123456789abcdef"
 
 
 def state_from_hex(text: str, module_count: int, levels: int = 16) -> tuple[int, ...]:
     """Parse one robot state; anything but `module_count` hex digits is an error."""
-    if not isinstance(text, str):
-        raise EncodingError(f"robot state {text!r}: expected a string of {module_count} hex digits")
-    digits = text.strip().lower()
-    if len(digits) != module_count:
-        raise EncodingError(
-            f"robot state {text!r}: has {len(digits)} digits, expected {module_count} "
-            "(one hex digit per module)"
-        )
-    state = []
-    for position, digit in enumerate(digits):
-        if digit not in HEX_DIGITS:
-            raise EncodingError(f"robot state {text!r}: {digit!r} at position {position} is not a hex digit")
-        level = HEX_DIGITS.index(digit)
-        if level >= levels:
-            raise EncodingError(
-                f"robot state {text!r}: level {level} at position {position} is out of range 0..{levels - 1}"
-            )
-        state.append(level)
-    return tuple(state)
+    problem = hex_state_problem(text, module_count, levels)
+    if problem:
+        raise EncodingError(problem)
+    return tuple(HEX_DIGITS.index(digit) for digit in text.strip().lower())
 
 
 def state_to_hex(state: Sequence[int]) -> str:
