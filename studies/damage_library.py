@@ -39,7 +39,7 @@ from bsdrake.core.scenario import scenario_to_dict
 from bsdrake.library.primitives import library_yaml, load_library, load_repertoire
 from bsdrake.robustness.reach import played_moves, rechosen_library
 from bsdrake.robustness.runner import run_all
-from bsdrake.robustness.worlds import World, load_worlds, named_worlds, scenario_of
+from bsdrake.robustness.worlds import World, load_worlds, picked, scenario_of
 from bsdrake.search.executors import make_backend
 
 HERE = Path(__file__).resolve().parent
@@ -77,10 +77,10 @@ def choose_again(library_file: Path, world, out: Path, workers: int, base) -> Pa
 def intact_and_damaged(worlds: Path, base, only: list[str]) -> list[World]:
     """The worlds file's `nominal` world, or the robot of --config/--profile
     for a file without one (the held-out files), then the worlds in `only`."""
-    names = {w.name for w in load_worlds(worlds, base)}
-    if "nominal" in names:
-        return named_worlds(worlds, base, ["nominal", *only])
-    return [World("nominal", scenario_to_dict(base), "named"), *named_worlds(worlds, base, only)]
+    loaded = load_worlds(worlds, base)
+    if any(w.name == "nominal" for w in loaded):
+        return picked(loaded, ["nominal", *only], worlds)
+    return [World("nominal", scenario_to_dict(base), "named"), *picked(loaded, only, worlds)]
 
 
 def table_rows(intact: list[dict], damaged: list[dict], again: dict[str, list[dict]]) -> list[dict]:

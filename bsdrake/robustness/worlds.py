@@ -181,11 +181,16 @@ def load_worlds(path: Path, base: Scenario) -> list[World]:
 def named_worlds(path: Path, base: Scenario, names: list[str], option: str = "--only") -> list[World]:
     """The worlds of a worlds file called `names`, in that order; a name it
     does not hold is a one-line error naming the file and the `option`."""
-    worlds = {w.name: w for w in load_worlds(path, base)}
+    return picked(load_worlds(path, base), names, path, option)
+
+
+def picked(worlds: list[World], names: list[str], path: Path, option: str = "--only") -> list[World]:
+    """The `worlds` (loaded from `path`) called `names`, as `named_worlds`."""
+    by_name = {w.name: w for w in worlds}
     for name in names:
-        if name not in worlds:
+        if name not in by_name:
             raise UserError(f"{path}: no world named {name!r} ({option})")
-    return [worlds[name] for name in names]
+    return [by_name[name] for name in names]
 
 
 def scenario_of(world: World) -> Scenario:
