@@ -33,7 +33,14 @@ from bsdrake.core.atomic import write_csv_atomic, write_text_atomic
 from bsdrake.following.paths import load_path
 from bsdrake.library.primitives import load_library
 from bsdrake.output.plots import robustness_grid
-from bsdrake.robustness.runner import COLUMNS, STEP_END_TOLERANCE_MM, read_rows, run_all, summary_rows
+from bsdrake.robustness.runner import (
+    COLUMNS,
+    STEP_END_TOLERANCE_MM,
+    limp_leg_steps,
+    read_rows,
+    run_all,
+    summary_rows,
+)
 from bsdrake.robustness.worlds import limp_leg, load_worlds
 from bsdrake.search.executors import make_backend
 
@@ -77,35 +84,7 @@ def study_markdown(
             f"| {rule} | {s['runs']} | {s['reached']} | {s['ok']} ({100 * s['ok'] / s['runs']:.0f}%) | "
             f"{s['median_steps']:g} | {s['worst_step_end_mm']:.1f} | {s['worst_deviation_mm']:.1f} |"
         )
-    lines += ["", "Steps with one whole leg limp against the intact robot (the nominal world), per path:", ""]
-    lines += [
-        "| controller | world | path | nominal steps | limp-leg steps | ratio | reached |",
-        "| --- | --- | --- | ---: | ---: | ---: | --- |",
-    ]
-    # An intact row names a controller, or (from `bsdrake robustness`) only its rule.
-    names = list(dict.fromkeys(r["rule"] for r in rows))
-    steps = {
-        (name, r["world"], r["path"]): r
-        for r in intact_rows
-        for name in names
-        if r["rule"] in (name, name.split("+")[-1])
-    }
-    steps |= {(r["rule"], r["world"], r["path"]): r for r in rows}
-    compared = 0
-    for rule in dict.fromkeys(r["rule"] for r in rows):
-        for world in limp_worlds:
-            for path in dict.fromkeys(r["path"] for r in rows):
-                intact, limp = steps.get((rule, "nominal", path)), steps.get((rule, world, path))
-                if intact and limp:
-                    compared += 1
-                    lines.append(
-                        f"| {rule} | {world} | {path} | {intact['steps']} | {limp['steps']} | "
-                        f"{limp['steps'] / intact['steps']:.2f} | {'yes' if limp['reached'] else 'no'} |"
-                    )
-    if not compared:
-        lines.append(
-            "| (none: no world with one leg limp, or no `nominal` world; give --intact) | | | | | | |"
-        )
+    lines += ["", *limp_leg_steps(rows, limp_worlds, intact_rows)]
     lines += ["", "Per world (ok runs of the paths):", ""]
     worlds = list(dict.fromkeys(r["world"] for r in rows))
     names = list(dict.fromkeys(r["rule"] for r in rows))

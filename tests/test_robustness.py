@@ -106,6 +106,10 @@ def test_recovery_walks_an_intact_robot_as_adaptive_and_tries_alternatives_when_
     damaged = run("leg2_limp", "recovery")["result"]
     assert damaged["reached"] and damaged["trials"] >= 1
     assert run("leg2_limp", "adaptive")["result"]["trials"] == 0
+    # The tables compare the limp leg's steps with the intact robot's.
+    intact, limp = intact_recovery["result"]["steps"], damaged["steps"]
+    row = f"| recovery | leg2_limp | line | {intact} | {limp} | {limp / intact:.2f} |"
+    assert row in (reference / "robustness.md").read_text()
 
 
 @pytest.mark.parametrize(
@@ -288,6 +292,8 @@ def test_the_limp_leg_steps_are_compared_with_another_runs_intact_robot(tmp_path
     """The study's ratio table takes the intact steps from --intact when its worlds have no nominal."""
     import importlib.util
 
+    from bsdrake.robustness.runner import limp_leg_steps
+
     spec = importlib.util.spec_from_file_location("robustness_study", ROOT / "studies" / "robustness.py")
     study = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(study)
@@ -300,10 +306,17 @@ def test_the_limp_leg_steps_are_compared_with_another_runs_intact_robot(tmp_path
     text = study.study_markdown(rows, Path("a.yaml"), Path("b.yaml"), (), ["leg0_limp"], intact)
     assert f"| {rule} | leg0_limp | sine | 20 | 30 | 1.50 | yes |" in text
     assert "(none:" in study.study_markdown(rows, Path("a.yaml"), Path("b.yaml"), (), ["leg0_limp"], [])
-    # From `bsdrake robustness`, whose rows name the rule alone.
+    # From `bsdrake robustness`, whose rows name the rule alone, and the other way round.
     by_rule = [{**intact[0], "rule": "recovery"}]
     text = study.study_markdown(rows, Path("a.yaml"), Path("b.yaml"), (), ["leg0_limp"], by_rule)
     assert f"| {rule} | leg0_limp | sine | 20 | 30 | 1.50 | yes |" in text
+    command_rows = [{**rows[0], "rule": "recovery"}]
+    lines = limp_leg_steps(command_rows, ["leg0_limp"], intact)
+    assert "| recovery | leg0_limp | sine | 20 | 30 | 1.50 | yes |" in lines
+    paper = [{**intact[0], "rule": "nominal+paper", "steps": 10}]
+    assert "| recovery | leg0_limp | sine | 20 | 30 | 1.50 | yes |" in limp_leg_steps(
+        command_rows, ["leg0_limp"], intact + paper
+    )
     bad = tmp_path / "bad.csv"
     bad.write_text("a,b\n1,2\n")
     with pytest.raises(Exception, match="bad.csv: not a robustness.csv"):

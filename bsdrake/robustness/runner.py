@@ -186,10 +186,57 @@ def read_rows(file: Path) -> list[dict]:
         raise UserError(f"{file}: a `steps` value is not a whole number") from None
 
 
-def write_tables(out: Path, rows: list[dict], title: str) -> list[Path]:
+def write_tables(
+    out: Path, rows: list[dict], title: str, limp_worlds: Sequence[str] = (), intact_rows: Sequence[dict] = ()
+) -> list[Path]:
     write_csv_atomic(Path(out) / "robustness.csv", rows, COLUMNS)
-    write_text_atomic(Path(out) / "robustness.md", markdown(rows, title))
+    write_text_atomic(Path(out) / "robustness.md", markdown(rows, title, limp_worlds, intact_rows))
     return [Path(out) / "robustness.csv", Path(out) / "robustness.md"]
+
+
+def limp_leg_steps(
+    rows: list[dict], limp_worlds: Sequence[str], intact_rows: Sequence[dict] = ()
+) -> list[str]:
+    """The markdown table of the steps with one whole leg limp (`limp_worlds`,
+    `worlds.limp_leg`) against the intact robot's: the `nominal` world of
+    `rows` or, where they hold none, of `intact_rows` (another run's: a
+    study's, whose rules name controllers, robust+recovery, or the
+    command's, which name rules, recovery; the same rule matches either way)."""
+    lines = [
+        "Steps with one whole leg limp against the intact robot (the nominal world), per path:",
+        "",
+        "| rule | world | path | nominal steps | limp-leg steps | ratio | reached |",
+        "| --- | --- | --- | ---: | ---: | ---: | --- |",
+    ]
+    names = list(dict.fromkeys(r["rule"] for r in rows))
+
+    def rule_of(name: str) -> str:  # a study's controller, library+rule, or a rule
+        return name.split("+")[-1]
+
+    steps = {
+        (name, r["world"], r["path"]): r
+        for r in intact_rows
+        for name in names
+        if rule_of(r["rule"]) == rule_of(name)
+    }
+    steps |= {(r["rule"], r["world"], r["path"]): r for r in intact_rows if r["rule"] in names}
+    steps |= {(r["rule"], r["world"], r["path"]): r for r in rows}
+    compared = 0
+    for rule in names:
+        for world in limp_worlds:
+            for path in dict.fromkeys(r["path"] for r in rows):
+                intact, limp = steps.get((rule, "nominal", path)), steps.get((rule, world, path))
+                if intact and limp:
+                    compared += 1
+                    lines.append(
+                        f"| {rule} | {world} | {path} | {intact['steps']} | {limp['steps']} | "
+                        f"{limp['steps'] / intact['steps']:.2f} | {'yes' if limp['reached'] else 'no'} |"
+                    )
+    if not compared:
+        lines.append(
+            "| (none: no world with one leg limp, or no `nominal` world; give --intact) | | | | | | |"
+        )
+    return lines
 
 
 def summary_rows(rows: list[dict], key: str) -> list[tuple[str, str, dict]]:
@@ -218,7 +265,9 @@ def summary_rows(rows: list[dict], key: str) -> list[tuple[str, str, dict]]:
     return out
 
 
-def markdown(rows: list[dict], title: str) -> str:
+def markdown(
+    rows: list[dict], title: str, limp_worlds: Sequence[str] = (), intact_rows: Sequence[dict] = ()
+) -> str:
     lines = [
         f"### {title}",
         "",
@@ -239,6 +288,8 @@ def markdown(rows: list[dict], title: str) -> str:
                 f"{s['worst_step_end_mm']:.1f} | {s['worst_deviation_mm']:.1f} |"
             )
         lines.append("")
+    if limp_worlds:
+        lines += [*limp_leg_steps(rows, limp_worlds, intact_rows), ""]
     lines += [
         "| world | path | rule | reached | steps | final error mm | worst step end mm | worst deviation mm "
         "| trials |",
