@@ -177,9 +177,11 @@ def read_rows(file: Path) -> list[dict]:
             rows = list(csv.DictReader(f))
     except OSError as e:
         raise UserError(f"{file}: cannot read ({e.strerror})") from None
-    missing = [c for c in ("world", "path", "rule", "reached", "steps") if rows and c not in rows[0]]
-    if not rows or missing:
-        raise UserError(f"{file}: not a robustness.csv (no rows, or no column {', '.join(missing)})")
+    if not rows:
+        raise UserError(f"{file}: not a robustness.csv (no rows)")
+    missing = [c for c in ("world", "path", "rule", "reached", "steps") if c not in rows[0]]
+    if missing:
+        raise UserError(f"{file}: not a robustness.csv (no column {', '.join(missing)})")
     try:
         return [{**r, "steps": int(r["steps"]), "reached": r["reached"] == "True"} for r in rows]
     except ValueError:
