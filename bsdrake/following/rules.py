@@ -60,10 +60,8 @@ from bsdrake.library.primitives import Primitive
 MIN_ADVANCE_M = 1e-4
 # The adaptive rule's settings.
 GOOD_ADVANCE_M = 0.010
-# ... and the recovery rule's once a map of one limp leg is in use: its moves
-# were searched on that robot, so a longer step costs little in accuracy and
-# saves the steps the damage costs (with two legs limp the maps' moves
-# stray, and longer steps stray further).
+# ... and the recovery rule's once a damage map is in use: the map's moves are
+# known, so a longer step is worth more (the steps a damage costs).
 MAP_GOOD_ADVANCE_M = 0.015
 FAIL_TOLERANCE_MM = 5.0
 FAIL_TOLERANCE_DEG = 3.0
