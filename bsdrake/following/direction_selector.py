@@ -23,8 +23,6 @@ from bsdrake.core.scenario import SensingConfig
 from bsdrake.following import diagnosis, pose_filter
 from bsdrake.following.paths import PathSpec
 from bsdrake.following.rules import (
-    GOOD_ADVANCE_M,
-    MAP_GOOD_ADVANCE_M,
     MIN_LEARNING_RATE,
     STOP_REASONS,
     Candidates,
@@ -274,7 +272,6 @@ class DirectionSelector(LeafSystem):
                 decision = choose_recovery(
                     memory, self._candidates[in_use], xy_seen, heading, self._path, s_now, steps,
                     previous, recent, self._sensing.pose_noise_mm, self._sensing.heading_noise_deg,
-                    MAP_GOOD_ADVANCE_M if in_use else GOOD_ADVANCE_M,
                 )  # fmt: skip
             else:
                 decision = choose_adaptive(
