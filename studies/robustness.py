@@ -28,7 +28,13 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from bsdrake.cli.main import report_errors
-from bsdrake.cli.options import add_scenario_options, scenario_files, scenario_files_label, scenario_of
+from bsdrake.cli.options import (
+    add_intact_option,
+    add_scenario_options,
+    scenario_files,
+    scenario_files_label,
+    scenario_of,
+)
 from bsdrake.core.atomic import write_csv_atomic, write_text_atomic
 from bsdrake.following.paths import load_path
 from bsdrake.library.primitives import load_library
@@ -41,7 +47,7 @@ from bsdrake.robustness.runner import (
     run_all,
     summary_rows,
 )
-from bsdrake.robustness.worlds import limp_leg, load_worlds
+from bsdrake.robustness.worlds import limp_leg_worlds, load_worlds
 from bsdrake.search.executors import make_backend
 
 HERE = Path(__file__).resolve().parent
@@ -109,13 +115,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--out", type=Path, default=RESULTS / "robustness" / "study")
     parser.add_argument("--workers", type=int, default=min(2, os.cpu_count() or 1))
     parser.add_argument("--resume", action="store_true")
-    parser.add_argument(
-        "--intact",
-        type=Path,
-        help="a robustness.csv with a `nominal` world on the same paths, for the limp-leg steps "
-        "when --worlds has none (e.g. a run of studies/worlds/intact.yaml; its rule may name the "
-        "controller, robust+recovery, or, from `bsdrake robustness`, only the rule, recovery)",
-    )
+    add_intact_option(parser)
     names = [name for name, _, _ in controllers(Path(), Path())]
     parser.add_argument("--controllers", nargs="+", choices=names, default=names)
     add_scenario_options(parser)
@@ -139,7 +139,7 @@ def main(argv: list[str] | None = None) -> int:
     finally:
         backend.close()
     write_csv_atomic(args.out / "robustness.csv", rows, COLUMNS)
-    limp = [w.name for w in worlds if limp_leg(w, scenario) is not None]
+    limp = limp_leg_worlds(worlds, scenario)
     text = study_markdown(rows, args.nominal, args.robust, scenario_files(args), limp, intact_rows)
     write_text_atomic(args.out / "robustness.md", text)
     n = len(args.controllers)

@@ -120,6 +120,18 @@ def add_world_study_options(p: argparse.ArgumentParser, only: list[str], out: Pa
     add_scenario_options(p)
 
 
+def add_intact_option(p: argparse.ArgumentParser) -> None:
+    """--intact: the intact robot's steps, for the worlds with one leg limp (bsdrake.robustness.runner)."""
+    p.add_argument(
+        "--intact",
+        type=Path,
+        metavar="ROBUSTNESS.csv",
+        help="another run's table with a `nominal` world on the same paths (e.g. of "
+        "studies/worlds/intact.yaml): the intact steps that worlds with one leg limp are compared "
+        "with, when --worlds has no `nominal`",
+    )
+
+
 def scenario_files(args) -> list[Path]:
     """The scenario files of --config and --profile, in the order given."""
     return [profile_path(v) if kind == "profile" else v for kind, v in args.scenario_files]

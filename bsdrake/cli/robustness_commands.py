@@ -6,6 +6,7 @@ from pathlib import Path
 
 from bsdrake.cli.options import (
     add_engine,
+    add_intact_option,
     add_scenario_options,
     announce,
     progress,
@@ -21,7 +22,7 @@ def cmd_robustness(args) -> int:
     from bsdrake.library.primitives import load_library
     from bsdrake.output.plots import robustness_grid
     from bsdrake.robustness.runner import STEP_END_TOLERANCE_MM, read_rows, run_all, write_tables
-    from bsdrake.robustness.worlds import limp_leg, load_worlds
+    from bsdrake.robustness.worlds import limp_leg_worlds, load_worlds
     from bsdrake.search.executors import make_backend
 
     scenario = scenario_of(args)
@@ -42,8 +43,7 @@ def cmd_robustness(args) -> int:
     finally:
         backend.close()
     title = f"{args.library} across {len(worlds)} worlds"
-    limp = [w.name for w in worlds if limp_leg(w, scenario) is not None]
-    written = write_tables(out, rows, title, limp, intact_rows)
+    written = write_tables(out, rows, title, limp_leg_worlds(worlds, scenario), intact_rows)
     written += robustness_grid(rows, out / "robustness", title, STEP_END_TOLERANCE_MM)
     print((out / "robustness.md").read_text().split("\n\n")[2])
     print(written_line(written))
@@ -58,13 +58,7 @@ def add_commands(sub) -> None:
     rob.add_argument("--out", type=Path, required=True, help="output folder")
     rob.add_argument("--selection", nargs="+", choices=RULES, default=["adaptive"], metavar="RULE")
     rob.add_argument("--resume", action="store_true", help="continue the run in --out")
-    rob.add_argument(
-        "--intact",
-        type=Path,
-        metavar="ROBUSTNESS.csv",
-        help="another run's table with a `nominal` world on the same paths: the intact steps "
-        "that worlds with one leg limp are compared with, when --worlds has no `nominal`",
-    )
+    add_intact_option(rob)
     add_scenario_options(rob)
     add_engine(rob)
     rob.set_defaults(func=cmd_robustness)

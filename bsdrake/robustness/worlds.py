@@ -206,3 +206,8 @@ def limp_leg(world: World, base: Scenario) -> int | None:
     others = {k: v for k, v in world.scenario.items() if k != "faults"}
     intact = {k: v for k, v in scenario_to_dict(base).items() if k != "faults"}
     return int(faults[0]["leg"]) if others == intact else None
+
+
+def limp_leg_worlds(worlds: list[World], base: Scenario) -> list[str]:
+    """The names of the worlds with one whole leg limp and nothing else changed (`limp_leg`)."""
+    return [w.name for w in worlds if limp_leg(w, base) is not None]
