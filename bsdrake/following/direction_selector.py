@@ -23,7 +23,6 @@ from bsdrake.core.scenario import SensingConfig
 from bsdrake.following import diagnosis, pose_filter
 from bsdrake.following.paths import PathSpec
 from bsdrake.following.rules import (
-    MIN_LEARNING_RATE,
     STOP_REASONS,
     Candidates,
     Decision,
@@ -33,6 +32,7 @@ from bsdrake.following.rules import (
     choose_primitive,
     choose_recovery,
     fail_tolerances_for_noise,
+    least_learning_rate,
     observe,
     predictions,
     prior_weight_for_noise,
@@ -208,10 +208,9 @@ class DirectionSelector(LeafSystem):
         chosen move, with the variance the rule's spread for it implies."""
         noise = self._sensing.pose_noise_mm
         spread = predictions(memory, previous, tried_floor_mm=0.0)[1][decision.index]
-        rate = MIN_LEARNING_RATE
-        if self._path.selection == "recovery":
-            rate /= 1.0 + prior_weight_for_noise(noise)
-        variance = pose_filter.move_variance_mm2(float(spread), noise, rate)
+        # The rate `observe` learns it with: the recovery rule weighs the library's move by the noise.
+        prior_weight = prior_weight_for_noise(noise) if self._path.selection == "recovery" else 0.0
+        variance = pose_filter.move_variance_mm2(float(spread), noise, least_learning_rate(prior_weight))
         return pose_filter.predicting(estimate, heading, decision.move, variance)
 
     def outcome(self, context: Context) -> tuple[bool, str, float]:

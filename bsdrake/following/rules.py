@@ -186,6 +186,12 @@ class Memory:
         return sum(int(np.prod(shape)) for shape in Memory._shapes(n))
 
 
+def least_learning_rate(prior_weight: float = 0.0) -> float:
+    """The weight a new observation never falls below in `observe`, when
+    the library's move is worth `prior_weight` observations besides."""
+    return MIN_LEARNING_RATE / (1.0 + prior_weight)
+
+
 def observe(
     memory: Memory,
     previous: int | None,
@@ -221,7 +227,7 @@ def observe(
     if prior is not None:
         discrepancy += (move_error(prior, observed)[0] ** 2, 1.0)
     weight = 1.0 / (counts[index] + 1.0 if trust_prior else measured + 1.0 + prior_weight)
-    rate = max(weight, MIN_LEARNING_RATE / (1.0 + prior_weight))
+    rate = max(weight, least_learning_rate(prior_weight))
     moves[index] = moves[index] + rate * (observed - moves[index])
     counts[index] += 1
     if previous is not None:  # a pair's first move starts from the primitive's expectation
@@ -230,7 +236,7 @@ def observe(
             pair_moves[previous, index] = memory.moves[index]
         else:
             pair_scatter[previous, index] += (move_error(pair_moves[previous, index], observed)[0] ** 2, 1.0)
-        pair_rate = max(1.0 / (k + 1.0 + prior_weight), MIN_LEARNING_RATE / (1.0 + prior_weight))
+        pair_rate = max(1.0 / (k + 1.0 + prior_weight), least_learning_rate(prior_weight))
         pair_moves[previous, index] += pair_rate * (observed - pair_moves[previous, index])
         pair_counts[previous, index] = k + 1
     return Memory(moves, counts, failed, pair_moves, pair_counts, scatter, pair_scatter, discrepancy)
