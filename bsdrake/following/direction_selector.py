@@ -23,6 +23,8 @@ from bsdrake.core.scenario import SensingConfig
 from bsdrake.following import diagnosis, pose_filter
 from bsdrake.following.paths import PathSpec
 from bsdrake.following.rules import (
+    GOOD_ADVANCE_M,
+    MAP_GOOD_ADVANCE_M,
     STOP_REASONS,
     Candidates,
     Decision,
@@ -50,6 +52,12 @@ LEARNING_RULES = ("adaptive", "heading", "recovery")
 # Layout of the status state and of one row of the decision log.
 _ENABLED, _FINISHED, _REASON, _STEPS, _FAULTS, _PROGRESS = range(6)
 LOG_COLUMNS = ("index", "x_m", "y_m", "heading_rad", "progress_m", "reason", "damage_map")
+
+
+def _one_whole_leg(damage: DamageMap, modules_of_a_leg: set[int]) -> bool:
+    """Whether a map is of one whole leg limp (its modules, all of one leg)."""
+    legs = {leg for leg, _ in damage.modules}
+    return len(legs) == 1 and {module for _, module in damage.modules} == modules_of_a_leg
 
 
 class DirectionSelector(LeafSystem):
@@ -98,6 +106,12 @@ class DirectionSelector(LeafSystem):
         # What the recovery rule chooses among: intact, then with each map.
         self._candidates = [intact] + [intact.with_priors(*m.priors(library)) for m in self._maps]
         self._modules_per_leg = robot.modules_per_leg
+        # The advance a step is charged for falling short of, intact and with
+        # each map: longer under a map of one limp leg (rules.MAP_GOOD_ADVANCE_M).
+        a_leg = set(range(robot.modules_per_leg))
+        self._good_advance = [GOOD_ADVANCE_M] + [
+            MAP_GOOD_ADVANCE_M if _one_whole_leg(m, a_leg) else GOOD_ADVANCE_M for m in self._maps
+        ]
         module_count, max_states, levels = robot.module_count, robot.max_states, robot.levels
         self._path, self._library = path, list(library)
         self._count, self._max_steps = module_count, max_states + 1
@@ -271,6 +285,7 @@ class DirectionSelector(LeafSystem):
                 decision = choose_recovery(
                     memory, self._candidates[in_use], xy_seen, heading, self._path, s_now, steps,
                     previous, recent, self._sensing.pose_noise_mm, self._sensing.heading_noise_deg,
+                    self._good_advance[in_use],
                 )  # fmt: skip
             else:
                 decision = choose_adaptive(

@@ -60,6 +60,11 @@ from bsdrake.library.primitives import Primitive
 MIN_ADVANCE_M = 1e-4
 # The adaptive rule's settings.
 GOOD_ADVANCE_M = 0.010
+# ... and the recovery rule's once a map of one limp leg is in use: its moves
+# were searched on that robot, so a longer step costs little in accuracy and
+# saves the steps the damage costs (with two legs limp the maps' moves
+# stray, and longer steps stray further).
+MAP_GOOD_ADVANCE_M = 0.015
 FAIL_TOLERANCE_MM = 5.0
 FAIL_TOLERANCE_DEG = 3.0
 AVOID_STEPS = 3
@@ -253,13 +258,15 @@ def choose_adaptive(
     recent_s: Sequence[float] = (),
     allowed: Sequence[int] | None = None,
     extra_cost_m: dict[int, float] | None = None,
+    good_advance_m: float = GOOD_ADVANCE_M,
 ) -> Decision:
     """The adaptive rule: the next primitive, or why the robot stops.
 
     `recent_s` is the progress at the latest decision points, oldest first,
     ending with the current one (used to notice that the robot is stuck);
     `allowed` restricts the choice to some primitives (default: all);
-    `extra_cost_m` adds to some primitives' cost (the recovery rule's spreads and trial costs)."""
+    `extra_cost_m` adds to some primitives' cost (the recovery rule's spreads and trial costs);
+    `good_advance_m` is the advance short of which a step is charged (the recovery rule's under a map)."""
     extra = extra_cost_m or {}
     if path.is_reached(xy, s_now):
         return Decision(None, "reached")
@@ -282,7 +289,7 @@ def choose_adaptive(
             if advancing:
                 i, p, _, deviation, _ = min(
                     advancing,
-                    key=lambda x: (x[3] + max(0.0, GOOD_ADVANCE_M - x[2]) + extra.get(x[0], 0.0), x[0]),
+                    key=lambda x: (x[3] + max(0.0, good_advance_m - x[2]) + extra.get(x[0], 0.0), x[0]),
                 )
                 return Decision(i, "advance", (float(p[0]), float(p[1])), deviation, _move(memory, i))
     # Recover: land as close as possible to a point a step ahead on the path,
@@ -489,6 +496,7 @@ def choose_recovery(
     recent_s: Sequence[float] = (),
     pose_noise_mm: float = 0.0,
     heading_noise_deg: float = 0.0,
+    good_advance_m: float = GOOD_ADVANCE_M,
 ) -> Decision:
     """The recovery rule: the adaptive rule over the library's translations
     and, once the robot has shown it is not the robot the library was made
@@ -530,5 +538,15 @@ def choose_recovery(
     # No stuck test: a primitive that fails to advance is learned (its pair's
     # move) and so not predicted to advance again.
     return choose_adaptive(
-        predicted, xy, heading_rad, path, s_now, steps_taken, previous, (), translations, extra
+        predicted,
+        xy,
+        heading_rad,
+        path,
+        s_now,
+        steps_taken,
+        previous,
+        (),
+        translations,
+        extra,
+        good_advance_m,
     )
