@@ -121,6 +121,18 @@ def test_limp_leg_damages_are_the_legs_and_their_pairs():
     assert limp_leg_damages(5)[-1].modules(6) == tuple(sorted(leg(3) | leg(4)))
 
 
+def test_only_a_map_of_one_whole_leg_limp_is_one_whole_leg():
+    # Under such a map the recovery rule asks for longer steps (rules.MAP_GOOD_ADVANCE_M).
+    def named(damage: Damage) -> DamageMap:
+        return DamageMap(damage.name, damage.modules(6), (), {})
+
+    one, *_, two = [named(d) for d in limp_leg_damages(5)]
+    assert one.is_one_whole_leg(6) and not two.is_one_whole_leg(6)
+    assert not one.is_one_whole_leg(7)  # a leg of 7 modules: six of them limp is not the whole leg
+    assert not DamageMap("base", ((2, 0),), (), {}).is_one_whole_leg(6)
+    assert not DamageMap("two bases", ((2, 0), (3, 0)), (), {}).is_one_whole_leg(6)
+
+
 def test_the_memory_takes_a_map_moves_where_nothing_was_measured():
     primitives = [primitive(0.0, "a"), primitive(90.0, "b", (0, 10, 0)), primitive(0.0, "c")]
     memory = Memory.initial(primitives)

@@ -54,12 +54,6 @@ _ENABLED, _FINISHED, _REASON, _STEPS, _FAULTS, _PROGRESS = range(6)
 LOG_COLUMNS = ("index", "x_m", "y_m", "heading_rad", "progress_m", "reason", "damage_map")
 
 
-def _one_whole_leg(damage: DamageMap, modules_of_a_leg: set[int]) -> bool:
-    """Whether a map is of one whole leg limp (its modules, all of one leg)."""
-    legs = {leg for leg, _ in damage.modules}
-    return len(legs) == 1 and {module for _, module in damage.modules} == modules_of_a_leg
-
-
 class DirectionSelector(LeafSystem):
     """Input ports: sequencer_status [phase, transitions, faults, started id],
     unsettled_modules (the sequencer's, for diagnosis), plant_state.
@@ -108,9 +102,9 @@ class DirectionSelector(LeafSystem):
         self._modules_per_leg = robot.modules_per_leg
         # The advance a step is charged for falling short of, intact and with
         # each map: longer under a map of one limp leg (rules.MAP_GOOD_ADVANCE_M).
-        a_leg = set(range(robot.modules_per_leg))
         self._good_advance = [GOOD_ADVANCE_M] + [
-            MAP_GOOD_ADVANCE_M if _one_whole_leg(m, a_leg) else GOOD_ADVANCE_M for m in self._maps
+            MAP_GOOD_ADVANCE_M if m.is_one_whole_leg(robot.modules_per_leg) else GOOD_ADVANCE_M
+            for m in self._maps
         ]
         module_count, max_states, levels = robot.module_count, robot.max_states, robot.levels
         self._path, self._library = path, list(library)

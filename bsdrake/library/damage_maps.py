@@ -66,6 +66,12 @@ class DamageMap:
             "moves": {k: [float(v) for v in m] for k, m in self.moves.items()},
         }
 
+    def is_one_whole_leg(self, modules_per_leg: int) -> bool:
+        """Whether the map is of one whole leg limp: every module of one leg
+        and no other (a one-leg map's moves were searched on that robot)."""
+        legs = {leg for leg, _ in self.modules}
+        return len(legs) == 1 and sorted(m for _, m in self.modules) == list(range(modules_per_leg))
+
     def priors(self, candidates: Sequence[Primitive]) -> tuple[list[tuple[float, float, float]], list[int]]:
         """Each candidate's move on this robot (its own where the map has
         none: the rotations) and the indices of the map's library among them."""
