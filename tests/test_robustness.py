@@ -4,6 +4,7 @@ recovery rule walks an intact robot as the adaptive rule does and tries its
 repertoire when a leg is limp; worlds files with mistakes are one line."""
 
 import json
+import shutil
 import signal
 import subprocess
 import sys
@@ -94,6 +95,22 @@ def test_ctrl_c_or_sigterm_then_resume_gives_the_same_files(inputs, reference, t
     resumed = run_bsdrake(*command(inputs, out, "--resume"))
     assert resumed.returncode == 0, resumed.stderr
     assert outputs(out) == outputs(reference)
+
+
+def test_the_reproduce_study_remakes_stored_runs_and_names_one_that_changed(reference, tmp_path):
+    # studies/reproduce.py re-runs each stored run from its folder's manifest
+    # (runner.stored_runs) and compares what it keeps (runner.kept).
+    out = tmp_path / "rob"
+    shutil.copytree(reference, out)
+    edited = out / "runs" / "leg2_limp__line__recovery.json"
+    run = json.loads(edited.read_text())
+    run["result"]["steps"] += 1
+    edited.write_text(json.dumps(run))
+    script = [sys.executable, str(ROOT / "studies" / "reproduce.py"), "--folders", str(out), "--sample", "0"]
+    study = subprocess.run([*script, "--workers", "1"], capture_output=True, text=True)
+    assert study.returncode == 1, study.stderr
+    assert f"changed: {edited}" in study.stdout and "3 of 4 reproduce" in study.stdout
+    assert json.loads(edited.read_text()) == run  # without --rewrite nothing is written
 
 
 def test_recovery_walks_an_intact_robot_as_adaptive_and_tries_alternatives_when_damaged(reference):

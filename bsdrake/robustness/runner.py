@@ -99,6 +99,35 @@ def _normalised(plan: dict) -> dict:
     return {**plan, "worlds": worlds}
 
 
+def kept(outcome: dict) -> dict:
+    """What a run file keeps of a follow: the result, the decisions and
+    every 5th point of the trajectory."""
+    return {"result": outcome["result"], "decisions": outcome["decisions"], "xy": outcome["xy"][::5]}
+
+
+def stored_runs(out: Path, root: Path = Path()) -> list[tuple[Path, tuple]]:
+    """Each run file of the robustness run in `out`, with the follow_task
+    arguments that make it again (from the manifest; its paths are
+    relative to `root`, the folder the run was made from)."""
+    from bsdrake.following.paths import load_path
+
+    plan = read_json_object(Path(out) / "robustness.json")
+    try:
+        paths = [str(root / p) for p in plan["paths"]]
+        library, rules, worlds = str(root / plan["library"]), plan["rules"], plan["worlds"]
+        names = [load_path(p).name for p in paths]
+        found = []
+        for w in worlds:
+            for p, name in zip(paths, names, strict=True):
+                for rule in rules:
+                    file = Path(out) / "runs" / f"{run_name(w['name'], name, rule)}.json"
+                    if file.exists():
+                        found.append((file, (p, library, rule, w["scenario"])))
+    except (KeyError, TypeError) as e:
+        raise UserError(f"{out}/robustness.json: not a robustness manifest ({e})") from None
+    return found
+
+
 def row_of(world: World, path_name: str, rule: str, outcome: dict) -> dict:
     r = outcome["result"]
     ok = r["reached"] and r["max_step_end_cross_track_mm"] <= STEP_END_TOLERANCE_MM
@@ -153,9 +182,8 @@ def run_all(
         while queue:
             (world, path_name, rule), outcome = queue.get()
             key = run_name(world, path_name, rule)
-            kept = {"result": outcome["result"], "decisions": outcome["decisions"], "xy": outcome["xy"][::5]}
-            write_json_atomic(out / "runs" / f"{key}.json", kept)
-            done[key] = kept
+            done[key] = kept(outcome)
+            write_json_atomic(out / "runs" / f"{key}.json", done[key])
             r = outcome["result"]
             progress(
                 f"[{len(done)}/{total}] {world} {path_name} {rule}: "

@@ -1,0 +1,144 @@
+"""Do the committed robustness runs come out the same today? Re-run them and compare.
+
+Usage: python studies/reproduce.py [--folders DIR ...] [--sample N] [--seed S]
+           [--diagnosed] [--rewrite] [--workers N]
+
+Every folder under studies/results/ with a robustness.json (the runs of
+`bsdrake robustness`, studies/robustness.py, diagnosis.py and
+damage_library.py) names its library, paths, rules and worlds, so each of
+its runs/*.json can be made again. This re-runs N of them (all with
+--sample 0), chosen at random with --seed, or only those that diagnosed a
+damage (--diagnosed), and prints, per folder, how many came out
+identical (result, decisions and trajectory), how many hold the same
+values and fields added to the results since the run was stored, and
+how many changed. The exit code is 1 if any changed.
+
+Folders made at an older commit on purpose (they name it in their
+README) are skipped: see SKIPPED.
+
+--rewrite writes the runs that changed in place (atomically), after a
+deliberate change of a default: the folder's tables must then be written
+again by its own command with --resume, which reads the runs.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import random
+import sys
+from pathlib import Path
+
+from bsdrake.cli.main import report_errors
+from bsdrake.core.atomic import write_json_atomic
+from bsdrake.core.errors import Interrupted, UserError
+from bsdrake.core.json_files import read_json_object
+from bsdrake.core.scenario import load_scenario
+from bsdrake.following.follower import follow_task
+from bsdrake.robustness.runner import kept, stored_runs
+from bsdrake.search.executors import make_backend
+
+HERE = Path(__file__).resolve().parent
+ROOT = HERE.parent
+RESULTS = HERE / "results"
+# Made at the commits their READMEs name, as records of trials: not today's code.
+SKIPPED = ("robustness/tuning", "robustness/long_steps", "robustness/holdout6-corridor")
+
+
+def folders_under(folder: Path) -> list[Path]:
+    """The robustness runs in `folder` and below, but SKIPPED."""
+    found = sorted(p.parent for p in folder.rglob("robustness.json"))
+    return [f for f in found if not any(_under(f, RESULTS / s) for s in SKIPPED)]
+
+
+def _under(folder: Path, parent: Path) -> bool:
+    return folder == parent or parent in folder.parents
+
+
+def shown(path: Path) -> str:
+    """A path as the tables name it: from the repository's root if under it."""
+    return str(path.relative_to(ROOT)) if _under(path, ROOT) else str(path)
+
+
+def chosen_runs(folders: list[Path], sample: int, seed: int, diagnosed: bool) -> list[tuple[Path, tuple]]:
+    runs = [run for folder in folders for run in stored_runs(folder, ROOT)]
+    if diagnosed:
+        runs = [(f, args) for f, args in runs if read_json_object(f)["result"].get("diagnosis")]
+    if 0 < sample < len(runs):
+        runs = sorted(random.Random(seed).sample(runs, sample))
+    return runs
+
+
+def agrees(new, old) -> bool:
+    """Whether every value a stored run holds is the same in the new one (a
+    run stored before a field was added to the results does not hold it)."""
+    if isinstance(old, dict):
+        return isinstance(new, dict) and all(k in new and agrees(new[k], v) for k, v in old.items())
+    if isinstance(old, list):
+        return isinstance(new, list) and len(new) == len(old) and all(map(agrees, new, old))
+    return new == old
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument(
+        "--folders", nargs="+", type=Path, help="folders holding robustness runs (default: studies/results)"
+    )
+    parser.add_argument("--sample", type=int, default=40, help="runs to re-run, at random (0: all)")
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--diagnosed", action="store_true", help="only the runs that diagnosed a damage")
+    parser.add_argument("--rewrite", action="store_true", help="write the runs that changed in place")
+    parser.add_argument("--workers", type=int, default=min(2, os.cpu_count() or 1))
+    args = parser.parse_args(argv)
+    given = [Path(f).resolve() for f in args.folders] if args.folders else [RESULTS]
+    folders = [f for g in given for f in folders_under(g)]
+    if not folders:
+        raise UserError(f"no robustness runs (robustness.json) under {', '.join(map(str, given))}")
+    runs = chosen_runs(folders, args.sample, args.seed, args.diagnosed)
+    stored = {file: read_json_object(file) for file, _ in runs}  # a corrupt one stops us before any run
+    print(f"{len(runs)} runs of {len(folders)} folders", flush=True)
+    backend = make_backend(load_scenario(), args.workers)
+    queue = backend.queue()
+    for file, task_args in runs:
+        queue.put(file, follow_task, task_args)
+    # Per folder, per run: "identical", "agrees" (the same values, and fields added since) or "changed".
+    same: dict[Path, list[str]] = {}
+    try:
+        while queue:
+            file, outcome = queue.get()
+            new, old = kept(outcome), stored[file]
+            plain = json.loads(json.dumps(new))
+            verdict = "identical" if plain == old else "agrees" if agrees(plain, old) else "changed"
+            same.setdefault(file.parent.parent, []).append(verdict)
+            if verdict == "changed":
+                a, b = old["result"], new["result"]
+                print(
+                    f"changed: {shown(file)}: steps {a['steps']} -> {b['steps']}, "
+                    f"reached {a['reached']} -> {b['reached']}, worst step end "
+                    f"{a['max_step_end_cross_track_mm']:.1f} -> {b['max_step_end_cross_track_mm']:.1f} mm",
+                    flush=True,
+                )
+                if args.rewrite:
+                    write_json_atomic(file, new)
+    except KeyboardInterrupt:
+        queue.cancel()
+        done = sum(len(flags) for flags in same.values())
+        written = "; the changed runs above were rewritten" if args.rewrite else "; nothing was written"
+        raise Interrupted(f"interrupted after {done} of {len(runs)} runs{written}") from None
+    finally:
+        backend.close()
+    print("\n| folder | re-run | identical | the same values, and fields added since | changed |")
+    print("| --- | ---: | ---: | ---: | ---: |")
+    for folder, verdicts in sorted(same.items()):
+        counts = " | ".join(str(verdicts.count(v)) for v in ("identical", "agrees", "changed"))
+        print(f"| {shown(folder)} | {len(verdicts)} | {counts} |")
+    changed = sum(v == "changed" for verdicts in same.values() for v in verdicts)
+    print(f"\n{len(runs) - changed} of {len(runs)} reproduce", flush=True)
+    if changed and args.rewrite:
+        print("rewritten: write each folder's tables again with its command and --resume")
+    return 1 if changed and not args.rewrite else 0
+
+
+if __name__ == "__main__":
+    sys.exit(report_errors(main, "reproduce.py"))
