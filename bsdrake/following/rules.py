@@ -538,15 +538,6 @@ def choose_recovery(
     # No stuck test: a primitive that fails to advance is learned (its pair's
     # move) and so not predicted to advance again.
     return choose_adaptive(
-        predicted,
-        xy,
-        heading_rad,
-        path,
-        s_now,
-        steps_taken,
-        previous,
-        (),
-        translations,
-        extra,
+        predicted, xy, heading_rad, path, s_now, steps_taken, previous, (), translations, extra,
         good_advance_m,
-    )
+    )  # fmt: skip
