@@ -47,7 +47,7 @@ SKIPPED = ("robustness/tuning", "robustness/long_steps", "robustness/holdout6-co
 
 
 def folders_under(folder: Path) -> list[Path]:
-    """The robustness runs in `folder` and below, but SKIPPED."""
+    """The robustness runs in `folder` and below, except those in SKIPPED."""
     found = sorted(p.parent for p in folder.rglob("robustness.json"))
     return [f for f in found if not any(_under(f, RESULTS / s) for s in SKIPPED)]
 
@@ -64,7 +64,7 @@ def shown(path: Path) -> str:
 def chosen_runs(folders: list[Path], sample: int, seed: int, diagnosed: bool) -> list[tuple[Path, tuple]]:
     runs = [run for folder in folders for run in stored_runs(folder, ROOT)]
     if diagnosed:
-        runs = [(f, args) for f, args in runs if read_json_object(f)["result"].get("diagnosis")]
+        runs = [(f, args) for f, args in runs if read_json_object(f).get("result", {}).get("diagnosis")]
     if 0 < sample < len(runs):
         runs = sorted(random.Random(seed).sample(runs, sample))
     return runs
@@ -112,11 +112,11 @@ def main(argv: list[str] | None = None) -> int:
             verdict = "identical" if plain == old else "agrees" if agrees(plain, old) else "changed"
             same.setdefault(file.parent.parent, []).append(verdict)
             if verdict == "changed":
-                a, b = old["result"], new["result"]
+                a, b = old.get("result", {}), new["result"]
                 print(
-                    f"changed: {shown(file)}: steps {a['steps']} -> {b['steps']}, "
-                    f"reached {a['reached']} -> {b['reached']}, worst step end "
-                    f"{a['max_step_end_cross_track_mm']:.1f} -> {b['max_step_end_cross_track_mm']:.1f} mm",
+                    f"changed: {shown(file)}: steps {a.get('steps')} -> {b['steps']}, "
+                    f"reached {a.get('reached')} -> {b['reached']}, worst step end "
+                    f"{a.get('max_step_end_cross_track_mm')} -> {b['max_step_end_cross_track_mm']:.1f} mm",
                     flush=True,
                 )
                 if args.rewrite:
