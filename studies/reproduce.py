@@ -61,13 +61,19 @@ def shown(path: Path) -> str:
     return str(path.relative_to(ROOT)) if _under(path, ROOT) else str(path)
 
 
-def chosen_runs(folders: list[Path], sample: int, seed: int, diagnosed: bool) -> list[tuple[Path, tuple]]:
+def chosen_runs(
+    folders: list[Path], sample: int, seed: int, diagnosed: bool
+) -> list[tuple[Path, tuple, dict]]:
+    """The runs to re-run: (file, follow_task arguments, what the file holds);
+    a corrupt file stops us before any run."""
     runs = [run for folder in folders for run in stored_runs(folder, ROOT)]
-    if diagnosed:
-        runs = [(f, args) for f, args in runs if read_json_object(f).get("result", {}).get("diagnosis")]
+    held: dict[Path, dict] = {}
+    if diagnosed:  # every file read to choose: keep what was read
+        held = {f: read_json_object(f) for f, _ in runs}
+        runs = [(f, args) for f, args in runs if held[f].get("result", {}).get("diagnosis")]
     if 0 < sample < len(runs):
-        runs = sorted(random.Random(seed).sample(runs, sample))
-    return runs
+        runs = sorted(random.Random(seed).sample(runs, sample), key=lambda r: r[0])
+    return [(f, args, held[f] if f in held else read_json_object(f)) for f, args in runs]
 
 
 def agrees(new, old) -> bool:
@@ -96,11 +102,11 @@ def main(argv: list[str] | None = None) -> int:
     if not folders:
         raise UserError(f"no robustness runs (robustness.json) under {', '.join(map(str, given))}")
     runs = chosen_runs(folders, args.sample, args.seed, args.diagnosed)
-    stored = {file: read_json_object(file) for file, _ in runs}  # a corrupt one stops us before any run
+    stored = {file: held for file, _, held in runs}
     print(f"{len(runs)} runs of {len(folders)} folders", flush=True)
     backend = make_backend(load_scenario(), args.workers)
     queue = backend.queue()
-    for file, task_args in runs:
+    for file, task_args, _ in runs:
         queue.put(file, follow_task, task_args)
     # Per folder, per run: "identical", "agrees" (the same values, and fields added since) or "changed".
     same: dict[Path, list[str]] = {}
