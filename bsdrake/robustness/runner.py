@@ -59,6 +59,11 @@ def run_name(world: str, path: str, rule: str) -> str:
     return f"{world}__{path}__{rule}"
 
 
+def run_file(out: Path, name: str) -> Path:
+    """Where the run called `name` (`run_name`) of the robustness run in `out` is kept."""
+    return Path(out) / "runs" / f"{name}.json"
+
+
 def manifest(library: Path, paths: Sequence[Path], rules: Sequence[str], worlds: Sequence[World]) -> dict:
     return {
         "format": FORMAT,
@@ -120,7 +125,7 @@ def stored_runs(out: Path, root: Path = Path()) -> list[tuple[Path, tuple]]:
         for w in worlds:
             for p, name in zip(paths, names, strict=True):
                 for rule in rules:
-                    file = Path(out) / "runs" / f"{run_name(w['name'], name, rule)}.json"
+                    file = run_file(out, run_name(w["name"], name, rule))
                     if file.exists():
                         found.append((file, (p, library, rule, w["scenario"])))
     except (KeyError, TypeError) as e:
@@ -170,7 +175,7 @@ def run_all(
     tasks = [(w, p, n, rule) for w in worlds for p, n in zip(paths, names, strict=True) for rule in rules]
     done = {}
     for w, _, n, rule in tasks:
-        file = out / "runs" / f"{run_name(w.name, n, rule)}.json"
+        file = run_file(out, run_name(w.name, n, rule))
         if file.exists():
             done[run_name(w.name, n, rule)] = read_json_object(file)
     queue = backend.queue()
@@ -183,7 +188,7 @@ def run_all(
             (world, path_name, rule), outcome = queue.get()
             key = run_name(world, path_name, rule)
             done[key] = kept(outcome)
-            write_json_atomic(out / "runs" / f"{key}.json", done[key])
+            write_json_atomic(run_file(out, key), done[key])
             r = outcome["result"]
             progress(
                 f"[{len(done)}/{total}] {world} {path_name} {rule}: "
