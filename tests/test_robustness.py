@@ -4,6 +4,7 @@ recovery rule walks an intact robot as the adaptive rule does and tries its
 repertoire when a leg is limp; worlds files with mistakes are one line."""
 
 import json
+import math
 import shutil
 import signal
 import subprocess
@@ -13,6 +14,7 @@ from pathlib import Path
 
 import pytest
 
+from bsdrake.core.errors import UserError
 from bsdrake.core.scenario import load_scenario
 from bsdrake.library.builder import symmetric_variants
 from bsdrake.library.primitives import library_yaml, load_library
@@ -23,6 +25,19 @@ pytestmark = pytest.mark.xdist_group("robustness")
 
 ROOT = Path(__file__).resolve().parents[1]
 C30 = ROOT / "studies" / "results" / "table2-paper-c30" / "primitives.yaml"
+
+
+def _study(name: str):
+    """A script of studies/ as a module."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location(f"{name}_study", ROOT / "studies" / f"{name}.py")
+    module = importlib.util.module_from_spec(spec)
+    sys.modules[spec.name] = module  # a dataclass of the script looks its module up
+    spec.loader.exec_module(module)
+    return module
+
+
 WORLDS = """\
 worlds:
   - name: nominal
@@ -307,13 +322,9 @@ def test_the_limp_leg_worlds_are_those_with_one_whole_leg_limp_and_nothing_else_
 
 def test_the_limp_leg_steps_are_compared_with_another_runs_intact_robot(tmp_path):
     """The study's ratio table takes the intact steps from --intact when its worlds have no nominal."""
-    import importlib.util
-
     from bsdrake.robustness.runner import limp_leg_steps
 
-    spec = importlib.util.spec_from_file_location("robustness_study", ROOT / "studies" / "robustness.py")
-    study = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(study)
+    study = _study("robustness")
     rule = "robust+recovery"
     rows = [{"world": "leg0_limp", "path": "sine", "rule": rule, "reached": True, "steps": 30, "ok": True,
              "max_step_end_cross_track_mm": 9.0, "max_cross_track_mm": 12.0}]  # fmt: skip
@@ -338,3 +349,51 @@ def test_the_limp_leg_steps_are_compared_with_another_runs_intact_robot(tmp_path
     bad.write_text("a,b\n1,2\n")
     with pytest.raises(Exception, match="bad.csv: not a robustness.csv"):
         study.read_rows(bad)
+
+
+def test_a_step_is_a_first_play_a_new_pair_or_a_known_pair():
+    """Pure logic (made-up steps): what the rule knew of each step, and how
+    far each landed from it."""
+    study = _study("first_plays")
+    kinds = study.classified([3, 3, 5, 3, 5])
+    assert kinds == ["first play", "new pair", "first play", "new pair", "known pair"]
+    moves = [(20.0, 0.0), (18.0, 0.0), (0.0, 9.0), (16.0, 0.0), (0.0, 10.0)]
+    previous = [None, 3, 3, 5, 3]
+    ends = [2.0, 4.0, 16.0, 9.0, 17.0]
+    steps = [
+        study.Step(i, p, k, (20.0, 0.0) if i == 3 else (0.0, 20.0), m, e)
+        for i, p, k, m, e in zip([3, 3, 5, 3, 5], previous, kinds, moves, ends, strict=True)
+    ]
+    # 3 first from its prior; then from its mean move (20, 0), then (19, 0); 5 from (0, 9).
+    assert [round(e, 6) for _, e in study.surprises(steps)] == [0.0, 2.0, 11.0, 3.0, 1.0]
+    assert study.first_breach(steps) is steps[2]
+    assert study.first_breach(steps[:2]) is None
+    # The kernel carries 3's error (-1, 0) to 5 in proportion to how close their directions are.
+    ((prior, carried),) = study.kernel_errors(steps, [0.0] * 5 + [90.0], 30.0)
+    assert prior == pytest.approx(11.0) and carried == pytest.approx(11.0, abs=0.01)
+    ((prior, carried),) = study.kernel_errors(steps, [0.0] * 6, 30.0)
+    assert carried == pytest.approx(math.hypot(0.5, 11.0))
+
+
+def test_the_first_plays_study_classes_every_failed_run_that_left_the_corridor(capsys):
+    """On a committed held-out folder: every run that is not ok and has a
+    step end beyond 15 mm is classed once, and the table says how many."""
+    import csv
+
+    study = _study("first_plays")
+    folder = ROOT / "studies" / "results" / "robustness" / "holdout4"
+    assert study.main(["--folders", str(folder)]) == 0
+    text = capsys.readouterr().out
+    rows = [r for r in csv.DictReader((folder / "robustness.csv").open()) if r["rule"] == "robust+recovery"]
+    failed = [r for r in rows if r["ok"] != "True"]
+    beyond = [r for r in failed if float(r["max_step_end_cross_track_mm"]) > 15.0]
+    assert f"{len(rows)} runs, {len(failed)} not ok" in text
+    table = [
+        line
+        for line in text.splitlines()
+        if line.startswith(("| first play |", "| new pair |", "| known pair |"))
+    ]
+    counted = sum(int(cell) for line in table[:3] for cell in line.strip("|").split("|")[1:])
+    assert counted == len(beyond) > 0
+    with pytest.raises(UserError, match="not a robustness study's folder"):
+        study.main(["--folders", str(ROOT / "studies")])
