@@ -397,3 +397,27 @@ def test_the_first_plays_study_classes_every_failed_run_that_left_the_corridor(c
     assert counted == len(beyond) > 0
     with pytest.raises(UserError, match="not a robustness study's folder"):
         study.main(["--folders", str(ROOT / "studies")])
+
+
+def test_half_steps_join_a_librarys_repertoire_and_keep_its_damage_maps(tmp_path):
+    """studies/half_steps.py: the library and its maps as they were, the half
+    steps after its repertoire; a half step already there is an error."""
+    from bsdrake.library.damage_maps import library_damage_maps
+    from bsdrake.library.primitives import load_repertoire
+
+    evolved2 = ROOT / "studies" / "results" / "robustness" / "evolved2" / "primitives.yaml"
+    half = (
+        ROOT / "studies" / "results" / "robustness" / "tuning" / "half_steps" / "library" / "primitives.yaml"
+    )
+    out = tmp_path / "lib" / "primitives.yaml"
+    script = [sys.executable, str(ROOT / "studies" / "half_steps.py"), "--library", str(evolved2)]
+    made = subprocess.run([*script, "--half", str(half), "--out", str(out)], capture_output=True, text=True)
+    assert made.returncode == 0, made.stderr
+    assert load_library(out) == load_library(evolved2)
+    assert load_repertoire(out) == load_repertoire(evolved2) + load_library(half)
+    assert [m.name for m in library_damage_maps(out)] == [m.name for m in library_damage_maps(evolved2)]
+    twice = subprocess.run(
+        [*script, "--half", str(evolved2), "--out", str(tmp_path / "x.yaml")], capture_output=True, text=True
+    )
+    assert twice.returncode == 2 and len(twice.stderr.strip().splitlines()) == 1
+    assert "already in" in twice.stderr and not (tmp_path / "x.yaml").exists()
