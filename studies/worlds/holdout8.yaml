@@ -5,7 +5,10 @@
 # a base module limp under pose noise, leg 1 limp, legs 1 and 3 limp,
 # pose noise alone, and samples of a seed no other worlds file uses.  To
 # be run on the held-out figure-eight, square and 30° line, with today's
-# library and with the half steps beside it.
+# library and with the half steps beside it.  The half steps changed
+# nothing on the unseen worlds and were dropped before this file was run
+# (studies/results/robustness/tuning/README.md), so it was run once, with
+# today's library alone.
 worlds:
   - name: friction_0.65_masses_plus_25pc
     scenario: {robot: {friction: 0.65, body_mass: 1.25, module_mass: 0.1875}}
