@@ -228,7 +228,7 @@ def test_the_readme_robustness_figures_are_the_committed_study():
         f"worlds written later, {sum(recovery)} of {len(recovery)} ok (the paper's rule: {sum(paper)})"
         in text
     )
-    files = ("holdout", "holdout2", "holdout3", "holdout4", "holdout5", "holdout6")
+    files = ("holdout", "holdout2", "holdout3", "holdout4", "holdout5", "holdout6", "holdout8")
     held_out = [r for h in files for r in rows_of(h)] + rows_of("holdout5-paper")
     every = [r["ok"] == "True" for r in held_out if r["rule"] == "robust+recovery"]
     paper = [r["ok"] == "True" for r in held_out if r["rule"] == "nominal+paper"]
