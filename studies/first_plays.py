@@ -146,12 +146,14 @@ class Priors:
     def of(self, index: int, damage_map: str | None) -> tuple[float, float]:
         if not damage_map:
             return self.nominal[index]
+        if damage_map not in self.maps:
+            raise UserError(f"a run walked with damage map {damage_map!r}, which its library does not name")
         move = self.maps[damage_map].moves.get(self.keys[index])
         return self.nominal[index] if move is None else (float(move[0]), float(move[1]))
 
 
 def steps_of(run: dict, path_file: str, priors: Priors) -> list[Step]:
-    """A stored run's steps (rotations left out: they are not chosen by landing)."""
+    """A stored run's steps, each classed by what the rule knew of it."""
     decisions = run["decisions"]
     path = load_path(path_file)
     ends = path.cross_track_mm(np.array([[d["x_m"], d["y_m"]] for d in decisions]))
