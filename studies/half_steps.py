@@ -21,8 +21,6 @@ import os
 import sys
 from pathlib import Path
 
-import yaml
-
 from bsdrake.cli.main import report_errors
 from bsdrake.core.atomic import write_text_atomic
 from bsdrake.core.errors import ConfigError
@@ -30,9 +28,10 @@ from bsdrake.core.typed_yaml import read_yaml_mapping
 from bsdrake.library.primitives import library_yaml, load_library, load_repertoire
 
 
-def with_half_steps(library_file: Path, half_file: Path, out: Path) -> str:
-    """The text of a library file: `library_file`'s, with `half_file`'s
-    translations added to its repertoire and its damage maps named from `out`."""
+def with_half_steps(library_file: Path, half_file: Path, out: Path) -> tuple[str, int]:
+    """The text of a library file, `library_file`'s with `half_file`'s
+    translations added to its repertoire and its damage maps named from
+    `out`, and how many were added."""
     library, repertoire = load_library(library_file), load_repertoire(library_file)
     half = [p for p in load_library(half_file) if not p.rotation]
     known = {tuple(p.chromosome) for p in [*library, *repertoire]}
@@ -47,7 +46,7 @@ def with_half_steps(library_file: Path, half_file: Path, out: Path) -> str:
     if maps is not None:
         target = (library_file.parent / str(maps)).resolve()
         header["damage_maps"] = os.path.relpath(target, out.parent.resolve())
-    return library_yaml(library, header, [*repertoire, *half])
+    return library_yaml(library, header, [*repertoire, *half]), len(half)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -56,9 +55,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--half", type=Path, required=True, help="a half-step library file")
     parser.add_argument("--out", type=Path, required=True, help="the library file to write")
     args = parser.parse_args(argv)
-    text = with_half_steps(args.library, args.half, args.out)
+    text, added = with_half_steps(args.library, args.half, args.out)
     write_text_atomic(args.out, text)
-    added = len(yaml.safe_load(text)["repertoire"]) - len(load_repertoire(args.library))
     print(f"wrote {args.out}: {args.library}'s library, and {added} half steps in its repertoire")
     return 0
 
