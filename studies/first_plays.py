@@ -41,7 +41,7 @@ from bsdrake.core.errors import UserError
 from bsdrake.core.json_files import read_json_object
 from bsdrake.core.planar import move_in_frame
 from bsdrake.following.paths import load_path
-from bsdrake.library.damage_maps import chromosome_key, library_damage_maps
+from bsdrake.library.damage_maps import library_damage_maps
 from bsdrake.library.primitives import load_library, load_repertoire
 from bsdrake.robustness.runner import STEP_END_TOLERANCE_MM, stored_runs
 
@@ -139,17 +139,19 @@ class Priors:
     def __init__(self, library: Path):
         primitives = [*load_library(library), *load_repertoire(library)]
         self.nominal = [(p.dx_mm, p.dy_mm) for p in primitives]
-        self.keys = [chromosome_key(p) for p in primitives]
-        self.maps = {m.name: m for m in library_damage_maps(library)}
+        # Each map's move per primitive, as the recovery rule takes them (DamageMap.priors).
+        self.mapped = {
+            m.name: [(float(dx), float(dy)) for dx, dy, _ in m.priors(primitives)[0]]
+            for m in library_damage_maps(library)
+        }
         self.directions_deg = [math.degrees(math.atan2(dy, dx)) for dx, dy in self.nominal]
 
     def of(self, index: int, damage_map: str | None) -> tuple[float, float]:
         if not damage_map:
             return self.nominal[index]
-        if damage_map not in self.maps:
+        if damage_map not in self.mapped:
             raise UserError(f"a run walked with damage map {damage_map!r}, which its library does not name")
-        move = self.maps[damage_map].moves.get(self.keys[index])
-        return self.nominal[index] if move is None else (float(move[0]), float(move[1]))
+        return self.mapped[damage_map][index]
 
 
 def steps_of(run: dict, path_file: str, priors: Priors) -> list[Step]:
