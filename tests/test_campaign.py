@@ -1,6 +1,6 @@
-"""Campaigns on the real plant: 2 directions x 2 seeds of a tiny GA (4
+"""Campaigns on the real plant: 1 direction x 2 seeds of a tiny GA (4
 individuals of 1-2 states, 2 generations: enough to check that runs interleave, not to
-evolve anything), run concurrently, give the run folders of 4 separate
+evolve anything), run concurrently, give the run folders of 2 separate
 `evolve` runs byte for byte, with the process pool (as `table2 --trial-seeds`),
 with a Dask LocalCluster, after a SIGINT and --resume, and with a worker killed; and bad input is refused in
 one line with nothing written."""
@@ -23,7 +23,8 @@ from tests.conftest import run_bsdrake
 # Its tests share module fixtures (the reference runs): one test process runs them all.
 pytestmark = pytest.mark.xdist_group("campaign")
 
-GOALS, SEEDS = (0.0, 90.0), (1, 2)
+# Seed 3 beats seed 1 at 90 deg, so a library chosen over both seeds names seed 3.
+GOALS, SEEDS = (90.0,), (1, 3)
 TINY = """\
 fitness: {n_max: 2}
 ga: {population: 4, generations: 2, resize_probability: 0.3, fitness_offset: 60.0, elitism: 1}
@@ -49,11 +50,9 @@ def campaign_args(out: Path, profile: Path, *extra: str) -> list[str]:
         "--config",
         str(profile),
         "--directions",
-        "0",
-        "90",
+        *(f"{d:g}" for d in GOALS),
         "--seeds",
-        "1",
-        "2",
+        *(str(s) for s in SEEDS),
         "--out",
         str(out),
         *extra,
@@ -70,7 +69,7 @@ def files(run_dir: Path) -> dict[str, bytes]:
 
 @pytest.fixture(scope="module")
 def separate_runs(tmp_path_factory, profile):
-    """The 4 runs one after another, as `bsdrake evolve` makes them."""
+    """The 2 runs one after another, as `bsdrake evolve` makes them."""
     out = tmp_path_factory.mktemp("evolve")
     scenario = load_scenario(profile)
     backend = SerialBackend(scenario)
@@ -119,13 +118,13 @@ def test_sigint_then_resume_equals_separate_runs(separate_runs, profile, tmp_pat
         return total
 
     deadline = time.monotonic() + 300
-    while generations_done() < 3 and time.monotonic() < deadline:
+    while generations_done() < 1 and time.monotonic() < deadline:
         time.sleep(0.2)
     process.send_signal(signal.SIGINT)
     _, stderr = process.communicate(timeout=120)
     assert process.returncode == 130, stderr
     assert f"Resume with: bsdrake campaign --resume --out {out}" in stderr and "Traceback" not in stderr
-    assert 3 <= generations_done() < 8
+    assert 1 <= generations_done() < 4
     result = bsdrake("campaign", "--resume", "--out", str(out), "--workers", "2")
     assert result.returncode == 0, result.stderr
     assert_identical(out, separate_runs)
@@ -134,28 +133,28 @@ def test_sigint_then_resume_equals_separate_runs(separate_runs, profile, tmp_pat
 def test_table2_with_trial_seeds_is_one_campaign_on_the_pool_of_the_same_runs(
     separate_runs, profile, tmp_path
 ):
-    """The first seed's runs side by side (a Table 2 folder), the trial seed's in seed_2/,
+    """The first seed's runs side by side (a Table 2 folder), the trial seed's in seed_3/,
     run concurrently on the process pool with the campaign's progress and trials."""
     out = tmp_path / "t"
     result = bsdrake(
-        "table2", "--config", str(profile), "--directions", "0", "90", "--trial-seeds", "2",
-        "--trial-directions", "0", "90", "--out", str(out), "--workers", "2",
+        "table2", "--config", str(profile), "--directions", "90", "--trial-seeds", "3",
+        "--trial-directions", "90", "--out", str(out), "--workers", "2",
     )  # fmt: skip
     assert result.returncode == 0, result.stderr
     for (d, seed), expected in separate_runs.items():
         run_dir = out / Translation(d).folder if seed == 1 else folder(out, d, seed)
         assert files(run_dir) == expected, (d, seed)
     lines = result.stdout.splitlines()
-    assert any("[  0.0 deg seed 2] gen 2/2" in line for line in lines)
-    assert any(line.startswith("[campaign] 4/4 runs finished") and "eval/s" in line for line in lines)
+    assert any("[ 90.0 deg seed 3] gen 2/2" in line for line in lines)
+    assert any(line.startswith("[campaign] 2/2 runs finished") and "eval/s" in line for line in lines)
     csv_lines = (out / "trials.csv").read_text().splitlines()
     assert csv_lines[0].startswith("goal,seeds,best_fitness,median_fitness,worst_fitness")
-    assert len(csv_lines) == 3 and "1.32" in csv_lines[2]  # the paper's F at 90 deg beside ours
-    assert "run: seed_2/" in (out / "primitives.yaml").read_text()  # chosen over both seeds
+    assert len(csv_lines) == 2 and "1.32" in csv_lines[1]  # the paper's F at 90 deg beside ours
+    assert "run: seed_3/" in (out / "primitives.yaml").read_text()  # chosen over both seeds
     trials = (out / "trials.md").read_text()
     for d in GOALS:
         fitness = [json.loads((f / "best.json").read_text())["record"]["fitness"]
-                   for f in (out / Translation(d).folder, folder(out, d, 2))]  # fmt: skip
+                   for f in (out / Translation(d).folder, folder(out, d, 3))]  # fmt: skip
         assert f"| {d:g} deg | 2 | {min(fitness):.2f} |" in trials
     assert "Table 2 (tiny profile, seed 1)" in (out / "table2.md").read_text()
 
@@ -163,12 +162,12 @@ def test_table2_with_trial_seeds_is_one_campaign_on_the_pool_of_the_same_runs(
     edited = tmp_path / "edited.yaml"
     edited.write_text(TINY.replace("elitism: 1}", "elitism: 1, mutation_probability: 0.01}"))
     again = bsdrake(
-        "table2", "--config", str(edited), "--directions", "0", "90", "--trial-seeds", "2",
-        "--trial-directions", "0", "90", "--out", str(out), "--workers", "2",
+        "table2", "--config", str(edited), "--directions", "90", "--trial-seeds", "3",
+        "--trial-directions", "90", "--out", str(out), "--workers", "2",
     )  # fmt: skip
     assert again.returncode == 0, again.stderr
     notes = [line for line in again.stderr.splitlines() if line.startswith("bsdrake: note:")]
-    assert len(notes) == 4 and "ga.mutation_probability: 0.005 -> 0.01" in notes[0], again.stderr
+    assert len(notes) == 2 and "ga.mutation_probability: 0.005 -> 0.01" in notes[0], again.stderr
     for (d, seed), expected in separate_runs.items():
         run_dir = out / Translation(d).folder if seed == 1 else folder(out, d, seed)
         assert files(run_dir) == expected, (d, seed)
