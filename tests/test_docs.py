@@ -13,7 +13,8 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
-PAGES = [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md"))]
+ROBUSTNESS = ROOT / "studies" / "results" / "robustness"
+PAGES = [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md")), ROBUSTNESS / "README.md"]
 LINK = re.compile(r"\[[^\]]*\]\(([^)\s]+)\)")
 
 
@@ -63,6 +64,13 @@ def test_every_link_resolves_to_a_file_in_the_repository(page):
         assert ROOT in path.parents or path == ROOT
         if anchor and path.suffix == ".md":
             assert anchor in anchors(path), f"{page.name}: {target}: no such heading"
+
+
+def test_the_robustness_index_names_every_folder_of_results():
+    """A folder of robustness results that its index leaves out is one a reader cannot find."""
+    linked = {target.split("/")[0] for target in LINK.findall((ROBUSTNESS / "README.md").read_text())}
+    entries = {p.name for p in ROBUSTNESS.iterdir()} - {"README.md"}
+    assert entries - linked == set(), "not in studies/results/robustness/README.md"
 
 
 def test_nothing_refers_to_a_document_that_is_not_here():
