@@ -21,7 +21,9 @@ far, a known pair from that pair's mean); and how well a first play would
 be predicted by carrying the errors of the primitives tried so far to it,
 weighted by how close their directions are (the Gaussian process of
 Intelligent Trial and Error with a kernel over directions; ``--kernel-deg``
-is its width).
+is its width), or by scaling its prior move by how far the moves so far
+went along theirs (a *stride*: a damaged robot's moves fall short); and
+how a first play's error splits along its prior move and across it.
 """
 
 from __future__ import annotations
@@ -56,6 +58,10 @@ SURPRISE_MM = 10.0
 # The kernel's prior weight: the errors of this many tried primitives in the
 # very direction count as much as the prior (a ridge toward it).
 KERNEL_PRIOR_WEIGHT = 1.0
+# The stride's: it is shrunk toward 1 by this many observations of 1 ...
+STRIDE_PRIOR_WEIGHT = 1.0
+# ... over the moves whose prior is at least this long [mm] (not the turns).
+STRIDE_MIN_MM = 5.0
 
 
 @dataclasses.dataclass(frozen=True)
@@ -129,6 +135,35 @@ def kernel_errors(
             carried = (w[:, None] * mean_errors).sum(axis=0) / (w.sum() + KERNEL_PRIOR_WEIGHT)
             out.append((float(np.linalg.norm(error)), float(np.linalg.norm(error - carried))))
         tried.setdefault(s.index, []).append(error)
+    return out
+
+
+def stride_errors(steps: Sequence[Step]) -> list[tuple[float, float, float, float]]:
+    """For each first play after the first step whose prior is a translation:
+    its error from the prior; from the prior scaled by the stride, the mean
+    fraction of their prior moves that the steps so far advanced along them
+    (shrunk toward 1 by STRIDE_PRIOR_WEIGHT); and its error from the prior
+    along the prior move and across it [mm]."""
+    fractions: list[float] = []
+    out = []
+    for k, s in enumerate(steps):
+        prior, move = np.asarray(s.prior), np.asarray(s.move)
+        length = float(np.linalg.norm(prior))
+        if length < STRIDE_MIN_MM:
+            continue
+        along = prior / length
+        if s.kind == "first play" and k > 0:
+            stride = (sum(fractions) + STRIDE_PRIOR_WEIGHT) / (len(fractions) + STRIDE_PRIOR_WEIGHT)
+            error = move - prior
+            out.append(
+                (
+                    float(np.linalg.norm(error)),
+                    float(np.linalg.norm(move - stride * prior)),
+                    float(error @ along),
+                    float(error @ np.array([-along[1], along[0]])),
+                )
+            )
+        fractions.append(float(move @ along) / length)
     return out
 
 
@@ -238,6 +273,32 @@ def report(folders: Sequence[Path], width_deg: float) -> str:
             "| --- | ---: | ---: |",
             f"| prior | {rms[0]:.1f} | {beyond[0]:.0%} |",
             f"| prior + kernel | {rms[1]:.1f} | {beyond[1]:.0%} |",
+        ]
+    strides = np.array([e for _, steps, noisy, _ in runs if not noisy for e in stride_errors(steps)])
+    if len(strides):
+        rms = np.sqrt(np.mean(strides[:, :2] ** 2, axis=0))
+        beyond = np.mean(strides[:, :2] > SURPRISE_MM, axis=0)
+        big = strides[strides[:, 0] > SURPRISE_MM]
+        lines += [
+            "",
+            f"The first plays after the first step of a translation ({len(strides)}), predicted with the "
+            f"prior move, and with the prior scaled by the stride (the mean fraction of their prior moves "
+            f"that the steps so far advanced along them):",
+            "",
+            f"| prediction | rms error mm | beyond {SURPRISE_MM:g} mm |",
+            "| --- | ---: | ---: |",
+            f"| prior | {rms[0]:.1f} | {beyond[0]:.0%} |",
+            f"| prior x stride | {rms[1]:.1f} | {beyond[1]:.0%} |",
+            "",
+            f"Their errors from the prior, along the prior move and across it (rms mm); of the "
+            f"{len(big)} beyond {SURPRISE_MM:g} mm, {np.mean(big[:, 2] < 0):.0%} fall short along it:",
+            "",
+            "| first plays | along | across |",
+            "| --- | ---: | ---: |",
+            *(
+                f"| {name} | {np.sqrt(np.mean(e[:, 2] ** 2)):.1f} | {np.sqrt(np.mean(e[:, 3] ** 2)):.1f} |"
+                for name, e in (("all", strides), (f"beyond {SURPRISE_MM:g} mm", big))
+            ),
         ]
     return "\n".join(lines) + "\n"
 

@@ -373,6 +373,10 @@ def test_a_step_is_a_first_play_a_new_pair_or_a_known_pair():
     assert prior == pytest.approx(11.0) and carried == pytest.approx(11.0, abs=0.01)
     ((prior, carried),) = study.kernel_errors(steps, [0.0] * 6, 30.0)
     assert carried == pytest.approx(math.hypot(0.5, 11.0))
+    # 3 went all of its prior move, then 0.9 of it: 5 is expected to go (1 + 0.9 + 1) / 3 of its 20 mm.
+    ((prior, strided, along, across),) = study.stride_errors(steps)
+    assert (prior, along, across) == pytest.approx((11.0, -11.0, 0.0))
+    assert strided == pytest.approx(20.0 * 2.9 / 3.0 - 9.0)
 
 
 def test_the_first_plays_study_classes_every_failed_run_that_left_the_corridor(capsys):
