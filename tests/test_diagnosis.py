@@ -139,13 +139,13 @@ def test_the_memory_takes_a_map_moves_where_nothing_was_measured():
     memory = Memory(
         memory.moves.copy(), np.array([3.0, 1.0, 1.0]), *[getattr(memory, f) for f in (
             "pair_failed_at", "pair_moves", "pair_counts", "scatter", "pair_scatter")],
-        np.array([50.0, 2.0]), np.array([1.5, 2.0]),
+        np.array([50.0, 2.0]),
     )  # fmt: skip
     memory.moves[0] = (6.0, 1.0, 0.0)  # measured
     priors = np.array([[7.0, 0, 0], [0, 5.0, 0], [4.0, 0, 0]])
     after = rebased(memory, priors)
     assert after.moves[0] == pytest.approx((6.0, 1.0, 0.0)) and after.moves[1:] == pytest.approx(priors[1:])
-    assert not after.discrepancy.any() and not after.stride.any()
+    assert not after.discrepancy.any()
     candidates = Candidates.of(primitives, 2).with_priors(priors, [2])
     assert candidates.library == (2,) and candidates.translations == (0, 1, 2)
 

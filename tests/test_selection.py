@@ -413,11 +413,9 @@ def test_recovery_predicts_a_measured_pair_and_doubts_what_it_has_not_tried():
     # Its spread: the damage's size, shrunk by each measurement that agreed
     # (2 of 0 deg's moves, 1 of the pair's), never under PAIR_SPREAD_MM.
     assert spreads[0] == pytest.approx(math.hypot(14, 2) / math.sqrt(3 * 2)) and spreads[0] > PAIR_SPREAD_MM
-    # The untried alternative goes as far along its library move as the 3
-    # moves measured went along theirs (0.3 each, and 1 besides), as uncertain
-    # as the library's moves have turned out to be.
-    assert moves[8] == pytest.approx([20.0 * 1.9 / 4, 0.0, 0.0])
-    assert spreads[8] == pytest.approx(math.hypot(14, 2))
+    # The untried alternative keeps its library move, as uncertain as the
+    # library's moves have turned out to be.
+    assert moves[8] == pytest.approx([20.0, 0.0, 0.0]) and spreads[8] == pytest.approx(math.hypot(14, 2))
 
 
 def test_recovery_repeats_what_works_and_tries_an_alternative_where_nothing_does():

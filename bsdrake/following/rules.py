@@ -160,7 +160,6 @@ class Memory:
     scatter: np.ndarray  # (n, 2): sum of squared position errors [mm^2] against the expectation, count
     pair_scatter: np.ndarray  # (n, n, 2): the same against each pair's measured move
     discrepancy: np.ndarray  # (2,): sum of squared position errors [mm^2] against the library's move, count
-    stride: np.ndarray  # (2,): sum of measured moves' advance along their prior, as a fraction of it, count
 
     @classmethod
     def initial(cls, primitives: Sequence[Primitive]) -> Memory:
@@ -168,7 +167,7 @@ class Memory:
         moves = np.array([[p.dx_mm, p.dy_mm, p.yaw_deg] for p in primitives], dtype=float).reshape(n, 3)
         return cls(
             moves, np.ones(n), np.full((n, n), -1.0), np.zeros((n, n, 3)), np.zeros((n, n)), np.zeros((n, 2)),
-            np.zeros((n, n, 2)), np.zeros(2), np.zeros(2),
+            np.zeros((n, n, 2)), np.zeros(2),
         )  # fmt: skip
 
     def to_vector(self) -> np.ndarray:
@@ -185,7 +184,7 @@ class Memory:
 
     @staticmethod
     def _shapes(n: int) -> list[tuple[int, ...]]:
-        return [(n, 3), (n,), (n, n), (n, n, 3), (n, n), (n, 2), (n, n, 2), (2,), (2,)]
+        return [(n, 3), (n,), (n, n), (n, n, 3), (n, n), (n, 2), (n, n, 2), (2,)]
 
     @staticmethod
     def size(n: int) -> int:
@@ -222,7 +221,7 @@ def observe(
     moves, counts, failed = memory.moves.copy(), memory.counts.copy(), memory.pair_failed_at.copy()
     pair_moves, pair_counts = memory.pair_moves.copy(), memory.pair_counts.copy()
     scatter, pair_scatter = memory.scatter.copy(), memory.pair_scatter.copy()
-    discrepancy, stride = memory.discrepancy.copy(), memory.stride.copy()
+    discrepancy = memory.discrepancy.copy()
     observed = np.asarray(observed, dtype=float)
     error_mm, error_deg = move_error(moves[index], observed)
     if previous is not None and (error_mm > fail_tolerances[0] or error_deg > fail_tolerances[1]):
@@ -232,9 +231,6 @@ def observe(
         scatter[index] += (error_mm**2, 1.0)
     if prior is not None:
         discrepancy += (move_error(prior, observed)[0] ** 2, 1.0)
-        length = math.hypot(prior[0], prior[1])
-        if length >= STRIDE_MIN_MM:
-            stride += ((observed[0] * prior[0] + observed[1] * prior[1]) / length**2, 1.0)
     weight = 1.0 / (counts[index] + 1.0 if trust_prior else measured + 1.0 + prior_weight)
     rate = max(weight, least_learning_rate(prior_weight))
     moves[index] = moves[index] + rate * (observed - moves[index])
@@ -248,7 +244,7 @@ def observe(
         pair_rate = max(1.0 / (k + 1.0 + prior_weight), least_learning_rate(prior_weight))
         pair_moves[previous, index] += pair_rate * (observed - pair_moves[previous, index])
         pair_counts[previous, index] = k + 1
-    return Memory(moves, counts, failed, pair_moves, pair_counts, scatter, pair_scatter, discrepancy, stride)
+    return Memory(moves, counts, failed, pair_moves, pair_counts, scatter, pair_scatter, discrepancy)
 
 
 def choose_adaptive(
@@ -403,12 +399,6 @@ TRIAL_COST_M = 0.004
 # the spread of that prediction: a move that lands 5 mm off the path every
 # time beats one that lands on it on average, 15 mm either side.
 SPREAD_WEIGHT = 1.0
-# An untried move is expected to go as far along its prior move as the moves
-# measured so far went along theirs (on a damaged robot they fall short):
-# the mean fraction, with this many observations of 1 besides ...
-STRIDE_PRIOR_WEIGHT = 1.0
-# ... over the moves whose prior is at least this long [mm] (not the turns).
-STRIDE_MIN_MM = 5.0
 # The least spread of a measured pair's move [mm].
 PAIR_SPREAD_MM = 2.0
 # The noise of a measured move per unit of pose noise: both its ends are measured.
@@ -437,13 +427,6 @@ def _rms(sum_and_count: np.ndarray) -> float | None:
     return math.sqrt(sum_and_count[0] / sum_and_count[1]) if sum_and_count[1] > 0 else None
 
 
-def stride_factor(memory: Memory) -> float:
-    """How far this robot's moves have gone along the moves expected of them,
-    as a fraction (shrunk toward 1 by STRIDE_PRIOR_WEIGHT observations)."""
-    total, n = memory.stride
-    return float((total + STRIDE_PRIOR_WEIGHT) / (n + STRIDE_PRIOR_WEIGHT))
-
-
 def predictions(memory: Memory, previous: int | None, tried_floor_mm: float) -> tuple[np.ndarray, np.ndarray]:
     """Each primitive's predicted move after `previous` and its spread [mm].
 
@@ -458,10 +441,7 @@ def predictions(memory: Memory, previous: int | None, tried_floor_mm: float) -> 
     is trusted before it is tried."""
     discrepancy = max(_rms(memory.discrepancy) or 0.0, tried_floor_mm)
     moves, spreads = memory.moves.copy(), np.empty(len(memory.moves))
-    factor = stride_factor(memory)
     for i in range(len(moves)):
-        if memory.counts[i] <= 1:
-            moves[i, :2] *= factor
         if memory.counts[i] > 1:
             total, n = memory.scatter[i]
             spreads[i] = max(math.sqrt((total + discrepancy**2) / (n + 1.0)), tried_floor_mm)
@@ -501,7 +481,7 @@ def rebased(memory: Memory, priors: np.ndarray) -> Memory:
     priors say, and the discrepancy is measured against them from now on."""
     unmeasured = memory.counts <= 1
     moves = np.where(unmeasured[:, None], np.asarray(priors, dtype=float), memory.moves)
-    return dataclasses.replace(memory, moves=moves, discrepancy=np.zeros(2), stride=np.zeros(2))
+    return dataclasses.replace(memory, moves=moves, discrepancy=np.zeros(2))
 
 
 def choose_recovery(
