@@ -425,3 +425,38 @@ def test_half_steps_join_a_librarys_repertoire_and_keep_its_damage_maps(tmp_path
     )
     assert twice.returncode == 2 and len(twice.stderr.strip().splitlines()) == 1
     assert "already in" in twice.stderr and not (tmp_path / "x.yaml").exists()
+
+
+def test_exact_pose_worlds_are_the_noisy_worlds_as_drawn_without_their_noise(tmp_path):
+    """studies/exact_pose.py, pure logic (a made-up manifest): only the
+    noisy worlds, each as drawn, with pose and heading exact and the touch
+    dropout kept; bad folders and a used --out are one-line errors."""
+    study = _study("exact_pose")
+    sensing = {"pose_noise_mm": 0.0, "heading_noise_deg": 0.0, "touch_dropout": 0.1, "seed": 3}
+    manifest = {
+        "worlds": [
+            {"kind": "named", "name": "quiet", "scenario": {"sensing": sensing}},
+            {
+                "kind": "sample",
+                "name": "sample_00",
+                "scenario": {"robot": {"friction": 0.7}, "sensing": {**sensing, "pose_noise_mm": 4.0}},
+            },
+            {
+                "kind": "named",
+                "name": "turned",
+                "scenario": {"sensing": {**sensing, "heading_noise_deg": 2.0}},
+            },
+        ]
+    }
+    worlds = study.exact_pose_worlds(manifest)
+    assert [w["name"] for w in worlds] == ["sample_00", "turned"]
+    assert worlds[0]["scenario"] == {"robot": {"friction": 0.7}, "sensing": sensing}
+    assert worlds[1]["scenario"]["sensing"] == sensing
+    assert manifest["worlds"][1]["scenario"]["sensing"]["pose_noise_mm"] == 4.0  # not changed in place
+    with pytest.raises(UserError, match="not a robustness study's folder"):
+        study.main(["--out", str(tmp_path / "o"), "--folders", str(ROOT / "studies")])
+    (tmp_path / "used").mkdir()
+    (tmp_path / "used" / "x").write_text("")
+    folder = ROOT / "studies" / "results" / "robustness" / "holdout4"
+    with pytest.raises(UserError, match="not empty; continue it with --resume"):
+        study.main(["--out", str(tmp_path / "used"), "--folders", str(folder)])

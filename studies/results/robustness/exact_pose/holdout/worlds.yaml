@@ -1,0 +1,432 @@
+# holdout's noisy worlds as drawn, the pose sensed exactly (studies/exact_pose.py)
+worlds:
+- name: pose_noise_4mm_touch_dropout_0.1
+  scenario:
+    controller:
+      module_grouping: robot
+      rest_angular_speed: 0.02
+      rest_duration: 0.06
+      rest_linear_speed: 0.002
+      rest_timeout: 1.0
+      servo_frame_period: 0.02
+      settle_angle_tolerance: 0.05
+      settle_speed_tolerance: 0.1
+      step_timeout: 0.7
+    demo:
+      chromosome:
+      - f00000777777777777777777777777
+      directions_deg:
+      - 0.0
+      - 45.0
+      - 90.0
+      - 135.0
+      - 180.0
+      - 225.0
+      - 270.0
+      - 315.0
+    faults: []
+    fitness:
+      failure_fitness: 1000.0
+      n_max: 6
+      n_min: 1
+      off_home_penalty_mm: 10.0
+      plays: 1
+      swing_free_mm: 0.0
+      swing_weight: 0.0
+      target_distance_mm: 20.0
+    ga:
+      crossover_probability: 0.8
+      elitism: 0
+      fitness_offset: 100.0
+      generations: 400
+      min_weight: 1.0e-06
+      mutation_probability: 0.005
+      mutation_unit: bit
+      population: 55
+      resize_probability: 0.005
+      search: ga
+      windowing: false
+    library:
+      candidates: 30
+      max_swaps: 60
+      max_swing_mm: null
+      repertoire: 0
+      symmetric_repertoire: false
+      tolerance_deg: 2.0
+      tolerance_mm: 3.0
+    local_search:
+      batch: 8
+      budget: 3000
+      max_modules: 4
+      max_step: 2
+      mirror: false
+      patience: 32
+      starts: 3
+      state_move_probability: 0.1
+    plant:
+      adjacent_bodies_collision_filters: true
+      contact_model: point
+      contact_surface_representation: polygon
+      discrete_contact_approximation: lagged
+      penetration_allowance: 0.001
+      sap_near_rigid_threshold: 1.0
+      stiction_tolerance: 0.0001
+      time_step: 0.005
+      use_sampled_output_ports: false
+    robot:
+      body_circumradius: 0.1
+      body_mass: 1.0
+      body_thickness: 0.03
+      contact_sphere_radius: 0.01
+      effort_limit: 3.0
+      friction: 0.8
+      joint_limit_margin: 0.05
+      leg_bumpers: true
+      legs: 5
+      module_length: 0.09
+      module_mass: 0.15
+      module_width: 0.04
+      modules_per_leg: 6
+      servo_kd: 1.0
+      servo_kp: 100.0
+      servo_reflected_inertia: 0.001
+      servo_speed: 5.2
+      spheres_per_module: 1
+      touch_pad_thickness: 0.004
+    rotation:
+      target_deg: 10.0
+      yaw_weight_mm_per_deg: null
+    sensing:
+      heading_noise_deg: 0.0
+      pose_noise_mm: 0.0
+      seed: 31
+      touch_dropout: 0.1
+    states:
+      angle_max: 1.0471975511965976
+      home_angle: 0.0
+      levels: 16
+- name: sample_00
+  scenario:
+    controller:
+      module_grouping: robot
+      rest_angular_speed: 0.02
+      rest_duration: 0.06
+      rest_linear_speed: 0.002
+      rest_timeout: 1.0
+      servo_frame_period: 0.02
+      settle_angle_tolerance: 0.05
+      settle_speed_tolerance: 0.1
+      step_timeout: 0.7
+    demo:
+      chromosome:
+      - f00000777777777777777777777777
+      directions_deg:
+      - 0.0
+      - 45.0
+      - 90.0
+      - 135.0
+      - 180.0
+      - 225.0
+      - 270.0
+      - 315.0
+    faults:
+    - angle: null
+      effort_scale: null
+      leg: 1
+      mode: locked
+      module: 2
+    fitness:
+      failure_fitness: 1000.0
+      n_max: 6
+      n_min: 1
+      off_home_penalty_mm: 10.0
+      plays: 1
+      swing_free_mm: 0.0
+      swing_weight: 0.0
+      target_distance_mm: 20.0
+    ga:
+      crossover_probability: 0.8
+      elitism: 0
+      fitness_offset: 100.0
+      generations: 400
+      min_weight: 1.0e-06
+      mutation_probability: 0.005
+      mutation_unit: bit
+      population: 55
+      resize_probability: 0.005
+      search: ga
+      windowing: false
+    library:
+      candidates: 30
+      max_swaps: 60
+      max_swing_mm: null
+      repertoire: 0
+      symmetric_repertoire: false
+      tolerance_deg: 2.0
+      tolerance_mm: 3.0
+    local_search:
+      batch: 8
+      budget: 3000
+      max_modules: 4
+      max_step: 2
+      mirror: false
+      patience: 32
+      starts: 3
+      state_move_probability: 0.1
+    plant:
+      adjacent_bodies_collision_filters: true
+      contact_model: point
+      contact_surface_representation: polygon
+      discrete_contact_approximation: lagged
+      penetration_allowance: 0.001
+      sap_near_rigid_threshold: 1.0
+      stiction_tolerance: 0.0001
+      time_step: 0.005
+      use_sampled_output_ports: false
+    robot:
+      body_circumradius: 0.1
+      body_mass: 1.2665323941826143
+      body_thickness: 0.03
+      contact_sphere_radius: 0.01
+      effort_limit: 3.063753035423267
+      friction: 0.8676169877551596
+      joint_limit_margin: 0.05
+      leg_bumpers: true
+      legs: 5
+      module_length: 0.09
+      module_mass: 0.18997985912739215
+      module_width: 0.04
+      modules_per_leg: 6
+      servo_kd: 0.848661555753145
+      servo_kp: 84.8661555753145
+      servo_reflected_inertia: 0.001
+      servo_speed: 6.602694479447814
+      spheres_per_module: 1
+      touch_pad_thickness: 0.004
+    rotation:
+      target_deg: 10.0
+      yaw_weight_mm_per_deg: null
+    sensing:
+      heading_noise_deg: 0.0
+      pose_noise_mm: 0.0
+      seed: 0
+      touch_dropout: 0.0
+    states:
+      angle_max: 1.0471975511965976
+      home_angle: 0.0
+      levels: 16
+- name: sample_01
+  scenario:
+    controller:
+      module_grouping: robot
+      rest_angular_speed: 0.02
+      rest_duration: 0.06
+      rest_linear_speed: 0.002
+      rest_timeout: 1.0
+      servo_frame_period: 0.02
+      settle_angle_tolerance: 0.05
+      settle_speed_tolerance: 0.1
+      step_timeout: 0.7
+    demo:
+      chromosome:
+      - f00000777777777777777777777777
+      directions_deg:
+      - 0.0
+      - 45.0
+      - 90.0
+      - 135.0
+      - 180.0
+      - 225.0
+      - 270.0
+      - 315.0
+    faults:
+    - angle: null
+      effort_scale: null
+      leg: 2
+      mode: locked
+      module: 0
+    fitness:
+      failure_fitness: 1000.0
+      n_max: 6
+      n_min: 1
+      off_home_penalty_mm: 10.0
+      plays: 1
+      swing_free_mm: 0.0
+      swing_weight: 0.0
+      target_distance_mm: 20.0
+    ga:
+      crossover_probability: 0.8
+      elitism: 0
+      fitness_offset: 100.0
+      generations: 400
+      min_weight: 1.0e-06
+      mutation_probability: 0.005
+      mutation_unit: bit
+      population: 55
+      resize_probability: 0.005
+      search: ga
+      windowing: false
+    library:
+      candidates: 30
+      max_swaps: 60
+      max_swing_mm: null
+      repertoire: 0
+      symmetric_repertoire: false
+      tolerance_deg: 2.0
+      tolerance_mm: 3.0
+    local_search:
+      batch: 8
+      budget: 3000
+      max_modules: 4
+      max_step: 2
+      mirror: false
+      patience: 32
+      starts: 3
+      state_move_probability: 0.1
+    plant:
+      adjacent_bodies_collision_filters: true
+      contact_model: point
+      contact_surface_representation: polygon
+      discrete_contact_approximation: lagged
+      penetration_allowance: 0.001
+      sap_near_rigid_threshold: 1.0
+      stiction_tolerance: 0.0001
+      time_step: 0.005
+      use_sampled_output_ports: false
+    robot:
+      body_circumradius: 0.1
+      body_mass: 0.9109488112642206
+      body_thickness: 0.03
+      contact_sphere_radius: 0.01
+      effort_limit: 3.6189232806556624
+      friction: 0.7711105982587896
+      joint_limit_margin: 0.05
+      leg_bumpers: true
+      legs: 5
+      module_length: 0.09
+      module_mass: 0.13664232168963308
+      module_width: 0.04
+      modules_per_leg: 6
+      servo_kd: 1.0111117459195829
+      servo_kp: 101.11117459195829
+      servo_reflected_inertia: 0.001
+      servo_speed: 4.884538852765155
+      spheres_per_module: 1
+      touch_pad_thickness: 0.004
+    rotation:
+      target_deg: 10.0
+      yaw_weight_mm_per_deg: null
+    sensing:
+      heading_noise_deg: 0.0
+      pose_noise_mm: 0.0
+      seed: 1
+      touch_dropout: 0.0
+    states:
+      angle_max: 1.0471975511965976
+      home_angle: 0.0
+      levels: 16
+- name: sample_02
+  scenario:
+    controller:
+      module_grouping: robot
+      rest_angular_speed: 0.02
+      rest_duration: 0.06
+      rest_linear_speed: 0.002
+      rest_timeout: 1.0
+      servo_frame_period: 0.02
+      settle_angle_tolerance: 0.05
+      settle_speed_tolerance: 0.1
+      step_timeout: 0.7
+    demo:
+      chromosome:
+      - f00000777777777777777777777777
+      directions_deg:
+      - 0.0
+      - 45.0
+      - 90.0
+      - 135.0
+      - 180.0
+      - 225.0
+      - 270.0
+      - 315.0
+    faults: []
+    fitness:
+      failure_fitness: 1000.0
+      n_max: 6
+      n_min: 1
+      off_home_penalty_mm: 10.0
+      plays: 1
+      swing_free_mm: 0.0
+      swing_weight: 0.0
+      target_distance_mm: 20.0
+    ga:
+      crossover_probability: 0.8
+      elitism: 0
+      fitness_offset: 100.0
+      generations: 400
+      min_weight: 1.0e-06
+      mutation_probability: 0.005
+      mutation_unit: bit
+      population: 55
+      resize_probability: 0.005
+      search: ga
+      windowing: false
+    library:
+      candidates: 30
+      max_swaps: 60
+      max_swing_mm: null
+      repertoire: 0
+      symmetric_repertoire: false
+      tolerance_deg: 2.0
+      tolerance_mm: 3.0
+    local_search:
+      batch: 8
+      budget: 3000
+      max_modules: 4
+      max_step: 2
+      mirror: false
+      patience: 32
+      starts: 3
+      state_move_probability: 0.1
+    plant:
+      adjacent_bodies_collision_filters: true
+      contact_model: point
+      contact_surface_representation: polygon
+      discrete_contact_approximation: lagged
+      penetration_allowance: 0.001
+      sap_near_rigid_threshold: 1.0
+      stiction_tolerance: 0.0001
+      time_step: 0.005
+      use_sampled_output_ports: false
+    robot:
+      body_circumradius: 0.1
+      body_mass: 1.0936953504401123
+      body_thickness: 0.03
+      contact_sphere_radius: 0.01
+      effort_limit: 2.0048562366660825
+      friction: 0.718581096665276
+      joint_limit_margin: 0.05
+      leg_bumpers: true
+      legs: 5
+      module_length: 0.09
+      module_mass: 0.16405430256601686
+      module_width: 0.04
+      modules_per_leg: 6
+      servo_kd: 0.9612031996016817
+      servo_kp: 96.12031996016816
+      servo_reflected_inertia: 0.001
+      servo_speed: 5.296338302143249
+      spheres_per_module: 1
+      touch_pad_thickness: 0.004
+    rotation:
+      target_deg: 10.0
+      yaw_weight_mm_per_deg: null
+    sensing:
+      heading_noise_deg: 0.0
+      pose_noise_mm: 0.0
+      seed: 2
+      touch_dropout: 0.0
+    states:
+      angle_max: 1.0471975511965976
+      home_angle: 0.0
+      levels: 16
