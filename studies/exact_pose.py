@@ -37,14 +37,7 @@ from bsdrake.robustness.runner import STEP_END_TOLERANCE_MM, read_rows
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parent
 sys.path.insert(0, str(HERE))
-from first_plays import CONTROLLER, HELD_OUT, RESULTS  # noqa: E402
-
-NOISE_KEYS = ("pose_noise_mm", "heading_noise_deg")
-
-
-def is_noisy(scenario: dict) -> bool:
-    sensing = scenario.get("sensing", {})
-    return any(sensing.get(k, 0.0) > 0.0 for k in NOISE_KEYS)
+from first_plays import CONTROLLER, HELD_OUT, NOISE_KEYS, RESULTS, is_noisy  # noqa: E402
 
 
 def exact_pose_worlds(manifest: dict) -> list[dict]:
@@ -59,7 +52,8 @@ def exact_pose_worlds(manifest: dict) -> list[dict]:
 
 
 def ok(row: dict) -> bool:
-    return bool(row["reached"]) and float(row["max_step_end_cross_track_mm"]) <= STEP_END_TOLERANCE_MM
+    """The verdict the runner wrote in a robustness.csv row (runner.is_ok)."""
+    return row["ok"] == "True"
 
 
 def run_folder(folder: Path, out: Path, workers: int, resume: bool) -> None:

@@ -45,13 +45,14 @@ from bsdrake.core.planar import move_in_frame
 from bsdrake.following.paths import load_path
 from bsdrake.library.damage_maps import library_damage_maps
 from bsdrake.library.primitives import load_library, load_repertoire
-from bsdrake.robustness.runner import STEP_END_TOLERANCE_MM, stored_runs
+from bsdrake.robustness.runner import STEP_END_TOLERANCE_MM, is_ok, stored_runs
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parent
 RESULTS = HERE / "results" / "robustness"
 HELD_OUT = ("holdout", "holdout2", "holdout3", "holdout4", "holdout5", "holdout6", "holdout8")
 CONTROLLER = "robust+recovery"
+NOISE_KEYS = ("pose_noise_mm", "heading_noise_deg")
 KINDS = ("first play", "new pair", "known pair")
 # A step that lands this far from what was known of it is a surprise [mm].
 SURPRISE_MM = 10.0
@@ -74,6 +75,12 @@ class Step:
     prior: tuple[float, float]  # the move the rule expected of a first play [mm]
     move: tuple[float, float]  # the move it made, in the frame of the step's start [mm]
     end_mm: float  # the step end's distance from the path [mm]
+
+
+def is_noisy(scenario: dict) -> bool:
+    """Whether a world's scenario measures the pose or the heading with noise."""
+    sensing = scenario.get("sensing", {})
+    return any(sensing.get(k, 0.0) > 0.0 for k in NOISE_KEYS)
 
 
 def classified(indices: Sequence[int]) -> list[str]:
@@ -212,7 +219,7 @@ def runs_of(folder: Path) -> list[tuple[dict, list[Step], bool, Priors]]:
         if library not in cache:
             cache[library] = Priors(Path(library))
         run = read_json_object(file)
-        noisy = scenario.get("sensing", {}).get("pose_noise_mm", 0.0) > 0.0
+        noisy = is_noisy(scenario)
         out.append((run["result"], steps_of(run, path_file, cache[library]), noisy, cache[library]))
     return out
 
@@ -222,7 +229,7 @@ def report(folders: Sequence[Path], width_deg: float) -> str:
     breaches = {(k, noisy): 0 for k in KINDS for noisy in (False, True)}
     failed = 0
     for result, steps, noisy, _ in runs:
-        ok = result["reached"] and result["max_step_end_cross_track_mm"] <= STEP_END_TOLERANCE_MM
+        ok = is_ok(result)
         step = None if ok else first_breach(steps)
         failed += not ok
         if step is not None:

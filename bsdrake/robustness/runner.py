@@ -133,9 +133,14 @@ def stored_runs(out: Path, root: Path = Path()) -> list[tuple[Path, tuple]]:
     return found
 
 
+def is_ok(result: dict) -> bool:
+    """A run's verdict: it reached the end with every step end within STEP_END_TOLERANCE_MM."""
+    return bool(result["reached"]) and result["max_step_end_cross_track_mm"] <= STEP_END_TOLERANCE_MM
+
+
 def row_of(world: World, path_name: str, rule: str, outcome: dict) -> dict:
     r = outcome["result"]
-    ok = r["reached"] and r["max_step_end_cross_track_mm"] <= STEP_END_TOLERANCE_MM
+    ok = is_ok(r)
     return {
         "world": world.name,
         "kind": world.kind,
