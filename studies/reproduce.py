@@ -1,17 +1,24 @@
 """Do the committed robustness runs come out the same today? Re-run them and compare.
 
 Usage: python studies/reproduce.py [--folders DIR ...] [--sample N] [--seed S]
-           [--diagnosed] [--rewrite] [--workers N]
+           [--diagnosed] [--write] [--rewrite] [--workers N]
 
 Every folder under studies/results/ with a robustness.json (the runs of
 `bsdrake robustness`, studies/robustness.py, diagnosis.py and
 damage_library.py) names its library, paths, rules and worlds, so each of
-its runs/*.json can be made again. This re-runs N of them (all with
+its runs can be made again. The runs themselves (runs/*.json: result,
+decisions, trajectory) are not committed; the folder's runs.sha256 holds
+the digest of each as it was written. This re-runs N of them (all with
 --sample 0), chosen at random with --seed, or only those that diagnosed a
-damage (--diagnosed), and prints, per folder, how many came out
-identical (result, decisions and trajectory), how many hold the same
-values and fields added to the results since the run was stored, and
-how many changed. The exit code is 1 if any changed.
+damage (--diagnosed, which needs the run files), and prints, per folder,
+how many came out identical (byte for byte, against the run file if it
+is there, else against its digest), how many hold the same values and
+fields added to the results since the run was stored (a run file that is
+there), how many give the same row of the committed robustness.csv (a
+run whose digest was written before a field was added), and how many
+changed. The exit code is 1 if any changed.
+
+--write keeps each run made again in runs/ (they are ignored by git).
 
 Folders made at an older commit on purpose (they name it in their
 README) are skipped: see SKIPPED.
@@ -24,6 +31,7 @@ again by its own command with --resume, which reads the runs.
 from __future__ import annotations
 
 import argparse
+import csv
 import json
 import os
 import random
@@ -31,12 +39,13 @@ import sys
 from pathlib import Path
 
 from bsdrake.cli.main import report_errors
-from bsdrake.core.atomic import write_json_atomic
+from bsdrake.core.atomic import csv_text, write_json_atomic
 from bsdrake.core.errors import Interrupted, UserError
 from bsdrake.core.json_files import read_json_object
 from bsdrake.core.scenario import load_scenario
 from bsdrake.following.follower import follow_task
-from bsdrake.robustness.runner import kept, stored_runs
+from bsdrake.robustness.runner import COLUMNS, kept, read_digests, row_of, run_digest, stored_runs
+from bsdrake.robustness.worlds import World
 from bsdrake.search.executors import make_backend
 
 HERE = Path(__file__).resolve().parent
@@ -63,17 +72,55 @@ def shown(path: Path) -> str:
 
 def chosen_runs(
     folders: list[Path], sample: int, seed: int, diagnosed: bool
-) -> list[tuple[Path, tuple, dict]]:
-    """The runs to re-run: (file, follow_task arguments, what the file holds);
-    a corrupt file stops us before any run."""
+) -> list[tuple[Path, tuple, dict | None]]:
+    """The runs to re-run: (file, follow_task arguments, what the file holds,
+    None when only its digest is kept); a corrupt file or digest list stops
+    us before any run."""
     runs = [run for folder in folders for run in stored_runs(folder, ROOT)]
     held: dict[Path, dict] = {}
     if diagnosed:  # every file read to choose: keep what was read
+        runs = [(f, args) for f, args in runs if f.exists()]
         held = {f: read_json_object(f) for f, _ in runs}
         runs = [(f, args) for f, args in runs if held[f].get("result", {}).get("diagnosis")]
     if 0 < sample < len(runs):
         runs = sorted(random.Random(seed).sample(runs, sample), key=lambda r: r[0])
-    return [(f, args, held[f] if f in held else read_json_object(f)) for f, args in runs]
+    return [
+        (f, args, held[f] if f in held else read_json_object(f) if f.exists() else None) for f, args in runs
+    ]
+
+
+def committed_row(file: Path) -> dict | None:
+    """The row of a run in the committed robustness.csv of its folder (or,
+    for a study's controller folder, its parent's); None if there is none."""
+    folder = file.parent.parent
+    world, path, rule = file.stem.split("__")
+    for table, names in ((folder, (rule,)), (folder.parent, (folder.name, rule))):
+        if (table / "robustness.csv").exists():
+            with open(table / "robustness.csv", newline="") as f:
+                for row in csv.DictReader(f):
+                    if (row["world"], row["path"]) == (world, path) and row["rule"] in names:
+                        return row
+    return None
+
+
+def same_row(file: Path, task_args: tuple, new: dict) -> bool:
+    """Whether a run made again gives the row its folder's table holds (as CSV text)."""
+    old = committed_row(file)
+    if old is None:
+        return False
+    world_name, path_name, _ = file.stem.split("__")
+    row = row_of(World(world_name, task_args[3], old["kind"]), path_name, old["rule"], new)
+    return csv_text([row], COLUMNS) == csv_text([old], COLUMNS)
+
+
+def verdict_of(file: Path, task_args: tuple, new: dict, old: dict | None, digests: dict[str, str]) -> str:
+    """identical, agrees (the same values, and fields added since), same row, or changed."""
+    if old is not None:
+        plain = json.loads(json.dumps(new))
+        return "identical" if plain == old else "agrees" if agrees(plain, old) else "changed"
+    if digests.get(file.stem) == run_digest(new):
+        return "identical"
+    return "same row" if same_row(file, task_args, new) else "changed"
 
 
 def agrees(new, old) -> bool:
@@ -94,6 +141,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--sample", type=int, default=40, help="runs to re-run, at random (0: all)")
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--diagnosed", action="store_true", help="only the runs that diagnosed a damage")
+    parser.add_argument("--write", action="store_true", help="keep every run made again in runs/")
     parser.add_argument("--rewrite", action="store_true", help="write the runs that changed in place")
     parser.add_argument("--workers", type=int, default=min(2, os.cpu_count() or 1))
     args = parser.parse_args(argv)
@@ -103,30 +151,31 @@ def main(argv: list[str] | None = None) -> int:
         raise UserError(f"no robustness runs (robustness.json) under {', '.join(map(str, given))}")
     runs = chosen_runs(folders, args.sample, args.seed, args.diagnosed)
     stored = {file: held for file, _, held in runs}
+    task_of = {file: task_args for file, task_args, _ in runs}
+    digests = {folder: read_digests(folder) for folder in {file.parent.parent for file, _, _ in runs}}
     print(f"{len(runs)} runs of {len(folders)} folders", flush=True)
     backend = make_backend(load_scenario(), args.workers)
     queue = backend.queue()
     for file, task_args, _ in runs:
         queue.put(file, follow_task, task_args)
-    # Per folder, per run: "identical", "agrees" (the same values, and fields added since) or "changed".
+    # Per folder, per run: "identical", "agrees", "same row" or "changed" (verdict_of).
     same: dict[Path, list[str]] = {}
     try:
         while queue:
             file, outcome = queue.get()
             new, old = kept(outcome), stored[file]
-            plain = json.loads(json.dumps(new))
-            verdict = "identical" if plain == old else "agrees" if agrees(plain, old) else "changed"
+            verdict = verdict_of(file, task_of[file], new, old, digests[file.parent.parent])
             same.setdefault(file.parent.parent, []).append(verdict)
+            if args.write or (args.rewrite and verdict == "changed"):
+                write_json_atomic(file, new)
             if verdict == "changed":
-                a, b = old.get("result", {}), new["result"]
+                a, b = (old or {}).get("result", {}), new["result"]
                 print(
                     f"changed: {shown(file)}: steps {a.get('steps')} -> {b['steps']}, "
                     f"reached {a.get('reached')} -> {b['reached']}, worst step end "
                     f"{a.get('max_step_end_cross_track_mm')} -> {b['max_step_end_cross_track_mm']:.1f} mm",
                     flush=True,
                 )
-                if args.rewrite:
-                    write_json_atomic(file, new)
     except KeyboardInterrupt:
         queue.cancel()
         done = sum(len(flags) for flags in same.values())
@@ -134,10 +183,13 @@ def main(argv: list[str] | None = None) -> int:
         raise Interrupted(f"interrupted after {done} of {len(runs)} runs{written}") from None
     finally:
         backend.close()
-    print("\n| folder | re-run | identical | the same values, and fields added since | changed |")
-    print("| --- | ---: | ---: | ---: | ---: |")
+    print(
+        "\n| folder | re-run | identical | the same values, and fields added since "
+        "| the same table row | changed |"
+    )
+    print("| --- | ---: | ---: | ---: | ---: | ---: |")
     for folder, verdicts in sorted(same.items()):
-        counts = " | ".join(str(verdicts.count(v)) for v in ("identical", "agrees", "changed"))
+        counts = " | ".join(str(verdicts.count(v)) for v in ("identical", "agrees", "same row", "changed"))
         print(f"| {shown(folder)} | {len(verdicts)} | {counts} |")
     changed = sum(v == "changed" for verdicts in same.values() for v in verdicts)
     print(f"\n{len(runs) - changed} of {len(runs)} reproduce", flush=True)

@@ -184,6 +184,29 @@ def test_candidates_are_the_runs_records_in_order_of_f(tmp_path):
     assert [(c.primitive.rank, c.primitive.run) for c in candidates] == [(0, "run"), (1, "run")]
 
 
+def test_a_compressed_log_reads_as_the_plain_one_and_is_made_plain_to_append(tmp_path):
+    """Pure logic (hand-made records): committed logs are kept as evaluations.jsonl.gz."""
+    import gzip
+
+    from bsdrake.core.errors import UserError
+    from bsdrake.evaluation.record import append_log, has_log, log_file, read_log
+
+    plain = tmp_path / "evaluations.jsonl"
+    append_log(plain, [hand_record("1", 5.0), hand_record("3", 4.0)])
+    records = list(read_log(plain))
+    packed = tmp_path / "evaluations.jsonl.gz"
+    packed.write_bytes(gzip.compress(plain.read_bytes(), mtime=0))
+    plain.unlink()
+    assert has_log(tmp_path) and log_file(plain) == packed
+    assert list(read_log(plain)) == records and read_candidates(tmp_path, 10, "run")
+    append_log(plain, [hand_record("5", 3.0)], keep_lines=2)  # a run extended from it
+    assert not packed.exists() and [k[0] for k, _ in read_log(plain)] == ["1", "3", "5"]
+    packed.write_bytes(gzip.compress(plain.read_bytes())[:-20])  # cut short
+    plain.unlink()
+    with pytest.raises(UserError, match="evaluations.jsonl.gz: corrupt evaluation log"):
+        list(read_log(plain))
+
+
 def test_a_swing_cap_leaves_out_lunges_and_ranks_the_rest_by_f(tmp_path):
     """Pure logic (hand-made records): with library.max_swing_mm the cap stands in
     for the swing term; without it, the run's objective ranks."""

@@ -12,6 +12,8 @@ from pathlib import Path
 
 import pytest
 
+from bsdrake.evaluation.record import LOG_FILE, read_log
+
 ROOT = Path(__file__).resolve().parents[1]
 ROBUSTNESS = ROOT / "studies" / "results" / "robustness"
 PAGES = [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md")), ROBUSTNESS / "README.md"]
@@ -166,8 +168,7 @@ def test_the_library_that_does_not_lunge_is_what_the_readme_says():
     assert kinds == [0.0, 45.0, 90.0, 135.0, 180.0, 225.0, 270.0, 315.0, "cw", "ccw"]
     for p in library["primitives"]:
         run = Path(os.path.normpath(folder / p["run"]))
-        with open(run / "evaluations.jsonl") as f:
-            records = [json.loads(line)["record"] for line in f]
+        records = [r.to_json() for _, r in read_log(run / LOG_FILE)]
         (record,) = {json.dumps(r): r for r in records if r["chromosome"] == p["chromosome"]}.values()
         assert record["d_swing_mm"] <= 15.0, p["run"]
     with open(ROOT / "studies" / "results" / "path-suite-no-lunge" / "suite.csv") as f:

@@ -3,6 +3,7 @@ the same files on 1 and 2 workers and after Ctrl-C and --resume; the
 recovery rule walks an intact robot as the adaptive rule does and tries its
 repertoire when a leg is limp; worlds files with mistakes are one line."""
 
+import hashlib
 import json
 import math
 import shutil
@@ -114,18 +115,29 @@ def test_ctrl_c_or_sigterm_then_resume_gives_the_same_files(inputs, reference, t
 
 def test_the_reproduce_study_remakes_stored_runs_and_names_one_that_changed(reference, tmp_path):
     # studies/reproduce.py re-runs each stored run from its folder's manifest
-    # (runner.stored_runs) and compares what it keeps (runner.kept).
+    # (runner.stored_runs) and compares what it keeps (runner.kept) with the
+    # run file or, where the file is not kept (not committed), its digest.
     out = tmp_path / "rob"
     shutil.copytree(reference, out)
     edited = out / "runs" / "leg2_limp__line__recovery.json"
     run = json.loads(edited.read_text())
     run["result"]["steps"] += 1
     edited.write_text(json.dumps(run))
+    gone = out / "runs" / "nominal__line__recovery.json"
+    original = gone.read_bytes()
+    gone.unlink()
     script = [sys.executable, str(ROOT / "studies" / "reproduce.py"), "--folders", str(out), "--sample", "0"]
     study = subprocess.run([*script, "--workers", "1"], capture_output=True, text=True)
     assert study.returncode == 1, study.stderr
     assert f"changed: {edited}" in study.stdout and "3 of 4 reproduce" in study.stdout
     assert json.loads(edited.read_text()) == run  # without --rewrite nothing is written
+    assert not gone.exists()  # ... nor without --write
+    # A digest that no longer matches: the run is judged by its table row.
+    digests = (out / "runs.sha256").read_text().replace(hashlib.sha256(original).hexdigest(), "0" * 64)
+    (out / "runs.sha256").write_text(digests)
+    again = subprocess.run([*script, "--workers", "1", "--write"], capture_output=True, text=True)
+    assert "| 4 | 2 | 0 | 1 | 1 |" in again.stdout, again.stdout
+    assert gone.read_bytes() == original  # --write keeps the run made again
 
 
 def test_recovery_walks_an_intact_robot_as_adaptive_and_tries_alternatives_when_damaged(reference):

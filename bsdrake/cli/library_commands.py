@@ -16,7 +16,7 @@ from bsdrake.cli.options import (
     written_line,
 )
 from bsdrake.core.errors import UserError
-from bsdrake.evaluation.record import LOG_FILE
+from bsdrake.evaluation.record import LOG_FILE, has_log
 
 
 def cmd_chain(args) -> int:
@@ -88,7 +88,7 @@ def cmd_rescore(args) -> int:
     goal = goal_of_args(args)
     scenario = scenario_of(args)
     for folder in args.runs:
-        if not (folder / LOG_FILE).exists():
+        if not has_log(folder):
             raise UserError(f"{folder}: not a run folder (no {LOG_FILE})")
     backend = make_backend(scenario, args.workers, args.dask_scheduler)
     try:

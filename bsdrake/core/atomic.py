@@ -39,8 +39,13 @@ def write_text_atomic(path: Path, text: str) -> None:
     write_bytes_atomic(path, text.encode())
 
 
+def json_text(data: Any) -> str:
+    """The one JSON layout of result files (sorted keys, indented)."""
+    return json.dumps(data, indent=2, sort_keys=True) + "\n"
+
+
 def write_json_atomic(path: Path, data: Any) -> None:
-    write_text_atomic(path, json.dumps(data, indent=2, sort_keys=True) + "\n")
+    write_text_atomic(path, json_text(data))
 
 
 def csv_text(rows: Sequence[dict], columns: Sequence[str] | None = None) -> str:

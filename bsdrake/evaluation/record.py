@@ -4,13 +4,20 @@ A run folder's log holds one JSON line per simulated chromosome,
 {"key": ..., "record": {...}}, in the order they were simulated; it is the
 run's cache, and what the library builder and rescoring choose from.  This
 module is its one writer and its one reader.
+
+A committed log may be kept compressed, as `evaluations.jsonl.gz` beside
+where the plain one would be: `read_log` reads either (`log_file` says
+which is there), and `append_log` first makes a compressed log plain again,
+so a run extended from a committed folder appends as usual.
 """
 
 from __future__ import annotations
 
 import dataclasses
+import gzip
 import json
 import os
+import zlib
 from collections.abc import Iterable, Iterator, Sequence
 from pathlib import Path
 
@@ -18,6 +25,35 @@ from bsdrake.core.errors import UserError
 from bsdrake.robot.encoding import chromosome_to_hex
 
 LOG_FILE = "evaluations.jsonl"
+COMPRESSED_SUFFIX = ".gz"
+
+
+def log_file(path: Path) -> Path:
+    """The log that stands for `path` (a plain log's name): `path` itself,
+    or its compressed form when only that exists."""
+    path = Path(path)
+    packed = path.with_name(path.name + COMPRESSED_SUFFIX)
+    return packed if not path.exists() and packed.exists() else path
+
+
+def has_log(folder: Path) -> bool:
+    """Whether a run folder holds an evaluation log, plain or compressed."""
+    return log_file(Path(folder) / LOG_FILE).exists()
+
+
+def _open_log(path: Path):
+    return gzip.open(path, "rt") if path.name.endswith(COMPRESSED_SUFFIX) else open(path)
+
+
+def _unpack(path: Path) -> None:
+    """Make a compressed log plain again (atomically), so it can be appended to."""
+    from bsdrake.core.atomic import write_bytes_atomic
+
+    packed = log_file(path)
+    if packed != path:
+        with gzip.open(packed, "rb") as f:
+            write_bytes_atomic(path, f.read())
+        packed.unlink()
 
 
 @dataclasses.dataclass
@@ -89,6 +125,7 @@ def append_log(path: Path, records: Iterable[EvaluationRecord], keep_lines: int 
     any lines after the first `keep_lines` (an interrupted generation's).
     Returns how many records were written."""
     path = Path(path)
+    _unpack(path)
     if keep_lines is not None and path.exists():
         with open(path, "rb+") as f:
             for _ in range(keep_lines):
@@ -106,10 +143,10 @@ def read_log(path: Path, count: int | None = None) -> Iterator[tuple[str, Evalua
     """(key, record) for each line of a log, in order; with `count`, exactly
     that many lines (a shorter log is corrupt).  A line that is not a record
     is one UserError naming the file and the line."""
-    path = Path(path)
+    path = log_file(path)
     number = 0
     try:
-        with open(path) as f:
+        with _open_log(path) as f:
             for number, line in enumerate(f, start=1):
                 if count is not None and number > count:
                     return
@@ -119,10 +156,11 @@ def read_log(path: Path, count: int | None = None) -> Iterator[tuple[str, Evalua
                     raise TypeError
                 float(record.fitness)
                 yield key, record
+    except (ValueError, KeyError, TypeError, EOFError, gzip.BadGzipFile, zlib.error):
+        # (a damaged compressed log too: BadGzipFile is an OSError, so it goes first)
+        raise UserError(f"{path}: corrupt evaluation log (line {number}); left untouched") from None
     except OSError as e:
         raise UserError(f"{path}: cannot read ({e.strerror})") from None
-    except (ValueError, KeyError, TypeError):
-        raise UserError(f"{path}: corrupt evaluation log (line {number}); left untouched") from None
     if count is not None and number < count:
         raise UserError(
             f"{path}: short evaluation log ({number} lines, the checkpoint counts {count}); left untouched"

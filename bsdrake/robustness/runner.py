@@ -2,6 +2,9 @@
 
     OUT/robustness.json   what the run is: library, paths, rules, the worlds' scenarios
     OUT/runs/W__P__R.json one result per (world, path, rule), written atomically as it finishes
+    OUT/runs.sha256       the SHA-256 of each run file: the runs are not committed (they
+                          are trajectories), and studies/reproduce.py checks a run made
+                          again against its digest
     OUT/robustness.csv    one row per run
     OUT/robustness.md     the runs, and a summary per rule and per world
     OUT/robustness.png/svg  a grid: worlds down, (rule, path) across
@@ -14,17 +17,19 @@ Ctrl-C and `--resume`: finished runs are kept, the others run again.
 from __future__ import annotations
 
 import csv
+import hashlib
 import os
 from collections.abc import Callable, Sequence
 from pathlib import Path
 
-from bsdrake.core.atomic import write_csv_atomic, write_json_atomic, write_text_atomic
+from bsdrake.core.atomic import json_text, write_csv_atomic, write_json_atomic, write_text_atomic
 from bsdrake.core.errors import Interrupted, UserError
 from bsdrake.core.json_files import read_json_object
 from bsdrake.following.follower import follow_task
 from bsdrake.robustness.worlds import World
 
 FORMAT = "bsdrake-robustness/1"
+DIGESTS_FILE = "runs.sha256"
 # Every step end within this of the path: the bar a run must clear [mm].
 STEP_END_TOLERANCE_MM = 15.0
 COLUMNS = [
@@ -62,6 +67,34 @@ def run_name(world: str, path: str, rule: str) -> str:
 def run_file(out: Path, name: str) -> Path:
     """Where the run called `name` (`run_name`) of the robustness run in `out` is kept."""
     return Path(out) / "runs" / f"{name}.json"
+
+
+def run_digest(run: dict) -> str:
+    """The SHA-256 of a run file's bytes (`kept`, as written)."""
+    return hashlib.sha256(json_text(run).encode()).hexdigest()
+
+
+def read_digests(out: Path) -> dict[str, str]:
+    """Run name -> digest from OUT/runs.sha256 ({} when there is none); a
+    malformed line is a one-line error naming the file and the line."""
+    file = Path(out) / DIGESTS_FILE
+    if not file.exists():
+        return {}
+    digests = {}
+    for number, line in enumerate(file.read_text().splitlines(), start=1):
+        digest, _, name = line.partition("  ")
+        if len(digest) != 64 or set(digest) - set("0123456789abcdef") or not name.endswith(".json"):
+            raise UserError(f"{file}: line {number} is not '<sha256>  <run>.json': {line!r}")
+        digests[name.removesuffix(".json")] = digest
+    return digests
+
+
+def write_digests(out: Path) -> Path:
+    """OUT/runs.sha256 from the run files in OUT/runs (sorted, as sha256sum writes it)."""
+    files = sorted((Path(out) / "runs").glob("*.json"))
+    text = "".join(f"{hashlib.sha256(f.read_bytes()).hexdigest()}  {f.name}\n" for f in files)
+    write_text_atomic(Path(out) / DIGESTS_FILE, text)
+    return Path(out) / DIGESTS_FILE
 
 
 def manifest(library: Path, paths: Sequence[Path], rules: Sequence[str], worlds: Sequence[World]) -> dict:
@@ -111,12 +144,14 @@ def kept(outcome: dict) -> dict:
 
 
 def stored_runs(out: Path, root: Path = Path()) -> list[tuple[Path, tuple]]:
-    """Each run file of the robustness run in `out`, with the follow_task
-    arguments that make it again (from the manifest; its paths are
-    relative to `root`, the folder the run was made from)."""
+    """Each run of the robustness run in `out` that was kept (its file is
+    there, or its digest in runs.sha256), with the follow_task arguments
+    that make it again (from the manifest; its paths are relative to
+    `root`, the folder the run was made from)."""
     from bsdrake.following.paths import load_path
 
     plan = read_json_object(Path(out) / "robustness.json")
+    digests = read_digests(out)
     try:
         paths = [str(root / p) for p in plan["paths"]]
         library, rules, worlds = str(root / plan["library"]), plan["rules"], plan["worlds"]
@@ -126,7 +161,7 @@ def stored_runs(out: Path, root: Path = Path()) -> list[tuple[Path, tuple]]:
             for p, name in zip(paths, names, strict=True):
                 for rule in rules:
                     file = run_file(out, run_name(w["name"], name, rule))
-                    if file.exists():
+                    if file.exists() or file.stem in digests:
                         found.append((file, (p, library, rule, w["scenario"])))
     except (KeyError, TypeError) as e:
         raise UserError(f"{out}/robustness.json: not a robustness manifest ({e})") from None
@@ -203,6 +238,7 @@ def run_all(
     except KeyboardInterrupt:
         queue.cancel()
         raise RobustnessInterrupted(out, len(done), total) from None
+    write_digests(out)
     by_name = {w.name: w for w in worlds}
     return [row_of(by_name[w.name], n, rule, done[run_name(w.name, n, rule)]) for w, _, n, rule in tasks]
 

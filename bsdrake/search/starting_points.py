@@ -23,7 +23,7 @@ from bsdrake.core.errors import UserError
 from bsdrake.core.json_files import read_json_object
 from bsdrake.core.scenario import Scenario
 from bsdrake.evaluation.goals import Goal, goal_from_run_info
-from bsdrake.evaluation.record import LOG_FILE, read_log
+from bsdrake.evaluation.record import LOG_FILE, log_file, read_log
 from bsdrake.library.damage_maps import DamageMap
 from bsdrake.robot.encoding import chromosome_from_hex, chromosome_to_hex
 from bsdrake.robot.symmetry import has_mirror, mirror_chromosome
@@ -72,7 +72,7 @@ def starting_points(folders: Sequence[Path], goal: Goal, count: int) -> list[lis
             raise UserError(
                 f"{folder / 'run.json'}: {describe_goal(found)}: another goal than the search's ({goal.name})"
             )
-        log = folder / LOG_FILE
+        log = log_file(folder / LOG_FILE)
         if not log.exists():
             raise UserError(f"{log}: missing; no records to start from")
         best: dict[str, tuple[float, list[str]]] = {}
