@@ -38,6 +38,7 @@ import time
 from pathlib import Path
 
 from bsdrake.cli.main import report_errors
+from bsdrake.core.extras import require_extra
 from bsdrake.core.scenario import load_scenario
 from bsdrake.search.campaign import flat_layout, goals_of, prepare_runs, run_all
 from bsdrake.search.executors import SerialBackend, make_backend
@@ -243,6 +244,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--campaign-generations", type=int, default=5)
     parser.add_argument("--json", action="store_true")
     args = parser.parse_args(argv)
+    require_extra("distributed", "dask", "bench_ga.py (its campaign on a Dask cluster)")
     scenario = load_scenario(
         PAPER_PROFILE, overrides={"ga": {"population": args.population, "generations": args.generations}}
     )

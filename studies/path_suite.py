@@ -11,6 +11,7 @@ suite.png/svg (one panel per path, the rules' centre paths over the path).
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import os
 import sys
 from pathlib import Path
@@ -18,9 +19,10 @@ from pathlib import Path
 import numpy as np
 
 from bsdrake.cli.main import report_errors
+from bsdrake.cli.options import library_requirements
 from bsdrake.core.atomic import write_csv_atomic, write_json_atomic, write_text_atomic
-from bsdrake.core.scenario import load_scenario
-from bsdrake.following.follower import follow_task
+from bsdrake.core.scenario import load_scenario_for
+from bsdrake.following.follower import check_end_heading, follow_task
 from bsdrake.following.paths import RULES, load_path
 from bsdrake.library.primitives import load_library
 from bsdrake.output.plots import path_suite_grid
@@ -79,8 +81,13 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     files = args.paths or sorted((HERE / "paths").glob("*.yaml"))
     paths = [load_path(f) for f in files]  # bad files stop us before any simulation
-    scenario = load_scenario()
-    load_library(args.library, scenario.module_count, scenario.fitness.n_max, scenario.states.levels)
+    scenario = load_scenario_for([], *library_requirements([args.library]))  # the library's robot
+    library = load_library(
+        args.library, scenario.module_count, scenario.fitness.n_max, scenario.states.levels
+    )
+    for f, path in zip(files, paths, strict=True):
+        for rule in args.rules:
+            check_end_heading(dataclasses.replace(path, selection=rule), library, f, args.library)
     tasks = [(str(f), str(args.library), rule) for f in files for rule in args.rules]
     backend = make_backend(scenario, args.workers)
     try:
@@ -106,9 +113,6 @@ def main(argv: list[str] | None = None) -> int:
                 for (f, _, rule), o in zip(tasks, outcomes, strict=True)
             ],
         },
-    )
-    library = load_library(
-        args.library, scenario.module_count, scenario.fitness.n_max, scenario.states.levels
     )
     path_suite_grid(runs, library, args.out / "suite", f"Path suite with {os.path.relpath(args.library)}")
     print(table)

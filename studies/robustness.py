@@ -120,7 +120,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--controllers", nargs="+", choices=names, default=names)
     add_scenario_options(parser)
     args = parser.parse_args(argv)
-    scenario = scenario_of(args)
+    scenario = scenario_of(args, [args.nominal, args.robust])
     for path in args.paths:
         load_path(path)
     for library in (args.nominal, args.robust):

@@ -265,6 +265,30 @@ def test_runs_whose_records_all_left_modules_off_home_are_one_line_naming_the_fo
     assert not (out / "primitives.yaml").exists()
 
 
+def test_a_library_built_on_another_robot_records_it_and_one_on_the_default_does_not(tmp_path):
+    """Pure logic (hand-made records, the stand-in back end): the library's
+    `scenario:` names the robot keys that differ from models/default.yaml."""
+    import yaml
+
+    from bsdrake.core.scenario import LibraryConfig, load_scenario
+    from bsdrake.evaluation.record import append_log
+    from bsdrake.library.builder import write_library
+    from bsdrake.library.primitives import library_scenario
+
+    run = tmp_path / "run_0"
+    run.mkdir()
+    (run / "run.json").write_text(json.dumps({"direction_deg": 0.0, "seed": 1}))
+    append_log(run / "evaluations.jsonl", [hand_record("1", 1.0, 0.0)])
+    backend = MovesBackend(lambda first, second: (20.0, 0.0, 0.0))
+    bumpers = load_scenario(overrides={"robot": {"leg_bumpers": True, "friction": 0.6}})
+    write_library(tmp_path / "bumpers", [run], backend, LibraryConfig(), scenario=bumpers)
+    assert library_scenario(tmp_path / "bumpers" / "primitives.yaml") == {
+        "robot": {"leg_bumpers": True, "friction": 0.6}
+    }
+    write_library(tmp_path / "default", [run], backend, LibraryConfig(), scenario=load_scenario())
+    assert "scenario" not in yaml.safe_load((tmp_path / "default" / "primitives.yaml").read_text())
+
+
 def test_a_real_primitive_repeats_its_move_when_chained(scenario):
     """On the plant: the one-primitive library's matrix (the primitive after itself)."""
     from bsdrake.evaluation.evaluator import Evaluator

@@ -218,3 +218,71 @@ def test_played_after_takes_a_librarys_translations_and_names_a_bad_file(tmp_pat
     library.write_text(yaml.safe_dump(turns))
     bad = bsdrake(*args, "--played-after", library)
     assert bad.returncode == 2 and bad.stderr.strip().endswith("the library has no translations")
+
+
+def test_a_library_made_for_another_robot_is_followed_on_it_and_a_contradiction_refused(tmp_path):
+    """A library's `scenario:` is the robot its moves hold on: the commands
+    apply it under the given files, and refuse a file that says otherwise."""
+    import argparse
+
+    import yaml
+
+    from bsdrake.cli.options import scenario_of
+    from bsdrake.core.errors import UserError
+
+    library = tmp_path / "bumpers.yaml"
+    data = yaml.safe_load((STUDIES / "results" / "beyond" / "no-lunge" / "primitives.yaml").read_text())
+    library.write_text(yaml.safe_dump({"scenario": {"robot": {"leg_bumpers": True}}, **data}))
+    slippery, without = tmp_path / "slippery.yaml", tmp_path / "without.yaml"
+    slippery.write_text("robot:\n  friction: 0.5\n")
+    without.write_text("robot:\n  leg_bumpers: false\n")
+
+    def scenario(*files):
+        return scenario_of(argparse.Namespace(scenario_files=[("config", f) for f in files]), [library])
+
+    assert (
+        scenario().robot.leg_bumpers
+        and not scenario_of(argparse.Namespace(scenario_files=[])).robot.leg_bumpers
+    )
+    assert scenario(slippery).robot.leg_bumpers and scenario(slippery).robot.friction == 0.5
+    with pytest.raises(UserError, match="contradicts"):
+        scenario(slippery, without)
+    line = STUDIES / "paths" / "line_200mm.yaml"
+    refused = bsdrake(
+        "follow", "--config", without, "--library", library, "--path", line, "--out", tmp_path / "out"
+    )
+    assert_user_error(refused, str(without), "robot.leg_bumpers = False", str(library), "leg_bumpers = True")
+    library.write_text(yaml.safe_dump({"scenario": {"robot": {"leg_bumperz": True}}, **data}))
+    wrong = bsdrake("follow", "--library", library, "--path", line, "--out", tmp_path / "out")
+    assert_user_error(wrong, str(library), "leg_bumperz")
+    assert not (tmp_path / "out").exists()
+
+
+def test_an_end_heading_needs_a_rule_that_turns_and_a_library_with_turns(tmp_path):
+    """Else the run would end off the heading and say it reached the end."""
+    results = STUDIES / "results"
+    turning = tmp_path / "turn_end.yaml"
+    turning.write_text("path: {type: line, length: 0.06, heading_deg: 20}\nend_heading_deg: 60\n")
+    no_turns, with_turns = (
+        results / "table2-paper-c30" / "primitives.yaml",
+        results / "beyond" / "no-lunge" / "primitives.yaml",
+    )
+    out = tmp_path / "out"
+    adaptive = bsdrake(
+        "follow", "--path", turning, "--library", with_turns, "--selection", "adaptive", "--out", out
+    )
+    assert_user_error(
+        adaptive, str(turning), "end_heading_deg = 60", "adaptive rule does not turn", "heading"
+    )
+    heading = bsdrake(
+        "follow", "--path", turning, "--library", no_turns, "--selection", "heading", "--out", out
+    )
+    assert_user_error(heading, str(no_turns), "no turns", str(turning))
+    worlds = tmp_path / "worlds.yaml"
+    worlds.write_text("worlds:\n- name: nominal\n")
+    robustness = bsdrake(
+        "robustness", "--library", with_turns, "--paths", turning, "--worlds", worlds,
+        "--selection", "heading", "recovery", "--out", out,
+    )  # fmt: skip
+    assert_user_error(robustness, str(turning), "recovery rule does not turn")
+    assert not out.exists()

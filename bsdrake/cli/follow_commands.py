@@ -44,14 +44,15 @@ def follow_summary(path, result) -> str:
 
 
 def cmd_follow(args) -> int:
-    from bsdrake.following.follower import load_primitives
+    from bsdrake.following.follower import check_end_heading, load_primitives
     from bsdrake.following.paths import load_path
 
-    scenario = scenario_of(args)
-    path = load_path(args.path)
+    path = load_path(args.path)  # a bad path file is named before the library is read
+    scenario = scenario_of(args, [args.library])
     if args.selection:
         path = dataclasses.replace(path, selection=args.selection)
     library, repertoire, maps = load_primitives(args.library, scenario)
+    check_end_heading(path, library, args.path, args.library)
     result, written = follow_path(scenario, path, library, Path(args.out), args.replay, repertoire, maps)
     if args.json:
         print(json.dumps(result.to_json(), sort_keys=True))

@@ -25,7 +25,7 @@ def cmd_chain(args) -> int:
     from bsdrake.library.primitives import load_library
     from bsdrake.search.executors import make_backend
 
-    scenario = scenario_of(args)
+    scenario = scenario_of(args, [args.library])
     library = load_library(
         args.library, scenario.module_count, scenario.fitness.n_max, scenario.states.levels
     )

@@ -142,10 +142,34 @@ def scenario_files_label(files: list[Path]) -> str:
     return ", ".join(f"`{os.path.relpath(p)}`" for p in files) or "the default robot"
 
 
-def scenario_of(args) -> Scenario:
+def library_requirements(libraries) -> tuple[dict, str]:
+    """The robot the libraries were made for (their `scenario:` overlays,
+    which must agree) and who requires it, for load_scenario_for."""
+    from bsdrake.core.scenario import scenario_differences
+    from bsdrake.library.primitives import library_scenario
+
+    required, by = {}, []
+    for library in libraries:
+        overlay = library_scenario(library)
+        if not overlay:
+            continue
+        if required and overlay != required:
+            a, b = load_scenario([], required), load_scenario([], overlay)
+            raise UserError(
+                f"{library}: made for another robot than {by[0]} ({'; '.join(scenario_differences(a, b))})"
+            )
+        required, by = overlay, [*by, str(library)]
+    return required, " and ".join(by)
+
+
+def scenario_of(args, libraries=()) -> Scenario:
     """The scenario of --config/--profile (none given: models/default.yaml),
-    and over it --world's, as `bsdrake robustness` runs that world;
-    --played-after sets fitness.played_after over the files."""
+    on the robot the `libraries` were made for (their `scenario:`, which a
+    given file must not contradict), and over it --world's, as `bsdrake
+    robustness` runs that world; --played-after sets fitness.played_after
+    over the files."""
+    from bsdrake.core.scenario import load_scenario_for
+
     overrides = None
     if getattr(args, "played_after", None):
         from bsdrake.library.primitives import load_library
@@ -156,7 +180,7 @@ def scenario_of(args) -> Scenario:
         if not leads:
             raise UserError(f"--played-after {args.played_after}: the library has no translations")
         overrides = {"fitness": {"played_after": leads}}
-    scenario = load_scenario(scenario_files(args), overrides)
+    scenario = load_scenario_for(scenario_files(args), *library_requirements(libraries), overrides)
     if getattr(args, "world", None):
         from bsdrake.robustness.worlds import named_worlds
         from bsdrake.robustness.worlds import scenario_of as scenario_of_world

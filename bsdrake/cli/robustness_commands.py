@@ -25,7 +25,7 @@ def cmd_robustness(args) -> int:
     from bsdrake.robustness.worlds import limp_leg_worlds, load_worlds
     from bsdrake.search.executors import make_backend
 
-    scenario = scenario_of(args)
+    scenario = scenario_of(args, [args.library])
     for path in args.paths:
         load_path(path)  # a bad file stops us before any simulation
     load_library(args.library, scenario.module_count, scenario.fitness.n_max, scenario.states.levels)

@@ -24,7 +24,8 @@ from bsdrake.core.scenario import PROFILES_DIR
 from bsdrake.evaluation.goals import ROTATIONS
 
 MAIN_JOB_PATH = PROFILES_DIR.parent / "paths" / "s_curve.yaml"
-MAIN_JOB_LIBRARY = PROFILES_DIR.parent / "results" / "table2-paper-c30" / "primitives.yaml"
+# The best committed library: primitives that do not lunge, with both turns (docs/results.md).
+MAIN_JOB_LIBRARY = PROFILES_DIR.parent / "results" / "beyond" / "no-lunge" / "primitives.yaml"
 
 
 def cmd_evolve(args) -> int:
@@ -237,12 +238,13 @@ def cmd_campaign(args) -> int:
 
 def cmd_run(args) -> int:
     """The main job: the quick Table 2 (all 8 directions) on all cores, then
-    the robot walking a curved path with the committed paper-scale library,
-    saved as a Meshcat replay."""
+    the robot walking a curved path with the best committed library (the
+    one that does not lunge), saved as a Meshcat replay."""
     import dataclasses
 
     from bsdrake.cli.follow_commands import follow_path, follow_summary
-    from bsdrake.core.scenario import load_scenario
+    from bsdrake.cli.options import library_requirements
+    from bsdrake.core.scenario import load_scenario_for
     from bsdrake.following.paths import load_path
     from bsdrake.library.primitives import load_library
 
@@ -254,12 +256,15 @@ def cmd_run(args) -> int:
     args.starts_from, args.from_map, args.compare = None, None, None
     cmd_table2(args)
     path = dataclasses.replace(load_path(MAIN_JOB_PATH), selection="adaptive")
-    library = load_library(MAIN_JOB_LIBRARY)
+    scenario = load_scenario_for(args.config, *library_requirements([MAIN_JOB_LIBRARY]))
+    library = load_library(
+        MAIN_JOB_LIBRARY, scenario.module_count, scenario.fitness.n_max, scenario.states.levels
+    )
     out = Path(args.out) / "follow"
     print(
         f"following {os.path.relpath(MAIN_JOB_PATH)} with {os.path.relpath(MAIN_JOB_LIBRARY)} ...", flush=True
     )
-    result, _ = follow_path(load_scenario(args.config), path, library, out, out / "replay.html")
+    result, _ = follow_path(scenario, path, library, out, out / "replay.html")
     print(follow_summary(path, result))
     print(
         f"wrote {out}/ (result.json, trajectory.csv, decisions.json, follow.png/svg) and "

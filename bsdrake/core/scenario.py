@@ -593,7 +593,9 @@ def commanded_modules(s: Scenario) -> tuple[bool, ...]:
 
 
 def load_scenario(
-    path: Path | str | Sequence[Path | str] | None = None, overrides: dict | None = None
+    path: Path | str | Sequence[Path | str] | None = None,
+    overrides: dict | None = None,
+    overrides_source: str = "<overrides>",
 ) -> Scenario:
     """Load scenario YAML files over the defaults and validate the result.
 
@@ -616,10 +618,72 @@ def load_scenario(
         scenario = load_struct(Scenario, data, str(file), base=scenario)
         sources |= dict.fromkeys(_leaf_keys(data), str(file))
     if overrides:
-        scenario = load_struct(Scenario, overrides, "<overrides>", base=scenario)
-        sources |= dict.fromkeys(_leaf_keys(overrides), "<overrides>")
+        scenario = load_struct(Scenario, overrides, overrides_source, base=scenario)
+        sources |= dict.fromkeys(_leaf_keys(overrides), overrides_source)
     validate_scenario(scenario, " + ".join(str(p) for p in paths), sources)
     return scenario
+
+
+def load_scenario_for(
+    files: Sequence[Path | str], required: dict, required_by: str, overrides: dict | None = None
+) -> Scenario:
+    """The scenario of `files` (none: models/default.yaml) for something made
+    on a particular robot: `required` (a library's `scenario:`, from
+    `required_by`) fills every key the files leave at its default, and a key
+    a given file sets to another value is refused in one line naming the
+    file, the key and both values."""
+    scenario = load_scenario(list(files), overrides)
+    if not required:
+        return scenario
+    set_by = {key: str(file) for file in files for key in _leaf_keys(read_yaml_mapping(Path(file)))}
+    resolved = scenario_to_dict(scenario)
+    missing = {}
+    for key in _leaf_keys(required):
+        want, have = _at(required, key), _at(resolved, key)
+        if have == want:
+            continue
+        if key in set_by:
+            raise UserError(
+                f"{set_by[key]}: {key} = {have!r}: contradicts {required_by}, made for {key} = {want!r}; "
+                "leave the key out or choose another library"
+            )
+        _put(missing, key, want)
+    if not missing:
+        return scenario
+    return load_scenario(list(files), _merged(overrides or {}, missing), f"{required_by}: scenario")
+
+
+def robot_overlay(scenario: Scenario) -> dict:
+    """What a library made on `scenario` records of its robot (`scenario:` in
+    primitives.yaml): the robot keys that differ from models/default.yaml's,
+    {} for the default robot."""
+    ours, default = struct_to_dict(scenario.robot), struct_to_dict(load_scenario().robot)
+    changed = {key: value for key, value in ours.items() if default.get(key) != value}
+    return {"robot": changed} if changed else {}
+
+
+def _at(data: dict, key: str) -> Any:
+    for name in key.split("."):
+        if not isinstance(data, dict) or name not in data:
+            return MISSING
+        data = data[name]
+    return data
+
+
+def _put(data: dict, key: str, value: Any) -> None:
+    *parents, last = key.split(".")
+    for name in parents:
+        data = data.setdefault(name, {})
+    data[last] = value
+
+
+def _merged(base: dict, over: dict) -> dict:
+    out = dict(base)
+    for key, value in over.items():
+        out[key] = (
+            _merged(out[key], value) if isinstance(value, dict) and isinstance(out.get(key), dict) else value
+        )
+    return out
 
 
 def profile_path(name: str) -> Path:

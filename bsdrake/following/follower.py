@@ -183,6 +183,27 @@ def write_follow_outputs(
     return [out / "result.json", out / "trajectory.csv", out / "decisions.json", *plots]
 
 
+def check_end_heading(path: PathSpec, library: Sequence[Primitive], path_file, library_file) -> None:
+    """A path that asks for an end heading is followed only by a rule that
+    turns, with a library that has turns: else the run would end off the
+    heading and report it reached. One line naming the path, or the library."""
+    from bsdrake.core.errors import UserError
+    from bsdrake.following.paths import TURNING_RULES
+
+    if path.end_heading_deg is None:
+        return
+    if path.selection not in TURNING_RULES:
+        raise UserError(
+            f"{path_file}: end_heading_deg = {path.end_heading_deg:g}: the {path.selection} rule does not "
+            f"turn; follow it with --selection {' or '.join(TURNING_RULES)}"
+        )
+    if not any(p.rotation for p in library):
+        raise UserError(
+            f"{library_file}: no turns (rotation primitives), and {path_file} asks for "
+            f"end_heading_deg = {path.end_heading_deg:g}; choose a library with turns"
+        )
+
+
 def follow_task(
     evaluator: Evaluator,
     path_file: str,

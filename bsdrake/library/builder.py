@@ -366,6 +366,7 @@ def write_library(
     the pair log (a build on another robot in the same folder stops), and a
     symmetric repertoire (settings.symmetric_repertoire) needs it (the robot's shape)."""
     from bsdrake.core.atomic import write_json_atomic, write_text_atomic
+    from bsdrake.core.scenario import robot_overlay
     from bsdrake.library.chaining import write_chain
     from bsdrake.library.primitives import library_yaml
 
@@ -401,6 +402,8 @@ def write_library(
         },
         **(about or {}),
     }
+    if scenario is not None and robot_overlay(scenario):  # the robot its moves hold on
+        header["scenario"] = robot_overlay(scenario)
     alternatives = repertoire_of(candidates, result.library, settings.repertoire)
     if settings.symmetric_repertoire:
         if scenario is None:

@@ -17,6 +17,9 @@ A library is a YAML file (`primitives.yaml`, written by `bsdrake table2`):
                                  #   the one measured chained (bsdrake.library.builder)
 
 A library of only some directions is fine: the selector uses what it has.
+A library made on another robot than the default says so at the top:
+
+    scenario: {robot: {leg_bumpers: true}}   # keys of a scenario file
 """
 
 from __future__ import annotations
@@ -183,7 +186,7 @@ def _entry(item, source: str, where: str) -> Primitive:
     )
 
 
-TOP_LEVEL_KEYS = ("chain", "damage_maps", "primitives", "repertoire", "robust", "source")
+TOP_LEVEL_KEYS = ("chain", "damage_maps", "primitives", "repertoire", "robust", "scenario", "source")
 
 
 def _entries(
@@ -215,6 +218,18 @@ def _read(path: Path | str) -> tuple[str, dict]:
         if key in data and not isinstance(data[key], list):
             raise ConfigError(source, key, data[key], "expected a list of primitives")
     return source, data
+
+
+def library_scenario(path: Path | str) -> dict:
+    """The robot a library was made for: its `scenario:` (keys of a scenario
+    file over the defaults, for example `{robot: {leg_bumpers: true}}`), {} if
+    none. Its moves hold on that robot only, so the commands that follow
+    with a library apply it (bsdrake.core.scenario.load_scenario_for)."""
+    source, data = _read(path)
+    overlay = data.get("scenario") or {}
+    if not isinstance(overlay, dict):
+        raise ConfigError(source, "scenario", overlay, "expected a mapping of scenario keys")
+    return overlay
 
 
 def load_library(

@@ -25,7 +25,7 @@ from pathlib import Path
 from bsdrake.core.atomic import json_text, write_csv_atomic, write_json_atomic, write_text_atomic
 from bsdrake.core.errors import Interrupted, UserError
 from bsdrake.core.json_files import read_json_object
-from bsdrake.following.follower import follow_task
+from bsdrake.following.follower import check_end_heading, follow_task
 from bsdrake.robustness.worlds import World
 
 FORMAT = "bsdrake-robustness/1"
@@ -207,10 +207,18 @@ def run_all(
     resume: bool = False,
 ) -> list[dict]:
     """Follow every path in every world under every rule; one row per run."""
+    import dataclasses
+
     from bsdrake.following.paths import load_path
+    from bsdrake.library.primitives import load_library
 
     out = Path(out)
-    names = [load_path(p).name for p in paths]
+    specs = [load_path(p) for p in paths]
+    entries = load_library(library)  # for its turns: a path with an end heading needs them
+    for spec, p in zip(specs, paths, strict=True):
+        for rule in rules:
+            check_end_heading(dataclasses.replace(spec, selection=rule), entries, p, library)
+    names = [spec.name for spec in specs]
     prepare(out, manifest(library, paths, rules, worlds), resume)
     tasks = [(w, p, n, rule) for w in worlds for p, n in zip(paths, names, strict=True) for rule in rules]
     done = {}

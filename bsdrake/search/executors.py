@@ -199,14 +199,11 @@ class DaskBackend(Backend):
     """
 
     def __init__(self, scenario: Scenario, address: str):
-        try:
-            from distributed import Client
-        except ImportError:
-            from bsdrake.core.errors import UserError
+        from bsdrake.core.extras import require_extra
 
-            raise UserError(
-                "--dask-scheduler needs the 'distributed' package: pip install -e '.[dask]'"
-            ) from None
+        require_extra("distributed", "dask", "--dask-scheduler")
+        from distributed import Client
+
         self._scenario_data = scenario_to_dict(scenario)
         self._client = Client(address, timeout=30)
         self.workers = max(1, sum(self._client.nthreads().values()))
