@@ -6,9 +6,9 @@
 #   bsdrake table2 --profile local-steady --profile no-lunge --profile leg_bumpers \
 #     --profile limp-leg0-search --from studies/results/beyond/steady \
 #     --directions 0 45 90 135 180 --out studies/results/robustness/evolved/leg0_limp --workers 1
-# and again from the first search's map (evolved2/, 45-135 deg searched again):
+# and again from the first search's map (studies/results/robustness/leg0_limp, 45-135 deg searched again):
 #   ... --from-map studies/results/robustness/evolved/damage_maps.yaml leg0_limp \
-#     --out studies/results/robustness/evolved2/leg0_limp
+#     --out studies/results/robustness/leg0_limp
 faults:
   - {leg: 0, module: all, mode: limp}
 local_search:

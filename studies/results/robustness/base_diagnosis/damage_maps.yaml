@@ -1,5 +1,5 @@
-source: the maps of studies/results/robustness/evolved2/damage_maps.yaml, studies/results/robustness/base_maps/damage_maps.yaml;
-  intact_timeouts from studies/results/robustness/intact_timeouts/timeouts.json (studies/intact_timeouts.py)
+source: the maps of studies/results/robustness/damage_maps.yaml, studies/results/robustness/base_maps/damage_maps.yaml;
+  intact_timeouts from studies/results/robustness/intact_timeouts/timeouts.json (studies/experiments/intact_timeouts.py)
 intact_timeouts:
   03e129f66f9687b1e283cda8f0aa86:
   - - 0

@@ -1,4 +1,4 @@
-source: studies/results/robustness/evolved2/library.yaml, naming its damage maps (studies/damage_maps.py)
+source: studies/results/robustness/library.yaml, naming its damage maps (studies/damage_maps.py)
 damage_maps: damage_maps.yaml
 primitives:
 - kind: translation

@@ -1,3 +1,6 @@
+scenario:
+  robot:
+    leg_bumpers: true
 source: studies/results/robustness/no-lunge/primitives.yaml, naming its damage maps
   (studies/damage_maps.py)
 damage_maps: damage_maps.yaml

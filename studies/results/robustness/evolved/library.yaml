@@ -1,3 +1,6 @@
+scenario:
+  robot:
+    leg_bumpers: true
 source: studies/results/robustness/no-lunge/primitives.yaml with, in its repertoire,
   the 5 primitives of studies/results/robustness/evolved/leg0_limp mirrored and turned
   to every leg (50), moves on the intact robot of `studies/profiles/leg_bumpers.yaml`

@@ -1,4 +1,4 @@
-source: studies/results/robustness/evolved2/library.yaml's translations and repertoire
+source: studies/results/robustness/library.yaml's translations and repertoire
   played repeated (studies/damage_maps.py) in studies/worlds/damage_maps.yaml (nominal,
   sample_00) over `studies/profiles/leg_bumpers.yaml`, with each damage; and the maps
   of studies/results/robustness/base_diagnosis/damage_maps.yaml

@@ -1,7 +1,7 @@
 source: studies/results/robustness/weak_servos/library.yaml's translations and repertoire
   played repeated (studies/damage_maps.py) in studies/worlds/damage_maps.yaml (nominal,
   sample_00) over `studies/profiles/leg_bumpers.yaml`, with each damage; and the maps
-  of studies/results/robustness/evolved2/damage_maps.yaml
+  of studies/results/robustness/damage_maps.yaml
 maps:
 - name: servos_weak
   modules:

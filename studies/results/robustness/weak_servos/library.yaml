@@ -1,4 +1,7 @@
-source: studies/results/robustness/evolved2/library.yaml with, in its repertoire,
+scenario:
+  robot:
+    leg_bumpers: true
+source: studies/results/robustness/library.yaml with, in its repertoire,
   the 5 primitives of studies/results/robustness/weak_servos/search mirrored and turned
   to every leg (50), moves on the intact robot of `studies/profiles/leg_bumpers.yaml`
   (studies/limp_primitives.py)

@@ -1,5 +1,5 @@
 source: 'studies/results/robustness/no-lunge/primitives.yaml chosen again in world
-  leg0_limp by the repeated moves there (studies/damage_library.py): an upper bound,
+  leg0_limp by the repeated moves there (studies/experiments/damage_library.py): an upper bound,
   the robot is told its damage'
 primitives:
 - kind: translation

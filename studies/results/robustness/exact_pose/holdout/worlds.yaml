@@ -1,4 +1,4 @@
-# holdout's noisy worlds as drawn, the pose sensed exactly (studies/exact_pose.py)
+# holdout's noisy worlds as drawn, the pose sensed exactly (studies/experiments/exact_pose.py)
 worlds:
 - name: pose_noise_4mm_touch_dropout_0.1
   scenario:

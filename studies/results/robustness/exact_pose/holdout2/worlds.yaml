@@ -1,4 +1,4 @@
-# holdout2's noisy worlds as drawn, the pose sensed exactly (studies/exact_pose.py)
+# holdout2's noisy worlds as drawn, the pose sensed exactly (studies/experiments/exact_pose.py)
 worlds:
 - name: heading_noise_3deg_pose_noise_2mm
   scenario:

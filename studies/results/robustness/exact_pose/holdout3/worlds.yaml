@@ -1,4 +1,4 @@
-# holdout3's noisy worlds as drawn, the pose sensed exactly (studies/exact_pose.py)
+# holdout3's noisy worlds as drawn, the pose sensed exactly (studies/experiments/exact_pose.py)
 worlds:
 - name: pose_noise_3.5mm_heading_noise_1.5deg
   scenario:

@@ -1,4 +1,4 @@
-# holdout4's noisy worlds as drawn, the pose sensed exactly (studies/exact_pose.py)
+# holdout4's noisy worlds as drawn, the pose sensed exactly (studies/experiments/exact_pose.py)
 worlds:
 - name: pose_noise_4.5mm
   scenario:

@@ -1,4 +1,4 @@
-# holdout5's noisy worlds as drawn, the pose sensed exactly (studies/exact_pose.py)
+# holdout5's noisy worlds as drawn, the pose sensed exactly (studies/experiments/exact_pose.py)
 worlds:
 - name: pose_noise_5mm_heading_noise_1deg
   scenario:

@@ -1,4 +1,4 @@
-# holdout6's noisy worlds as drawn, the pose sensed exactly (studies/exact_pose.py)
+# holdout6's noisy worlds as drawn, the pose sensed exactly (studies/experiments/exact_pose.py)
 worlds:
 - name: pose_noise_3mm_leg0_base_weak
   scenario:

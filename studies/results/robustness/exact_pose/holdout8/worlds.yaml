@@ -1,4 +1,4 @@
-# holdout8's noisy worlds as drawn, the pose sensed exactly (studies/exact_pose.py)
+# holdout8's noisy worlds as drawn, the pose sensed exactly (studies/experiments/exact_pose.py)
 worlds:
 - name: pose_noise_2.5mm_leg2_base_limp
   scenario:

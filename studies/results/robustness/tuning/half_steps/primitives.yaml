@@ -1,7 +1,7 @@
-source: studies/results/robustness/evolved2/primitives.yaml with the half steps of
+source: studies/results/robustness/primitives.yaml with the half steps of
   studies/results/robustness/tuning/half_steps/library/primitives.yaml in its repertoire
-  (studies/half_steps.py)
-damage_maps: ../../evolved2/damage_maps.yaml
+  (studies/experiments/half_steps.py)
+damage_maps: ../../damage_maps.yaml
 primitives:
 - kind: translation
   direction_deg: 0.0

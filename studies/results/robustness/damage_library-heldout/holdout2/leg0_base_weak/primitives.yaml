@@ -1,5 +1,5 @@
-source: 'studies/results/robustness/evolved2/primitives.yaml chosen again in world
-  leg0_base_weak by the repeated moves there (studies/damage_library.py): an upper
+source: 'studies/results/robustness/primitives.yaml chosen again in world
+  leg0_base_weak by the repeated moves there (studies/experiments/damage_library.py): an upper
   bound, the robot is told its damage'
 primitives:
 - kind: translation

@@ -1,5 +1,5 @@
-source: 'studies/results/robustness/evolved2/primitives.yaml chosen again in world
-  sample_00 by the repeated moves there (studies/damage_library.py): an upper bound,
+source: 'studies/results/robustness/primitives.yaml chosen again in world
+  sample_00 by the repeated moves there (studies/experiments/damage_library.py): an upper bound,
   the robot is told its damage'
 primitives:
 - kind: translation

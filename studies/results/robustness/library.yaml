@@ -1,5 +1,8 @@
+scenario:
+  robot:
+    leg_bumpers: true
 source: studies/results/robustness/evolved/library.yaml with, in its repertoire, the
-  5 primitives of studies/results/robustness/evolved2/leg0_limp mirrored and turned
+  5 primitives of studies/results/robustness/leg0_limp mirrored and turned
   to every leg (30; 20 already there), moves on the intact robot of `studies/profiles/leg_bumpers.yaml`
   (studies/limp_primitives.py)
 primitives:
@@ -12,7 +15,7 @@ primitives:
   yaw_deg: -0.45902855985441415
   fitness: 0.7581190690192778
   rank: 0
-  run: ../../beyond/no-lunge/direction_000
+  run: ../beyond/no-lunge/direction_000
   from_initial:
     dx_mm: 20.16943317532161
     dy_mm: -0.11326607200533848
@@ -26,7 +29,7 @@ primitives:
   yaw_deg: 2.734376440739845
   fitness: 1.0539299348502509
   rank: 0
-  run: ../../beyond/direction_045
+  run: ../beyond/direction_045
   from_initial:
     dx_mm: 14.3699003703047
     dy_mm: 14.068177808516799
@@ -40,7 +43,7 @@ primitives:
   yaw_deg: -0.46372438643955827
   fitness: 1.364054972564562
   rank: 0
-  run: ../../trials/hybrid/seed_3/direction_090
+  run: ../trials/hybrid/seed_3/direction_090
   from_initial:
     dx_mm: -0.009644085919207889
     dy_mm: 19.982949795832123
@@ -54,7 +57,7 @@ primitives:
   yaw_deg: -0.5613646753620818
   fitness: 1.2873426124112188
   rank: 0
-  run: ../../beyond/direction_135
+  run: ../beyond/direction_135
   from_initial:
     dx_mm: -13.847262289879911
     dy_mm: 14.190788857923982
@@ -68,7 +71,7 @@ primitives:
   yaw_deg: -1.6684756668719567
   fitness: 1.6244796944550695
   rank: 0
-  run: ../../beyond/no-lunge/hybrid/direction_180
+  run: ../beyond/no-lunge/hybrid/direction_180
   from_initial:
     dx_mm: -19.86956341870507
     dy_mm: 0.12840657124461483
@@ -82,7 +85,7 @@ primitives:
   yaw_deg: 0.0060197063790980235
   fitness: 1.1677202918528817
   rank: 0
-  run: ../../beyond/direction_225
+  run: ../beyond/direction_225
   from_initial:
     dx_mm: -14.058321557349327
     dy_mm: -14.216083601741786
@@ -96,7 +99,7 @@ primitives:
   yaw_deg: 0.46284878887780223
   fitness: 1.3640549618170654
   rank: 0
-  run: ../../beyond/no-lunge/direction_270
+  run: ../beyond/no-lunge/direction_270
   from_initial:
     dx_mm: -0.009644097266928858
     dy_mm: -19.9829497938792
@@ -110,7 +113,7 @@ primitives:
   yaw_deg: -2.462655539150785
   fitness: 0.9678487958599022
   rank: 0
-  run: ../../beyond/direction_315
+  run: ../beyond/direction_315
   from_initial:
     dx_mm: 14.092939855223234
     dy_mm: -14.246147312569668
@@ -126,7 +129,7 @@ primitives:
   yaw_deg: -10.861607942922177
   fitness: 7.755623657690938
   rank: 0
-  run: ../../beyond/chained/rotation_cw
+  run: ../beyond/chained/rotation_cw
   from_initial:
     dx_mm: -0.22744675569734984
     dy_mm: -0.841993038182158
@@ -142,7 +145,7 @@ primitives:
   yaw_deg: 10.800250863538455
   fitness: 7.405768506292021
   rank: 5
-  run: ../../beyond/chained/stage2/rotation_ccw
+  run: ../beyond/chained/stage2/rotation_ccw
   from_initial:
     dx_mm: 0.4357545408739224
     dy_mm: 0.055551077536419254
