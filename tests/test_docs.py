@@ -16,7 +16,14 @@ from bsdrake.evaluation.record import LOG_FILE, read_log
 
 ROOT = Path(__file__).resolve().parents[1]
 ROBUSTNESS = ROOT / "studies" / "results" / "robustness"
-PAGES = [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md")), ROBUSTNESS / "README.md"]
+PAGES = [
+    ROOT / "README.md",
+    *sorted((ROOT / "docs").glob("*.md")),
+    *sorted((ROOT / "docs" / "journal").glob("*.md")),
+    ROOT / "studies" / "README.md",
+    ROOT / "studies" / "experiments" / "README.md",
+    ROBUSTNESS / "README.md",
+]
 LINK = re.compile(r"\[[^\]]*\]\(([^)\s]+)\)")
 
 
@@ -53,6 +60,11 @@ def test_the_readme_is_a_front_page():
     commands = re.findall(r"```bash\n(.*?)```", quick, flags=re.S)[0].strip().splitlines()
     assert len(commands) == 2
     assert commands[1] in (ROOT / ".ci" / "run").read_text()  # CI runs the test command
+
+
+def test_the_results_page_says_what_stands_in_at_most_40_kb():
+    """How results were reached goes to docs/journal/, not to the results page."""
+    assert len((ROOT / "docs" / "results.md").read_bytes()) <= 40_000
 
 
 @pytest.mark.parametrize("page", PAGES, ids=lambda p: p.name)
@@ -136,20 +148,26 @@ def test_the_readme_table2_is_what_the_committed_results_hold():
     expected["F, local search (ours)"] = table2_fitness(results / "beyond")[0]
     for label, values in expected.items():
         assert readme_table_row(text, label) == [f"{values[d]:.2f}" for d in DIRECTIONS_DEG], label
+    # The results page holds the standing Table 2 whole, and the others' F.
     results_page = (ROOT / "docs" / "results.md").read_text()
-    for folder in ("table2-paper", "table2-paper-c30", "beyond"):
-        rows = [line for line in (results / folder / "table2.md").read_text().splitlines() if "°" in line]
-        assert len(rows) == 8 and all(row in results_page for row in rows), folder
+    rows = [
+        line for line in (results / "table2-paper-c30" / "table2.md").read_text().splitlines() if "°" in line
+    ]
+    assert len(rows) == 8 and all(row in results_page for row in rows)
+    c100 = ", ".join(f"{expected['F, C = 100 (best of the run)'][d]:.2f}" for d in DIRECTIONS_DEG)
+    assert f"F {c100} at 0°" in " ".join(results_page.split())
+    local = " | ".join(f"{expected['F, local search (ours)'][d]:.2f}" for d in DIRECTIONS_DEG)
+    assert f"| F, local search | {local} |" in results_page
 
 
 def test_the_readme_trials_numbers_are_the_committed_study():
     """The median best F of each variant, in the study table's order."""
     text = (ROOT / "README.md").read_text()
-    paragraph = re.search(r"\*\*Trials\*\* .*?\n\n", text, flags=re.S).group(0)
+    table = re.search(r"\*\*Trials\*\* .*?\n\n(.*?)\n\n", text, flags=re.S).group(1)
     study = (ROOT / "studies" / "results" / "trials" / "trials_study.md").read_text()
     medians = [line.split("|")[6].strip() for line in study.splitlines()[2:]]
     assert len(medians) == 6
-    assert re.findall(r"\d+\.\d\d", paragraph) == medians
+    assert re.findall(r"\d+\.\d\d", table.splitlines()[-1]) == medians
 
 
 def test_the_library_that_does_not_lunge_is_what_the_readme_says():
@@ -171,93 +189,57 @@ def test_the_library_that_does_not_lunge_is_what_the_readme_says():
         records = [r.to_json() for _, r in read_log(run / LOG_FILE)]
         (record,) = {json.dumps(r): r for r in records if r["chromosome"] == p["chromosome"]}.values()
         assert record["d_swing_mm"] <= 15.0, p["run"]
-    with open(ROOT / "studies" / "results" / "path-suite-no-lunge" / "suite.csv") as f:
-        adaptive = [r for r in csv.DictReader(f) if r["rule"] == "adaptive"]
-    assert len(adaptive) == 10 and all(r["reached"] == "True" for r in adaptive)
-    deviation = [float(r["max_cross_track_mm"]) for r in adaptive]
-    step_ends = [float(r["max_step_end_cross_track_mm"]) for r in adaptive]
     text = (ROOT / "README.md").read_text()
-    assert f"within {min(deviation):.1f}-{max(deviation):.1f} mm of every path" in text
-    assert f"step ends within {max(step_ends):.1f} mm" in text
+    for label, suite, centre in (
+        ("no-lunge library", "path-suite-no-lunge", "{:.1f}"),
+        ("C = 30 library", "path-suite-c30", "{:.0f}"),
+    ):
+        with open(ROOT / "studies" / "results" / suite / "suite.csv") as f:
+            adaptive = [r for r in csv.DictReader(f) if r["rule"] == "adaptive"]
+        reached = sum(r["reached"] == "True" for r in adaptive)
+        step_ends = max(float(r["max_step_end_cross_track_mm"]) for r in adaptive)
+        deviation = centre.format(max(float(r["max_cross_track_mm"]) for r in adaptive))
+        row = f"| {reached} of {len(adaptive)} | {step_ends:.1f} mm | {deviation} mm |"
+        assert readme_table_row(text, label) == row.strip("| ").split(" | "), label
 
 
-def test_the_readme_robustness_figures_are_the_committed_study():
-    """The README's reached / ok of the no-lunge study on the default robot,
-    with leg bumpers and with diagnosis (the second limp-leg search's maps),
-    the limp-leg step ratios with diagnosis, the limp legs within 1.5x in
-    perturbed physics and on held-out paths, and the ok runs on the unseen
-    and the held-out worlds, are copied by hand from the studies' files."""
+def test_the_robustness_figures_are_the_committed_studies():
+    """The README's and the results page's ok counts of the study and the
+    held-out files are copied by hand from the committed tables."""
     import csv
 
-    def rows_of(study: str, name: str = "robustness.csv") -> list[dict]:
-        with open(ROOT / "studies" / "results" / "robustness" / study / name) as f:
-            return list(csv.DictReader(f))
+    def ok_of(study: str, rule: str) -> tuple[int, int]:
+        with open(ROBUSTNESS / study / "robustness.csv") as f:
+            runs = [r for r in csv.DictReader(f) if r["rule"] == rule]
+        return sum(r["ok"] == "True" for r in runs), len(runs)
 
-    def figures(study: str, rules=("nominal+paper", "nominal+adaptive", "robust+recovery")):
-        rows = rows_of(study)
-        found = []
-        for rule in rules:
-            runs = [r for r in rows if r["rule"] == rule]
-            assert len(runs) == 100
-            reached, ok = (sum(r[key] == "True" for r in runs) for key in ("reached", "ok"))
-            found.append(f"{reached} / {ok}")
-        return found, rows
-
-    def within_1_5x(rows: list[dict], library: str) -> int:
-        return sum(r[f"{library}_reached"] == "True" and float(r[f"{library}_ratio"]) <= 1.5 for r in rows)
-
-    text = " ".join((ROOT / "README.md").read_text().split())
-    clean, _ = figures("study-no-lunge")
-    assert (
-        f"the paper's rule {clean[0]}, the adaptive rule {clean[1]}, a robust library with the "
-        f"recovery rule {clean[2]}."
-    ) in text
-    bumpers, _ = figures("study-bumpers")
-    assert f"(docs/model.md): {bumpers[0]}, {bumpers[1]} and {bumpers[2]}." in text
-    diagnosed, rows = figures("study-evolved2", ("robust+recovery",))
-    recovery = {(r["world"], r["path"]): r for r in rows}
-    limp = [(r, recovery[("nominal", p)]) for (w, p), r in recovery.items() if w == "leg3_limp"]
-    ok = sum(r["ok"] == "True" for r, _ in limp)
-    ratios = [int(r["steps"]) / int(intact["steps"]) for r, intact in limp]
-    assert (
-        f"robot with a limp leg: {diagnosed[0]}; leg 3 limp, {ok} of {len(limp)} ok in "
-        f"{min(ratios):.2f}x-{max(ratios):.2f}x;"
-    ) in text
-    perturbed = rows_of("limp_legs_evolved2", "diagnosis.csv")
-    ok = sum(r["diagnosis_ok"] == "True" for r in perturbed)
-    assert (
-        f"{within_1_5x(perturbed, 'diagnosis')} of {len(perturbed)} paths within 1.5x "
-        f"({within_1_5x(perturbed, 'robust')} without), {ok} ok;"
-    ) in text
-    heldout = rows_of("limp_legs_heldout_evolved2", "diagnosis.csv")
-    assert f"on held-out paths, {within_1_5x(heldout, 'diagnosis')} of {len(heldout)}." in text
-    recovery = [r["ok"] == "True" for r in rows_of("unseen-evolved2") if r["rule"] == "robust+recovery"]
-    paper = [r["ok"] == "True" for r in rows_of("unseen-diagnosis") if r["rule"] == "nominal+paper"]
-    assert (
-        f"worlds written later, {sum(recovery)} of {len(recovery)} ok (the paper's rule: {sum(paper)})"
-        in text
-    )
     files = ("holdout", "holdout2", "holdout3", "holdout4", "holdout5", "holdout6", "holdout8")
-    held_out = [r for h in files for r in rows_of(h)] + rows_of("holdout5-paper")
-    every = [r["ok"] == "True" for r in held_out if r["rule"] == "robust+recovery"]
-    paper = [r["ok"] == "True" for r in held_out if r["rule"] == "nominal+paper"]
-    assert len(paper) == len(every)
-    filtered = [r["ok"] == "True" for h in files for r in rows_of(f"{h}-pose-filter")]
-    assert len(filtered) == len(every)
-    held_out_figures = (
-        f"on {len(every)} held out, {sum(every)} ({sum(paper)}), {sum(filtered)} with a pose filter"
+    best = [ok_of(h, "robust+recovery") for h in files]
+    paper = [ok_of("holdout5-paper" if h == "holdout5" else h, "nominal+paper") for h in files]
+    assert [n for _, n in best] == [n for _, n in paper]
+    runs, best_ok, paper_ok = sum(n for _, n in best), sum(k for k, _ in best), sum(k for k, _ in paper)
+    study_best, study_paper = (
+        ok_of("study-evolved2", "robust+recovery"),
+        ok_of("study-bumpers", "nominal+paper"),
     )
-    assert held_out_figures in text
-    recovery = [r["ok"] == "True" for h in files[:3] for r in rows_of(h) if r["rule"] == "robust+recovery"]
-    # Told its world: the better of the robust library and the library
-    # chosen again there, in each held-out world where a run failed.
-    told = [
-        r
-        for h in ("holdout", "holdout2", "holdout3")
-        for r in rows_of(f"damage_library-heldout/{h}", "damage_library.csv")
+    readme = (ROOT / "README.md").read_text()
+    assert readme_table_row(readme, "nominal library, the paper's rule") == [
+        f"{study_paper[0]} of {study_paper[1]}",
+        f"{paper_ok} of {runs}",
     ]
-    better = sum("True" in (r["robust_ok"], r["chosen_again_ok"]) for r in told)
-    told_ok = sum(r["robust_ok"] == "True" for r in told)
-    # Every held-out run outside those worlds is ok, so the bound covers them all.
-    assert told_ok == sum(recovery) - (len(recovery) - len(told))
-    assert f"Told its world, at most {sum(recovery) - told_ok + better} of the first {len(recovery)}:" in text
+    (row,) = [line for line in readme.splitlines() if line.startswith("| recovery rule, [best library]")]
+    assert row.endswith(
+        f"| {study_best[0]} of {study_best[1]} | {best_ok} of {runs} ({100 * best_ok / runs:.0f}%) |"
+    )
+    page = (ROOT / "docs" / "results.md").read_text()
+    for h, (k, n), (j, _) in zip(files, best, paper, strict=True):
+        (line,) = [line for line in page.splitlines() if line.startswith(f"| [`{h}.yaml`]")]
+        cells = [c.strip() for c in line.split("|")[2:-1]]
+        assert (
+            cells[0] == str(n) and cells[1] == str(k) and re.sub(r"\[(\d+)\].*", r"\1", cells[2]) == str(j)
+        ), h
+    totals = f"| **all seven** | **{runs}** | **{best_ok} ({100 * best_ok / runs:.0f}%)** |"
+    assert totals in page and f"**{paper_ok} ({100 * paper_ok / runs:.0f}%)**" in page
+    assert (
+        f"| **{study_best[1] - (study_best[1] - ok_of('study-evolved2', 'robust+recovery')[0])}** |" in page
+    )

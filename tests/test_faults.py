@@ -161,7 +161,7 @@ def test_bad_fault_and_sensing_keys_are_one_line_errors(tmp_path, text, fragment
 
 
 def test_a_repeated_primitive_times_out_only_the_broken_module():
-    """The data a per-primitive diagnosis reads (studies/intact_timeouts.py):
+    """The data a per-primitive diagnosis reads (studies/experiments/intact_timeouts.py):
     played a second time after itself, a primitive that swings leg 0's base
     module times that module out when it is limp, and nothing on the intact robot."""
     from bsdrake.robustness.damage_mapping import repeated_timeouts_task

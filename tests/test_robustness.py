@@ -29,10 +29,12 @@ C30 = ROOT / "studies" / "results" / "table2-paper-c30" / "primitives.yaml"
 
 
 def _study(name: str):
-    """A script of studies/ as a module."""
+    """A script of studies/ (or of studies/experiments/) as a module."""
     import importlib.util
 
-    spec = importlib.util.spec_from_file_location(f"{name}_study", ROOT / "studies" / f"{name}.py")
+    file = ROOT / "studies" / f"{name}.py"
+    file = file if file.exists() else ROOT / "studies" / "experiments" / f"{name}.py"
+    spec = importlib.util.spec_from_file_location(f"{name}_study", file)
     module = importlib.util.module_from_spec(spec)
     sys.modules[spec.name] = module  # a dataclass of the script looks its module up
     spec.loader.exec_module(module)
@@ -416,31 +418,31 @@ def test_the_first_plays_study_classes_every_failed_run_that_left_the_corridor(c
 
 
 def test_half_steps_join_a_librarys_repertoire_and_keep_its_damage_maps(tmp_path):
-    """studies/half_steps.py: the library and its maps as they were, the half
+    """studies/experiments/half_steps.py: the library and its maps as they were, the half
     steps after its repertoire; a half step already there is an error."""
     from bsdrake.library.damage_maps import library_damage_maps
     from bsdrake.library.primitives import load_repertoire
 
-    evolved2 = ROOT / "studies" / "results" / "robustness" / "evolved2" / "primitives.yaml"
+    best = ROOT / "studies" / "results" / "robustness" / "primitives.yaml"
     half = (
         ROOT / "studies" / "results" / "robustness" / "tuning" / "half_steps" / "library" / "primitives.yaml"
     )
     out = tmp_path / "lib" / "primitives.yaml"
-    script = [sys.executable, str(ROOT / "studies" / "half_steps.py"), "--library", str(evolved2)]
+    script = [sys.executable, str(ROOT / "studies" / "experiments" / "half_steps.py"), "--library", str(best)]
     made = subprocess.run([*script, "--half", str(half), "--out", str(out)], capture_output=True, text=True)
     assert made.returncode == 0, made.stderr
-    assert load_library(out) == load_library(evolved2)
-    assert load_repertoire(out) == load_repertoire(evolved2) + load_library(half)
-    assert [m.name for m in library_damage_maps(out)] == [m.name for m in library_damage_maps(evolved2)]
+    assert load_library(out) == load_library(best)
+    assert load_repertoire(out) == load_repertoire(best) + load_library(half)
+    assert [m.name for m in library_damage_maps(out)] == [m.name for m in library_damage_maps(best)]
     twice = subprocess.run(
-        [*script, "--half", str(evolved2), "--out", str(tmp_path / "x.yaml")], capture_output=True, text=True
+        [*script, "--half", str(best), "--out", str(tmp_path / "x.yaml")], capture_output=True, text=True
     )
     assert twice.returncode == 2 and len(twice.stderr.strip().splitlines()) == 1
     assert "already in" in twice.stderr and not (tmp_path / "x.yaml").exists()
 
 
 def test_exact_pose_worlds_are_the_noisy_worlds_as_drawn_without_their_noise(tmp_path):
-    """studies/exact_pose.py, pure logic (a made-up manifest): only the
+    """studies/experiments/exact_pose.py, pure logic (a made-up manifest): only the
     noisy worlds, each as drawn, with pose and heading exact and the touch
     dropout kept; bad folders and a used --out are one-line errors."""
     study = _study("exact_pose")

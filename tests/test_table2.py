@@ -204,12 +204,12 @@ def test_table2_with_rotations_adds_their_own_table(tmp_path):
 
 
 def test_the_selection_comparison_reads_what_the_runs_hold(quick_table, tmp_path):
-    """studies/table2_selection.py on a folder against itself: at the same
+    """studies/experiments/table2_selection.py on a folder against itself: at the same
     generation the two agree, and each row ends at the Table 2 F."""
     import subprocess
     import sys
 
-    script = Path(__file__).resolve().parent.parent / "studies" / "table2_selection.py"
+    script = Path(__file__).resolve().parent.parent / "studies" / "experiments" / "table2_selection.py"
     out, _ = quick_table
     args = [sys.executable, str(script), "--c100", str(out), "--c30", str(out), "--out", str(tmp_path)]
     result = subprocess.run(args, capture_output=True, text=True)

@@ -22,7 +22,7 @@ and the maps file reads:
 A chromosome key is its robot states' hex strings joined by "-".
 
 The file may also say which modules time out on the intact robot when
-each translation is played again after itself (studies/intact_timeouts.py),
+each translation is played again after itself (studies/experiments/intact_timeouts.py),
 so the diagnosis does not take a module held by contact for a broken one:
 
     intact_timeouts:                   # chromosome key -> [[leg, module], ...]

@@ -1,5 +1,5 @@
 # The intact robot and each other leg limp (the study's worlds have leg 3):
-# a check of studies/damage_library.py on the legs it was not run on first.
+# a check of studies/experiments/damage_library.py on the legs it was not run on first.
 worlds:
   - name: nominal
   - name: leg0_limp

@@ -7,7 +7,7 @@
 # 2).  All legs alike keep the robot's symmetry, so 0-180 deg give all 8
 # directions:
 #   bsdrake table2 --profile local-steady --profile no-lunge --profile leg_bumpers \
-#     --profile weak-servos-search --from studies/results/beyond/steady \
+#     --config studies/experiments/profiles/weak-servos-search.yaml --from studies/results/beyond/steady \
 #     --directions 0 45 90 135 180 --out studies/results/robustness/weak_servos/search --workers 2
 faults:
   - {leg: 0, module: all, mode: weak, effort_scale: 0.62}

@@ -3,9 +3,9 @@
 # 2 cm one would land near the corridor's edge.  The goal is 10 mm instead
 # of 20; the candidates are the committed runs' records re-scored for it
 # over `leg_bumpers`, and the library caps the swing at 10 mm:
-#   bsdrake rescore --profile leg_bumpers --profile half-steps --direction D \
+#   bsdrake rescore --profile leg_bumpers --config studies/experiments/profiles/half-steps.yaml --direction D \
 #     --runs <every run folder outside robustness/> --top 200 --out OUT/rescored/direction_DDD
-#   bsdrake library --profile leg_bumpers --profile half-steps --runs OUT/rescored/direction_* --out OUT/library
+#   bsdrake library --profile leg_bumpers --config studies/experiments/profiles/half-steps.yaml --runs OUT/rescored/direction_* --out OUT/library
 fitness:
   target_distance_mm: 10.0
 library:

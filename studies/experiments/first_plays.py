@@ -1,6 +1,6 @@
 """Where the recovery rule's runs leave the 15 mm corridor: at a primitive's first play.
 
-Usage: python studies/first_plays.py [--folders DIR ...] [--kernel-deg D] [--out FILE]
+Usage: python studies/experiments/first_plays.py [--folders DIR ...] [--kernel-deg D] [--out FILE]
 
 Reads committed robustness runs (no simulation): each folder's
 robust+recovery runs, their decisions (the true pose at every decision
@@ -47,7 +47,7 @@ from bsdrake.library.damage_maps import library_damage_maps
 from bsdrake.library.primitives import load_library, load_repertoire
 from bsdrake.robustness.runner import STEP_END_TOLERANCE_MM, is_ok, stored_runs
 
-HERE = Path(__file__).resolve().parent
+HERE = Path(__file__).resolve().parents[1]  # studies/
 ROOT = HERE.parent
 RESULTS = HERE / "results" / "robustness"
 HELD_OUT = ("holdout", "holdout2", "holdout3", "holdout4", "holdout5", "holdout6", "holdout8")

@@ -11,7 +11,7 @@ over `bsdrake rescore` folders with the `half-steps` profile).  The
 recovery rule then weighs them like any alternative, once the library's
 moves have not held; an intact robot walks as before.
 
-Usage: python studies/half_steps.py --library LIB --half HALF_LIB --out FILE
+Usage: python studies/experiments/half_steps.py --library LIB --half HALF_LIB --out FILE
 """
 
 from __future__ import annotations

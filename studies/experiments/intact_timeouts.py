@@ -12,7 +12,7 @@ per module, the share of primitives in which it times out, and on the
 damaged robot the share in which it times out where the intact robot's
 same primitive does not (the evidence a per-primitive mask would leave).
 
-Usage: python studies/intact_timeouts.py [--library LIB] [--damages NAME ...]
+Usage: python studies/experiments/intact_timeouts.py [--library LIB] [--damages NAME ...]
            [--out DIR] [--workers N] [--config FILE | --profile NAME ...]
            [--maps FILE ... --library-out DIR]
 
@@ -56,7 +56,7 @@ from bsdrake.robustness.damage_mapping import (
 from bsdrake.robustness.worlds import World, scenario_of
 from bsdrake.search.executors import make_backend
 
-HERE = Path(__file__).resolve().parent
+HERE = Path(__file__).resolve().parents[1]  # studies/
 RESULTS = HERE / "results" / "robustness"
 
 
@@ -73,9 +73,7 @@ def share_table(title: str, shares: np.ndarray) -> list[str]:
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument(
-        "--library", type=Path, default=RESULTS / "evolved2" / "primitives.yaml", help="primitives.yaml"
-    )
+    parser.add_argument("--library", type=Path, default=RESULTS / "primitives.yaml", help="primitives.yaml")
     parser.add_argument("--damages", nargs="+", metavar="NAME", default=["leg1_base_limp"])
     parser.add_argument("--out", type=Path, default=RESULTS / "intact_timeouts", help="output folder")
     parser.add_argument(

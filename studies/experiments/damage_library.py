@@ -15,7 +15,7 @@ carried a library simulated for each damage it can diagnose would walk as
 the library chosen again does here.  It is not a controller: the library
 is chosen in the very world it walks in.
 
-Usage: python studies/damage_library.py [--library LIB] [--worlds FILE]
+Usage: python studies/experiments/damage_library.py [--library LIB] [--worlds FILE]
            [--only NAME ...] [--paths FILE ...] [--out DIR] [--workers N]
            [--config FILE | --profile NAME ...] [--resume]
 
@@ -42,7 +42,7 @@ from bsdrake.robustness.runner import run_all
 from bsdrake.robustness.worlds import World, load_worlds, picked, scenario_of
 from bsdrake.search.executors import make_backend
 
-HERE = Path(__file__).resolve().parent
+HERE = Path(__file__).resolve().parents[1]  # studies/
 RESULTS = HERE / "results"
 PATHS = ["corner_90", "s_curve", "zigzag", "u_turn", "random_curve"]
 DEFAULT_WORLDS = ["leg3_limp", "leg1_base_limp", "legs_1_and_4_limp"]

@@ -1,6 +1,6 @@
 """How much of what the recovery rule loses in noisy worlds is the noise? The same worlds, sensed exactly.
 
-Usage: python studies/exact_pose.py --out DIR [--folders DIR ...] [--workers N] [--resume]
+Usage: python studies/experiments/exact_pose.py --out DIR [--folders DIR ...] [--workers N] [--resume]
 
 For each robustness folder (default: the seven held-out files' runs, as
 `first_plays.py` reads them) it takes the worlds of its robust+recovery
@@ -34,9 +34,9 @@ from bsdrake.core.errors import UserError
 from bsdrake.core.json_files import read_json_object
 from bsdrake.robustness.runner import STEP_END_TOLERANCE_MM, read_rows
 
-HERE = Path(__file__).resolve().parent
+HERE = Path(__file__).resolve().parents[1]  # studies/
 ROOT = HERE.parent
-sys.path.insert(0, str(HERE))
+sys.path.insert(0, str(Path(__file__).resolve().parent))
 from first_plays import CONTROLLER, HELD_OUT, NOISE_KEYS, RESULTS, is_noisy  # noqa: E402
 
 

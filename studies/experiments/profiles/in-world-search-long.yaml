@@ -3,7 +3,7 @@
 # world no short search walks from one no search of this kind walks.
 # Over `in-world-search`:
 #   bsdrake table2 --profile local-steady --profile no-lunge --profile leg_bumpers \
-#     --profile in-world-search --profile in-world-search-long \
+#     --config studies/experiments/profiles/in-world-search.yaml --config studies/experiments/profiles/in-world-search-long.yaml \
 #     --world studies/worlds/holdout3.yaml sample_02 --directions 0 90 180 270 \
 #     --from studies/results/beyond/steady --out OUT --workers 2
 local_search:

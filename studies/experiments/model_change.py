@@ -7,7 +7,7 @@ Per run it reports how many records come out unchanged (F within 1e-9)
 and how far F and the move shift; so a change that leaves the committed
 results standing is told from one that needs them evolved again.
 
-Usage: python studies/model_change.py --runs RUN_DIR ... (--config FILE | --profile NAME) ...
+Usage: python studies/experiments/model_change.py --runs RUN_DIR ... (--config FILE | --profile NAME) ...
            [--per-run N] [--workers N] [--out DIR]
 
 Writes OUT/model_change.md and .json (default
@@ -35,7 +35,7 @@ from bsdrake.evaluation.record import read_log
 from bsdrake.robot.encoding import chromosome_from_hex
 from bsdrake.search.executors import evaluate_task, make_backend
 
-HERE = Path(__file__).resolve().parent
+HERE = Path(__file__).resolve().parents[1]  # studies/
 # F within this counts as unchanged.
 SAME_F = 1e-9
 

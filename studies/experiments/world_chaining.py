@@ -17,7 +17,7 @@ bsdrake.library.chaining, in that world).  Per world it reports:
   together (a leg caught in its neighbour), and off HOME: that end with a
   joint more than OFF_HOME_RAD from HOME.
 
-Usage: python studies/world_chaining.py [--library LIB] [--worlds FILE]
+Usage: python studies/experiments/world_chaining.py [--library LIB] [--worlds FILE]
            [--only NAME ...] [--out DIR] [--workers N]
            [--config FILE | --profile NAME ...]
 
@@ -47,7 +47,7 @@ from bsdrake.library.primitives import load_library
 from bsdrake.robustness.worlds import named_worlds, scenario_of
 from bsdrake.search.executors import make_backend
 
-HERE = Path(__file__).resolve().parent
+HERE = Path(__file__).resolve().parents[1]  # studies/
 RESULTS = HERE / "results"
 # A play ends "off HOME" when a joint is further than this from HOME [rad]
 # (twice the settle tolerance).

@@ -14,7 +14,7 @@ these primitives (a move after another primitive differs again, see
 world_chaining.py), so the steps a damaged robot needs there are bounded
 below by the path's length over that reach.
 
-Usage: python studies/repertoire_reach.py [--library LIB] [--worlds FILE]
+Usage: python studies/experiments/repertoire_reach.py [--library LIB] [--worlds FILE]
            [--only NAME ...] [--lateral-mm MM] [--out DIR] [--workers N]
            [--config FILE | --profile NAME ...]
 
@@ -40,7 +40,7 @@ from bsdrake.robustness.reach import PLAYS, STEP_LATERAL_MM, played_moves, reach
 from bsdrake.robustness.worlds import named_worlds, scenario_of
 from bsdrake.search.executors import make_backend
 
-HERE = Path(__file__).resolve().parent
+HERE = Path(__file__).resolve().parents[1]  # studies/
 RESULTS = HERE / "results"
 DIRECTIONS_DEG = list(range(0, 360, 15))
 DEFAULT_WORLDS = ["nominal", "leg3_limp", "leg1_base_limp", "legs_1_and_4_limp", "servo_effort_minus_40pc"]

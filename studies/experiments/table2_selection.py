@@ -8,7 +8,7 @@ its own last generation. Further seeds of a direction (seed_S/direction_DDD)
 get a row each. The figure draws best-so-far F against generation, one panel
 per direction.
 
-Usage: python studies/table2_selection.py [--c100 DIR] [--c30 DIR] [--out DIR]
+Usage: python studies/experiments/table2_selection.py [--c100 DIR] [--c30 DIR] [--out DIR]
 Writes table2_selection.md and table2_selection.png/svg into --out
 (default: the C = 30 folder).
 """
@@ -26,7 +26,7 @@ from bsdrake.core.errors import UserError
 from bsdrake.core.scenario import load_scenario
 from bsdrake.search.table2 import DIRECTIONS_DEG, PAPER_TABLE2, direction_dir, read_history
 
-HERE = Path(__file__).resolve().parent
+HERE = Path(__file__).resolve().parents[1]  # studies/
 RESULTS = HERE / "results"
 
 

@@ -5,7 +5,7 @@
 # damage it is to walk in.  Its primitives must leave the robot at HOME to
 # be played again (fitness.plays 2):
 #   bsdrake table2 --profile local-steady --profile no-lunge --profile leg_bumpers \
-#     --profile in-world-search --world studies/worlds/holdout3.yaml sample_02 \
+#     --config studies/experiments/profiles/in-world-search.yaml --world studies/worlds/holdout3.yaml sample_02 \
 #     --from studies/results/beyond/steady --out OUT --workers 2
 fitness:
   plays: 2
