@@ -2,6 +2,7 @@
 
 Usage: python studies/reproduce.py [--folders DIR ...] [--sample N] [--seed S]
            [--diagnosed] [--write] [--rewrite] [--workers N]
+       python studies/reproduce.py --runs RUN_DIR ... [--workers N]
 
 Every folder under studies/results/ with a robustness.json (the runs of
 `bsdrake robustness`, studies/robustness.py, diagnosis.py and
@@ -133,6 +134,46 @@ def agrees(new, old) -> bool:
     return new == old
 
 
+RUN_FILES = ("run.json", "config.yaml", "checkpoint.json", "history.csv", "best.json")
+
+
+def reproduce_runs(run_dirs: list[Path], workers: int) -> int:
+    """Evolve each run folder again and compare its files; 1 if any differs."""
+    import tempfile
+
+    from bsdrake.evaluation.record import LOG_FILE, log_file
+    from bsdrake.search.runs import EvolutionRun
+
+    def log_bytes(folder: Path) -> bytes:
+        import gzip
+
+        path = log_file(folder / LOG_FILE)
+        return gzip.decompress(path.read_bytes()) if path.suffix == ".gz" else path.read_bytes()
+
+    changed = 0
+    for run_dir in run_dirs:
+        stored = EvolutionRun.open(run_dir)  # one line if it is not a run folder
+        info = read_json_object(run_dir / "run.json")
+        with tempfile.TemporaryDirectory() as tmp:
+            again = EvolutionRun.create(
+                Path(tmp) / "run", stored.scenario, stored.goal, stored.seed, stored.starts or None,
+                info.get("started_from"),
+            )  # fmt: skip
+            backend = make_backend(stored.scenario, workers)
+            try:
+                again.evolve(backend, progress=lambda line: None)
+            finally:
+                backend.close()
+            differ = [n for n in RUN_FILES if (again.dir / n).read_bytes() != (run_dir / n).read_bytes()]
+            if log_bytes(again.dir) != log_bytes(run_dir):
+                differ.append(LOG_FILE)
+        changed += bool(differ)
+        verdict = f"differs: {', '.join(differ)}" if differ else f"identical ({len(RUN_FILES) + 1} files)"
+        print(f"{shown(run_dir.resolve())}: {verdict}", flush=True)
+    print(f"\n{len(run_dirs) - changed} of {len(run_dirs)} runs reproduce", flush=True)
+    return 1 if changed else 0
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument(
@@ -144,7 +185,15 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--write", action="store_true", help="keep every run made again in runs/")
     parser.add_argument("--rewrite", action="store_true", help="write the runs that changed in place")
     parser.add_argument("--workers", type=int, default=min(2, os.cpu_count() or 1))
+    parser.add_argument(
+        "--runs", nargs="+", type=Path, help="GA or local-search run folders to evolve again and compare"
+    )
     args = parser.parse_args(argv)
+    if args.runs:
+        try:
+            return reproduce_runs(args.runs, args.workers)
+        except KeyboardInterrupt:
+            raise Interrupted("interrupted; nothing was written") from None
     given = [Path(f).resolve() for f in args.folders] if args.folders else [RESULTS]
     folders = [f for g in given for f in folders_under(g)]
     if not folders:
