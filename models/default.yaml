@@ -97,3 +97,21 @@ local_search:                 # ours, for ga.search local and hybrid (docs/ga.md
   state_move_probability: 0.1 # ... or a varied copy of a state inserted
   starts: 3                   # best records of each --from run to start from
   mirror: false               # true: and the mirror images of the mirrored goal's
+map:                          # ours: the map of moves (bsdrake map, docs/ga.md)
+  cell_mm: 2.0                # cells over the move (dx, dy) [mm] ...
+  max_move_mm: 40.0           # ... up to this far in x and y
+  min_move_mm: 5.0            # a move at least this long is a step
+  max_turn_move_mm: 5.0       # a move at most this long is a turn, binned by yaw:
+  yaw_cell_deg: 2.0           #   cells of this [deg] ...
+  max_yaw_deg: 20.0           #   ... up to this either way
+  swing_weight: 0.25          # quality: F toward the cell's move, worst play, plus
+  swing_free_mm: 10.0         #   this weight x the swing beyond this [mm]
+  seeds_per_cell: 1           # committed records simulated again per cell
+  max_seeds: 0                # at most this many seeds, spread over the cells (0: all)
+  batch: 16                   # candidates simulated together each round
+  simulations: 2000           # simulations of the search, after the seeds
+  crossover_probability: 0.2  # variation: the GA's operators on elites ...
+  mutation_probability: 0.01
+  resize_probability: 0.05
+  neighbour_probability: 0.5  # ... else one module moved one level
+  seed: 1

@@ -43,7 +43,7 @@ from bsdrake.cli.main import report_errors
 from bsdrake.core.atomic import csv_text, write_json_atomic
 from bsdrake.core.errors import Interrupted, UserError
 from bsdrake.core.json_files import read_json_object
-from bsdrake.core.scenario import load_scenario
+from bsdrake.core.scenario import load_scenario, scenario_to_dict
 from bsdrake.following.follower import follow_task
 from bsdrake.robustness.runner import COLUMNS, kept, read_digests, row_of, run_digest, stored_runs
 from bsdrake.robustness.worlds import World
@@ -164,7 +164,16 @@ def reproduce_runs(run_dirs: list[Path], workers: int) -> int:
                 again.evolve(backend, progress=lambda line: None)
             finally:
                 backend.close()
-            differ = [n for n in RUN_FILES if (again.dir / n).read_bytes() != (run_dir / n).read_bytes()]
+            differ = [
+                n
+                for n in RUN_FILES
+                if n != "config.yaml" and (again.dir / n).read_bytes() != (run_dir / n).read_bytes()
+            ]
+            # The same scenario (a config.yaml written before a section was added reads it as its defaults).
+            if scenario_to_dict(load_scenario(again.dir / "config.yaml")) != scenario_to_dict(
+                stored.scenario
+            ):
+                differ.append("config.yaml")
             if log_bytes(again.dir) != log_bytes(run_dir):
                 differ.append(LOG_FILE)
         changed += bool(differ)

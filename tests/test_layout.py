@@ -19,6 +19,7 @@ RANKS = {
     "search": 4,
     "following": 4,
     "robustness": 5,
+    "mapping": 5,
     "cli": 6,
 }
 

@@ -15,6 +15,7 @@ from collections.abc import Callable
 from bsdrake.cli import (
     follow_commands,
     library_commands,
+    map_commands,
     robot_commands,
     robustness_commands,
     search_commands,
@@ -22,7 +23,14 @@ from bsdrake.cli import (
 from bsdrake.cli.options import Parser
 from bsdrake.core.errors import Interrupted, UserError, interrupts_as_keyboard_interrupt
 
-COMMAND_GROUPS = (search_commands, library_commands, follow_commands, robustness_commands, robot_commands)
+COMMAND_GROUPS = (
+    search_commands,
+    library_commands,
+    follow_commands,
+    robustness_commands,
+    map_commands,
+    robot_commands,
+)
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -59,3 +59,20 @@ def csv_text(rows: Sequence[dict], columns: Sequence[str] | None = None) -> str:
 
 def write_csv_atomic(path: Path, rows: Sequence[dict], columns: Sequence[str] | None = None) -> None:
     write_text_atomic(path, csv_text(rows, columns))
+
+
+def append_lines(path: Path, lines: Sequence[str], keep_lines: int | None = None) -> int:
+    """Append whole lines to a log, flushed to disk; with `keep_lines`, first
+    drop any lines after the first `keep_lines` (what an interrupted round
+    wrote after the last checkpoint). Returns how many lines were written."""
+    path = Path(path)
+    if keep_lines is not None and path.exists():
+        with open(path, "rb+") as f:
+            for _ in range(keep_lines):
+                f.readline()
+            f.truncate()
+    with open(path, "a") as f:
+        f.writelines(lines)
+        f.flush()
+        os.fsync(f.fileno())
+    return len(lines)

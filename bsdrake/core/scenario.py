@@ -323,6 +323,48 @@ class LocalSearchConfig:
     mirror: bool = False
 
 
+@dataclasses.dataclass
+class MapConfig:
+    """The map of moves (`bsdrake map`, bsdrake.mapping; ours): MAP-Elites
+    over the move of one play, HOME to HOME, in the robot's frame."""
+
+    # The cells over the move (dx, dy) [mm] ...
+    cell_mm: float = 2.0
+    # ... up to this far in x and y [mm] ...
+    max_move_mm: float = 40.0
+    # ... of which a move this long at least counts as a step [mm]
+    # (coverage, and the moves the map rule walks with).
+    min_move_mm: float = 5.0
+    # A move at most this long is a turn, binned by its yaw in cells of
+    # yaw_cell_deg up to max_yaw_deg either way [mm, deg].
+    max_turn_move_mm: float = 5.0
+    yaw_cell_deg: float = 2.0
+    max_yaw_deg: float = 20.0
+    # A cell's quality (docs/ga.md): F toward the cell's own move, worst
+    # over its plays after other moves, plus swing_weight x the in-step
+    # swing beyond swing_free_mm.
+    swing_weight: float = 0.25
+    swing_free_mm: float = 10.0
+    # Seeds: for each cell, the records of the committed runs (and their
+    # symmetric images) whose moves land in it, this many best-ranked
+    # simulated again.
+    seeds_per_cell: int = 1
+    # At most this many seeds, spread evenly over the cells in order (0: all).
+    max_seeds: int = 0
+    # Search: candidates drawn and simulated together each round (the
+    # result does not depend on the workers), and simulations in all.
+    batch: int = 16
+    simulations: int = 2000
+    # Variation: the GA's operators on elites drawn at random (crossover
+    # with another elite, bit flips per bit, resizing), else one module of
+    # one state moved one level (the local search's nearest neighbour).
+    crossover_probability: float = 0.2
+    mutation_probability: float = 0.01
+    resize_probability: float = 0.05
+    neighbour_probability: float = 0.5
+    seed: int = 1
+
+
 def _default_plant_config() -> MultibodyPlantConfig:
     return MultibodyPlantConfig(
         time_step=0.005,
@@ -360,6 +402,8 @@ class Scenario:
     local_search: LocalSearchConfig = dataclasses.field(default_factory=LocalSearchConfig)
     # The demo chromosome of `bsdrake run --demo`.
     demo: DemoConfig = dataclasses.field(default_factory=DemoConfig)
+    # The map of moves (bsdrake map).
+    map: MapConfig = dataclasses.field(default_factory=MapConfig)
 
     @property
     def module_count(self) -> int:
@@ -534,6 +578,7 @@ def validate_scenario(s: Scenario, source: str, sources: dict[str, str] | None =
     ok(lib.repertoire >= 0, "library.repertoire", lib.repertoire, "must be >= 0")
     if lib.max_swing_mm is not None:
         ok(lib.max_swing_mm > 0, "library.max_swing_mm", lib.max_swing_mm, "must be > 0")
+    validate_map(s.map, ok)
     rot = s.rotation
     ok(0 < rot.target_deg <= 90, "rotation.target_deg", rot.target_deg, "must be in (0, 90] degrees")
     if rot.yaw_weight_mm_per_deg is not None:
@@ -543,6 +588,36 @@ def validate_scenario(s: Scenario, source: str, sources: dict[str, str] | None =
             rot.yaw_weight_mm_per_deg,
             "must be > 0",
         )
+
+
+def validate_map(m: MapConfig, ok) -> None:
+    for key in ("cell_mm", "max_move_mm", "max_turn_move_mm", "yaw_cell_deg", "max_yaw_deg"):
+        ok(getattr(m, key) > 0, f"map.{key}", getattr(m, key), "must be > 0")
+    ok(
+        m.cell_mm <= m.max_move_mm,
+        "map.cell_mm",
+        m.cell_mm,
+        f"must be at most map.max_move_mm ({m.max_move_mm:g})",
+    )
+    ok(
+        0 <= m.min_move_mm < m.max_move_mm,
+        "map.min_move_mm",
+        m.min_move_mm,
+        "must be in [0, map.max_move_mm)",
+    )
+    ok(m.yaw_cell_deg <= m.max_yaw_deg, "map.yaw_cell_deg", m.yaw_cell_deg, "must be at most map.max_yaw_deg")
+    for key in ("swing_weight", "swing_free_mm"):
+        ok(getattr(m, key) >= 0, f"map.{key}", getattr(m, key), "must be >= 0")
+    for key in ("seeds_per_cell", "max_seeds", "simulations"):
+        ok(getattr(m, key) >= 0, f"map.{key}", getattr(m, key), "must be >= 0")
+    ok(m.batch >= 1, "map.batch", m.batch, "must be >= 1")
+    for key in (
+        "crossover_probability",
+        "mutation_probability",
+        "resize_probability",
+        "neighbour_probability",
+    ):
+        ok(0 <= getattr(m, key) <= 1, f"map.{key}", getattr(m, key), "must be in [0, 1]")
 
 
 def validate_faults(s: Scenario, ok) -> None:

@@ -20,7 +20,7 @@ from pydrake.systems.framework import Context
 
 from bsdrake.core.planar import yaw_of_quaternion
 from bsdrake.core.scenario import Scenario, commanded_modules
-from bsdrake.evaluation.fitness import FitnessTerms, fitness_terms, rotation_terms
+from bsdrake.evaluation.fitness import FitnessTerms, fitness_terms, move_terms, rotation_terms
 from bsdrake.evaluation.goals import Goal, Rotation, goal_of
 from bsdrake.evaluation.record import EvaluationRecord
 from bsdrake.robot import fsm
@@ -346,6 +346,53 @@ class Evaluator:
             objective=terms.objective if f.swing_weight > 0 else None,
             **common,
         )
+
+    def measure_move(self, chromosome: Sequence[fsm.RobotState]) -> dict:
+        """The move of one play, HOME to HOME, for the map of moves (ours):
+        played from the initial posture, then again `fitness.plays` - 1
+        times after itself and once after each of `fitness.played_after`.
+        Its move is the median of the plays after others (what a path
+        plays), and its F is eq. (4) toward that move, worst over those
+        plays (fitness.move_terms); the quality adds map.swing_weight x the
+        swing beyond map.swing_free_mm. Plain data, so that workers ship it."""
+        f, m = self.scenario.fitness, self.scenario.map
+        faults, starts, scored_plays = self._run_plays(chromosome, max(2, f.plays))
+        trajectory = self.trajectory()
+        out = {
+            "chromosome": chromosome_to_hex(chromosome),
+            "faults": faults,
+            "sim_time_s": float(self.context.get_time()),
+        }
+        failed = any("solver_failure" in x for x in faults) or not np.all(np.isfinite(trajectory.xy))
+        cut = [] if failed or len(trajectory.t) == 0 else trajectory.plays(starts)
+        if len(cut) < len(starts):
+            return {**out, "failed": True}
+        plays = [cut[k] for k in scored_plays]
+        chained = [p.end_move() for p in plays[1:]]
+        move = tuple(float(v) for v in np.median(np.array(chained), axis=0))
+        scored = []
+        for play in plays[1:]:
+            terms = move_terms(
+                play.xy, play.yaw_change_deg, move, m.max_turn_move_mm, self.scenario.yaw_weight_mm_per_deg,
+                len(chromosome), f.n_min, self.modules_off_home(play.joint_q[-1]), f.off_home_penalty_mm,
+                m.swing_weight, m.swing_free_mm,
+            )  # fmt: skip
+            scored.append(terms)
+        worst = max(scored, key=lambda t: t.objective)
+        return {
+            **out,
+            "failed": False,
+            "from_initial": list(plays[0].end_move()),
+            "plays": [list(c) for c in chained],
+            "move": list(move),
+            "fitness": worst.fitness,
+            "quality": worst.objective,
+            "d_path_mm": worst.d_path_mm,
+            "d_target_mm": worst.d_target_mm,
+            "d_swing_mm": max(t.d_swing_mm for t in scored),
+            "n_excess": worst.n_excess,
+            "n_off_home": max(t.n_off_home for t in scored),
+        }
 
     def _score_play(self, play: Trajectory, goal: Goal, n_states: int) -> FitnessTerms:
         """Eq. (4)'s terms of one play, its trajectory in the frame it started in."""

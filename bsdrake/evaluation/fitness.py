@@ -129,3 +129,32 @@ def rotation_terms(
     fitness = d_path + d_target + n_excess + off_home_penalty_mm * n_off_home
     objective = with_swing(fitness, d_path, swing_weight, swing_free_mm)
     return FitnessTerms(d_path, d_target, n_excess, int(n_off_home), fitness, d_path, objective)
+
+
+def move_terms(
+    xy_m: np.ndarray,
+    yaw_change_deg: float,
+    move: tuple[float, float, float],
+    max_turn_move_mm: float,
+    yaw_weight_mm_per_deg: float,
+    n_states: int,
+    n_min: int,
+    n_off_home: int = 0,
+    off_home_penalty_mm: float = 0.0,
+    swing_weight: float = 0.0,
+    swing_free_mm: float = 0.0,
+) -> FitnessTerms:
+    """Eq. (4) toward a move of the map of moves (ours): a step's target is
+    its own move (dx, dy) [mm], so F is how straight and how repeatably it
+    goes there; a move no longer than `max_turn_move_mm` is a turn, scored
+    as one toward its own yaw (rotation_terms)."""
+    dx, dy, yaw = move
+    if math.hypot(dx, dy) <= max_turn_move_mm:
+        return rotation_terms(
+            xy_m, yaw_change_deg, yaw, yaw_weight_mm_per_deg, n_states, n_min,
+            n_off_home, off_home_penalty_mm, swing_weight, swing_free_mm,
+        )  # fmt: skip
+    return fitness_terms(
+        xy_m, math.degrees(math.atan2(dy, dx)), math.hypot(dx, dy), n_states, n_min,
+        n_off_home, off_home_penalty_mm, swing_weight, swing_free_mm,
+    )  # fmt: skip

@@ -16,7 +16,6 @@ from __future__ import annotations
 import dataclasses
 import gzip
 import json
-import os
 import zlib
 from collections.abc import Iterable, Iterator, Sequence
 from pathlib import Path
@@ -124,19 +123,11 @@ def append_log(path: Path, records: Iterable[EvaluationRecord], keep_lines: int 
     """Append records to a log, flushed to disk; with `keep_lines`, first drop
     any lines after the first `keep_lines` (an interrupted generation's).
     Returns how many records were written."""
+    from bsdrake.core.atomic import append_lines
+
     path = Path(path)
     _unpack(path)
-    if keep_lines is not None and path.exists():
-        with open(path, "rb+") as f:
-            for _ in range(keep_lines):
-                f.readline()
-            f.truncate()
-    lines = [log_line(r) for r in records]
-    with open(path, "a") as f:
-        f.writelines(lines)
-        f.flush()
-        os.fsync(f.fileno())
-    return len(lines)
+    return append_lines(path, [log_line(r) for r in records], keep_lines)
 
 
 def read_log(path: Path, count: int | None = None) -> Iterator[tuple[str, EvaluationRecord]]:

@@ -21,7 +21,7 @@ from pydrake.systems.framework import Context, EventStatus, LeafSystem, State
 from bsdrake.core.planar import move_in_frame, yaw_of_quaternion
 from bsdrake.core.scenario import SensingConfig
 from bsdrake.following import diagnosis, pose_filter
-from bsdrake.following.paths import PathSpec
+from bsdrake.following.paths import REPERTOIRE_RULES, PathSpec
 from bsdrake.following.rules import (
     GOOD_ADVANCE_M,
     MAP_GOOD_ADVANCE_M,
@@ -31,8 +31,10 @@ from bsdrake.following.rules import (
     Memory,
     choose_adaptive,
     choose_heading,
+    choose_map,
     choose_primitive,
     choose_recovery,
+    corrected_moves,
     fail_tolerances_for_noise,
     least_learning_rate,
     observe,
@@ -85,9 +87,9 @@ class DirectionSelector(LeafSystem):
         self._sensing = sensing or SensingConfig()
         # The recovery rule chooses among the library and, after it, the repertoire.
         library_size = len(library)
-        if path.selection == "recovery":
+        if path.selection in REPERTOIRE_RULES:
             library = list(library) + list(repertoire)
-        else:
+        if path.selection != "recovery":
             damage_maps = ()
         intact = Candidates.of(library, library_size)
         self._maps = list(damage_maps)
@@ -116,6 +118,9 @@ class DirectionSelector(LeafSystem):
         self._q0 = robot.body_q_start
         # The adaptive rule steps with translations only (turns are the heading rule's).
         self._translations = [i for i, p in enumerate(self._library) if not p.rotation]
+        # The map rule's view: every cell's map move, and which are turns.
+        self._map_moves = np.array([[p.dx_mm, p.dy_mm, p.yaw_deg] for p in self._library], dtype=float)
+        self._map_turns = np.array([bool(p.rotation) for p in self._library])
         self._status_port = self.DeclareVectorInputPort(name="sequencer_status", size=4)
         self._unsettled_port = self.DeclareVectorInputPort(name="unsettled_modules", size=module_count)
         self._plant_state_port = self.DeclareVectorInputPort(name="plant_state", size=robot.plant_state_size)
@@ -221,6 +226,15 @@ class DirectionSelector(LeafSystem):
         variance = pose_filter.move_variance_mm2(float(spread), noise, least_learning_rate(prior_weight))
         return pose_filter.predicting(estimate, heading, decision.move, variance)
 
+    def _observed_moves(self, log: np.ndarray, steps: int, xy, heading: float) -> list[tuple[int, tuple]]:
+        """(cell, measured move) of every step so far, from the poses the
+        selector measured at its decision points (the log keeps the true ones)."""
+        poses = [self.measured(log[k, 1:3], log[k, 3], k) for k in range(steps)] + [(xy, heading)]
+        return [
+            (int(log[k, 0]), move_in_frame((*poses[k][0], poses[k][1]), (*poses[k + 1][0], poses[k + 1][1])))
+            for k in range(steps)
+        ]
+
     def outcome(self, context: Context) -> tuple[bool, str, float]:
         """(finished, stop reason, faults seen over all played primitives)."""
         s = context.get_discrete_state(self._status).value()
@@ -289,6 +303,9 @@ class DirectionSelector(LeafSystem):
                 if decision.index is not None:
                     estimate = self._predicting(estimate, memory, previous, decision, heading)
                 state.get_mutable_discrete_state(self._estimate).set_value(estimate.to_vector())
+        elif self._path.selection == "map":
+            expected = corrected_moves(self._map_moves, self._observed_moves(log, steps, xy, heading))
+            decision = choose_map(expected, self._map_turns, xy_seen, heading, self._path, s_now, steps)
         else:
             decision = choose_primitive(xy, heading, self._path, self._library, steps, s_now)
         status[_FAULTS] = faults if steps == 0 else status[_FAULTS] + faults

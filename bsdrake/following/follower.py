@@ -20,7 +20,7 @@ from bsdrake.core import portable_math
 from bsdrake.core.scenario import Scenario
 from bsdrake.evaluation.evaluator import Evaluator, Trajectory
 from bsdrake.following.direction_selector import DirectionSelector
-from bsdrake.following.paths import PathSpec
+from bsdrake.following.paths import REPERTOIRE_RULES, PathSpec
 from bsdrake.library.damage_maps import DamageMap, DamageMaps, library_damage_maps
 from bsdrake.library.primitives import Primitive
 
@@ -82,7 +82,7 @@ class PathFollower:
     ):
         self.path, self.library = path, list(library)
         # What the selector chooses among: the library, and the recovery rule's repertoire.
-        self.candidates = self.library + (list(repertoire) if path.selection == "recovery" else [])
+        self.candidates = self.library + (list(repertoire) if path.selection in REPERTOIRE_RULES else [])
         self.evaluator = Evaluator(
             scenario,
             program_source=lambda robot: DirectionSelector(

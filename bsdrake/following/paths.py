@@ -31,9 +31,11 @@ from bsdrake.core.errors import MISSING, ConfigError
 from bsdrake.core.typed_yaml import read_yaml_mapping
 
 # The selection rules a path file may name (bsdrake.following.rules implements each).
-RULES = ("paper", "adaptive", "heading", "recovery")
+RULES = ("paper", "adaptive", "heading", "recovery", "map")
 # The rules that control the heading, and so can end a path at its end_heading_deg.
-TURNING_RULES = ("heading",)
+TURNING_RULES = ("heading", "map")
+# The rules that choose among the library's repertoire too.
+REPERTOIRE_RULES = ("recovery", "map")
 ARC_SAMPLES_PER_RADIAN = 40
 # The stretch of path searched around the robot's progress [m]: more than
 # two 2 cm steps ahead, one behind.

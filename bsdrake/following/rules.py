@@ -41,6 +41,13 @@ the heading is within half a turn of it.
 moves hold; once one has not, the library and the repertoire's
 alternatives compete by predicted landing plus spread, with each
 (previous, next) pair's move learned (`choose_recovery`).
+
+`map` (needs a map of moves, `bsdrake map`: its cells are the library's
+repertoire): any cell, so any direction and any step length the map holds;
+each step the one whose expected end lands nearest a point a little ahead
+on the path (`choose_map`), its expected move the map's corrected by the
+moves measured so far, nearby moves counting most (`corrected_moves`);
+turns for the path's end heading.
 """
 
 from __future__ import annotations
@@ -541,3 +548,88 @@ def choose_recovery(
         predicted, xy, heading_rad, path, s_now, steps_taken, previous, (), translations, extra,
         good_advance_m,
     )  # fmt: skip
+
+
+# -- the map rule ----------------------------------------------------------------
+
+# The map rule aims at the point this far ahead along the path [m] ...
+MAP_LOOKAHEAD_M = 0.020
+# ... and charges a landing's distance from the path this many times more
+# than its distance from that point (a step that ends on the path is what
+# keeps the centre on it).
+MAP_CROSS_TRACK_WEIGHT = 1.0
+# A measured move corrects the prediction of the map's other moves in
+# proportion to exp(-d^2 / 2 l^2), d the distance between their map moves
+# [mm]: moves alike err alike (the same legs, the same contacts).
+MAP_LENGTH_SCALE_MM = 6.0
+# The map's own move is worth this many measured moves.
+MAP_PRIOR_WEIGHT = 1.0
+
+
+def corrected_moves(
+    prior: np.ndarray,
+    observed: Sequence[tuple[int, Sequence[float]]],
+    length_scale_mm: float = MAP_LENGTH_SCALE_MM,
+    prior_weight: float = MAP_PRIOR_WEIGHT,
+) -> np.ndarray:
+    """Every cell's expected move (n, 3): its map move plus the errors of the
+    moves measured so far ((cell, measured move) pairs), weighted by a
+    Gaussian kernel over the map moves and shrunk toward the map by
+    `prior_weight` (a Nadaraya-Watson estimate with a prior)."""
+    prior = np.asarray(prior, dtype=float).reshape(-1, 3)
+    if not observed:
+        return prior.copy()
+    played = np.array([i for i, _ in observed], dtype=int)
+    errors = np.array([m for _, m in observed], dtype=float) - prior[played]
+    d2 = ((prior[:, None, :2] - prior[None, played, :2]) ** 2).sum(axis=2)
+    weights = np.exp(-0.5 * d2 / length_scale_mm**2)
+    return prior + weights @ errors / (prior_weight + weights.sum(axis=1))[:, None]
+
+
+def choose_map(
+    moves: np.ndarray,
+    turns: np.ndarray,
+    xy,
+    heading_rad: float,
+    path: PathSpec,
+    s_now: float,
+    steps_taken: int,
+    min_move_mm: float = 5.0,
+) -> Decision:
+    """The map rule: the step whose expected end lands nearest the point
+    MAP_LOOKAHEAD_M ahead on the path (any direction, any length the map
+    holds), charged MAP_CROSS_TRACK_WEIGHT x its distance from the path;
+    it must advance along the path. At the end, with `end_heading_deg`, the
+    turn that leaves the smallest heading error, while one improves it by
+    more than half its own yaw. `moves` are the expected moves (n, 3)
+    (corrected_moves), `turns` which cells are turns."""
+    moves, turns = np.asarray(moves, dtype=float).reshape(-1, 3), np.asarray(turns, dtype=bool)
+    if path.is_reached(xy, s_now):
+        if path.end_heading_deg is None or steps_taken >= path.max_primitives or not turns.any():
+            return Decision(None, "reached")
+        error = _wrap(math.radians(path.end_heading_deg) - heading_rad)
+        left = np.abs([_wrap(error - math.radians(m[2])) for m in moves])
+        left[~turns] = np.inf
+        best = int(np.argmin(left))
+        if abs(error) - left[best] <= 0.5 * abs(math.radians(moves[best, 2])):
+            return Decision(None, "reached")
+        return Decision(best, "turn", (float(xy[0]), float(xy[1])), move=tuple(moves[best]))
+    if steps_taken >= path.max_primitives:
+        return Decision(None, "max_primitives")
+    c, s = math.cos(heading_rad), math.sin(heading_rad)
+    world = np.column_stack([c * moves[:, 0] - s * moves[:, 1], s * moves[:, 0] + c * moves[:, 1]]) / 1000.0
+    ends = np.asarray(xy, dtype=float) + world
+    target = path.point_at(min(s_now + MAP_LOOKAHEAD_M, path.length))
+    best, best_cost = None, math.inf
+    for i in np.flatnonzero(~turns & (np.hypot(moves[:, 0], moves[:, 1]) >= min_move_mm)):
+        s_end, d_end = path.project(ends[i], near_s=s_now)
+        if s_end - s_now < MIN_ADVANCE_M:
+            continue
+        cost = portable_math.norm2(ends[i] - target) + MAP_CROSS_TRACK_WEIGHT * d_end
+        if cost < best_cost:
+            best, best_cost = int(i), cost
+    if best is None:
+        return Decision(None, "no_primitive_advances")
+    return Decision(
+        best, "advance", (float(ends[best, 0]), float(ends[best, 1])), best_cost, move=tuple(moves[best])
+    )

@@ -186,7 +186,7 @@ def _entry(item, source: str, where: str) -> Primitive:
     )
 
 
-TOP_LEVEL_KEYS = ("chain", "damage_maps", "primitives", "repertoire", "robust", "scenario", "source")
+TOP_LEVEL_KEYS = ("chain", "damage_maps", "map", "primitives", "repertoire", "robust", "scenario", "source")
 
 
 def _entries(

@@ -352,3 +352,53 @@ def robustness_grid(rows: list[dict], stem: Path, title: str, tolerance_mm: floa
     )
     figure.tight_layout()
     return save_figure(figure, stem)
+
+
+def move_map_plot(cells: list[tuple[float, float, float]], config, stem: Path, title: str) -> list[Path]:
+    """The map of moves at a glance: each step cell over (dx, dy), coloured by
+    its F (green good, red poor), the 5 and 40 mm circles, and the 8 Table 2 targets."""
+    figure, ax = plt.subplots(figsize=(7.5, 6.4))
+    size = config.cell_mm
+    norm = matplotlib.colors.Normalize(vmin=0.0, vmax=10.0)
+    cmap = matplotlib.colormaps["RdYlGn_r"]
+    for dx, dy, fitness in cells:
+        x0, y0 = math.floor(dx / size) * size, math.floor(dy / size) * size
+        ax.add_patch(matplotlib.patches.Rectangle((x0, y0), size, size, color=cmap(norm(fitness)), lw=0))
+    for radius in (config.min_move_mm, 20.0, config.max_move_mm):
+        ax.add_patch(matplotlib.patches.Circle((0, 0), radius, fill=False, ls="--", lw=0.7, color="0.4"))
+    for k in range(8):
+        a = math.radians(45 * k)
+        ax.plot(20 * math.cos(a), 20 * math.sin(a), "k+", ms=9)
+    limit = config.max_move_mm
+    ax.set_xlim(-limit, limit)
+    ax.set_ylim(-limit, limit)
+    ax.set_aspect("equal")
+    ax.set_xlabel("dx, robot frame [mm]")
+    ax.set_ylabel("dy, robot frame [mm]")
+    ax.set_title(title)
+    bar = figure.colorbar(matplotlib.cm.ScalarMappable(norm=norm, cmap=cmap), ax=ax)
+    bar.set_label("F toward the cell's own move [mm] (10 and over: red)")
+    ax.grid(alpha=0.2)
+    return save_figure(figure, stem)
+
+
+def qd_plot(history: list[dict], stem: Path, title: str) -> list[Path]:
+    """Coverage and QD score against simulations; the seeds' share shaded."""
+    figure, (cover, qd) = plt.subplots(1, 2, figsize=(11, 4.2))
+    sims = [r["simulations"] for r in history]
+    seeded = [r["simulations"] for r in history if r["origin"] == "seed"]
+    for ax in (cover, qd):
+        if seeded:
+            ax.axvspan(0, max(seeded), color="0.92", label="seeds from the records")
+        ax.set_xlabel("simulations")
+        ax.grid(alpha=0.3)
+    cover.plot(sims, [r["step_cells"] for r in history], label="step cells, 5-40 mm")
+    cover.plot(sims, [r["good_step_cells"] for r in history], label="... with F <= 3 mm")
+    cover.plot(sims, [r["turn_cells"] for r in history], label="turn cells")
+    cover.set_ylabel("cells")
+    cover.legend(fontsize=8)
+    qd.plot(sims, [r["qd_score"] for r in history], color="C3")
+    qd.set_ylabel("QD score (sum over cells of 30 mm - quality)")
+    figure.suptitle(title)
+    figure.tight_layout()
+    return save_figure(figure, stem)

@@ -104,3 +104,21 @@ demo:
   - 225.0
   - 270.0
   - 315.0
+map:
+  cell_mm: 2.0
+  max_move_mm: 40.0
+  min_move_mm: 5.0
+  max_turn_move_mm: 5.0
+  yaw_cell_deg: 2.0
+  max_yaw_deg: 20.0
+  swing_weight: 0.25
+  swing_free_mm: 10.0
+  seeds_per_cell: 1
+  max_seeds: 0
+  batch: 16
+  simulations: 2000
+  crossover_probability: 0.2
+  mutation_probability: 0.01
+  resize_probability: 0.05
+  neighbour_probability: 0.5
+  seed: 1

@@ -1,0 +1,265 @@
+"""The map of moves (bsdrake map, bsdrake.mapping) and the map rule
+(--selection map): pure logic on made-up records and cells where the test
+says so, the rest on the plant."""
+
+import json
+import math
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from bsdrake.core.scenario import load_scenario
+from bsdrake.evaluation.record import EvaluationRecord
+from bsdrake.following.paths import path_from_data
+from bsdrake.following.rules import choose_map, corrected_moves
+from bsdrake.mapping.archive import MoveArchive
+from bsdrake.mapping.seeding import image_of, seeds_from_records
+from bsdrake.robot.symmetry import symmetric_move
+from tests.conftest import run_bsdrake
+
+pytestmark = pytest.mark.xdist_group("map")
+
+ROOT = Path(__file__).resolve().parents[1]
+RUNS = ROOT / "studies" / "results" / "table2-quick" / "direction_000"
+
+
+def made_up_record(digits: str, move, n_states: int = 1, swing: float = 5.0) -> EvaluationRecord:
+    """A record no simulation made (pure logic): `digits` for each state, and its move."""
+    return EvaluationRecord(
+        0.0, [digits] * n_states, n_states, 1.0, 1.0, 0.0, n_states - 1, 0, move[0], move[1], move[2],
+        2, 1.0, [], False, d_swing_mm=swing,
+    )  # fmt: skip
+
+
+def test_seeds_from_made_up_records_fill_each_symmetric_images_cell():
+    """Pure logic (a made-up log): a record's ten images (five turns, each
+    mirrored too) land in the cells of its move turned and mirrored, and per
+    cell the best-ranked record is the seed."""
+    scenario = load_scenario()
+    archive = MoveArchive(scenario.map)
+    across = made_up_record("0123456789abcdef0123456789abcd", (10.0, 5.0, 1.0))
+    worse = made_up_record("fedcba9876543210fedcba98765432", (10.0, 5.0, 1.0), n_states=2)
+    seeds = seeds_from_records([worse, across], scenario, archive)
+    images = [(turned, mirrored) for mirrored in (False, True) for turned in range(5)]
+    expected = {archive.cell_of(symmetric_move((10.0, 5.0, 1.0), t, m, 5)) for t, m in images}
+    assert len(expected) == 10 and len(seeds) == 10  # the worse record is nobody's seed
+    assert {tuple(image_of(across.chromosome, t, m, scenario)) for t, m in images} == set(map(tuple, seeds))
+    # Each seed's own move, measured, would land in the cell it was chosen for.
+    along = made_up_record("00000000000000000000000000000f", (20.0, 0.0, 0.0))
+    cells = {archive.cell_of(symmetric_move((20.0, 0.0, 0.0), t, m, 5)) for t, m in images}
+    assert len(seeds_from_records([along], scenario, archive)) == len(cells) == 5  # its mirror is itself
+    off_home = made_up_record("11111111111111111111111111111f", (20.0, 0.0, 0.0))
+    off_home.n_off_home = 2
+    assert seeds_from_records([off_home], scenario, archive) == []
+
+
+def test_the_archive_keeps_each_cells_best_and_counts_what_the_map_is_judged_by():
+    """Pure logic (made-up measurements)."""
+    archive = MoveArchive(load_scenario().map)
+
+    def measurement(move, fitness, quality=None):
+        return {"chromosome": ["0" * 30], "move": list(move), "fitness": fitness,
+                "quality": fitness if quality is None else quality, "n_off_home": 0}  # fmt: skip
+
+    assert archive.add(measurement((20.1, 0.1, 0.0), 4.0))
+    assert not archive.add(measurement((20.3, 0.3, 0.0), 5.0))  # the same cell, worse
+    assert archive.add(measurement((20.3, 0.3, 0.0), 2.0))
+    assert archive.add(measurement((0.5, 0.2, 10.5), 7.0))  # a turn
+    assert not archive.add(measurement((60.0, 0.0, 0.0), 1.0))  # off the map
+    assert not archive.add({**measurement((10.0, 0.0, 0.0), 1.0), "n_off_home": 1})
+    st = archive.stats()
+    assert (st["step_cells"], st["good_step_cells"], st["turn_cells"]) == (1, 1, 1)
+    assert st["qd_score"] == pytest.approx((30 - 2.0) + (30 - 7.0))
+    assert st["largest_turns_deg"] == [10.5, 10.5]
+
+
+def test_cells_are_binned_as_pyribs_bins_them():
+    """Pure logic: the archive's own binning (fast, for the seeding) is pyribs'."""
+    import random
+
+    archive = MoveArchive(load_scenario().map)
+    rng = random.Random(7)
+    for _ in range(2000):
+        move = (rng.uniform(-39.9, 39.9), rng.uniform(-39.9, 39.9), rng.uniform(-19, 19))
+        cell = archive.cell_of(move)
+        if cell.kind == "step":
+            index = int(archive.steps.index_of_single(list(move[:2])))
+            assert (cell.i, cell.j) == tuple(int(v) for v in np.unravel_index(index, archive.steps.dims))
+        else:
+            assert cell.i == int(archive.turns.index_of_single([move[2]]))
+
+
+def test_the_map_rule_takes_the_cell_that_aims_at_the_path():
+    """Pure logic (made-up cells): a line at 30 deg, no Table 2 direction,
+    and a ring of 20 mm moves every 10 deg: the rule takes the 30 deg one,
+    and once the 30 deg move is measured 4 mm short to the left, it takes
+    the neighbour that the correction says now lands nearest."""
+    moves = np.array(
+        [[20 * math.cos(math.radians(a)), 20 * math.sin(math.radians(a)), 0.0] for a in range(0, 360, 10)]
+    )
+    turns = np.zeros(len(moves), dtype=bool)
+    line = path_from_data({"path": {"type": "line", "length": 0.2, "heading_deg": 30}}, "<test>")
+    decision = choose_map(moves, turns, np.zeros(2), 0.0, line, 0.0, 0)
+    assert decision.index == 3 and decision.reason == "advance"
+    # A heading of 20 deg: the 10 deg move (robot frame) aims along 30 deg.
+    assert choose_map(moves, turns, np.zeros(2), math.radians(20), line, 0.0, 0).index == 1
+    drifted = [(3, (moves[3, 0] - 2.0, moves[3, 1] + 3.5, 0.0))]  # 30 deg lands left of the line
+    expected = corrected_moves(moves, drifted)
+    assert np.allclose(expected[18], moves[18], atol=1e-6)  # a move far away keeps its map move
+    assert 0.4 < np.linalg.norm(expected[3] - moves[3]) / np.linalg.norm([2.0, 3.5]) < 0.6
+    assert choose_map(expected, turns, np.zeros(2), 0.0, line, 0.0, 0).index == 2
+    # A map whose only move goes backwards: nothing advances.
+    stuck = choose_map(moves[21:22], turns[:1], np.zeros(2), 0.0, line, 0.0, 0)
+    assert stuck.index is None and stuck.reason == "no_primitive_advances"
+
+
+def test_the_map_rule_turns_to_the_end_heading_at_the_end_and_stops_there():
+    """Pure logic (made-up cells): two turns of +-10 deg and a step."""
+    moves = np.array([[20.0, 0.0, 0.0], [0.5, 0.0, 10.0], [0.5, 0.0, -10.0]])
+    turns = np.array([False, True, True])
+    line = path_from_data(
+        {"path": {"type": "line", "length": 0.05, "heading_deg": 0}, "end_heading_deg": 25}, "<test>"
+    )
+    at_end = np.array([0.05, 0.0])
+    assert choose_map(moves, turns, at_end, 0.0, line, 0.05, 3).index == 1
+    assert choose_map(moves, turns, at_end, math.radians(40), line, 0.05, 3).index == 2
+    assert choose_map(moves, turns, at_end, math.radians(22), line, 0.05, 3).reason == "reached"
+
+
+def write_profile(tmp_path: Path) -> Path:
+    profile = tmp_path / "tiny.yaml"
+    profile.write_text("map: {cell_mm: 8.0, max_seeds: 3, batch: 3, simulations: 3}\n")
+    return profile
+
+
+def map_files(out: Path) -> dict:
+    """Every file of a map folder, but the command and commit its map.yaml records."""
+    import yaml
+
+    names = (
+        "config.yaml",
+        "seeds.json",
+        "moves.jsonl",
+        "map.json",
+        "cells.csv",
+        "map.md",
+        "heatmap.svg",
+        "qd.svg",
+    )
+    files = {n: (out / n).read_bytes() for n in names}
+    library = yaml.safe_load((out / "map.yaml").read_text())
+    assert library["map"].pop("command").startswith("bsdrake map") and library["map"].pop("commit")
+    return {**files, "map.yaml": library}
+
+
+@pytest.fixture(scope="module")
+def reference(tmp_path_factory):
+    """A tiny map on 1 worker (the real plant): 3 seeds from a committed run, 3 searched."""
+    tmp = tmp_path_factory.mktemp("map")
+    out = tmp / "one"
+    result = run_bsdrake(
+        "map", "--config", write_profile(tmp), "--from", RUNS, "--out", out, "--workers", "1"
+    )
+    assert result.returncode == 0, result.stderr
+    return tmp, out
+
+
+def test_a_map_on_1_and_2_workers_is_the_same_byte_for_byte(reference, tmp_path):
+    tmp, one = reference
+    two = tmp_path / "two"
+    result = run_bsdrake(
+        "map", "--config", write_profile(tmp), "--from", RUNS, "--out", two, "--workers", "2"
+    )
+    assert result.returncode == 0, result.stderr
+    assert map_files(two) == map_files(one)
+    lines = (one / "moves.jsonl").read_text().splitlines()
+    assert len(lines) == 6 and [json.loads(x)["origin"] for x in lines] == ["seed"] * 3 + ["search"] * 3
+    assert (one / "heatmap.png").stat().st_size > 10_000 and (one / "qd.png").stat().st_size > 10_000
+
+
+def test_ctrl_c_then_resume_gives_the_same_map(reference, tmp_path):
+    tmp, one = reference
+    out = tmp_path / "cut"
+    profile = str(write_profile(tmp))
+    command = [sys.executable, "-m", "bsdrake", "map", "--config", profile, "--from", str(RUNS),
+               "--out", str(out), "--workers", "1"]  # fmt: skip
+    process = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    deadline = time.monotonic() + 120
+    while time.monotonic() < deadline and not (
+        (out / "moves.jsonl").exists() and (out / "moves.jsonl").read_text().count("\n") >= 3
+    ):
+        time.sleep(0.05)
+    process.send_signal(signal.SIGINT)
+    _, stderr = process.communicate(timeout=60)
+    assert process.returncode == 130 and "Traceback" not in stderr and "--resume" in stderr, stderr
+    again = run_bsdrake("map", "--config", write_profile(tmp), "--from", RUNS, "--out", out)
+    assert again.returncode == 2 and "--resume" in again.stderr
+    resumed = run_bsdrake("map", "--resume", "--out", out, "--workers", "1")
+    assert resumed.returncode == 0, resumed.stderr
+    assert map_files(out) == map_files(one)
+
+
+def test_the_map_file_is_a_library_that_follow_takes(reference, tmp_path):
+    """On the plant: the tiny map's file is read as a library (its robot
+    applied) and walked with the map rule, which stops once nothing advances."""
+    from bsdrake.library.primitives import library_scenario, load_library, load_repertoire
+
+    _, one = reference
+    library = one / "map.yaml"
+    assert load_library(library) and len(load_repertoire(library)) >= 1
+    assert library_scenario(library) == {}  # made on the default robot
+    line = tmp_path / "line.yaml"
+    line.write_text("path: {type: line, length: 0.04, heading_deg: 0}\nmax_primitives: 4\n")
+    result = run_bsdrake(
+        "follow",
+        "--path",
+        line,
+        "--library",
+        library,
+        "--selection",
+        "map",
+        "--out",
+        tmp_path / "f",
+        "--json",
+    )
+    assert result.returncode == 0, result.stderr
+    outcome = json.loads(result.stdout)
+    assert outcome["selection"] == "map" and outcome["steps"] >= 1
+
+
+@pytest.mark.parametrize(
+    "text, fragment",
+    [
+        ("map: {cell_mm: 0}\n", "map.cell_mm = 0"),
+        ("map: {max_move_mm: -5}\n", "map.max_move_mm = -5"),
+        ("map: {cel_mm: 2}\n", "map.cel_mm = 2: unknown key"),
+        ("map: {batch: 0}\n", "map.batch = 0"),
+        ("map: {neighbour_probability: 1.5}\n", "map.neighbour_probability = 1.5"),
+    ],
+)
+def test_bad_map_keys_are_one_line_errors(tmp_path, text, fragment):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(text)
+    result = run_bsdrake("map", "--config", bad, "--out", tmp_path / "m")
+    assert result.returncode == 2 and "Traceback" not in result.stderr, result.stderr
+    (line,) = result.stderr.strip().splitlines()
+    assert str(bad) in line and fragment in line
+    assert not (tmp_path / "m").exists()
+
+
+def test_a_corrupt_map_folder_is_one_line_naming_the_file(reference, tmp_path):
+    import shutil
+
+    _, one = reference
+    for name, text in (("map.json", "{not json"), ("moves.jsonl", "garbage\n" * 6)):
+        out = tmp_path / name
+        shutil.copytree(one, out)
+        (out / name).write_text(text)
+        result = run_bsdrake("map", "--resume", "--out", out)
+        assert result.returncode == 2 and "Traceback" not in result.stderr, result.stderr
+        assert str(out / name) in result.stderr and len(result.stderr.strip().splitlines()) == 1
