@@ -110,6 +110,7 @@ map:                          # ours: the map of moves (bsdrake map, docs/ga.md)
   max_seeds: 0                # at most this many seeds, spread over the cells (0: all)
   batch: 16                   # candidates simulated together each round
   simulations: 2000           # simulations of the search, after the seeds
+  parent_tournament: 2        # a parent: the best of this many elites drawn at random
   crossover_probability: 0.2  # variation: the GA's operators on elites ...
   mutation_probability: 0.01
   resize_probability: 0.05

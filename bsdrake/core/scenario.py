@@ -355,6 +355,9 @@ class MapConfig:
     # result does not depend on the workers), and simulations in all.
     batch: int = 16
     simulations: int = 2000
+    # Parents: the best (by quality) of this many elites drawn uniformly over
+    # the filled cells (1: uniform, as Mouret and Clune's MAP-Elites).
+    parent_tournament: int = 2
     # Variation: the GA's operators on elites drawn at random (crossover
     # with another elite, bit flips per bit, resizing), else one module of
     # one state moved one level (the local search's nearest neighbour).
@@ -611,6 +614,7 @@ def validate_map(m: MapConfig, ok) -> None:
     for key in ("seeds_per_cell", "max_seeds", "simulations"):
         ok(getattr(m, key) >= 0, f"map.{key}", getattr(m, key), "must be >= 0")
     ok(m.batch >= 1, "map.batch", m.batch, "must be >= 1")
+    ok(m.parent_tournament >= 1, "map.parent_tournament", m.parent_tournament, "must be >= 1")
     for key in (
         "crossover_probability",
         "mutation_probability",

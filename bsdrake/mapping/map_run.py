@@ -133,6 +133,7 @@ class MapRun:
             return self.seeds[self.simulations : self.simulations + min(batch, left)], "seed"
         rng = np.random.default_rng([self.scenario.map.seed, self.rounds])
         elites = [m["chromosome"] for _, m in self.archive.elites()]
+        qualities = [m["quality"] for _, m in self.archive.elites()]
         measured = {tuple(m["chromosome"]) for m in self.archive.measurements}
         if not elites:  # nothing to vary yet: random chromosomes of the GA's first generation
             from bsdrake.robot.encoding import chromosome_to_hex
@@ -146,7 +147,9 @@ class MapRun:
                 for _ in range(min(batch, left))
             ]
             return [d for d in draws if tuple(d) not in measured], "search"
-        return variation.candidates(rng, elites, min(batch, left), self.scenario, measured), "search"
+        return variation.candidates(
+            rng, elites, qualities, min(batch, left), self.scenario, measured
+        ), "search"
 
     def run(self, backend, progress: Callable[[str], None], simulations: int | None = None) -> dict:
         """Simulate rounds until the target (the seeds and map.simulations, or

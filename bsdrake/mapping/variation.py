@@ -1,7 +1,9 @@
 """How the map of moves makes new candidates from its elites (pure, seeded).
 
-MAP-Elites' variation with the project's own operators: an elite drawn
-uniformly over the filled cells; with `map.crossover_probability` crossed
+MAP-Elites' variation with the project's own operators: a parent, the
+best of `map.parent_tournament` elites drawn uniformly over the filled
+cells (so good cells spread to their neighbours faster; 1 is Mouret and
+Clune's uniform choice); with `map.crossover_probability` crossed
 with another elite (the GA's one-point crossover, which may change the
 length), else with `map.neighbour_probability` one module of one robot
 state moved one level up or down (the local search's nearest neighbour);
@@ -39,8 +41,10 @@ def neighbour(rng: np.random.Generator, bits: np.ndarray, modules: int, levels: 
     return chromosome_to_bits(chromosome)
 
 
-def child(rng: np.random.Generator, elites: Sequence[Sequence[str]], scenario: Scenario) -> list[str]:
-    """One candidate from the elites (hex robot states each)."""
+def child(
+    rng: np.random.Generator, elites: Sequence[Sequence[str]], qualities: Sequence[float], scenario: Scenario
+) -> list[str]:
+    """One candidate from the elites (hex robot states each, and their qualities)."""
     s, m = scenario, scenario.map
     modules, levels, n_min, n_max = s.module_count, s.states.levels, s.fitness.n_min, s.fitness.n_max
     state_bits = modules * BITS_PER_MODULE
@@ -48,7 +52,8 @@ def child(rng: np.random.Generator, elites: Sequence[Sequence[str]], scenario: S
     def bits_of(hex_states: Sequence[str]) -> np.ndarray:
         return chromosome_to_bits(chromosome_from_hex(list(hex_states), modules, n_min, n_max, levels))
 
-    bits = bits_of(elites[int(rng.integers(0, len(elites)))])
+    drawn = rng.integers(0, len(elites), size=m.parent_tournament)
+    bits = bits_of(elites[int(min(drawn, key=lambda k: (qualities[k], k)))])
     if rng.random() < m.crossover_probability:
         other = bits_of(elites[int(rng.integers(0, len(elites)))])
         bits, _, _ = one_point_crossover(rng, bits, other, state_bits, n_min, n_max)
@@ -65,6 +70,7 @@ def child(rng: np.random.Generator, elites: Sequence[Sequence[str]], scenario: S
 def candidates(
     rng: np.random.Generator,
     elites: Sequence[Sequence[str]],
+    qualities: Sequence[float],
     count: int,
     scenario: Scenario,
     measured: Container[tuple[str, ...]],
@@ -75,7 +81,7 @@ def candidates(
     for _ in range(count * MAX_DRAWS):
         if len(out) == count:
             break
-        candidate = child(rng, elites, scenario)
+        candidate = child(rng, elites, qualities, scenario)
         key = tuple(candidate)
         if key not in measured and key not in seen:
             seen.add(key)
