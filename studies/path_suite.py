@@ -3,6 +3,11 @@ library, under each selection rule, in one table and one grid figure.
 
 Usage: python studies/path_suite.py --library PRIMITIVES.yaml --out DIR
            [--rules paper adaptive] [--paths FILE ...] [--workers N]
+           [--config FILE | --profile NAME ...]
+
+The robot is the library's (its `scenario:`), under the --config and
+--profile files; --rules defaults to every rule but `map`, which needs a
+map of moves (bsdrake map) as the library.
 
 Writes suite.md, suite.csv, suite.json (every result and decision) and
 suite.png/svg (one panel per path, the rules' centre paths over the path).
@@ -19,9 +24,8 @@ from pathlib import Path
 import numpy as np
 
 from bsdrake.cli.main import report_errors
-from bsdrake.cli.options import library_requirements
+from bsdrake.cli.options import add_scenario_options, scenario_of
 from bsdrake.core.atomic import write_csv_atomic, write_json_atomic, write_text_atomic
-from bsdrake.core.scenario import load_scenario_for
 from bsdrake.following.follower import check_end_heading, follow_task
 from bsdrake.following.paths import RULES, load_path
 from bsdrake.library.primitives import load_library
@@ -73,15 +77,16 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--library", type=Path, required=True)
     parser.add_argument("--out", type=Path, required=True)
-    parser.add_argument("--rules", nargs="+", choices=RULES, default=list(RULES))
+    parser.add_argument("--rules", nargs="+", choices=RULES, default=[r for r in RULES if r != "map"])
     parser.add_argument(
         "--paths", nargs="+", type=Path, default=None, help="path files (default: every studies/paths/*.yaml)"
     )
     parser.add_argument("--workers", type=int, default=min(2, os.cpu_count() or 1))
+    add_scenario_options(parser)
     args = parser.parse_args(argv)
     files = args.paths or sorted((HERE / "paths").glob("*.yaml"))
     paths = [load_path(f) for f in files]  # bad files stop us before any simulation
-    scenario = load_scenario_for([], *library_requirements([args.library]))  # the library's robot
+    scenario = scenario_of(args, [args.library])  # on the library's robot
     library = load_library(
         args.library, scenario.module_count, scenario.fitness.n_max, scenario.states.levels
     )

@@ -113,6 +113,13 @@ def test_the_map_rule_takes_the_cell_that_aims_at_the_path():
     assert np.allclose(expected[18], moves[18], atol=1e-6)  # a move far away keeps its map move
     assert 0.4 < np.linalg.norm(expected[3] - moves[3]) / np.linalg.norm([2.0, 3.5]) < 0.6
     assert choose_map(expected, turns, np.zeros(2), 0.0, line, 0.0, 0).index == 2
+    # Of two cells that land alike, the one that swings less inside its step.
+    twins = np.array([moves[3], moves[3] + [0.3, 0.0, 0.0]])
+    assert choose_map(twins, turns[:2], np.zeros(2), 0.0, line, 0.0, 0).index == 0
+    assert (
+        choose_map(twins, turns[:2], np.zeros(2), 0.0, line, 0.0, 0, swings_mm=np.array([20.0, 4.0])).index
+        == 1
+    )
     # A map whose only move goes backwards: nothing advances.
     stuck = choose_map(moves[21:22], turns[:1], np.zeros(2), 0.0, line, 0.0, 0)
     assert stuck.index is None and stuck.reason == "no_primitive_advances"
@@ -204,6 +211,37 @@ def test_ctrl_c_then_resume_gives_the_same_map(reference, tmp_path):
     assert map_files(out) == map_files(one)
 
 
+def test_a_killed_worker_is_replaced_and_the_map_does_not_change(reference, tmp_path):
+    import os
+
+    tmp, one = reference
+    out, profile = tmp_path / "killed", str(write_profile(tmp))
+    command = [sys.executable, "-m", "bsdrake", "map", "--config", profile, "--from", str(RUNS),
+               "--out", str(out), "--workers", "2"]  # fmt: skip
+    process = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+
+    def workers() -> list[int]:
+        try:
+            children = Path(f"/proc/{process.pid}/task/{process.pid}/children").read_text().split()
+        except OSError:
+            return []
+        lines = {pid: Path(f"/proc/{pid}/cmdline").read_text(errors="ignore") for pid in children}
+        return [
+            int(p)
+            for p, line in lines.items()
+            if "multiprocessing" in line and "resource_tracker" not in line
+        ]
+
+    deadline = time.monotonic() + 120
+    while time.monotonic() < deadline and len(workers()) < 2:
+        time.sleep(0.05)
+    time.sleep(1.0)  # into the first round
+    os.kill(workers()[0], signal.SIGKILL)
+    _, stderr = process.communicate(timeout=300)
+    assert process.returncode == 0, stderr
+    assert map_files(out) == map_files(one)
+
+
 def test_the_map_file_is_a_library_that_follow_takes(reference, tmp_path):
     """On the plant: the tiny map's file is read as a library (its robot
     applied) and walked with the map rule, which stops once nothing advances."""
@@ -263,3 +301,24 @@ def test_a_corrupt_map_folder_is_one_line_naming_the_file(reference, tmp_path):
         result = run_bsdrake("map", "--resume", "--out", out)
         assert result.returncode == 2 and "Traceback" not in result.stderr, result.stderr
         assert str(out / name) in result.stderr and len(result.stderr.strip().splitlines()) == 1
+
+
+def test_cells_of_the_committed_map_repeat_their_moves_on_its_robot():
+    """On the plant: three cells of studies/results/map (drawn with a fixed
+    seed), measured again on the map's own robot, move as the map says
+    within 1 mm and end at HOME; the file's fitness is their F."""
+    import random
+
+    import yaml
+
+    from bsdrake.evaluation.evaluator import Evaluator
+    from bsdrake.mapping.map_run import measure_task
+
+    folder = ROOT / "studies" / "results" / "map"
+    library = yaml.safe_load((folder / "map.yaml").read_text())
+    cells = random.Random(3).sample(library["repertoire"], 3)
+    evaluator = Evaluator(load_scenario(folder / "config.yaml"))
+    for cell in cells:
+        again = measure_task(evaluator, cell["chromosome"])
+        assert math.dist(again["move"][:2], (cell["dx_mm"], cell["dy_mm"])) <= 1.0, cell
+        assert again["n_off_home"] == 0 and again["fitness"] == pytest.approx(cell["fitness"], abs=0.5)

@@ -121,6 +121,7 @@ class DirectionSelector(LeafSystem):
         # The map rule's view: every cell's map move, and which are turns.
         self._map_moves = np.array([[p.dx_mm, p.dy_mm, p.yaw_deg] for p in self._library], dtype=float)
         self._map_turns = np.array([bool(p.rotation) for p in self._library])
+        self._map_swings = np.array([np.nan if p.swing_mm is None else p.swing_mm for p in self._library])
         self._status_port = self.DeclareVectorInputPort(name="sequencer_status", size=4)
         self._unsettled_port = self.DeclareVectorInputPort(name="unsettled_modules", size=module_count)
         self._plant_state_port = self.DeclareVectorInputPort(name="plant_state", size=robot.plant_state_size)
@@ -305,7 +306,16 @@ class DirectionSelector(LeafSystem):
                 state.get_mutable_discrete_state(self._estimate).set_value(estimate.to_vector())
         elif self._path.selection == "map":
             expected = corrected_moves(self._map_moves, self._observed_moves(log, steps, xy, heading))
-            decision = choose_map(expected, self._map_turns, xy_seen, heading, self._path, s_now, steps)
+            decision = choose_map(
+                expected,
+                self._map_turns,
+                xy_seen,
+                heading,
+                self._path,
+                s_now,
+                steps,
+                swings_mm=self._map_swings,
+            )
         else:
             decision = choose_primitive(xy, heading, self._path, self._library, steps, s_now)
         status[_FAULTS] = faults if steps == 0 else status[_FAULTS] + faults

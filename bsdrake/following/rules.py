@@ -558,6 +558,10 @@ MAP_LOOKAHEAD_M = 0.020
 # than its distance from that point (a step that ends on the path is what
 # keeps the centre on it).
 MAP_CROSS_TRACK_WEIGHT = 1.0
+# ... and charges a cell's in-step swing beyond MAP_SWING_FREE_MM this much:
+# the centre strays from the path within the step by about that much.
+MAP_SWING_WEIGHT = 0.25
+MAP_SWING_FREE_MM = 5.0
 # A measured move corrects the prediction of the map's other moves in
 # proportion to exp(-d^2 / 2 l^2), d the distance between their map moves
 # [mm]: moves alike err alike (the same legs, the same contacts).
@@ -595,11 +599,13 @@ def choose_map(
     s_now: float,
     steps_taken: int,
     min_move_mm: float = 5.0,
+    swings_mm: np.ndarray | None = None,
 ) -> Decision:
     """The map rule: the step whose expected end lands nearest the point
     MAP_LOOKAHEAD_M ahead on the path (any direction, any length the map
-    holds), charged MAP_CROSS_TRACK_WEIGHT x its distance from the path;
-    it must advance along the path. At the end, with `end_heading_deg`, the
+    holds), charged MAP_CROSS_TRACK_WEIGHT x its distance from the path and
+    MAP_SWING_WEIGHT x its swing beyond MAP_SWING_FREE_MM (`swings_mm`,
+    where the map measured them); it must advance along the path. At the end, with `end_heading_deg`, the
     turn that leaves the smallest heading error, while one improves it by
     more than half its own yaw. `moves` are the expected moves (n, 3)
     (corrected_moves), `turns` which cells are turns."""
@@ -620,12 +626,14 @@ def choose_map(
     world = np.column_stack([c * moves[:, 0] - s * moves[:, 1], s * moves[:, 0] + c * moves[:, 1]]) / 1000.0
     ends = np.asarray(xy, dtype=float) + world
     target = path.point_at(min(s_now + MAP_LOOKAHEAD_M, path.length))
+    swing = np.zeros(len(moves)) if swings_mm is None else np.nan_to_num(np.asarray(swings_mm, dtype=float))
+    swing_cost = MAP_SWING_WEIGHT * np.maximum(0.0, swing - MAP_SWING_FREE_MM) / 1000.0
     best, best_cost = None, math.inf
     for i in np.flatnonzero(~turns & (np.hypot(moves[:, 0], moves[:, 1]) >= min_move_mm)):
         s_end, d_end = path.project(ends[i], near_s=s_now)
         if s_end - s_now < MIN_ADVANCE_M:
             continue
-        cost = portable_math.norm2(ends[i] - target) + MAP_CROSS_TRACK_WEIGHT * d_end
+        cost = portable_math.norm2(ends[i] - target) + MAP_CROSS_TRACK_WEIGHT * d_end + swing_cost[i]
         if cost < best_cost:
             best, best_cost = int(i), cost
     if best is None:

@@ -15,6 +15,7 @@ A library is a YAML file (`primitives.yaml`, written by `bsdrake table2`):
       from_initial: {dx_mm: -0.77, dy_mm: 19.84, yaw_deg: -0.81}   # optional: the move
                                  #   from the pristine posture, when the move above is
                                  #   the one measured chained (bsdrake.library.builder)
+      swing_mm: 4.2              # optional: its in-step swing (a map of moves' cells)
 
 A library of only some directions is fine: the selector uses what it has.
 A library made on another robot than the default says so at the top:
@@ -54,6 +55,8 @@ class Primitive:
     # The move from the pristine initial posture (dx_mm, dy_mm, yaw_deg), when
     # dx_mm, dy_mm, yaw_deg above are the move measured chained.
     from_initial: tuple[float, float, float] | None = None
+    # The in-step swing [mm] (d_swing of the fitness), where measured (the map of moves').
+    swing_mm: float | None = None
 
     @property
     def kind(self) -> str:
@@ -85,6 +88,8 @@ class Primitive:
                 entry[key] = getattr(self, key)
         if self.from_initial is not None:
             entry["from_initial"] = dict(zip(("dx_mm", "dy_mm", "yaw_deg"), self.from_initial, strict=True))
+        if self.swing_mm is not None:
+            entry["swing_mm"] = self.swing_mm
         return entry
 
 
@@ -136,6 +141,7 @@ def _entry(item, source: str, where: str) -> Primitive:
         "rank",
         "run",
         "from_initial",
+        "swing_mm",
         "transitions",
         "sim_time_s",
     }
@@ -183,6 +189,7 @@ def _entry(item, source: str, where: str) -> Primitive:
         rank,
         None if item.get("run") is None else str(item["run"]),
         initial,
+        _finite(item, "swing_mm", source, where) if "swing_mm" in item else None,
     )
 
 

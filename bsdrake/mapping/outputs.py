@@ -38,6 +38,7 @@ def primitive_of(measurement: dict, turn: bool) -> Primitive:
         rotation=("ccw" if yaw > 0 else "cw") if turn else None,
         fitness=measurement["fitness"],
         from_initial=tuple(measurement["from_initial"]),
+        swing_mm=measurement["d_swing_mm"],
     )
 
 
