@@ -16,7 +16,7 @@ import pytest
 from bsdrake.core.scenario import load_scenario
 from bsdrake.evaluation.record import EvaluationRecord
 from bsdrake.following.paths import path_from_data
-from bsdrake.following.rules import choose_map, corrected_moves
+from bsdrake.following.rules import MoveGP, choose_map, corrected_moves
 from bsdrake.mapping.archive import MoveArchive
 from bsdrake.mapping.seeding import image_of, seeds_from_records
 from bsdrake.robot.symmetry import symmetric_move
@@ -111,7 +111,13 @@ def test_the_map_rule_takes_the_cell_that_aims_at_the_path():
     drifted = [(3, (moves[3, 0] - 2.0, moves[3, 1] + 3.5, 0.0))]  # 30 deg lands left of the line
     expected = corrected_moves(moves, drifted)
     assert np.allclose(expected[18], moves[18], atol=1e-6)  # a move far away keeps its map move
-    assert 0.4 < np.linalg.norm(expected[3] - moves[3]) / np.linalg.norm([2.0, 3.5]) < 0.6
+    # One measurement at the cell itself: the GP's weight s^2 / (s^2 + noise^2).
+    gp = MoveGP()
+    weight = gp.error_std_mm**2 / (gp.error_std_mm**2 + gp.noise_std_mm**2)
+    assert np.allclose(expected[3] - moves[3], weight * np.array([-2.0, 3.5, 0.0]))
+    # The measured cell's spread falls most, its neighbour's less, a far cell's not at all.
+    _, spread = gp.posterior(moves, drifted)
+    assert spread[3] < spread[2] < spread[18] == pytest.approx(gp.error_std_mm)
     assert choose_map(expected, turns, np.zeros(2), 0.0, line, 0.0, 0).index == 2
     # Of two cells that land alike, the one that swings less inside its step.
     twins = np.array([moves[3], moves[3] + [0.3, 0.0, 0.0]])

@@ -25,6 +25,7 @@ from bsdrake.following.paths import REPERTOIRE_RULES, PathSpec
 from bsdrake.following.rules import (
     GOOD_ADVANCE_M,
     MAP_GOOD_ADVANCE_M,
+    MAP_MOVE_NOISE_MM,
     STOP_REASONS,
     Candidates,
     Decision,
@@ -305,7 +306,9 @@ class DirectionSelector(LeafSystem):
                     estimate = self._predicting(estimate, memory, previous, decision, heading)
                 state.get_mutable_discrete_state(self._estimate).set_value(estimate.to_vector())
         elif self._path.selection == "map":
-            expected = corrected_moves(self._map_moves, self._observed_moves(log, steps, xy, heading))
+            # A measured move is noisy by both its ends' pose noise, besides its own scatter.
+            noise = math.hypot(MAP_MOVE_NOISE_MM, math.sqrt(2.0) * self._sensing.pose_noise_mm)
+            expected = corrected_moves(self._map_moves, self._observed_moves(log, steps, xy, heading), noise)
             decision = choose_map(
                 expected,
                 self._map_turns,

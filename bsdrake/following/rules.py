@@ -45,9 +45,10 @@ alternatives compete by predicted landing plus spread, with each
 `map` (needs a map of moves, `bsdrake map`: its cells are the library's
 repertoire): any cell, so any direction and any step length the map holds;
 each step the one whose expected end lands nearest a point a little ahead
-on the path (`choose_map`), its expected move the map's corrected by the
-moves measured so far, nearby moves counting most (`corrected_moves`);
-turns for the path's end heading.
+on the path (`choose_map`), its expected move the map's corrected by a
+Gaussian process over the errors of the moves measured so far, nearby
+moves counting most (`MoveGP`, `corrected_moves`); turns for the path's
+end heading.
 """
 
 from __future__ import annotations
@@ -562,32 +563,61 @@ MAP_CROSS_TRACK_WEIGHT = 1.0
 # the centre strays from the path within the step by about that much.
 MAP_SWING_WEIGHT = 0.25
 MAP_SWING_FREE_MM = 5.0
-# A measured move corrects the prediction of the map's other moves in
-# proportion to exp(-d^2 / 2 l^2), d the distance between their map moves
-# [mm]: moves alike err alike (the same legs, the same contacts).
+# What the map rule expects of a cell: its map move plus a Gaussian process
+# over the errors of the moves measured so far (Cully et al.'s Intelligent
+# Trial and Error: the map is the GP's prior mean). The kernel is squared
+# exponential over the distance between the cells' map moves, of this
+# length scale [mm] (moves alike err alike: the same legs, the same
+# contacts) ...
 MAP_LENGTH_SCALE_MM = 6.0
-# The map's own move is worth this many measured moves.
-MAP_PRIOR_WEIGHT = 1.0
+# ... the errors' prior spread [mm] (a cell played after others lands
+# this far from its map move, roughly, on the intact robot) ...
+MAP_ERROR_STD_MM = 3.0
+# ... and a measured move's own noise [mm] (the play-to-play scatter; the
+# pose noise of sensing is added to it).
+MAP_MOVE_NOISE_MM = 1.0
+
+
+@dataclasses.dataclass(frozen=True)
+class MoveGP:
+    """The Gaussian process over move errors (pure numpy: a few hundred
+    cells and tens of measured moves, fixed hyperparameters, and a result
+    that must not depend on an optimiser's random restarts)."""
+
+    length_scale_mm: float = MAP_LENGTH_SCALE_MM
+    error_std_mm: float = MAP_ERROR_STD_MM
+    noise_std_mm: float = MAP_MOVE_NOISE_MM
+
+    def posterior(
+        self, prior: np.ndarray, observed: Sequence[tuple[int, Sequence[float]]]
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """Every cell's expected move (n, 3) and the standard deviation of
+        its position [mm] (n,), given (cell, measured move) pairs."""
+        prior = np.asarray(prior, dtype=float).reshape(-1, 3)
+        if not observed:
+            return prior.copy(), np.full(len(prior), self.error_std_mm)
+        played = np.array([i for i, _ in observed], dtype=int)
+        errors = np.array([m for _, m in observed], dtype=float) - prior[played]
+
+        def kernel(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+            d2 = ((a[:, None, :2] - b[None, :, :2]) ** 2).sum(axis=2)
+            return self.error_std_mm**2 * np.exp(-0.5 * d2 / self.length_scale_mm**2)
+
+        gram = kernel(prior[played], prior[played]) + self.noise_std_mm**2 * np.eye(len(played))
+        cross = kernel(prior, prior[played])  # (n, k)
+        weights = np.linalg.solve(gram, cross.T).T  # (n, k)
+        variance = np.maximum(self.error_std_mm**2 - (weights * cross).sum(axis=1), 0.0)
+        return prior + weights @ errors, np.sqrt(variance)
 
 
 def corrected_moves(
     prior: np.ndarray,
     observed: Sequence[tuple[int, Sequence[float]]],
-    length_scale_mm: float = MAP_LENGTH_SCALE_MM,
-    prior_weight: float = MAP_PRIOR_WEIGHT,
+    noise_std_mm: float = MAP_MOVE_NOISE_MM,
 ) -> np.ndarray:
-    """Every cell's expected move (n, 3): its map move plus the errors of the
-    moves measured so far ((cell, measured move) pairs), weighted by a
-    Gaussian kernel over the map moves and shrunk toward the map by
-    `prior_weight` (a Nadaraya-Watson estimate with a prior)."""
-    prior = np.asarray(prior, dtype=float).reshape(-1, 3)
-    if not observed:
-        return prior.copy()
-    played = np.array([i for i, _ in observed], dtype=int)
-    errors = np.array([m for _, m in observed], dtype=float) - prior[played]
-    d2 = ((prior[:, None, :2] - prior[None, played, :2]) ** 2).sum(axis=2)
-    weights = np.exp(-0.5 * d2 / length_scale_mm**2)
-    return prior + weights @ errors / (prior_weight + weights.sum(axis=1))[:, None]
+    """Every cell's expected move (n, 3): the map's, corrected by the GP
+    over the errors of the moves measured so far (MoveGP)."""
+    return MoveGP(noise_std_mm=noise_std_mm).posterior(prior, observed)[0]
 
 
 def choose_map(
