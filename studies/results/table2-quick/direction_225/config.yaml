@@ -117,6 +117,7 @@ map:
   max_seeds: 0
   batch: 16
   simulations: 2000
+  parent_tournament: 2
   crossover_probability: 0.2
   mutation_probability: 0.01
   resize_probability: 0.05
