@@ -2,7 +2,7 @@
 its heat map, its QD figure, and its best cells beside Table 2.
 
     OUT/map.yaml       a library (bsdrake follow --library takes it): a `map:`
-                       header, as `primitives` the cells nearest the 8 Table 2
+                       header, as `primitives` the best cells near the 8 Table 2
                        moves and the largest turn each way, and every cell
                        in its `repertoire` (what --selection map chooses among)
     OUT/map.md         coverage and QD score, and the best cell per Table 2 direction
@@ -42,15 +42,24 @@ def primitive_of(measurement: dict, turn: bool) -> Primitive:
     )
 
 
-def nearest_cells(run: MapRun) -> dict[float, dict]:
-    """Per Table 2 direction, the step cell whose move lands nearest 20 mm that way (its F breaks ties)."""
+# How far from a Table 2 move (20 mm that way) a cell may land and still stand for it.
+TABLE2_REACH_MM = 3.0
+
+
+def table2_cells(run: MapRun) -> dict[float, dict]:
+    """Per Table 2 direction, the step cell of least F among those landing within
+    TABLE2_REACH_MM of its 20 mm move; the nearest cell where none does."""
     steps = [m for cell, m in run.archive.elites() if cell.kind == "step"]
     out = {}
     for d in TABLE2_DIRECTIONS:
         target = (20.0 * math.cos(math.radians(d)), 20.0 * math.sin(math.radians(d)))
-        out[d] = min(
-            steps, key=lambda m: (round(math.dist(m["move"][:2], target), 6), m["fitness"]), default=None
-        )
+        near = [m for m in steps if math.dist(m["move"][:2], target) <= TABLE2_REACH_MM]
+        if near:
+            out[d] = min(near, key=lambda m: (m["fitness"], math.dist(m["move"][:2], target)))
+        else:
+            out[d] = min(
+                steps, key=lambda m: (round(math.dist(m["move"][:2], target), 6), m["fitness"]), default=None
+            )
     return out
 
 
@@ -63,7 +72,7 @@ def write_map_outputs(run: MapRun, command: str, commit: str) -> list[Path]:
     origin_of = {id(m): o for m, o in zip(run.archive.measurements, run.origins, strict=True)}
     steps = [m for cell, m in elites if cell.kind == "step"]
     turns = [m for cell, m in elites if cell.kind == "turn"]
-    nearest = nearest_cells(run)
+    nearest = table2_cells(run)
     # Named by the Table 2 direction each stands for, so a library's one-per-goal rule holds.
     library = [
         dataclasses.replace(primitive_of(m, False), direction_deg=d)
@@ -77,8 +86,8 @@ def write_map_outputs(run: MapRun, command: str, commit: str) -> list[Path]:
         if best is not None:
             library.append(primitive_of(best, True))
     header = {
-        "source": "the map of moves (bsdrake map): per Table 2 direction the cell nearest its 20 mm "
-        "move, the largest turn each way; every cell in the repertoire",
+        "source": "the map of moves (bsdrake map): per Table 2 direction the best cell within "
+        f"{TABLE2_REACH_MM:g} mm of its 20 mm move, the largest turn each way; every cell in the repertoire",
         **({"scenario": robot_overlay(run.scenario)} if robot_overlay(run.scenario) else {}),
         "map": {
             "cell_mm": config.cell_mm,
@@ -115,7 +124,13 @@ def write_map_outputs(run: MapRun, command: str, commit: str) -> list[Path]:
     write_text_atomic(out / "map.md", map_markdown(stats, nearest, len(run.seeds)))
     written = [out / "map.yaml", out / "cells.csv", out / "map.md"]
     cells = [(m["move"][0], m["move"][1], m["fitness"]) for m in steps]
-    written += move_map_plot(cells, config, out / "heatmap", f"The map of moves: {len(steps)} step cells")
+    written += move_map_plot(
+        cells,
+        config,
+        out / "heatmap",
+        f"The map of moves: {stats['step_cells']} step cells of "
+        f"{config.min_move_mm:g}-{config.max_move_mm:g} mm ({len(steps)} in all)",
+    )
     written += qd_plot(run.history(), out / "qd", "The map of moves: coverage and QD score")
     return written
 
@@ -135,7 +150,8 @@ def map_markdown(stats: dict, nearest: dict[float, dict | None], seeds: int) -> 
         f"| turn cells (moves of at most 5 mm) | {stats['turn_cells']}, {lo:+.1f}° to {hi:+.1f}° |",
         f"| QD score | {stats['qd_score']:.0f} |",
         "",
-        "The cell nearest each Table 2 move (20 mm that way), beside the paper's F:",
+        f"The best cell within {TABLE2_REACH_MM:g} mm of each Table 2 move (20 mm that way), "
+        "beside the paper's F:",
         "",
         "| direction | move dx, dy mm | F (map) | swing mm | F (paper) |",
         "| ---: | --- | ---: | ---: | ---: |",

@@ -1,0 +1,6 @@
+# Held out for the map rule: written after the rule and while the committed
+# map was being searched, before anyone followed a path with it.
+# A full circle of radius 3 cm, clockwise from the origin heading +x.
+path: {type: arc, radius: 0.03, sweep_deg: -360}
+end_tolerance_mm: 10
+max_primitives: 80
