@@ -172,7 +172,8 @@ def test_the_readme_trials_numbers_are_the_committed_study():
 
 def test_the_library_that_does_not_lunge_is_what_the_readme_says():
     """The README's no-lunge figures are copied by hand; they must match the
-    committed library, its runs' records and the path suite run with it."""
+    committed library, its runs' records and the path suite run with it (and
+    the map's row, the suite run with the map rule)."""
     import csv
     import json
     import os
@@ -190,16 +191,20 @@ def test_the_library_that_does_not_lunge_is_what_the_readme_says():
         (record,) = {json.dumps(r): r for r in records if r["chromosome"] == p["chromosome"]}.values()
         assert record["d_swing_mm"] <= 15.0, p["run"]
     text = (ROOT / "README.md").read_text()
-    for label, suite, centre in (
-        ("no-lunge library", "path-suite-no-lunge", "{:.1f}"),
-        ("C = 30 library", "path-suite-c30", "{:.0f}"),
+    suite_paths = {f.stem for f in (ROOT / "studies" / "paths").glob("*.yaml")}
+    assert len(suite_paths) == 10
+    for label, suite, rule, centre in (
+        ("no-lunge library", "path-suite-no-lunge", "adaptive", "{:.1f}"),
+        ("C = 30 library", "path-suite-c30", "adaptive", "{:.0f}"),
+        ("map of moves, map rule", "map/suite", "map", "{:.1f}"),
     ):
         with open(ROOT / "studies" / "results" / suite / "suite.csv") as f:
-            adaptive = [r for r in csv.DictReader(f) if r["rule"] == "adaptive"]
-        reached = sum(r["reached"] == "True" for r in adaptive)
-        step_ends = max(float(r["max_step_end_cross_track_mm"]) for r in adaptive)
-        deviation = centre.format(max(float(r["max_cross_track_mm"]) for r in adaptive))
-        row = f"| {reached} of {len(adaptive)} | {step_ends:.1f} mm | {deviation} mm |"
+            runs = [r for r in csv.DictReader(f) if r["rule"] == rule and r["path"] in suite_paths]
+        assert len(runs) == 10, suite
+        reached = sum(r["reached"] == "True" for r in runs)
+        step_ends = max(float(r["max_step_end_cross_track_mm"]) for r in runs)
+        deviation = centre.format(max(float(r["max_cross_track_mm"]) for r in runs))
+        row = f"| {reached} of {len(runs)} | {step_ends:.1f} mm | {deviation} mm |"
         assert readme_table_row(text, label) == row.strip("| ").split(" | "), label
 
 
@@ -243,3 +248,28 @@ def test_the_robustness_figures_are_the_committed_studies():
     assert (
         f"| **{study_best[1] - (study_best[1] - ok_of('study-evolved2', 'robust+recovery')[0])}** |" in page
     )
+
+
+def test_the_map_of_moves_is_what_the_results_page_says():
+    """The results page holds the committed map's own tables (map.md) row for
+    row, and its suite table the committed suites' rows."""
+    import csv
+
+    folder = ROOT / "studies" / "results" / "map"
+    page = (ROOT / "docs" / "results.md").read_text()
+    rows = [line for line in (folder / "map.md").read_text().splitlines() if line.startswith("| ")]
+    assert len(rows) >= 14 and all(row in page for row in rows)
+    section = page.split("## The map of moves")[1].split("\n## ")[0]
+    for suite, rule in (("suite", "map"), ("suite-no-lunge", "adaptive")):
+        with open(folder / suite / "suite.csv") as f:
+            for r in csv.DictReader(f):
+                (line,) = [line for line in section.splitlines() if line.startswith(f"| {r['path']} |")]
+                cells = [c.strip() for c in line.split("|")[2:-1]]
+                at = 0 if rule == "map" else 4
+                assert ("not reached" in cells[at]) == (r["reached"] != "True"), (suite, r["path"])
+                assert [cells[at].split(",")[0], *cells[at + 1 : at + 4]] == [
+                    r["steps"],
+                    f"{float(r['max_step_end_cross_track_mm']):.1f}",
+                    f"{float(r['max_cross_track_mm']):.1f}",
+                    f"{float(r['rms_cross_track_mm']):.1f}",
+                ], (suite, r["path"])

@@ -327,4 +327,4 @@ def test_cells_of_the_committed_map_repeat_their_moves_on_its_robot():
     for cell in cells:
         again = measure_task(evaluator, cell["chromosome"])
         assert math.dist(again["move"][:2], (cell["dx_mm"], cell["dy_mm"])) <= 1.0, cell
-        assert again["n_off_home"] == 0 and again["fitness"] == pytest.approx(cell["fitness"], abs=0.5)
+        assert again["n_off_home"] == 0 and again["fitness"] == pytest.approx(cell["fitness"], abs=1e-3)

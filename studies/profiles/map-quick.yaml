@@ -1,5 +1,5 @@
 # A small map of moves (bsdrake map) for the tests and a first look, in about
-# 3 minutes on 2 cores: the robot with leg bumpers, cells of 4 mm, 32 seeds
+# 75 s on 2 cores: the robot with leg bumpers, cells of 4 mm, 32 seeds
 # at most (one per cell of the records given with --from) and 32 search
 # simulations. Each candidate is played from the initial posture, after
 # itself and after the 0 deg primitive of the best controller's library

@@ -1,5 +1,5 @@
-# Held out for the map rule: written after the rule and while the committed
-# map was being searched, before anyone followed a path with it.
+# Held out for the map rule: written after the rule, while the committed
+# map was being searched (before it existed).
 # A full circle of radius 3 cm, clockwise from the origin heading +x.
 path: {type: arc, radius: 0.03, sweep_deg: -360}
 end_tolerance_mm: 10
