@@ -1,11 +1,17 @@
 """The robustness study: paths of the suite followed across many worlds
-(studies/worlds/study.yaml) by three controllers: the nominal library with
-the paper's rule, the nominal library with the adaptive rule, and the robust
-library with the recovery rule.
+(studies/worlds/study.yaml) by four controllers: the nominal library with
+the paper's rule, the nominal library with the adaptive rule, the robust
+library with the recovery rule, and the map of moves with its maps of
+damaged robots under the trial-and-error rule.
 
-Usage: python studies/robustness.py [--nominal LIB] [--robust LIB] [--worlds FILE]
-           [--paths FILE ...] [--out DIR] [--workers N] [--resume]
+Usage: python studies/robustness.py [--nominal LIB] [--robust LIB] [--trial LIB]
+           [--worlds FILE] [--paths FILE ...] [--out DIR] [--workers N] [--resume]
            [--config FILE | --profile NAME ...] [--controllers NAME ...]
+           [--beside CSV ...]
+
+--beside adds the rows of another run of the same worlds and paths (its
+robustness.csv) to the tables, so a controller run alone is read beside
+those already measured.
 
 --config/--profile give the base scenario every world overlays (the default
 robot without), e.g. `--profile leg_bumpers`; --controllers runs only those
@@ -55,11 +61,12 @@ RESULTS = HERE / "results"
 PATHS = ["corner_90", "s_curve", "zigzag", "u_turn", "random_curve"]
 
 
-def controllers(nominal: Path, robust: Path) -> list[tuple[str, Path, str]]:
+def controllers(nominal: Path, robust: Path, trial: Path) -> list[tuple[str, Path, str]]:
     return [
         ("nominal+paper", nominal, "paper"),
         ("nominal+adaptive", nominal, "adaptive"),
         ("robust+recovery", robust, "recovery"),
+        ("map+trial", trial, "trial"),
     ]
 
 
@@ -109,6 +116,7 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--nominal", type=Path, default=RESULTS / "beyond" / "primitives.yaml")
     parser.add_argument("--robust", type=Path, default=RESULTS / "robustness" / "primitives.yaml")
+    parser.add_argument("--trial", type=Path, default=RESULTS / "robustness" / "trial" / "primitives.yaml")
     parser.add_argument("--worlds", type=Path, default=HERE / "worlds" / "study.yaml")
     default_paths = [HERE / "paths" / f"{p}.yaml" for p in PATHS]
     parser.add_argument("--paths", nargs="+", type=Path, default=default_paths)
@@ -116,33 +124,35 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--workers", type=int, default=min(2, os.cpu_count() or 1))
     parser.add_argument("--resume", action="store_true")
     add_intact_option(parser)
-    names = [name for name, _, _ in controllers(Path(), Path())]
+    names = [name for name, _, _ in controllers(Path(), Path(), Path())]
     parser.add_argument("--controllers", nargs="+", choices=names, default=names)
+    parser.add_argument("--beside", nargs="+", type=Path, default=[], metavar="CSV")
     add_scenario_options(parser)
     args = parser.parse_args(argv)
-    scenario = scenario_of(args, [args.nominal, args.robust])
+    chosen = [c for c in controllers(args.nominal, args.robust, args.trial) if c[0] in args.controllers]
+    scenario = scenario_of(args, list(dict.fromkeys(library for _, library, _ in chosen)))
     for path in args.paths:
         load_path(path)
-    for library in (args.nominal, args.robust):
+    for _, library, _ in chosen:
         load_library(library, scenario.module_count, scenario.fitness.n_max, scenario.states.levels)
+    beside = [row for csv in args.beside for row in read_rows(csv)]
     worlds = load_worlds(args.worlds, scenario)
     intact_rows = read_rows(args.intact) if args.intact else []
     rows = []
     backend = make_backend(scenario, args.workers)
     try:
-        for name, library, rule in controllers(args.nominal, args.robust):
-            if name not in args.controllers:
-                continue
+        for name, library, rule in chosen:
             print(f"{name}: {len(worlds)} worlds x {len(args.paths)} paths", flush=True)
             found = run_all(args.out / name, library, args.paths, [rule], worlds, backend, print, args.resume)
             rows += [{**r, "rule": name} for r in found]
     finally:
         backend.close()
+    rows = [r for r in beside if r["rule"] not in {name for name, _, _ in chosen}] + rows
     write_csv_atomic(args.out / "robustness.csv", rows, COLUMNS)
     limp = limp_leg_worlds(worlds, scenario)
     text = study_markdown(rows, args.nominal, args.robust, scenario_files(args), limp, intact_rows)
     write_text_atomic(args.out / "robustness.md", text)
-    n = len(args.controllers)
+    n = len({r["rule"] for r in rows})
     shape = f"{len(args.paths)} paths x {len(worlds)} worlds x {n} controller{'s' if n > 1 else ''}"
     title = f"Robustness: {shape}"
     robustness_grid(rows, args.out / "robustness", title, STEP_END_TOLERANCE_MM)

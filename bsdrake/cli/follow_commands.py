@@ -11,7 +11,14 @@ from bsdrake.following.paths import RULES
 
 
 def follow_path(
-    scenario, path, library, out: Path, replay_file: Path | None = None, repertoire=(), damage_maps=()
+    scenario,
+    path,
+    library,
+    out: Path,
+    replay_file: Path | None = None,
+    repertoire=(),
+    damage_maps=(),
+    move_maps=(),
 ):
     """Follow a path, write its outputs (and a replay); returns (result, files written)."""
     from bsdrake.cli.robot_commands import new_replay
@@ -20,7 +27,13 @@ def follow_path(
     replay = new_replay(replay_file)
     meshcat = replay.meshcat if replay else None
     follower = PathFollower(
-        scenario, path, library, meshcat=meshcat, repertoire=repertoire, damage_maps=damage_maps
+        scenario,
+        path,
+        library,
+        meshcat=meshcat,
+        repertoire=repertoire,
+        damage_maps=damage_maps,
+        move_maps=move_maps,
     )
     result, trajectory, log = replay.record(follower.run, path) if replay else follower.run()
     written = write_follow_outputs(
@@ -46,6 +59,7 @@ def follow_summary(path, result) -> str:
 def cmd_follow(args) -> int:
     from bsdrake.following.follower import check_end_heading, load_primitives
     from bsdrake.following.paths import load_path
+    from bsdrake.library.move_maps import library_move_maps
 
     path = load_path(args.path)  # a bad path file is named before the library is read
     scenario = scenario_of(args, [args.library])
@@ -53,7 +67,10 @@ def cmd_follow(args) -> int:
         path = dataclasses.replace(path, selection=args.selection)
     library, repertoire, maps = load_primitives(args.library, scenario)
     check_end_heading(path, library, args.path, args.library)
-    result, written = follow_path(scenario, path, library, Path(args.out), args.replay, repertoire, maps)
+    move_maps = library_move_maps(args.library, scenario) if path.selection == "trial" else []
+    result, written = follow_path(
+        scenario, path, library, Path(args.out), args.replay, repertoire, maps, move_maps
+    )
     if args.json:
         print(json.dumps(result.to_json(), sort_keys=True))
     else:

@@ -47,7 +47,7 @@ def cmd_map(args) -> int:
         scenario = scenario_of(args)
         seeds, seeded_from = seeds_for(scenario, args.starts_from or [])
         run = MapRun.create(out, scenario, seeds, seeded_from)
-        progress(f"[map] {len(seeds)} seeds from the records of {len(seeded_from)} run folders")
+        progress(f"[map] {len(seeds)} seeds from {len(seeded_from)} folders (maps and runs)")
     backend = make_backend(run.scenario, args.workers, args.dask_scheduler)
     try:
         announce(backend)
@@ -72,7 +72,8 @@ def add_commands(sub) -> None:
         nargs="+",
         default=None,
         metavar="RUN_DIR",
-        help="seed from the records of every run folder at or under these (with the robot's symmetries)",
+        help="seed from the records of every run folder at or under these (with the robot's symmetries), "
+        "or from the elites of a map folder (map.max_seeds of them at most, spread over the plane)",
     )
     add_engine(m)
     m.add_argument("--resume", action="store_true", help="continue the map in --out where it stopped")

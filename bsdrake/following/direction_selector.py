@@ -12,13 +12,14 @@ advances, step budget spent) it ends the simulation.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections.abc import Sequence
 
 import numpy as np
 from pydrake.systems.framework import Context, EventStatus, LeafSystem, State
 
-from bsdrake.core.planar import move_in_frame, yaw_of_quaternion
+from bsdrake.core.planar import move_error, move_in_frame, yaw_of_quaternion
 from bsdrake.core.scenario import SensingConfig
 from bsdrake.following import diagnosis, pose_filter
 from bsdrake.following.paths import REPERTOIRE_RULES, PathSpec
@@ -27,6 +28,7 @@ from bsdrake.following.rules import (
     MAP_GOOD_ADVANCE_M,
     MAP_MOVE_NOISE_MM,
     STOP_REASONS,
+    TRIAL_KAPPA,
     Candidates,
     Decision,
     Memory,
@@ -35,6 +37,7 @@ from bsdrake.following.rules import (
     choose_map,
     choose_primitive,
     choose_recovery,
+    choose_trial,
     corrected_moves,
     fail_tolerances_for_noise,
     least_learning_rate,
@@ -42,8 +45,10 @@ from bsdrake.following.rules import (
     predictions,
     prior_weight_for_noise,
     rebased,
+    trial_exploring,
 )
 from bsdrake.library.damage_maps import DamageMap, DamageMaps, chromosome_key
+from bsdrake.library.move_maps import MoveMap
 from bsdrake.library.primitives import Primitive
 from bsdrake.robot import fsm
 from bsdrake.robot.diagram import RobotLayout
@@ -73,7 +78,12 @@ class DirectionSelector(LeafSystem):
     diagnosed after every primitive (``bsdrake.following.diagnosis``); once
     they match a map, the rule walks with the map's library and expects the
     map's moves (`rules.rebased`).  A damage stays diagnosed until another
-    map matches better."""
+    map matches better.
+
+    Under the trial rule the candidates are the map's cells (the library's
+    repertoire) and, after them, every map of `move_maps` (maps of damaged
+    robots, each turned onto every leg); the diagnosis picks one of those,
+    and only while the moves miss (`rules.trial_exploring`)."""
 
     def __init__(
         self,
@@ -83,6 +93,7 @@ class DirectionSelector(LeafSystem):
         sensing: SensingConfig | None = None,
         repertoire: Sequence[Primitive] = (),
         damage_maps: Sequence[DamageMap] | DamageMaps = (),
+        move_maps: Sequence[MoveMap] = (),
     ):
         super().__init__()
         self._sensing = sensing or SensingConfig()
@@ -92,6 +103,14 @@ class DirectionSelector(LeafSystem):
             library = list(library) + list(repertoire)
         if path.selection != "recovery":
             damage_maps = ()
+        # The trial rule's maps: the intact one (the library and its repertoire), then each damaged one.
+        move_maps = list(move_maps) if path.selection == "trial" else []
+        self._map_sets = [np.arange(len(library))]
+        for m in move_maps:
+            self._map_sets.append(np.arange(len(library), len(library) + len(m.cells)))
+            library = library + list(m.cells)
+        if move_maps:
+            damage_maps = [DamageMap(m.name, m.modules, (), {}) for m in move_maps]
         intact = Candidates.of(library, library_size)
         self._maps = list(damage_maps)
         # Per candidate, the modules it times out on the intact robot too (no evidence of damage).
@@ -100,8 +119,13 @@ class DirectionSelector(LeafSystem):
         for i, p in enumerate(library):
             for leg, module in timeouts.get(chromosome_key(p), ()):
                 self._expected[i, leg * robot.modules_per_leg + module] = True
-        # What the recovery rule chooses among: intact, then with each map.
-        self._candidates = [intact] + [intact.with_priors(*m.priors(library)) for m in self._maps]
+        # What the recovery rule chooses among: intact, then with each map (the trial rule: each map's cells).
+        if move_maps:
+            self._candidates = [
+                dataclasses.replace(intact, library=tuple(map(int, s))) for s in self._map_sets
+            ]
+        else:
+            self._candidates = [intact] + [intact.with_priors(*m.priors(library)) for m in self._maps]
         self._modules_per_leg = robot.modules_per_leg
         # The advance a step is charged for falling short of, intact and with
         # each map: longer under a map of one limp leg (rules.MAP_GOOD_ADVANCE_M).
@@ -128,13 +152,19 @@ class DirectionSelector(LeafSystem):
         self._plant_state_port = self.DeclareVectorInputPort(name="plant_state", size=robot.plant_state_size)
         self._request = self.DeclareDiscreteState(np.zeros(2 + self._max_steps * module_count))
         self._status = self.DeclareDiscreteState(np.zeros(6))
-        self._memory = self.DeclareDiscreteState(Memory.initial(self._library).to_vector())
+        # The learning rules' memory (n x n pairs: too large to keep for a map's thousands of cells).
+        learning = path.selection in LEARNING_RULES
+        self._memory = self.DeclareDiscreteState(
+            Memory.initial(self._library).to_vector() if learning else [0.0]
+        )
         self._log = self.DeclareDiscreteState(np.full(len(LOG_COLUMNS) * (path.max_primitives + 1), np.nan))
         # [timeout flags of the last WINDOW primitives (rows), map in use + 1 (0: none), step diagnosed].
         self._diagnosis = self.DeclareDiscreteState(
             np.concatenate([np.zeros(diagnosis.WINDOW * module_count), [0.0, -1.0]])
         )
         self._estimate = self.DeclareDiscreteState(np.full(pose_filter.PoseEstimate.SIZE, np.nan))
+        # The trial rule's: the move expected of the cell chosen, then each step's move error [mm], [deg].
+        self._trial = self.DeclareDiscreteState(np.full(3 + 2 * (path.max_primitives + 1), np.nan))
         self._filtering = self._sensing.pose_filter and path.selection in LEARNING_RULES
         self.DeclareStateOutputPort("program_request", self._request)
         self.DeclareStateOutputPort("selector_status", self._status)
@@ -184,6 +214,12 @@ class DirectionSelector(LeafSystem):
             row["damage_map"] = self._maps[in_use - 1].name if in_use else None
             row["from_library"] = row["index"] < 0 or row["index"] in self._candidates[in_use].library
             rows.append(row)
+        if self._path.selection == "trial":  # each step's move against what the rule expected of it
+            errors = context.get_discrete_state(self._trial).value()[3:].reshape(-1, 2)
+            for k, row in enumerate(rows):
+                mm, deg = errors[k]
+                row["move_error_mm"] = None if math.isnan(mm) else float(mm)
+                row["move_error_deg"] = None if math.isnan(deg) else float(deg)
         return rows
 
     def memory(self, context: Context) -> Memory:
@@ -195,21 +231,22 @@ class DirectionSelector(LeafSystem):
         in_use = int(d[-2])
         return (self._maps[in_use - 1].name, int(d[-1])) if in_use else (None, None)
 
-    def _diagnosed(self, context: Context, memory, steps: int, in_use: int, played: int):
+    def _diagnosed(self, context: Context, steps: int, in_use: int, played: int, may_change: bool = True):
         """The timeouts of the primitive just played (`played`) added to the
-        window, and the map in use after them; the memory rebased if it changed."""
+        window, the map in use after them (another only if `may_change`),
+        and whether it changed."""
         d = context.get_discrete_state(self._diagnosis).value().copy()
         n = len(d) - 2
         window = diagnosis.pushed(
             d[:n].reshape(diagnosis.WINDOW, -1), self._unsettled_port.Eval(context), self._expected[played]
         )
         found = diagnosis.diagnose(diagnosis.broken_modules(window, self._modules_per_leg), self._maps)
-        if found is not None and found + 1 != in_use:
+        changed = may_change and found is not None and found + 1 != in_use
+        if changed:
             in_use = found + 1
-            memory = rebased(memory, self._candidates[in_use].priors)
             d[-1] = steps
         d[:n], d[-2] = window.reshape(-1), in_use
-        return d, memory, in_use
+        return d, in_use, changed
 
     def _predicting(
         self,
@@ -236,6 +273,46 @@ class DirectionSelector(LeafSystem):
             (int(log[k, 0]), move_in_frame((*poses[k][0], poses[k][1]), (*poses[k + 1][0], poses[k + 1][1])))
             for k in range(steps)
         ]
+
+    def _trial_decision(self, context, state, log, steps, previous, xy, heading, xy_seen, s_now):
+        """The trial rule's step: the last move's error, the diagnosis (a new
+        map only while exploring), then the choice on the map in use."""
+        trial = context.get_discrete_state(self._trial).value().copy()
+        d = context.get_discrete_state(self._diagnosis).value()
+        in_use, since = int(d[-2]), max(int(d[-1]), 0)
+        noise = self._sensing.pose_noise_mm
+        tolerances = fail_tolerances_for_noise(noise, self._sensing.heading_noise_deg)
+        observed = self._observed_moves(log, steps, xy, heading)
+        exploring = False
+        if previous is not None:
+            error = move_error(trial[:3], observed[-1][1])
+            trial[3 + 2 * (steps - 1) : 3 + 2 * steps] = error
+            exploring = trial_exploring(error, tolerances)
+            if self._maps:
+                diagnosed, in_use, changed = self._diagnosed(context, steps, in_use, previous, exploring)
+                state.get_mutable_discrete_state(self._diagnosis).set_value(diagnosed)
+                since = steps if changed else since
+        cells = self._map_sets[in_use]
+        local = {int(g): k for k, g in enumerate(cells)}
+        seen = [(local[i], m) for k, (i, m) in enumerate(observed) if k >= since and i in local]
+        decision = choose_trial(
+            self._map_moves[cells],
+            self._map_turns[cells],
+            seen,
+            exploring and TRIAL_KAPPA > 0,
+            xy_seen,
+            heading,
+            self._path,
+            s_now,
+            steps,
+            noise_std_mm=math.hypot(MAP_MOVE_NOISE_MM, math.sqrt(2.0) * noise),
+            swings_mm=self._map_swings[cells],
+        )
+        if decision.index is not None:
+            decision = dataclasses.replace(decision, index=int(cells[decision.index]))
+            trial[:3] = decision.move
+        state.get_mutable_discrete_state(self._trial).set_value(trial)
+        return decision, in_use
 
     def outcome(self, context: Context) -> tuple[bool, str, float]:
         """(finished, stop reason, faults seen over all played primitives)."""
@@ -281,7 +358,9 @@ class DirectionSelector(LeafSystem):
                         ),
                     )  # fmt: skip
                     if self._maps:
-                        diagnosed, memory, in_use = self._diagnosed(context, memory, steps, in_use, previous)
+                        diagnosed, in_use, changed = self._diagnosed(context, steps, in_use, previous)
+                        if changed:
+                            memory = rebased(memory, self._candidates[in_use].priors)
                         state.get_mutable_discrete_state(self._diagnosis).set_value(diagnosed)
                 else:
                     memory = observe(memory, before, previous, observed, steps)
@@ -318,6 +397,10 @@ class DirectionSelector(LeafSystem):
                 s_now,
                 steps,
                 swings_mm=self._map_swings,
+            )
+        elif self._path.selection == "trial":
+            decision, in_use = self._trial_decision(
+                context, state, log, steps, previous, xy, heading, xy_seen, s_now
             )
         else:
             decision = choose_primitive(xy, heading, self._path, self._library, steps, s_now)

@@ -22,6 +22,7 @@ from bsdrake.evaluation.evaluator import Evaluator, Trajectory
 from bsdrake.following.direction_selector import DirectionSelector
 from bsdrake.following.paths import REPERTOIRE_RULES, PathSpec
 from bsdrake.library.damage_maps import DamageMap, DamageMaps, library_damage_maps
+from bsdrake.library.move_maps import MoveMap, library_move_maps
 from bsdrake.library.primitives import Primitive
 
 
@@ -79,14 +80,17 @@ class PathFollower:
         meshcat=None,
         repertoire: Sequence[Primitive] = (),
         damage_maps: Sequence[DamageMap] | DamageMaps = (),
+        move_maps: Sequence[MoveMap] = (),
     ):
         self.path, self.library = path, list(library)
-        # What the selector chooses among: the library, and the recovery rule's repertoire.
+        # What the selector chooses among: the library, the repertoire, and the trial rule's maps.
         self.candidates = self.library + (list(repertoire) if path.selection in REPERTOIRE_RULES else [])
+        if path.selection == "trial":
+            self.candidates += [p for m in move_maps for p in m.cells]
         self.evaluator = Evaluator(
             scenario,
             program_source=lambda robot: DirectionSelector(
-                path, self.library, robot, scenario.sensing, repertoire, damage_maps
+                path, self.library, robot, scenario.sensing, repertoire, damage_maps, move_maps
             ),
             meshcat=meshcat,
         )
@@ -222,7 +226,9 @@ def follow_task(
     if selection:
         path = dataclasses.replace(path, selection=selection)
     library, repertoire, maps = load_primitives(library_file, s)
-    result, trajectory, log = PathFollower(s, path, library, repertoire=repertoire, damage_maps=maps).run()
+    move_maps = library_move_maps(library_file, s) if path.selection == "trial" else []
+    follower = PathFollower(s, path, library, repertoire=repertoire, damage_maps=maps, move_maps=move_maps)
+    result, trajectory, log = follower.run()
     return {"result": result.to_json(), "xy": trajectory.xy.tolist(), "decisions": log}
 
 

@@ -49,6 +49,18 @@ on the path (`choose_map`), its expected move the map's corrected by a
 Gaussian process over the errors of the moves measured so far, nearby
 moves counting most (`MoveGP`, `corrected_moves`); turns for the path's
 end heading.
+
+`trial` (needs a map of moves, and maps for damaged robots beside it,
+`damaged_maps:`): trial and error on the map (Cully et al. 2015). The map
+in use is the intact one until the diagnosis of servo timeouts names a
+damage, then that damage's map (turned onto the leg diagnosed); its moves
+are the prior mean of a Gaussian process over the errors of the moves
+measured since (`MoveGP`, with a share of the error common to every cell:
+one play tells about all). While the last move missed its expectation by
+more than the tolerance, the choice is optimistic (`choose_map`'s
+`optimism_mm`: TRIAL_KAPPA GP standard deviations off each cell's cost),
+and a new diagnosis may change the map; once a move is back within the
+tolerance it stops exploring (`trial_exploring`).
 """
 
 from __future__ import annotations
@@ -587,6 +599,31 @@ class MoveGP:
     length_scale_mm: float = MAP_LENGTH_SCALE_MM
     error_std_mm: float = MAP_ERROR_STD_MM
     noise_std_mm: float = MAP_MOVE_NOISE_MM
+    # The spread of an error every cell shares (a constant kernel beside the
+    # squared exponential; the trial rule's): a damage shifts every move alike.
+    shared_std_mm: float = 0.0
+
+    @property
+    def prior_std_mm(self) -> float:
+        return math.hypot(self.error_std_mm, self.shared_std_mm)
+
+    def kernel(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+        """The covariance of the errors of moves `a` (n, 2+) and `b` (k, 2+) [mm^2]."""
+        d2 = ((a[:, None, :2] - b[None, :, :2]) ** 2).sum(axis=2)
+        return self.error_std_mm**2 * np.exp(-0.5 * d2 / self.length_scale_mm**2) + self.shared_std_mm**2
+
+    def log_likelihood(self, moves: np.ndarray, errors: np.ndarray) -> float:
+        """The log marginal likelihood of position errors (k, 2) measured at
+        moves (k, 2+), the x and y errors independent under this kernel (how
+        the trial rule's hyperparameters are measured, studies/trial_gp.py)."""
+        moves, errors = np.asarray(moves, dtype=float), np.asarray(errors, dtype=float)[:, :2]
+        gram = self.kernel(moves, moves) + self.noise_std_mm**2 * np.eye(len(moves))
+        chol = np.linalg.cholesky(gram)
+        alpha = np.linalg.solve(chol.T, np.linalg.solve(chol, errors))
+        fit = -0.5 * float((errors * alpha).sum())
+        return fit - errors.shape[1] * (
+            float(np.log(np.diag(chol)).sum()) + 0.5 * len(moves) * math.log(2 * math.pi)
+        )
 
     def posterior(
         self, prior: np.ndarray, observed: Sequence[tuple[int, Sequence[float]]]
@@ -595,18 +632,14 @@ class MoveGP:
         its position [mm] (n,), given (cell, measured move) pairs."""
         prior = np.asarray(prior, dtype=float).reshape(-1, 3)
         if not observed:
-            return prior.copy(), np.full(len(prior), self.error_std_mm)
+            return prior.copy(), np.full(len(prior), self.prior_std_mm)
         played = np.array([i for i, _ in observed], dtype=int)
         errors = np.array([m for _, m in observed], dtype=float) - prior[played]
-
-        def kernel(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-            d2 = ((a[:, None, :2] - b[None, :, :2]) ** 2).sum(axis=2)
-            return self.error_std_mm**2 * np.exp(-0.5 * d2 / self.length_scale_mm**2)
-
+        kernel = self.kernel
         gram = kernel(prior[played], prior[played]) + self.noise_std_mm**2 * np.eye(len(played))
         cross = kernel(prior, prior[played])  # (n, k)
         weights = np.linalg.solve(gram, cross.T).T  # (n, k)
-        variance = np.maximum(self.error_std_mm**2 - (weights * cross).sum(axis=1), 0.0)
+        variance = np.maximum(self.prior_std_mm**2 - (weights * cross).sum(axis=1), 0.0)
         return prior + weights @ errors, np.sqrt(variance)
 
 
@@ -630,12 +663,15 @@ def choose_map(
     steps_taken: int,
     min_move_mm: float = 5.0,
     swings_mm: np.ndarray | None = None,
+    optimism_mm: np.ndarray | None = None,
+    lookahead_m: float = MAP_LOOKAHEAD_M,
 ) -> Decision:
     """The map rule: the step whose expected end lands nearest the point
-    MAP_LOOKAHEAD_M ahead on the path (any direction, any length the map
+    `lookahead_m` (MAP_LOOKAHEAD_M) ahead on the path (any direction, any length the map
     holds), charged MAP_CROSS_TRACK_WEIGHT x its distance from the path and
     MAP_SWING_WEIGHT x its swing beyond MAP_SWING_FREE_MM (`swings_mm`,
-    where the map measured them); it must advance along the path. At the end, with `end_heading_deg`, the
+    where the map measured them), less `optimism_mm` (the trial rule's
+    upper-confidence bonus, per cell); it must advance along the path. At the end, with `end_heading_deg`, the
     turn that leaves the smallest heading error, while one improves it by
     more than half its own yaw. `moves` are the expected moves (n, 3)
     (corrected_moves), `turns` which cells are turns."""
@@ -655,9 +691,11 @@ def choose_map(
     c, s = math.cos(heading_rad), math.sin(heading_rad)
     world = np.column_stack([c * moves[:, 0] - s * moves[:, 1], s * moves[:, 0] + c * moves[:, 1]]) / 1000.0
     ends = np.asarray(xy, dtype=float) + world
-    target = path.point_at(min(s_now + MAP_LOOKAHEAD_M, path.length))
+    target = path.point_at(min(s_now + lookahead_m, path.length))
     swing = np.zeros(len(moves)) if swings_mm is None else np.nan_to_num(np.asarray(swings_mm, dtype=float))
     swing_cost = MAP_SWING_WEIGHT * np.maximum(0.0, swing - MAP_SWING_FREE_MM) / 1000.0
+    if optimism_mm is not None:
+        swing_cost = swing_cost - np.asarray(optimism_mm, dtype=float) / 1000.0
     best, best_cost = None, math.inf
     for i in np.flatnonzero(~turns & (np.hypot(moves[:, 0], moves[:, 1]) >= min_move_mm)):
         s_end, d_end = path.project(ends[i], near_s=s_now)
@@ -671,3 +709,60 @@ def choose_map(
     return Decision(
         best, "advance", (float(ends[best, 0]), float(ends[best, 1])), best_cost, move=tuple(moves[best])
     )
+
+
+# -- the trial-and-error rule ------------------------------------------------------
+
+# The trial rule's GP (MoveGP): its squared-exponential length scale [mm],
+# the spread of the errors local to a cell's neighbourhood and of the
+# error all cells share [mm] (docs/path-following.md: measured on the maps
+# of damaged robots against the intact map, studies/trial_gp.py) ...
+TRIAL_LENGTH_SCALE_MM = 6.0
+TRIAL_ERROR_STD_MM = 3.0
+TRIAL_SHARED_STD_MM = 3.0
+# ... and while exploring, each cell's cost is lowered by this many of its
+# GP standard deviations (the upper confidence bound) ...
+TRIAL_KAPPA = 1.0
+# ... and the rule aims this far ahead [m], half the map rule's: on a damaged
+# robot the intact map's moves err in proportion to their length (measured
+# with leg 0 limp: a median 7 mm for moves of 5-10 mm, 13 mm for 20-30 mm,
+# 23 mm beyond), so while the evidence is thin it tries short steps.
+TRIAL_EXPLORING_LOOKAHEAD_M = 0.010
+
+
+def trial_gp(noise_std_mm: float) -> MoveGP:
+    return MoveGP(TRIAL_LENGTH_SCALE_MM, TRIAL_ERROR_STD_MM, noise_std_mm, TRIAL_SHARED_STD_MM)
+
+
+def trial_exploring(last_error: tuple[float, float] | None, tolerances: tuple[float, float]) -> bool:
+    """Whether the trial rule explores: the last move (its (mm, deg) error
+    against what was expected of it; None before one is measured) missed
+    by more than `tolerances`."""
+    return last_error is not None and any(e > t for e, t in zip(last_error, tolerances, strict=True))
+
+
+def choose_trial(
+    prior: np.ndarray,
+    turns: np.ndarray,
+    observed: Sequence[tuple[int, Sequence[float]]],
+    exploring: bool,
+    xy,
+    heading_rad: float,
+    path: PathSpec,
+    s_now: float,
+    steps_taken: int,
+    noise_std_mm: float = MAP_MOVE_NOISE_MM,
+    swings_mm: np.ndarray | None = None,
+) -> Decision:
+    """The trial rule's choice among the cells of the map in use: `prior`
+    their map moves (n, 3), `observed` the (cell, measured move) pairs
+    since that map came into use; the map rule's choice with the trial
+    GP's expected moves and, while `exploring`, its upper-confidence bonus
+    and a shorter aim (TRIAL_EXPLORING_LOOKAHEAD_M)."""
+    expected, std = trial_gp(noise_std_mm).posterior(prior, observed)
+    optimism = TRIAL_KAPPA * std if exploring else None
+    lookahead = TRIAL_EXPLORING_LOOKAHEAD_M if exploring else MAP_LOOKAHEAD_M
+    return choose_map(
+        expected, turns, xy, heading_rad, path, s_now, steps_taken,
+        swings_mm=swings_mm, optimism_mm=optimism, lookahead_m=lookahead,
+    )  # fmt: skip

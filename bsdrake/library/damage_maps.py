@@ -129,7 +129,7 @@ def _map(item, source: str, where: str, legs: int, modules_per_leg: int) -> Dama
         raise ConfigError(source, f"{where}.name", name, "expected a name")
     if not isinstance(modules, list) or not modules:
         raise ConfigError(source, f"{where}.modules", modules, "expected a non-empty list of [leg, module]")
-    broken = _modules(modules, source, f"{where}.modules", legs, modules_per_leg)
+    broken = parse_modules(modules, source, f"{where}.modules", legs, modules_per_leg)
     if not isinstance(moves, dict) or not moves:
         raise ConfigError(source, f"{where}.moves", moves, "expected a mapping of chromosome key to move")
     parsed = {str(k): _move(v, source, f"{where}.moves.{k}") for k, v in moves.items()}
@@ -141,7 +141,9 @@ def _map(item, source: str, where: str, legs: int, modules_per_leg: int) -> Dama
     return DamageMap(name, broken, tuple(library), parsed)
 
 
-def _modules(value, source: str, key: str, legs: int, modules_per_leg: int) -> tuple[tuple[int, int], ...]:
+def parse_modules(
+    value, source: str, key: str, legs: int, modules_per_leg: int
+) -> tuple[tuple[int, int], ...]:
     """A list of [leg, module], checked."""
     if not isinstance(value, list):
         raise ConfigError(source, key, value, "expected a list of [leg, module]")
@@ -179,7 +181,7 @@ def load_damage_maps(path: Path | str, legs: int = 5, modules_per_leg: int = 6) 
             source, "intact_timeouts", timeouts, "expected a mapping of chromosome key to modules"
         )
     intact = {
-        str(k): _modules(v, source, f"intact_timeouts.{k}", legs, modules_per_leg)
+        str(k): parse_modules(v, source, f"intact_timeouts.{k}", legs, modules_per_leg)
         for k, v in timeouts.items()
     }
     return DamageMaps(tuple(maps), intact)

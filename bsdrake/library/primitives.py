@@ -193,7 +193,9 @@ def _entry(item, source: str, where: str) -> Primitive:
     )
 
 
-TOP_LEVEL_KEYS = ("chain", "damage_maps", "map", "primitives", "repertoire", "robust", "scenario", "source")
+TOP_LEVEL_KEYS = (
+    "chain", "damage_maps", "damaged_maps", "map", "primitives", "repertoire", "robust", "scenario", "source",
+)  # fmt: skip
 
 
 def _entries(

@@ -207,14 +207,27 @@ class MapRun:
         return rows
 
 
+def is_map_folder(path: Path) -> bool:
+    return (Path(path) / CHECKPOINT).is_file() and (Path(path) / LOG).is_file()
+
+
 def seeds_for(scenario: Scenario, roots: Sequence[Path]) -> tuple[list[list[str]], list[str]]:
-    """The seeds from the records of every run folder at or under `roots`."""
+    """The seeds: the elites of every map folder among `roots` (to be
+    simulated again on this map's robot, `map.max_seeds` at most from each),
+    then the records of every run folder at or under the other roots."""
     import os
 
-    from bsdrake.mapping.seeding import records_of, run_folders, seeds_from_records
+    from bsdrake.mapping.seeding import records_of, run_folders, seeds_from_elites, seeds_from_records
 
-    folders = run_folders(roots)
-    if roots and not folders:
-        raise UserError(f"--from {' '.join(map(str, roots))}: no run folder (no evaluation log) there")
-    seeds = seeds_from_records(records_of(folders), scenario, MoveArchive(scenario.map))
-    return seeds, [os.path.relpath(f) for f in folders]
+    maps = [Path(r) for r in roots if is_map_folder(Path(r))]
+    others = [Path(r) for r in roots if not is_map_folder(Path(r))]
+    seeds: list[list[str]] = []
+    for m in maps:
+        seeds += seeds_from_elites(MapRun.open(m).archive.elites(), scenario.map.max_seeds)
+    folders = run_folders(others)
+    if others and not folders:
+        raise UserError(f"--from {' '.join(map(str, others))}: no run folder (no evaluation log) there")
+    if folders:
+        seeds += seeds_from_records(records_of(folders), scenario, MoveArchive(scenario.map))
+    unique = list({tuple(c): c for c in seeds}.values())
+    return unique, [os.path.relpath(f) for f in [*maps, *folders]]

@@ -10,6 +10,11 @@ spread over the cells), to be simulated again with
 the map's own measurement (the records were made on another robot, or
 scored another way, and a cell's quality needs plays a record lacks).
 
+A map of moves can seed another (a map made on a damaged robot from the
+intact one's cells, `seeds_from_elites`): its elites' chromosomes, as they
+are (a damage breaks the symmetries), turns first, then the steps spread
+over the plane.
+
 Rank: fewer robot states first (N of eq. 4, and fewer states are steadier
 chained), then the smaller in-step swing, then the smaller D_path, then
 the chromosome text (so that ties are broken the same on every machine).
@@ -85,6 +90,20 @@ def seeds_from_records(
     if 0 < cap < len(seeds):  # every k-th, so that the seeds still spread over the plane
         seeds = [seeds[int(k * len(seeds) / cap)] for k in range(cap)]
     return seeds
+
+
+def seeds_from_elites(elites: Sequence[tuple], cap: int) -> list[list[str]]:
+    """The chromosomes of a map's elites ((cell, measurement) pairs), every
+    turn first, then the steps in cell order, at most `cap` in all (0: all),
+    every k-th step so that they spread over the plane."""
+    turns = [list(m["chromosome"]) for cell, m in elites if cell.kind == "turn"]
+    steps = [list(m["chromosome"]) for cell, m in elites if cell.kind != "turn"]
+    if 0 < cap:
+        turns = turns[:cap]
+        room = cap - len(turns)
+        if room < len(steps):
+            steps = [steps[int(k * len(steps) / room)] for k in range(room)]
+    return turns + steps
 
 
 def records_of(folders: Sequence[Path]) -> Iterable[EvaluationRecord]:

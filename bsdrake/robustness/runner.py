@@ -218,6 +218,11 @@ def run_all(
     for spec, p in zip(specs, paths, strict=True):
         for rule in rules:
             check_end_heading(dataclasses.replace(spec, selection=rule), entries, p, library)
+    if "trial" in rules and worlds:  # the maps of damaged robots: a bad one is named before any simulation
+        from bsdrake.core.scenario import scenario_from_dict
+        from bsdrake.library.move_maps import library_move_maps
+
+        library_move_maps(library, scenario_from_dict(worlds[0].scenario, "<world>"))
     names = [spec.name for spec in specs]
     prepare(out, manifest(library, paths, rules, worlds), resume)
     tasks = [(w, p, n, rule) for w in worlds for p, n in zip(paths, names, strict=True) for rule in rules]
@@ -265,9 +270,19 @@ def read_rows(file: Path) -> list[dict]:
     if missing:
         raise UserError(f"{file}: not a robustness.csv (no column {', '.join(missing)})")
     try:
-        return [{**r, "steps": int(r["steps"]), "reached": r["reached"] == "True"} for r in rows]
+        typed = [{**r, "steps": int(r["steps"]), "reached": r["reached"] == "True"} for r in rows]
     except ValueError:
         raise UserError(f"{file}: a `steps` value is not a whole number") from None
+    for r in typed:  # the other columns the tables read, where the file has them
+        if "ok" in r:
+            r["ok"] = r["ok"] == "True"
+        for key in ("max_step_end_cross_track_mm", "max_cross_track_mm", "final_error_mm", "sim_time_s"):
+            if key in r:
+                try:
+                    r[key] = float(r[key])
+                except ValueError:
+                    raise UserError(f"{file}: a `{key}` value is not a number ({r[key]!r})") from None
+    return typed
 
 
 def write_tables(
