@@ -10,8 +10,8 @@ Usage: python studies/robustness.py [--nominal LIB] [--robust LIB] [--trial LIB]
            [--beside CSV ...]
 
 --beside adds the rows of another run of the same worlds and paths (its
-robustness.csv) to the tables, so a controller run alone is read beside
-those already measured.
+robustness.csv, or FILE.csv:CONTROLLER for one of its controllers) to the
+tables, so a controller run alone is read beside those already measured.
 
 --config/--profile give the base scenario every world overlays (the default
 robot without), e.g. `--profile leg_bumpers`; --controllers runs only those
@@ -45,15 +45,18 @@ from bsdrake.core.atomic import write_csv_atomic, write_text_atomic
 from bsdrake.following.paths import load_path
 from bsdrake.library.primitives import load_library
 from bsdrake.output.plots import robustness_grid
+from bsdrake.robustness.adaptation import adaptation
 from bsdrake.robustness.runner import (
     COLUMNS,
     STEP_END_TOLERANCE_MM,
     limp_leg_steps,
     read_rows,
     run_all,
+    run_file,
+    run_name,
     summary_rows,
 )
-from bsdrake.robustness.worlds import limp_leg_worlds, load_worlds
+from bsdrake.robustness.worlds import damage_kind, limp_leg_worlds, load_worlds
 from bsdrake.search.executors import make_backend
 
 HERE = Path(__file__).resolve().parent
@@ -77,6 +80,7 @@ def study_markdown(
     base: Sequence[Path] = (),
     limp_worlds: Sequence[str] = (),
     intact_rows: Sequence[dict] = (),
+    trial: Path | None = None,
 ) -> str:
     """The study's tables; `limp_worlds` (one whole leg limp, nothing else
     changed) have their steps compared with the `nominal` world's, from
@@ -85,7 +89,9 @@ def study_markdown(
     lines = [
         "### Robustness study",
         "",
-        f"Nominal library `{os.path.relpath(nominal)}`, robust library `{os.path.relpath(robust)}`; "
+        f"Nominal library `{os.path.relpath(nominal)}`, robust library `{os.path.relpath(robust)}`"
+        + ("" if trial is None else f", trial library `{os.path.relpath(trial)}`")
+        + "; "
         f"the worlds overlay {robot}. "
         f"A run is ok when it reaches the end with every step end within {STEP_END_TOLERANCE_MM:g} mm.",
         "",
@@ -112,6 +118,85 @@ def study_markdown(
     return "\n".join(lines) + "\n"
 
 
+KINDS = ("intact", "physics", "sensing", "module", "limp leg", "several")
+
+
+def kind_markdown(
+    rows: list[dict], kinds: dict[str, str], adapted: dict[tuple[str, str], tuple]
+) -> list[str]:
+    """Per kind of world (`kinds`: world -> worlds.damage_kind) and controller:
+    runs, reached, ok, median steps; and, where the controller's log has
+    move errors (`adapted`: (rule, world) -> adaptation of each of its runs),
+    the median plays and simulated seconds from the first wrong move to one
+    within tolerance again."""
+    names = list(dict.fromkeys(r["rule"] for r in rows))
+    lines = [
+        "Per kind of world (one thing wrong: physics, sensing, one broken module, one leg limp; or several):",
+        "",
+        "| kind | worlds | " + " | ".join(names) + " |",
+        "| --- | ---: |" + " ---: |" * len(names),
+    ]
+    for kind in KINDS:
+        worlds = [w for w, k in kinds.items() if k == kind]
+        if not worlds:
+            continue
+        cells = []
+        for rule in names:
+            runs = [r for r in rows if r["rule"] == rule and r["world"] in worlds]
+            if not runs:
+                cells.append("")
+                continue
+            ok, reached = sum(r["ok"] for r in runs), sum(r["reached"] for r in runs)
+            median = statistics.median(r["steps"] for r in runs)
+            cells.append(
+                f"{ok}/{len(runs)} ok ({100 * ok / len(runs):.0f}%), {reached} reached, {median:g} steps"
+            )
+        lines.append(f"| {kind} | {len(worlds)} | " + " | ".join(cells) + " |")
+    measured = sorted({rule for rule, _ in adapted})
+    for rule in measured:
+        lines += [
+            "",
+            f"Adaptation under {rule}: from the first move that missed what the rule expected by more than",
+            "the tolerance to the next one within it (runs with a wrong move; median, worst):",
+            "",
+            "| kind | runs | with a wrong move | plays | simulated s |",
+            "| --- | ---: | ---: | ---: | ---: |",
+        ]
+        for kind in KINDS:
+            found = [
+                a for (r, w), runs in adapted.items() if r == rule and kinds.get(w) == kind for a in runs
+            ]
+            if not found:
+                continue
+            wrong = [a for a in found if a is not None]
+            if wrong:
+                plays = f"{statistics.median(a[0] for a in wrong):g} ({max(a[0] for a in wrong)})"
+                seconds = f"{statistics.median(a[1] for a in wrong):.1f} ({max(a[1] for a in wrong):.1f})"
+            else:
+                plays = seconds = "-"
+            lines.append(f"| {kind} | {len(found)} | {len(wrong)} | {plays} | {seconds} |")
+    return lines
+
+
+def adaptations(out: Path, rule_name: str, rule: str, worlds, paths) -> dict[tuple[str, str], list]:
+    """(controller, world) -> the adaptation of each of its runs, from their run files."""
+    import json
+
+    from bsdrake.core.scenario import scenario_from_dict
+    from bsdrake.following.rules import fail_tolerances_for_noise
+
+    found: dict[tuple[str, str], list] = {}
+    for w in worlds:
+        sensing = scenario_from_dict(w.scenario, w.name).sensing
+        tolerances = fail_tolerances_for_noise(sensing.pose_noise_mm, sensing.heading_noise_deg)
+        for p in paths:
+            file = run_file(out / rule_name, run_name(w.name, load_path(p).name, rule))
+            if file.exists():
+                decisions = json.loads(file.read_text())["decisions"]
+                found.setdefault((rule_name, w.name), []).append(adaptation(decisions, tolerances))
+    return found
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--nominal", type=Path, default=RESULTS / "beyond" / "primitives.yaml")
@@ -126,7 +211,7 @@ def main(argv: list[str] | None = None) -> int:
     add_intact_option(parser)
     names = [name for name, _, _ in controllers(Path(), Path(), Path())]
     parser.add_argument("--controllers", nargs="+", choices=names, default=names)
-    parser.add_argument("--beside", nargs="+", type=Path, default=[], metavar="CSV")
+    parser.add_argument("--beside", nargs="+", default=[], metavar="CSV[:CONTROLLER]")
     add_scenario_options(parser)
     args = parser.parse_args(argv)
     chosen = [c for c in controllers(args.nominal, args.robust, args.trial) if c[0] in args.controllers]
@@ -135,7 +220,15 @@ def main(argv: list[str] | None = None) -> int:
         load_path(path)
     for _, library, _ in chosen:
         load_library(library, scenario.module_count, scenario.fitness.n_max, scenario.states.levels)
-    beside = [row for csv in args.beside for row in read_rows(csv)]
+    beside, taken_from = [], []
+    for entry in args.beside:  # a robustness.csv, or one of its controllers: FILE:NAME
+        file, _, only = entry.partition(".csv:")
+        file = Path(file if not only else file + ".csv")
+        found = [r for r in read_rows(file) if not only or r["rule"] == only]
+        if not found:
+            parser.error(f"--beside {entry}: no rows of {only} in {file}")
+        beside += found
+        taken_from.append((sorted({r["rule"] for r in found}), file))
     worlds = load_worlds(args.worlds, scenario)
     intact_rows = read_rows(args.intact) if args.intact else []
     rows = []
@@ -150,7 +243,16 @@ def main(argv: list[str] | None = None) -> int:
     rows = [r for r in beside if r["rule"] not in {name for name, _, _ in chosen}] + rows
     write_csv_atomic(args.out / "robustness.csv", rows, COLUMNS)
     limp = limp_leg_worlds(worlds, scenario)
-    text = study_markdown(rows, args.nominal, args.robust, scenario_files(args), limp, intact_rows)
+    trial = args.trial if "map+trial" in {r["rule"] for r in rows} else None
+    text = study_markdown(rows, args.nominal, args.robust, scenario_files(args), limp, intact_rows, trial)
+    adapted = {}
+    for name, _, rule in chosen:
+        if rule == "trial":
+            adapted |= adaptations(args.out, name, rule, worlds, args.paths)
+    for taken, file in taken_from:
+        text += f"\nBeside: {', '.join(taken)} from `{os.path.relpath(file)}` (the same worlds and paths).\n"
+    kinds = {w.name: damage_kind(w, scenario) for w in worlds}
+    text += "\n" + "\n".join(kind_markdown(rows, kinds, adapted)) + "\n"
     write_text_atomic(args.out / "robustness.md", text)
     n = len({r["rule"] for r in rows})
     shape = f"{len(args.paths)} paths x {len(worlds)} worlds x {n} controller{'s' if n > 1 else ''}"

@@ -40,8 +40,8 @@ from bsdrake.following.rules import (
 HERE = Path(__file__).resolve().parent
 INTACT = HERE / "results" / "map"
 MAPS = HERE / "results" / "robustness" / "trial" / "maps"
-LENGTH_SCALES_MM = (2.0, 3.0, 4.0, 6.0, 8.0, 12.0, 16.0, 24.0, 32.0)
-ERROR_STDS_MM = (1.0, 2.0, 3.0, 5.0, 8.0, 12.0)
+LENGTH_SCALES_MM = (1.0, 2.0, 3.0, 4.0, 6.0, 8.0, 12.0, 16.0, 24.0, 32.0)
+ERROR_STDS_MM = (2.0, 4.0, 6.0, 8.0, 12.0, 16.0, 24.0)
 SHARED_STDS_MM = (0.0, 1.0, 2.0, 3.0, 5.0, 8.0)
 
 

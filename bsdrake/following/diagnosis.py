@@ -42,10 +42,30 @@ def pushed(
     return np.vstack([window[1:], flags])
 
 
-def broken_modules(window: np.ndarray, modules_per_leg: int) -> set[tuple[int, int]]:
-    """The (leg, module) of each module that timed out in BROKEN_IN primitives of the window."""
+# The trial rule diagnoses only while its moves miss, so it may take fewer timeouts as evidence.
+TRIAL_BROKEN_IN = 2
+
+
+def broken_modules(
+    window: np.ndarray, modules_per_leg: int, broken_in: int = BROKEN_IN
+) -> set[tuple[int, int]]:
+    """The (leg, module) of each module that timed out in `broken_in` primitives of the window."""
     counts = np.nansum(window, axis=0)
-    return {divmod(int(i), modules_per_leg) for i in np.flatnonzero(counts >= BROKEN_IN)}
+    return {divmod(int(i), modules_per_leg) for i in np.flatnonzero(counts >= broken_in)}
+
+
+def overlap(broken: set[tuple[int, int]], damage: DamageMap) -> float:
+    mapped = set(damage.modules)
+    return len(mapped & broken) / len(mapped | broken) if broken else 0.0
+
+
+def best_explained(broken: set[tuple[int, int]], maps: Sequence[DamageMap]) -> list[int]:
+    """The indices of every map that explains the broken modules best (their
+    overlap above MIN_OVERLAP and equal: a limp, a locked and a weak base
+    module time out alike, so timeouts cannot tell their maps apart)."""
+    overlaps = [overlap(broken, damage) for damage in maps]
+    best = max(overlaps, default=0.0)
+    return [k for k, o in enumerate(overlaps) if o == best] if best > MIN_OVERLAP else []
 
 
 def diagnose(broken: set[tuple[int, int]], maps: Sequence[DamageMap]) -> int | None:

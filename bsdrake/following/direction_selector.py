@@ -46,6 +46,7 @@ from bsdrake.following.rules import (
     prior_weight_for_noise,
     rebased,
     trial_exploring,
+    trial_map,
 )
 from bsdrake.library.damage_maps import DamageMap, DamageMaps, chromosome_key
 from bsdrake.library.move_maps import MoveMap
@@ -163,8 +164,12 @@ class DirectionSelector(LeafSystem):
             np.concatenate([np.zeros(diagnosis.WINDOW * module_count), [0.0, -1.0]])
         )
         self._estimate = self.DeclareDiscreteState(np.full(pose_filter.PoseEstimate.SIZE, np.nan))
-        # The trial rule's: the move expected of the cell chosen, then each step's move error [mm], [deg].
-        self._trial = self.DeclareDiscreteState(np.full(3 + 2 * (path.max_primitives + 1), np.nan))
+        # The trial rule's: the move expected of the cell chosen, per decision point the last
+        # move's error [mm], [deg] and the simulated time [s], then per map the sum of the
+        # position errors of the moves made with it [mm] and their count.
+        self._trial_errors_at = 3 + 3 * (path.max_primitives + 1)
+        trial = np.concatenate([np.full(self._trial_errors_at, np.nan), np.zeros(2 * len(self._map_sets))])
+        self._trial = self.DeclareDiscreteState(trial)
         self._filtering = self._sensing.pose_filter and path.selection in LEARNING_RULES
         self.DeclareStateOutputPort("program_request", self._request)
         self.DeclareStateOutputPort("selector_status", self._status)
@@ -215,11 +220,12 @@ class DirectionSelector(LeafSystem):
             row["from_library"] = row["index"] < 0 or row["index"] in self._candidates[in_use].library
             rows.append(row)
         if self._path.selection == "trial":  # each step's move against what the rule expected of it
-            errors = context.get_discrete_state(self._trial).value()[3:].reshape(-1, 2)
+            errors = context.get_discrete_state(self._trial).value()[3 : self._trial_errors_at].reshape(-1, 3)
             for k, row in enumerate(rows):
-                mm, deg = errors[k]
+                mm, deg, t = errors[k]
                 row["move_error_mm"] = None if math.isnan(mm) else float(mm)
                 row["move_error_deg"] = None if math.isnan(deg) else float(deg)
+                row["t_s"] = float(t)
         return rows
 
     def memory(self, context: Context) -> Memory:
@@ -231,17 +237,16 @@ class DirectionSelector(LeafSystem):
         in_use = int(d[-2])
         return (self._maps[in_use - 1].name, int(d[-1])) if in_use else (None, None)
 
-    def _diagnosed(self, context: Context, steps: int, in_use: int, played: int, may_change: bool = True):
+    def _diagnosed(self, context: Context, steps: int, in_use: int, played: int):
         """The timeouts of the primitive just played (`played`) added to the
-        window, the map in use after them (another only if `may_change`),
-        and whether it changed."""
+        window, the map in use after them, and whether it changed."""
         d = context.get_discrete_state(self._diagnosis).value().copy()
         n = len(d) - 2
         window = diagnosis.pushed(
             d[:n].reshape(diagnosis.WINDOW, -1), self._unsettled_port.Eval(context), self._expected[played]
         )
         found = diagnosis.diagnose(diagnosis.broken_modules(window, self._modules_per_leg), self._maps)
-        changed = may_change and found is not None and found + 1 != in_use
+        changed = found is not None and found + 1 != in_use
         if changed:
             in_use = found + 1
             d[-1] = steps
@@ -274,6 +279,37 @@ class DirectionSelector(LeafSystem):
             for k in range(steps)
         ]
 
+    def _trial_diagnosed(
+        self,
+        context,
+        steps: int,
+        in_use: int,
+        played: int,
+        errors: np.ndarray,
+        tolerance: float,
+        exploring: bool,
+    ):
+        """The trial rule's diagnosis: the window with the play's timeouts and,
+        after a move that missed (`exploring`), the maps that explain them best
+        and the map to walk with (`rules.trial_map`: trial and error among
+        those maps and the intact one, by how far the moves made with each
+        have missed)."""
+        d = context.get_discrete_state(self._diagnosis).value().copy()
+        n = len(d) - 2
+        window = diagnosis.pushed(
+            d[:n].reshape(diagnosis.WINDOW, -1), self._unsettled_port.Eval(context), self._expected[played]
+        )
+        d[:n] = window.reshape(-1)
+        if not exploring:
+            return d, in_use, False
+        broken = diagnosis.broken_modules(window, self._modules_per_leg, diagnosis.TRIAL_BROKEN_IN)
+        explained = [k + 1 for k in diagnosis.best_explained(broken, self._maps)]
+        chosen = trial_map(in_use, errors, explained, tolerance)
+        changed = chosen != in_use
+        if changed:
+            d[-2], d[-1] = chosen, steps
+        return d, chosen, changed
+
     def _trial_decision(self, context, state, log, steps, previous, xy, heading, xy_seen, s_now):
         """The trial rule's step: the last move's error, the diagnosis (a new
         map only while exploring), then the choice on the map in use."""
@@ -284,14 +320,20 @@ class DirectionSelector(LeafSystem):
         tolerances = fail_tolerances_for_noise(noise, self._sensing.heading_noise_deg)
         observed = self._observed_moves(log, steps, xy, heading)
         exploring = False
+        trial[3 + 3 * steps + 2] = context.get_time()
+        errors = trial[self._trial_errors_at :].reshape(-1, 2)
         if previous is not None:
             error = move_error(trial[:3], observed[-1][1])
-            trial[3 + 2 * (steps - 1) : 3 + 2 * steps] = error
+            trial[3 + 3 * steps : 3 + 3 * steps + 2] = error
+            errors[in_use] += (error[0], 1.0)  # the move was made with the map in use
             exploring = trial_exploring(error, tolerances)
             if self._maps:
-                diagnosed, in_use, changed = self._diagnosed(context, steps, in_use, previous, exploring)
+                diagnosed, in_use, changed = self._trial_diagnosed(
+                    context, steps, in_use, previous, errors, tolerances[0], exploring
+                )
                 state.get_mutable_discrete_state(self._diagnosis).set_value(diagnosed)
                 since = steps if changed else since
+            trial[self._trial_errors_at :] = errors.reshape(-1)
         cells = self._map_sets[in_use]
         local = {int(g): k for k, g in enumerate(cells)}
         seen = [(local[i], m) for k, (i, m) in enumerate(observed) if k >= since and i in local]
@@ -307,6 +349,7 @@ class DirectionSelector(LeafSystem):
             steps,
             noise_std_mm=math.hypot(MAP_MOVE_NOISE_MM, math.sqrt(2.0) * noise),
             swings_mm=self._map_swings[cells],
+            cautious=in_use == 0,
         )
         if decision.index is not None:
             decision = dataclasses.replace(decision, index=int(cells[decision.index]))

@@ -723,8 +723,9 @@ TRIAL_SHARED_STD_MM = 3.0
 # ... and while exploring, each cell's cost is lowered by this many of its
 # GP standard deviations (the upper confidence bound) ...
 TRIAL_KAPPA = 1.0
-# ... and the rule aims this far ahead [m], half the map rule's: on a damaged
-# robot the intact map's moves err in proportion to their length (measured
+# ... and, exploring with the intact map (before a damage is named), the
+# rule aims this far ahead [m], half the map rule's: on a damaged robot the
+# intact map's moves err in proportion to their length (measured
 # with leg 0 limp: a median 7 mm for moves of 5-10 mm, 13 mm for 20-30 mm,
 # 23 mm beyond), so while the evidence is thin it tries short steps.
 TRIAL_EXPLORING_LOOKAHEAD_M = 0.010
@@ -741,6 +742,35 @@ def trial_exploring(last_error: tuple[float, float] | None, tolerances: tuple[fl
     return last_error is not None and any(e > t for e, t in zip(last_error, tolerances, strict=True))
 
 
+# The trial rule leaves the map in use only once the moves made with it have
+# missed by more than this many times the tolerance on average: a limp leg
+# or a broken base module makes the intact map's moves miss by 15-26 mm rms
+# (trial/gp.md), perturbed physics by 5-10 mm, and trying a wrong damage's
+# map costs a play that misses by 15-30 mm.
+TRIAL_SWITCH_FACTOR = 2.0
+
+
+def trial_map(in_use: int, errors: np.ndarray, explained: Sequence[int], tolerance_mm: float) -> int:
+    """The map the trial rule walks with after a move missed: `in_use` (0:
+    the intact map) while the moves made with it hold on average (mean
+    position error within TRIAL_SWITCH_FACTOR x `tolerance_mm`; `errors`
+    (maps, 2): each map's sum of errors [mm] and count of moves made with it); otherwise the
+    first of the maps the diagnosis `explained` not yet tried, or else the
+    one whose moves have missed least, the intact map among them."""
+    errors = np.asarray(errors, dtype=float)
+
+    def mean(k: int) -> float:
+        return errors[k, 0] / errors[k, 1] if errors[k, 1] > 0 else math.inf
+
+    if errors[in_use, 1] > 0 and mean(in_use) <= TRIAL_SWITCH_FACTOR * tolerance_mm:
+        return in_use
+    untried = [k for k in explained if errors[k, 1] == 0]
+    if untried:
+        return int(untried[0])
+    tried = [k for k in dict.fromkeys([in_use, 0, *explained]) if errors[k, 1] > 0]
+    return int(min(tried, key=lambda k: (mean(k), k))) if tried else in_use
+
+
 def choose_trial(
     prior: np.ndarray,
     turns: np.ndarray,
@@ -753,16 +783,36 @@ def choose_trial(
     steps_taken: int,
     noise_std_mm: float = MAP_MOVE_NOISE_MM,
     swings_mm: np.ndarray | None = None,
+    cautious: bool = False,
 ) -> Decision:
     """The trial rule's choice among the cells of the map in use: `prior`
     their map moves (n, 3), `observed` the (cell, measured move) pairs
     since that map came into use; the map rule's choice with the trial
-    GP's expected moves and, while `exploring`, its upper-confidence bonus
-    and a shorter aim (TRIAL_EXPLORING_LOOKAHEAD_M)."""
+    GP's expected moves and, while `exploring`, its upper-confidence bonus;
+    `cautious` (exploring with the intact map, no damage named yet), a
+    shorter aim besides (TRIAL_EXPLORING_LOOKAHEAD_M). Where no step
+    advances, the one that lands nearest the point aimed at ("recover")."""
     expected, std = trial_gp(noise_std_mm).posterior(prior, observed)
     optimism = TRIAL_KAPPA * std if exploring else None
-    lookahead = TRIAL_EXPLORING_LOOKAHEAD_M if exploring else MAP_LOOKAHEAD_M
-    return choose_map(
+    lookahead = TRIAL_EXPLORING_LOOKAHEAD_M if exploring and cautious else MAP_LOOKAHEAD_M
+    decision = choose_map(
         expected, turns, xy, heading_rad, path, s_now, steps_taken,
         swings_mm=swings_mm, optimism_mm=optimism, lookahead_m=lookahead,
     )  # fmt: skip
+    if decision.reason != "no_primitive_advances":
+        return decision
+    # Nothing advances (off the end, or turned away): recover, with the step
+    # whose expected end lands nearest the point ahead, if it lands nearer than here.
+    target = path.point_at(min(s_now + lookahead, path.length))
+    c, s = math.cos(heading_rad), math.sin(heading_rad)
+    ends = (
+        np.asarray(xy, dtype=float)
+        + np.column_stack([c * expected[:, 0] - s * expected[:, 1], s * expected[:, 0] + c * expected[:, 1]])
+        / 1000.0
+    )
+    distance = np.array([portable_math.norm2(e - target) for e in ends])
+    distance[np.asarray(turns, dtype=bool)] = np.inf
+    best = int(np.argmin(distance))
+    if not distance[best] < portable_math.norm2(np.asarray(xy, dtype=float) - target):
+        return decision
+    return Decision(best, "recover", (float(ends[best, 0]), float(ends[best, 1])), move=tuple(expected[best]))

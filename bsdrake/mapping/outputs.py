@@ -19,7 +19,7 @@ from pathlib import Path
 from bsdrake.core.atomic import csv_text, write_text_atomic
 from bsdrake.core.scenario import robot_overlay
 from bsdrake.library.primitives import Primitive, library_yaml
-from bsdrake.mapping.map_run import MapRun
+from bsdrake.mapping.map_run import MapRun, is_map_folder
 
 TABLE2_DIRECTIONS = (0.0, 45.0, 90.0, 135.0, 180.0, 225.0, 270.0, 315.0)
 # The paper's F per Table 2 direction.
@@ -121,7 +121,8 @@ def write_map_outputs(run: MapRun, command: str, commit: str) -> list[Path]:
         for cell, m in elites
     ]
     write_text_atomic(out / "cells.csv", csv_text(rows, CELL_COLUMNS))
-    write_text_atomic(out / "map.md", map_markdown(stats, nearest, len(run.seeds)))
+    maps = [f for f in run.seeded_from if is_map_folder(Path(f))]
+    write_text_atomic(out / "map.md", map_markdown(stats, nearest, len(run.seeds), maps))
     written = [out / "map.yaml", out / "cells.csv", out / "map.md"]
     cells = [(m["move"][0], m["move"][1], m["fitness"]) for m in steps]
     written += move_map_plot(
@@ -135,12 +136,15 @@ def write_map_outputs(run: MapRun, command: str, commit: str) -> list[Path]:
     return written
 
 
-def map_markdown(stats: dict, nearest: dict[float, dict | None], seeds: int) -> str:
+def map_markdown(
+    stats: dict, nearest: dict[float, dict | None], seeds: int, maps_seeded_from: list[str] = ()
+) -> str:
     lo, hi = stats["largest_turns_deg"]
+    origin = f"the cells of the map in {', '.join(maps_seeded_from)}" if maps_seeded_from else "the records"
     lines = [
         "### The map of moves",
         "",
-        f"{stats['measurements']} simulations ({seeds} seeds from the records, then the search).",
+        f"{stats['measurements']} simulations ({seeds} seeds from {origin}, then the search).",
         "",
         "| | cells |",
         "| --- | ---: |",

@@ -211,3 +211,34 @@ def limp_leg(world: World, base: Scenario) -> int | None:
 def limp_leg_worlds(worlds: list[World], base: Scenario) -> list[str]:
     """The names of the worlds with one whole leg limp and nothing else changed (`limp_leg`)."""
     return [w.name for w in worlds if limp_leg(w, base) is not None]
+
+
+def damage_kind(world: World, base: Scenario) -> str:
+    """What sets `world` apart from `base`, as the study reports it: "intact",
+    one thing wrong ("physics", "sensing", "module" for one broken module,
+    "limp leg" for one whole leg limp), or "several" (two legs limp, or two
+    of those at once)."""
+    faults = world.scenario.get("faults", [])
+    intact = scenario_to_dict(base)
+    wrong = []
+    if world.scenario.get("robot") != intact.get("robot") or world.scenario.get("plant") != intact.get(
+        "plant"
+    ):
+        wrong.append("physics")
+    sensing = world.scenario.get("sensing", {})
+    if (
+        sensing.get("pose_noise_mm", 0)
+        or sensing.get("heading_noise_deg", 0)
+        or sensing.get("touch_dropout", 0)
+    ):
+        wrong.append("sensing")
+    legs = [f for f in faults if f.get("module") == "all"]
+    if len(legs) >= 2 or len(faults) >= 2:
+        wrong += ["legs", "legs"]
+    elif legs:
+        wrong.append("limp leg" if legs[0].get("mode") == "limp" else "module")
+    elif faults:
+        wrong.append("module")
+    if not wrong:
+        return "intact"
+    return wrong[0] if len(wrong) == 1 else "several"
