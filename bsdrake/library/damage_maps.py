@@ -113,23 +113,30 @@ def _move(value, source: str, key: str) -> tuple[float, float, float]:
     return float(value[0]), float(value[1]), float(value[2])
 
 
-def _map(item, source: str, where: str, legs: int, modules_per_leg: int) -> DamageMap:
+def named_damage(
+    item, source: str, where: str, keys: Sequence[str], legs: int, modules_per_leg: int
+) -> tuple[str, tuple[tuple[int, int], ...]]:
+    """The name and broken modules of one entry of a list of damages (a maps
+    file's, a library's `damaged_maps:`), with exactly `keys`, checked."""
     if not isinstance(item, dict):
         raise ConfigError(source, where, item, "expected a mapping")
     for key in item:
-        if key not in MAP_KEYS:
-            raise ConfigError(
-                source, f"{where}.{key}", item[key], f"unknown key (known: {', '.join(MAP_KEYS)})"
-            )
-    for key in MAP_KEYS:
+        if key not in keys:
+            raise ConfigError(source, f"{where}.{key}", item[key], f"unknown key (known: {', '.join(keys)})")
+    for key in keys:
         if key not in item:
             raise ConfigError(source, f"{where}.{key}", MISSING, "missing")
-    name, modules, library, moves = (item[k] for k in MAP_KEYS)
+    name, modules = item["name"], item["modules"]
     if not isinstance(name, str) or not name:
         raise ConfigError(source, f"{where}.name", name, "expected a name")
     if not isinstance(modules, list) or not modules:
         raise ConfigError(source, f"{where}.modules", modules, "expected a non-empty list of [leg, module]")
-    broken = parse_modules(modules, source, f"{where}.modules", legs, modules_per_leg)
+    return name, parse_modules(modules, source, f"{where}.modules", legs, modules_per_leg)
+
+
+def _map(item, source: str, where: str, legs: int, modules_per_leg: int) -> DamageMap:
+    name, broken = named_damage(item, source, where, MAP_KEYS, legs, modules_per_leg)
+    library, moves = item["library"], item["moves"]
     if not isinstance(moves, dict) or not moves:
         raise ConfigError(source, f"{where}.moves", moves, "expected a mapping of chromosome key to move")
     parsed = {str(k): _move(v, source, f"{where}.moves.{k}") for k, v in moves.items()}

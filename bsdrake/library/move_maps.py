@@ -22,7 +22,7 @@ from pathlib import Path
 from bsdrake.core.errors import MISSING, ConfigError
 from bsdrake.core.scenario import Scenario
 from bsdrake.core.typed_yaml import read_yaml_mapping
-from bsdrake.library.damage_maps import parse_modules
+from bsdrake.library.damage_maps import named_damage
 from bsdrake.library.primitives import Primitive, load_repertoire
 from bsdrake.robot.encoding import chromosome_from_hex, chromosome_to_hex
 from bsdrake.robot.symmetry import rotate_chromosome, symmetric_move
@@ -80,24 +80,8 @@ def library_move_maps(library: Path | str, scenario: Scenario) -> list[MoveMap]:
     maps = []
     for i, item in enumerate(entries):
         where = f"damaged_maps[{i}]"
-        if not isinstance(item, dict):
-            raise ConfigError(source, where, item, "expected a mapping")
-        for key in item:
-            if key not in ENTRY_KEYS:
-                raise ConfigError(
-                    source, f"{where}.{key}", item[key], f"unknown key (known: {', '.join(ENTRY_KEYS)})"
-                )
-        for key in ENTRY_KEYS:
-            if key not in item:
-                raise ConfigError(source, f"{where}.{key}", MISSING, "missing")
-        name, modules, file = item["name"], item["modules"], item["map"]
-        if not isinstance(name, str) or not name:
-            raise ConfigError(source, f"{where}.name", name, "expected a name")
-        if not isinstance(modules, list) or not modules:
-            raise ConfigError(
-                source, f"{where}.modules", modules, "expected a non-empty list of [leg, module]"
-            )
-        broken = parse_modules(modules, source, f"{where}.modules", s.robot.legs, s.robot.modules_per_leg)
+        name, broken = named_damage(item, source, where, ENTRY_KEYS, s.robot.legs, s.robot.modules_per_leg)
+        file = item["map"]
         path = Path(library).parent / str(file)
         if not isinstance(file, str) or not path.is_file():
             raise ConfigError(source, f"{where}.map", file, f"no such map file ({path})")
