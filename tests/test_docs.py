@@ -208,6 +208,9 @@ def test_the_library_that_does_not_lunge_is_what_the_readme_says():
         assert readme_table_row(text, label) == row.strip("| ").split(" | "), label
 
 
+RULES_OF_HOLDOUT9 = ("nominal+paper", "robust+recovery", "map+trial")
+
+
 def test_the_robustness_figures_are_the_committed_studies():
     """The README's and the results page's ok counts of the study and the
     held-out files are copied by hand from the committed tables."""
@@ -227,15 +230,21 @@ def test_the_robustness_figures_are_the_committed_studies():
         ok_of("study-evolved2", "robust+recovery"),
         ok_of("study-bumpers", "nominal+paper"),
     )
+    held_paper, held_best, held_trial = (ok_of("holdout9", rule) for rule in RULES_OF_HOLDOUT9)
+    study_trial = ok_of("study-trial", "map+trial")
     readme = (ROOT / "README.md").read_text()
     assert readme_table_row(readme, "nominal library, the paper's rule") == [
         f"{study_paper[0]} of {study_paper[1]}",
         f"{paper_ok} of {runs}",
+        f"{held_paper[0]} of {held_paper[1]}",
     ]
     (row,) = [line for line in readme.splitlines() if line.startswith("| recovery rule, [best library]")]
     assert row.endswith(
-        f"| {study_best[0]} of {study_best[1]} | {best_ok} of {runs} ({100 * best_ok / runs:.0f}%) |"
+        f"| {study_best[0]} of {study_best[1]} | {best_ok} of {runs} ({100 * best_ok / runs:.0f}%) "
+        f"| {held_best[0]} of {held_best[1]} |"
     )
+    (row,) = [line for line in readme.splitlines() if line.startswith("| trial rule, [map of moves]")]
+    assert row.endswith(f"| {study_trial[0]} of {study_trial[1]} | - | {held_trial[0]} of {held_trial[1]} |")
     page = (ROOT / "docs" / "results.md").read_text()
     for h, (k, n), (j, _) in zip(files, best, paper, strict=True):
         (line,) = [line for line in page.splitlines() if line.startswith(f"| [`{h}.yaml`]")]
