@@ -103,6 +103,11 @@ def _build(schema: Any, data: dict, prefix: str, source: str, base: Any) -> Any:
     return base
 
 
+# libyaml's safe loader where PyYAML was built with it (the same documents, parsed
+# about 6x faster: a map of moves' library file is 430 KB), else PyYAML's own.
+SAFE_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
+
 def read_yaml_mapping(path: Path) -> dict:
     """Parse a YAML file that must hold a mapping; errors name the file."""
     try:
@@ -110,7 +115,7 @@ def read_yaml_mapping(path: Path) -> dict:
     except OSError as e:
         raise ConfigError(str(path), "", None, f"cannot read file ({e.strerror})") from None
     try:
-        data = yaml.safe_load(text)
+        data = yaml.load(text, Loader=SAFE_LOADER)
     except yaml.YAMLError as e:
         mark = getattr(e, "problem_mark", None)
         where = f" at line {mark.line + 1}" if mark else ""
