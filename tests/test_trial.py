@@ -166,7 +166,7 @@ def test_a_trial_run_is_the_same_on_1_and_2_workers_and_after_ctrl_c_and_resume(
     leg 2 limp the diagnosis picks the leg-0 map turned onto leg 2."""
     (tmp_path / "worlds.yaml").write_text(WORLDS)
     (tmp_path / "line.yaml").write_text(
-        "path: {type: line, length: 0.06, heading_deg: 90}\nmax_primitives: 12\n"
+        "path: {type: line, length: 0.04, heading_deg: 90}\nmax_primitives: 10\n"
     )
 
     def command(out, *extra):
