@@ -186,11 +186,12 @@ def adaptations(out: Path, rule_name: str, rule: str, worlds, paths) -> dict[tup
     from bsdrake.following.rules import fail_tolerances_for_noise
 
     found: dict[tuple[str, str], list] = {}
+    names = [load_path(p).name for p in paths]
     for w in worlds:
         sensing = scenario_from_dict(w.scenario, w.name).sensing
         tolerances = fail_tolerances_for_noise(sensing.pose_noise_mm, sensing.heading_noise_deg)
-        for p in paths:
-            file = run_file(out / rule_name, run_name(w.name, load_path(p).name, rule))
+        for name in names:
+            file = run_file(out / rule_name, run_name(w.name, name, rule))
             if file.exists():
                 decisions = json.loads(file.read_text())["decisions"]
                 found.setdefault((rule_name, w.name), []).append(adaptation(decisions, tolerances))

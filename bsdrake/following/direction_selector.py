@@ -28,7 +28,6 @@ from bsdrake.following.rules import (
     MAP_GOOD_ADVANCE_M,
     MAP_MOVE_NOISE_MM,
     STOP_REASONS,
-    TRIAL_KAPPA,
     Candidates,
     Decision,
     Memory,
@@ -237,20 +236,27 @@ class DirectionSelector(LeafSystem):
         in_use = int(d[-2])
         return (self._maps[in_use - 1].name, int(d[-1])) if in_use else (None, None)
 
-    def _diagnosed(self, context: Context, steps: int, in_use: int, played: int):
-        """The timeouts of the primitive just played (`played`) added to the
-        window, the map in use after them, and whether it changed."""
+    def _pushed_window(self, context: Context, played: int) -> tuple[np.ndarray, np.ndarray]:
+        """The diagnosis state with the timeouts of the primitive just played
+        (`played`) added to its window, and that window."""
         d = context.get_discrete_state(self._diagnosis).value().copy()
         n = len(d) - 2
         window = diagnosis.pushed(
             d[:n].reshape(diagnosis.WINDOW, -1), self._unsettled_port.Eval(context), self._expected[played]
         )
+        d[:n] = window.reshape(-1)
+        return d, window
+
+    def _diagnosed(self, context: Context, steps: int, in_use: int, played: int):
+        """The timeouts of the primitive just played (`played`) added to the
+        window, the map in use after them, and whether it changed."""
+        d, window = self._pushed_window(context, played)
         found = diagnosis.diagnose(diagnosis.broken_modules(window, self._modules_per_leg), self._maps)
         changed = found is not None and found + 1 != in_use
         if changed:
             in_use = found + 1
             d[-1] = steps
-        d[:n], d[-2] = window.reshape(-1), in_use
+        d[-2] = in_use
         return d, in_use, changed
 
     def _predicting(
@@ -294,12 +300,7 @@ class DirectionSelector(LeafSystem):
         and the map to walk with (`rules.trial_map`: trial and error among
         those maps and the intact one, by how far the moves made with each
         have missed)."""
-        d = context.get_discrete_state(self._diagnosis).value().copy()
-        n = len(d) - 2
-        window = diagnosis.pushed(
-            d[:n].reshape(diagnosis.WINDOW, -1), self._unsettled_port.Eval(context), self._expected[played]
-        )
-        d[:n] = window.reshape(-1)
+        d, window = self._pushed_window(context, played)
         if not exploring:
             return d, in_use, False
         broken = diagnosis.broken_modules(window, self._modules_per_leg, diagnosis.TRIAL_BROKEN_IN)
@@ -321,7 +322,7 @@ class DirectionSelector(LeafSystem):
         observed = self._observed_moves(log, steps, xy, heading)
         exploring = False
         trial[3 + 3 * steps + 2] = context.get_time()
-        errors = trial[self._trial_errors_at :].reshape(-1, 2)
+        errors = trial[self._trial_errors_at :].reshape(-1, 2)  # a view: updated in `trial`
         if previous is not None:
             error = move_error(trial[:3], observed[-1][1])
             trial[3 + 3 * steps : 3 + 3 * steps + 2] = error
@@ -333,7 +334,6 @@ class DirectionSelector(LeafSystem):
                 )
                 state.get_mutable_discrete_state(self._diagnosis).set_value(diagnosed)
                 since = steps if changed else since
-            trial[self._trial_errors_at :] = errors.reshape(-1)
         cells = self._map_sets[in_use]
         local = {int(g): k for k, g in enumerate(cells)}
         seen = [(local[i], m) for k, (i, m) in enumerate(observed) if k >= since and i in local]
@@ -341,7 +341,7 @@ class DirectionSelector(LeafSystem):
             self._map_moves[cells],
             self._map_turns[cells],
             seen,
-            exploring and TRIAL_KAPPA > 0,
+            exploring,
             xy_seen,
             heading,
             self._path,

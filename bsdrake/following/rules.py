@@ -653,6 +653,13 @@ def corrected_moves(
     return MoveGP(noise_std_mm=noise_std_mm).posterior(prior, observed)[0]
 
 
+def _ends(moves: np.ndarray, xy, heading_rad: float) -> np.ndarray:
+    """Where each move (n, 3+; robot frame, mm) ends from `xy` at `heading_rad` [m]."""
+    c, s = math.cos(heading_rad), math.sin(heading_rad)
+    world = np.column_stack([c * moves[:, 0] - s * moves[:, 1], s * moves[:, 0] + c * moves[:, 1]]) / 1000.0
+    return np.asarray(xy, dtype=float) + world
+
+
 def choose_map(
     moves: np.ndarray,
     turns: np.ndarray,
@@ -688,20 +695,18 @@ def choose_map(
         return Decision(best, "turn", (float(xy[0]), float(xy[1])), move=tuple(moves[best]))
     if steps_taken >= path.max_primitives:
         return Decision(None, "max_primitives")
-    c, s = math.cos(heading_rad), math.sin(heading_rad)
-    world = np.column_stack([c * moves[:, 0] - s * moves[:, 1], s * moves[:, 0] + c * moves[:, 1]]) / 1000.0
-    ends = np.asarray(xy, dtype=float) + world
+    ends = _ends(moves, xy, heading_rad)
     target = path.point_at(min(s_now + lookahead_m, path.length))
     swing = np.zeros(len(moves)) if swings_mm is None else np.nan_to_num(np.asarray(swings_mm, dtype=float))
-    swing_cost = MAP_SWING_WEIGHT * np.maximum(0.0, swing - MAP_SWING_FREE_MM) / 1000.0
+    cell_cost = MAP_SWING_WEIGHT * np.maximum(0.0, swing - MAP_SWING_FREE_MM) / 1000.0
     if optimism_mm is not None:
-        swing_cost = swing_cost - np.asarray(optimism_mm, dtype=float) / 1000.0
+        cell_cost = cell_cost - np.asarray(optimism_mm, dtype=float) / 1000.0
     best, best_cost = None, math.inf
     for i in np.flatnonzero(~turns & (np.hypot(moves[:, 0], moves[:, 1]) >= min_move_mm)):
         s_end, d_end = path.project(ends[i], near_s=s_now)
         if s_end - s_now < MIN_ADVANCE_M:
             continue
-        cost = portable_math.norm2(ends[i] - target) + MAP_CROSS_TRACK_WEIGHT * d_end + swing_cost[i]
+        cost = portable_math.norm2(ends[i] - target) + MAP_CROSS_TRACK_WEIGHT * d_end + cell_cost[i]
         if cost < best_cost:
             best, best_cost = int(i), cost
     if best is None:
@@ -715,8 +720,9 @@ def choose_map(
 
 # The trial rule's GP (MoveGP): its squared-exponential length scale [mm],
 # the spread of the errors local to a cell's neighbourhood and of the
-# error all cells share [mm] (docs/path-following.md: measured on the maps
-# of damaged robots against the intact map, studies/trial_gp.py) ...
+# error all cells share [mm]: set for correcting a map made on the robot it
+# walks on, not fitted (what the GP could learn across a damage is measured
+# in studies/trial_gp.py; docs/path-following.md) ...
 TRIAL_LENGTH_SCALE_MM = 6.0
 TRIAL_ERROR_STD_MM = 3.0
 TRIAL_SHARED_STD_MM = 3.0
@@ -804,12 +810,7 @@ def choose_trial(
     # Nothing advances (off the end, or turned away): recover, with the step
     # whose expected end lands nearest the point ahead, if it lands nearer than here.
     target = path.point_at(min(s_now + lookahead, path.length))
-    c, s = math.cos(heading_rad), math.sin(heading_rad)
-    ends = (
-        np.asarray(xy, dtype=float)
-        + np.column_stack([c * expected[:, 0] - s * expected[:, 1], s * expected[:, 0] + c * expected[:, 1]])
-        / 1000.0
-    )
+    ends = _ends(expected, xy, heading_rad)
     distance = np.array([portable_math.norm2(e - target) for e in ends])
     distance[np.asarray(turns, dtype=bool)] = np.inf
     best = int(np.argmin(distance))

@@ -232,13 +232,9 @@ def damage_kind(world: World, base: Scenario) -> str:
         or sensing.get("touch_dropout", 0)
     ):
         wrong.append("sensing")
-    legs = [f for f in faults if f.get("module") == "all"]
-    if len(legs) >= 2 or len(faults) >= 2:
-        wrong += ["legs", "legs"]
-    elif legs:
-        wrong.append("limp leg" if legs[0].get("mode") == "limp" else "module")
-    elif faults:
-        wrong.append("module")
-    if not wrong:
+    if len(faults) == 1:
+        whole_limp = faults[0].get("module") == "all" and faults[0].get("mode") == "limp"
+        wrong.append("limp leg" if whole_limp else "module")
+    if not wrong and not faults:
         return "intact"
-    return wrong[0] if len(wrong) == 1 else "several"
+    return wrong[0] if len(wrong) == 1 and len(faults) <= 1 else "several"
