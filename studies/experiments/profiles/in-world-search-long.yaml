@@ -1,4 +1,5 @@
-# Ours, a bound (studies/results/robustness/in_world/README.md): the
+# Ours, a bound (docs/journal/2026-12-16-robustness.md, "Primitives searched
+# in the world itself"; its results are in git history at d5b43f2): the
 # in-world-search profile's local search with 5x its budget, to tell a
 # world no short search walks from one no search of this kind walks.
 # Over `in-world-search`:
