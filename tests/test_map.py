@@ -78,6 +78,41 @@ def test_the_archive_keeps_each_cells_best_and_counts_what_the_map_is_judged_by(
     assert st["largest_turns_deg"] == [10.5, 10.5]
 
 
+def test_improvement_moves_only_elites_not_yet_good_by_one_or_two_neighbours():
+    """Pure logic (made-up elites, no plant): the improvable elites are the
+    counted steps with F above 3 mm up to map.improve_max_fitness_mm, and an
+    improved candidate is one of them with one or two module levels moved by
+    one; at probability 0 the candidates are those of plain MAP-Elites."""
+    from bsdrake.core.scenario import load_scenario as scenario_with
+    from bsdrake.mapping import variation
+    from bsdrake.robot.encoding import chromosome_from_hex
+
+    scenario = scenario_with(overrides={"map": {"improve_probability": 1.0}})
+    archive = MoveArchive(scenario.map)
+    for digits, move, fitness in (
+        ("1", (20.1, 0.1, 0.0), 2.0),  # good already
+        ("7", (0.1, 20.1, 0.0), 4.0),  # to improve
+        ("9", (-20.1, 0.1, 0.0), 7.0),  # too poor to improve
+        ("5", (3.0, 0.1, 0.0), 4.0),  # too short to count
+    ):
+        archive.add({"chromosome": [digits * 30], "move": list(move), "fitness": fitness,
+                     "quality": fitness, "n_off_home": 0})  # fmt: skip
+    assert [m["chromosome"] for m in archive.improvable(5.0)] == [["7" * 30]]
+    elites = [m["chromosome"] for _, m in archive.elites()]
+    qualities = [m["quality"] for _, m in archive.elites()]
+    improvable = [m["chromosome"] for m in archive.improvable(5.0)]
+    made = variation.candidates(np.random.default_rng(3), elites, qualities, 12, scenario, set(), improvable)
+    s = scenario
+    for candidate in made:
+        (state,) = chromosome_from_hex(candidate, s.module_count, s.fitness.n_min, s.fitness.n_max, 16)
+        moved = [level - 7 for level in state if level != 7]
+        assert 1 <= len(moved) <= 2 and all(abs(d) == 1 for d in moved), candidate
+    plain = scenario_with()
+    assert variation.candidates(np.random.default_rng(3), elites, qualities, 6, plain, set(), improvable) == (
+        variation.candidates(np.random.default_rng(3), elites, qualities, 6, plain, set())
+    )
+
+
 def test_cells_are_binned_as_pyribs_bins_them():
     """Pure logic: the archive's own binning (fast, for the seeding) is pyribs'."""
     import random
@@ -248,6 +283,47 @@ def test_a_killed_worker_is_replaced_and_the_map_does_not_change(reference, tmp_
     assert map_files(out) == map_files(one)
 
 
+def test_improvement_taken_on_resume_gives_the_map_made_with_it_from_the_start(reference, tmp_path):
+    """On the plant: the tiny map resumed with map.improve_* from its 6th
+    simulation on is byte for byte the map made with them from the start;
+    a resume that changes anything else, or reaches back into rounds
+    already simulated, is one line, exit 2, and leaves the map as it was."""
+    import shutil
+
+    tmp, one = reference
+    improve = tmp_path / "improve.yaml"
+    improve.write_text("map: {improve_probability: 1.0, improve_max_fitness_mm: 1000.0, improve_from: 6}\n")
+    resumed = tmp_path / "resumed"
+    shutil.copytree(one, resumed)
+    for text, fragment in (
+        ("map: {cell_mm: 4.0}\n", "changes map.cell_mm: 8.0 -> 4.0"),
+        ("map: {improve_probability: 1.0, improve_from: 5}\n", "map.improve_from = 5: the map holds 6"),
+    ):
+        bad = tmp_path / "bad.yaml"
+        bad.write_text(text)
+        result = run_bsdrake("map", "--resume", "--out", resumed, "--config", bad, "--simulations", "9")
+        assert result.returncode == 2 and "Traceback" not in result.stderr, result.stderr
+        (line,) = result.stderr.strip().splitlines()
+        assert str(bad) in line and fragment in line
+        assert map_files(resumed) == map_files(one)
+    result = run_bsdrake(
+        "map", "--resume", "--out", resumed, "--config", improve, "--simulations", "9", "--workers", "1"
+    )
+    assert result.returncode == 0, result.stderr
+    assert "improvement from simulation 6 on" in result.stdout + result.stderr
+    whole = tmp_path / "whole"
+    result = run_bsdrake(
+        "map", "--config", write_profile(tmp), "--config", improve, "--from", RUNS, "--out", whole,
+        "--simulations", "9", "--workers", "1",
+    )  # fmt: skip
+    assert result.returncode == 0, result.stderr
+    assert map_files(resumed) == map_files(whole) != map_files(one)
+    lines = (whole / "moves.jsonl").read_text().splitlines()
+    improved = [json.loads(x)["chromosome"] for x in lines[6:]]
+    elites = {tuple(json.loads(x)["chromosome"]) for x in lines[:6]}
+    assert len(improved) == 3 and not elites & {tuple(c) for c in improved}
+
+
 def test_the_map_file_is_a_library_that_follow_takes(reference, tmp_path):
     """On the plant: the tiny map's file is read as a library (its robot
     applied) and walked with the map rule, which stops once nothing advances."""
@@ -284,6 +360,9 @@ def test_the_map_file_is_a_library_that_follow_takes(reference, tmp_path):
         ("map: {cel_mm: 2}\n", "map.cel_mm = 2: unknown key"),
         ("map: {batch: 0}\n", "map.batch = 0"),
         ("map: {neighbour_probability: 1.5}\n", "map.neighbour_probability = 1.5"),
+        ("map: {improve_probability: -0.1}\n", "map.improve_probability = -0.1"),
+        ("map: {improve_max_fitness_mm: 2.0}\n", "map.improve_max_fitness_mm = 2.0: must be > 3"),
+        ("map: {improve_from: -1}\n", "map.improve_from = -1"),
     ],
 )
 def test_bad_map_keys_are_one_line_errors(tmp_path, text, fragment):

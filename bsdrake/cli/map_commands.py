@@ -12,6 +12,7 @@ from bsdrake.cli.options import (
     add_scenario_options,
     announce,
     progress,
+    scenario_files,
     scenario_of,
     written_line,
 )
@@ -36,13 +37,26 @@ def cmd_map(args) -> int:
 
     out = Path(args.out)
     if args.resume:
-        if args.scenario_files or args.starts_from:
+        if args.starts_from or args.world:
             from bsdrake.core.errors import UserError
 
             raise UserError(
-                "--resume continues a map as it was made: give only --out (and --simulations, --workers)"
+                "--resume continues a map as it was made: give only --out (and --simulations, --workers, "
+                "and --config/--profile for map.improve_*)"
             )
         run = MapRun.open(out)
+        if args.scenario_files:
+            from bsdrake.core.scenario import load_scenario
+
+            files = scenario_files(args)
+            given = " ".join(str(f) for f in files)
+            if run.change_improvement(load_scenario([out / "config.yaml", *files]), given):
+                m = run.scenario.map
+                progress(
+                    f"[map] improvement from simulation {m.improve_from} on "
+                    f"(map.improve_probability {m.improve_probability:g}, "
+                    f"F up to {m.improve_max_fitness_mm:g} mm); written to {out / 'config.yaml'}"
+                )
     else:
         scenario = scenario_of(args)
         seeds, seeded_from = seeds_for(scenario, args.starts_from or [])

@@ -323,6 +323,11 @@ class LocalSearchConfig:
     mirror: bool = False
 
 
+# A step cell of the map is good when its F toward its own move is at most
+# this [mm] (the paper's worst Table 2 row is 3.20).
+GOOD_FITNESS_MM = 3.0
+
+
 @dataclasses.dataclass
 class MapConfig:
     """The map of moves (`bsdrake map`, bsdrake.mapping; ours): MAP-Elites
@@ -365,6 +370,13 @@ class MapConfig:
     mutation_probability: float = 0.01
     resize_probability: float = 0.05
     neighbour_probability: float = 0.5
+    # Improvement (ours, docs/ga.md): from improve_from simulations on, a
+    # candidate is with this probability a step elite whose F is above 3 mm
+    # and at most improve_max_fitness_mm, moved by one or two nearest
+    # neighbours (a local search within the map, where F is still to gain).
+    improve_probability: float = 0.0
+    improve_max_fitness_mm: float = 5.0
+    improve_from: int = 0
     seed: int = 1
 
 
@@ -611,7 +623,13 @@ def validate_map(m: MapConfig, ok) -> None:
     ok(m.yaw_cell_deg <= m.max_yaw_deg, "map.yaw_cell_deg", m.yaw_cell_deg, "must be at most map.max_yaw_deg")
     for key in ("swing_weight", "swing_free_mm"):
         ok(getattr(m, key) >= 0, f"map.{key}", getattr(m, key), "must be >= 0")
-    for key in ("seeds_per_cell", "max_seeds", "simulations"):
+    ok(
+        m.improve_max_fitness_mm > GOOD_FITNESS_MM,
+        "map.improve_max_fitness_mm",
+        m.improve_max_fitness_mm,
+        f"must be > {GOOD_FITNESS_MM:g} (a good cell's F)",
+    )
+    for key in ("seeds_per_cell", "max_seeds", "simulations", "improve_from"):
         ok(getattr(m, key) >= 0, f"map.{key}", getattr(m, key), "must be >= 0")
     ok(m.batch >= 1, "map.batch", m.batch, "must be >= 1")
     ok(m.parent_tournament >= 1, "map.parent_tournament", m.parent_tournament, "must be >= 1")
@@ -620,6 +638,7 @@ def validate_map(m: MapConfig, ok) -> None:
         "mutation_probability",
         "resize_probability",
         "neighbour_probability",
+        "improve_probability",
     ):
         ok(0 <= getattr(m, key) <= 1, f"map.{key}", getattr(m, key), "must be in [0, 1]")
 

@@ -23,7 +23,7 @@ import math
 import numpy as np
 from ribs.archives import GridArchive
 
-from bsdrake.core.scenario import MapConfig
+from bsdrake.core.scenario import GOOD_FITNESS_MM, MapConfig
 
 # QD score offset: a cell of this quality or worse adds nothing [mm].
 QUALITY_CAP_MM = 30.0
@@ -103,13 +103,23 @@ class MoveArchive:
                 out.append((Cell(kind, int(i), int(j)), self.measurements[int(solution[0])]))
         return out
 
+    def counted_steps(self) -> list[dict]:
+        """The step elites whose moves count (from map.min_move_mm to map.max_move_mm long)."""
+        c = self.config
+        return [
+            m
+            for cell, m in self.elites()
+            if cell.kind == "step" and c.min_move_mm <= math.hypot(*m["move"][:2]) <= c.max_move_mm
+        ]
+
+    def improvable(self, max_fitness_mm: float) -> list[dict]:
+        """The counted step elites not yet good, with F at most `max_fitness_mm`."""
+        return [m for m in self.counted_steps() if GOOD_FITNESS_MM < m["fitness"] <= max_fitness_mm]
+
     def stats(self) -> dict:
         """Cells filled, QD score, and the counts the map is judged by."""
-        c = self.config
-        steps = [m for cell, m in self.elites() if cell.kind == "step"]
-        lengths = [math.hypot(*m["move"][:2]) for m in steps]
-        counted = [m for m, d in zip(steps, lengths, strict=True) if c.min_move_mm <= d <= c.max_move_mm]
-        good = [m for m in counted if m["fitness"] <= 3.0]
+        counted = self.counted_steps()
+        good = [m for m in counted if m["fitness"] <= GOOD_FITNESS_MM]
         sectors = np.zeros(36, dtype=int)
         for m in good:
             sectors[int(math.degrees(math.atan2(m["move"][1], m["move"][0])) % 360.0 // 10) % 36] += 1

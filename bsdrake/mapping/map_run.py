@@ -70,7 +70,7 @@ class MapRun:
             raise UserError(f"{out} already holds a map ({CHECKPOINT}); continue it with --resume")
         run = cls(out, scenario, seeds, seeded_from)
         out.mkdir(parents=True, exist_ok=True)
-        write_text_atomic(out / "config.yaml", yaml.safe_dump(scenario_to_dict(scenario), sort_keys=False))
+        run._write_config()
         write_json_atomic(out / SEEDS, {"seeded_from": seeded_from, "seeds": seeds})
         write_text_atomic(out / LOG, "")
         run._save()
@@ -108,6 +108,38 @@ class MapRun:
             except (ValueError, KeyError, TypeError, AttributeError):
                 raise UserError(f"{out / LOG}: corrupt measurement (line {number}); left untouched") from None
         return run
+
+    def change_improvement(self, scenario: Scenario, given: str) -> bool:
+        """Take the improvement settings (map.improve_*) of `scenario`, the
+        map's own with `given` files over it, for the rounds still to come;
+        anything else changed, or a change that would reach back into rounds
+        already simulated, is one line. Whether anything changed."""
+        from bsdrake.core.scenario import scenario_differences
+
+        changed = scenario_differences(self.scenario, scenario)
+        other = [c for c in changed if not c.startswith("map.improve_")]
+        if other:
+            raise UserError(
+                f"--resume {given}: changes {other[0]}; a map goes on as it was made "
+                "(only map.improve_* may change)"
+            )
+        if not changed:
+            return False
+        old, new, done = self.scenario.map, scenario.map, self.simulations
+        started = old.improve_probability > 0 and old.improve_from < done
+        if started or new.improve_from < done:
+            raise UserError(
+                f"--resume {given}: map.improve_from = {new.improve_from}: the map holds {done} simulations"
+                + (" and its improvement has begun" if started else f"; give {done} or more")
+                + " (rounds already simulated stay as they were)"
+            )
+        self.scenario = scenario
+        self._write_config()
+        return True
+
+    def _write_config(self) -> None:
+        text = yaml.safe_dump(scenario_to_dict(self.scenario), sort_keys=False)
+        write_text_atomic(self.out / "config.yaml", text)
 
     def _save(self) -> None:
         write_json_atomic(
@@ -147,8 +179,13 @@ class MapRun:
                 for _ in range(min(batch, left))
             ]
             return [d for d in draws if tuple(d) not in measured], "search"
+        m = self.scenario.map
+        improving = m.improve_probability > 0 and self.simulations >= m.improve_from
+        improvable = (
+            [e["chromosome"] for e in self.archive.improvable(m.improve_max_fitness_mm)] if improving else []
+        )
         return variation.candidates(
-            rng, elites, qualities, min(batch, left), self.scenario, measured
+            rng, elites, qualities, min(batch, left), self.scenario, measured, improvable
         ), "search"
 
     def run(self, backend, progress: Callable[[str], None], simulations: int | None = None) -> dict:

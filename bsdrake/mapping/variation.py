@@ -9,6 +9,14 @@ length), else with `map.neighbour_probability` one module of one robot
 state moved one level up or down (the local search's nearest neighbour);
 then the GA's bit flips (`map.mutation_probability` per bit) and resizing
 (`map.resize_probability`). A candidate already measured is drawn again.
+
+Improvement (ours): from `map.improve_from` simulations on, with
+`map.improve_probability` a candidate is instead an elite that is not good
+yet (F above 3 mm, at most `map.improve_max_fitness_mm`), drawn uniformly
+among those, moved by one or two nearest neighbours: MAP-Elites spreads
+good cells to new cells, this improves the cells it has. Side by side from
+one map of 5,230 simulations, 240 candidates each: 17 more good cells this
+way, 5 with the plain variation (docs/ga.md).
 """
 
 from __future__ import annotations
@@ -39,6 +47,18 @@ def neighbour(rng: np.random.Generator, bits: np.ndarray, modules: int, levels: 
     step = 1 if level == 0 else -1 if level == levels - 1 else int(rng.choice([-1, 1]))
     chromosome[state][module] = level + step
     return chromosome_to_bits(chromosome)
+
+
+def improved(rng: np.random.Generator, hex_states: Sequence[str], scenario: Scenario) -> list[str]:
+    """An elite moved by one or two nearest neighbours (the local search's step)."""
+    s = scenario
+    modules, levels = s.module_count, s.states.levels
+    bits = chromosome_to_bits(
+        chromosome_from_hex(list(hex_states), modules, s.fitness.n_min, s.fitness.n_max, levels)
+    )
+    for _ in range(int(rng.integers(1, 3))):
+        bits = neighbour(rng, bits, modules, levels)
+    return chromosome_to_hex(chromosome_from_bits(bits, modules))
 
 
 def child(
@@ -74,14 +94,21 @@ def candidates(
     count: int,
     scenario: Scenario,
     measured: Container[tuple[str, ...]],
+    improvable: Sequence[Sequence[str]] = (),
 ) -> list[list[str]]:
-    """`count` distinct candidates that are not measured yet (fewer if they run out)."""
+    """`count` distinct candidates that are not measured yet (fewer if they
+    run out); with `improvable` elites (improvement in force), each is with
+    `map.improve_probability` one of those improved."""
+    p = scenario.map.improve_probability if improvable else 0.0
     out: list[list[str]] = []
     seen = set()
     for _ in range(count * MAX_DRAWS):
         if len(out) == count:
             break
-        candidate = child(rng, elites, qualities, scenario)
+        if p > 0 and rng.random() < p:
+            candidate = improved(rng, improvable[int(rng.integers(0, len(improvable)))], scenario)
+        else:
+            candidate = child(rng, elites, qualities, scenario)
         key = tuple(candidate)
         if key not in measured and key not in seen:
             seen.add(key)

@@ -122,4 +122,7 @@ map:
   mutation_probability: 0.01
   resize_probability: 0.05
   neighbour_probability: 0.5
+  improve_probability: 0.0
+  improve_max_fitness_mm: 5.0
+  improve_from: 0
   seed: 1
