@@ -115,4 +115,7 @@ map:                          # ours: the map of moves (bsdrake map, docs/ga.md)
   mutation_probability: 0.01
   resize_probability: 0.05
   neighbour_probability: 0.5  # ... else one module moved one level
+  improve_probability: 0.0    # from improve_from simulations on, this share improves ...
+  improve_max_fitness_mm: 5.0 #   ... an elite with F above 3 mm, at most this ...
+  improve_from: 0             #   ... by one or two nearest neighbours
   seed: 1
