@@ -122,7 +122,9 @@ def write_map_outputs(run: MapRun, command: str, commit: str) -> list[Path]:
     ]
     write_text_atomic(out / "cells.csv", csv_text(rows, CELL_COLUMNS))
     maps = [f for f in run.seeded_from if is_map_folder(Path(f))]
-    write_text_atomic(out / "map.md", map_markdown(stats, nearest, len(run.seeds), maps))
+    improving = config.improve_probability > 0 and config.improve_from < run.simulations
+    improve_from = config.improve_from if improving else None
+    write_text_atomic(out / "map.md", map_markdown(stats, nearest, len(run.seeds), maps, improve_from))
     written = [out / "map.yaml", out / "cells.csv", out / "map.md"]
     cells = [(m["move"][0], m["move"][1], m["fitness"]) for m in steps]
     written += move_map_plot(
@@ -132,19 +134,24 @@ def write_map_outputs(run: MapRun, command: str, commit: str) -> list[Path]:
         f"The map of moves: {stats['step_cells']} step cells of "
         f"{config.min_move_mm:g}-{config.max_move_mm:g} mm ({len(steps)} in all)",
     )
-    written += qd_plot(run.history(), out / "qd", "The map of moves: coverage and QD score")
+    written += qd_plot(run.history(), out / "qd", "The map of moves: coverage and QD score", improve_from)
     return written
 
 
 def map_markdown(
-    stats: dict, nearest: dict[float, dict | None], seeds: int, maps_seeded_from: list[str] = ()
+    stats: dict,
+    nearest: dict[float, dict | None],
+    seeds: int,
+    maps_seeded_from: list[str] = (),
+    improve_from: int | None = None,
 ) -> str:
     lo, hi = stats["largest_turns_deg"]
     origin = f"the cells of the map in {', '.join(maps_seeded_from)}" if maps_seeded_from else "the records"
+    improving = f"; improvement from simulation {improve_from} on" if improve_from is not None else ""
     lines = [
         "### The map of moves",
         "",
-        f"{stats['measurements']} simulations ({seeds} seeds from {origin}, then the search).",
+        f"{stats['measurements']} simulations ({seeds} seeds from {origin}, then the search{improving}).",
         "",
         "| | cells |",
         "| --- | ---: |",

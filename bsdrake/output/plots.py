@@ -382,14 +382,17 @@ def move_map_plot(cells: list[tuple[float, float, float]], config, stem: Path, t
     return save_figure(figure, stem)
 
 
-def qd_plot(history: list[dict], stem: Path, title: str) -> list[Path]:
-    """Coverage and QD score against simulations; the seeds' share shaded."""
+def qd_plot(history: list[dict], stem: Path, title: str, improve_from: int | None = None) -> list[Path]:
+    """Coverage and QD score against simulations; the seeds' share shaded,
+    and where improvement began (`improve_from`, if it did) marked."""
     figure, (cover, qd) = plt.subplots(1, 2, figsize=(11, 4.2))
     sims = [r["simulations"] for r in history]
     seeded = [r["simulations"] for r in history if r["origin"] == "seed"]
     for ax in (cover, qd):
         if seeded:
             ax.axvspan(0, max(seeded), color="0.92", label="seeds from the records")
+        if improve_from is not None:
+            ax.axvline(improve_from, color="0.4", linestyle="--", linewidth=1, label="improvement from here")
         ax.set_xlabel("simulations")
         ax.grid(alpha=0.3)
     cover.plot(sims, [r["step_cells"] for r in history], label="step cells, 5-40 mm")
