@@ -4,6 +4,7 @@ a document that is not here, and every
 ```console example (a `$ ` command, then exactly what it prints) is run and
 its output compared with what the page shows."""
 
+import json
 import re
 import shlex
 import subprocess
@@ -268,6 +269,11 @@ def test_the_map_of_moves_is_what_the_results_page_says():
     page = (ROOT / "docs" / "results.md").read_text()
     rows = [line for line in (folder / "map.md").read_text().splitlines() if line.startswith("| ")]
     assert len(rows) >= 14 and all(row in page for row in rows)
+    stats = json.loads((folder / "map.json").read_text())["stats"]
+    headline = (ROOT / "README.md").read_text().split("**The map of moves**")[1].split("\n\n")[0]
+    assert f"{stats['measurements']:,} simulations" in headline
+    assert f"{stats['step_cells']:,} cells of 5-40 mm" in headline
+    assert f"{stats['good_step_cells']} with F <= 3 mm" in headline
     section = page.split("## The map of moves")[1].split("\n## ")[0]
     for suite, rule in (("suite", "map"), ("suite-no-lunge", "adaptive")):
         with open(folder / suite / "suite.csv") as f:
