@@ -118,8 +118,12 @@ map:
   max_seeds: 0
   batch: 16
   simulations: 3000
+  parent_tournament: 2
   crossover_probability: 0.2
   mutation_probability: 0.01
   resize_probability: 0.05
   neighbour_probability: 0.5
+  improve_probability: 0.75
+  improve_max_fitness_mm: 5.0
+  improve_from: 4606
   seed: 1

@@ -8,15 +8,15 @@ map:
   max_move_mm: 40.0
   min_move_mm: 5.0
   yaw_cell_deg: 2.0
-  simulations: 4606
+  simulations: 12000
   seeds: 1606
-  step_cells: 995
-  good_step_cells: 268
+  step_cells: 1172
+  good_step_cells: 604
   turn_cells: 11
-  qd_score: 24004.698
-  commit: '2193147'
-  command: bsdrake map --resume --out studies/results/map --workers 2 --simulations
-    4606
+  qd_score: 31355.45
+  commit: d87f1d7
+  command: bsdrake map --resume --out studies/results/map --profile map-improve --simulations
+    12000 --workers 2
 primitives:
 - kind: translation
   direction_deg: 0.0
@@ -47,16 +47,16 @@ primitives:
 - kind: translation
   direction_deg: 90.0
   chromosome:
-  - 784d1c0a9178fc0ed60f54897c2462
-  dx_mm: -2.7386166758586485
-  dy_mm: 19.368426605626176
-  yaw_deg: -2.5775779637668883
-  fitness: 1.9301011606058882
+  - 794d1c0a9178ec1ed60f557b7c2463
+  dx_mm: -1.4489715116574284
+  dy_mm: 18.348343686766444
+  yaw_deg: -3.1119809758497112
+  fitness: 1.947403851285179
   from_initial:
-    dx_mm: -2.7696064874019704
-    dy_mm: 19.440425850412474
-    yaw_deg: -2.639033996270843
-  swing_mm: 3.300687603663809
+    dx_mm: -1.6787060060786536
+    dy_mm: 18.801507268980693
+    yaw_deg: -3.393999598757598
+  swing_mm: 3.6074593482021413
 - kind: translation
   direction_deg: 135.0
   chromosome:
@@ -86,29 +86,29 @@ primitives:
 - kind: translation
   direction_deg: 225.0
   chromosome:
-  - fc89674aabde90aa7169bbadb4baf5
-  dx_mm: -13.357040231392185
-  dy_mm: -14.643134114734435
-  yaw_deg: 0.13456431160570603
-  fitness: 1.8613877372624072
+  - 0f757d8b2463966a3e2c9a3efe1fdd
+  dx_mm: -15.825039224893118
+  dy_mm: -13.041634362056987
+  yaw_deg: -3.989679519493704
+  fitness: 1.8369491438163044
   from_initial:
-    dx_mm: -13.643324431120407
-    dy_mm: -14.615965552067328
-    yaw_deg: -0.1319516936946261
-  swing_mm: 3.1417920403453747
+    dx_mm: -16.100716388339993
+    dy_mm: -12.900388332457604
+    yaw_deg: -4.3078102220344405
+  swing_mm: 2.4550946474975404
 - kind: translation
   direction_deg: 270.0
   chromosome:
-  - 87b2e283db9df0ab8613f129f56f89
-  dx_mm: -1.8027108398874376
-  dy_mm: -18.11361958149783
-  yaw_deg: 2.615039804610328
-  fitness: 2.3186898606303563
+  - 2c89c96d6f89be2b5d660397fc9e3c
+  dx_mm: 2.5855556367089703
+  dy_mm: -20.740460852945766
+  yaw_deg: 1.4217840896175875
+  fitness: 2.1622751495170562
   from_initial:
-    dx_mm: -1.8871637725770116
-    dy_mm: -18.07880544040798
-    yaw_deg: 2.508785075435568
-  swing_mm: 4.033599375336594
+    dx_mm: 2.329160969695552
+    dy_mm: -23.222436991278926
+    yaw_deg: 1.3826197919669443
+  swing_mm: 6.964547860533313
 - kind: translation
   direction_deg: 315.0
   chromosome:
@@ -252,6 +252,46 @@ repertoire:
     yaw_deg: -4.232567962105871
   swing_mm: 42.70106330210331
 - kind: translation
+  direction_deg: 195.527
+  chromosome:
+  - 371261a4384e346d4c179817e573cc
+  - 7b246376694c0a9c0eee3ee70f447e
+  dx_mm: -39.23103962782717
+  dy_mm: -10.899403464564731
+  yaw_deg: -2.2177336127549383
+  fitness: 20.545985288429154
+  from_initial:
+    dx_mm: -38.44408404637326
+    dy_mm: -10.927887366227386
+    yaw_deg: -2.490538560174424
+  swing_mm: 18.694380645400678
+- kind: translation
+  direction_deg: 190.99
+  chromosome:
+  - 7d6ba7bd2b8c080299fcae3f3d3ad0
+  dx_mm: -38.049524053479004
+  dy_mm: -7.389065060289786
+  yaw_deg: 4.750664123222443
+  fitness: 4.747699232926008
+  from_initial:
+    dx_mm: -37.955631919340064
+    dy_mm: -7.647005560040554
+    yaw_deg: 4.744531925412532
+  swing_mm: 7.593839457765723
+- kind: translation
+  direction_deg: 186.181
+  chromosome:
+  - 7c6ba7be2b8c0801aafcad3f3e4be0
+  dx_mm: -38.911674159020784
+  dy_mm: -4.214337590081333
+  yaw_deg: 5.206418384818857
+  fitness: 3.2756663110943314
+  from_initial:
+    dx_mm: -38.99037985672834
+    dy_mm: -4.125653513420824
+    yaw_deg: 5.204068488410275
+  swing_mm: 7.868368137692138
+- kind: translation
   direction_deg: 180.748
   chromosome:
   - c7389a2481f51ee43b2cfd87ee3e71
@@ -306,19 +346,19 @@ repertoire:
     yaw_deg: 0.7098341140571656
   swing_mm: 7.506022276111343
 - kind: translation
-  direction_deg: 151.668
+  direction_deg: 151.497
   chromosome:
-  - e2a20110d593f9e62a9fac08f93e2d
-  - 08748f7b4665f9882c8ce5432af03f
-  dx_mm: -39.13748638017597
-  dy_mm: 21.101723407861737
-  yaw_deg: -6.583123222177223
-  fitness: 51.857579809378414
+  - 8aa31b393bf6c30cebba7ff5471ab0
+  - 8aa31fa77bd6c30dcf3a25d5571f80
+  dx_mm: -38.34308800073832
+  dy_mm: 20.82151096065796
+  yaw_deg: 1.0579208969634522
+  fitness: 13.970799341388751
   from_initial:
-    dx_mm: -38.9489727641946
-    dy_mm: 21.097563749438333
-    yaw_deg: -6.722686527681941
-  swing_mm: 50.48127231147506
+    dx_mm: -36.34099193709887
+    dy_mm: 21.550169593572257
+    yaw_deg: 0.8091597014185071
+  swing_mm: 7.913647124897609
 - kind: translation
   direction_deg: 148.967
   chromosome:
@@ -348,19 +388,18 @@ repertoire:
     yaw_deg: -3.253516383853284
   swing_mm: 37.77701802303874
 - kind: translation
-  direction_deg: 141.663
+  direction_deg: 141.055
   chromosome:
-  - 10641d95239902376310cb33290d56
-  - fe2b74cc3c0e64e0c348d069927e13
-  dx_mm: -38.29460112519499
-  dy_mm: 30.283365474997034
-  yaw_deg: 3.641551700971534
-  fitness: 14.596814401404524
+  - f6a398aea99da071c438d8040596f2
+  dx_mm: -39.46217439508622
+  dy_mm: 31.892850379226637
+  yaw_deg: 2.1917537676196464
+  fitness: 8.84886484112297
   from_initial:
-    dx_mm: -38.940945772545945
-    dy_mm: 29.713399166217812
-    yaw_deg: 3.3526940193659893
-  swing_mm: 26.939504848418974
+    dx_mm: -39.81448338661142
+    dy_mm: 31.73503188848228
+    yaw_deg: 2.172134157594262
+  swing_mm: 48.513526181221565
 - kind: translation
   direction_deg: 140.919
   chromosome:
@@ -512,6 +551,84 @@ repertoire:
     dy_mm: -9.614361734387192
     yaw_deg: -3.8544563353407333
   swing_mm: 85.6347428763264
+- kind: translation
+  direction_deg: 191.989
+  chromosome:
+  - 7c6ba7bd2b8c090299fcae3f3d3ad0
+  dx_mm: -37.26942483679393
+  dy_mm: -7.914484973432117
+  yaw_deg: 5.104445156072126
+  fitness: 4.018660251791469
+  from_initial:
+    dx_mm: -37.81095676485457
+    dy_mm: -8.899892322354578
+    yaw_deg: 5.215296191835419
+  swing_mm: 8.123911803674227
+- kind: translation
+  direction_deg: 186.556
+  chromosome:
+  - 7c6ba7be2b7c0801aafcad3f3e4ad0
+  dx_mm: -36.580712806053015
+  dy_mm: -4.204055835486276
+  yaw_deg: 4.704106077622733
+  fitness: 2.7907117357459783
+  from_initial:
+    dx_mm: -36.46143238359152
+    dy_mm: -4.68537571704239
+    yaw_deg: 4.585513702270172
+  swing_mm: 6.780443655558528
+- kind: translation
+  direction_deg: 183.909
+  chromosome:
+  - 7d6ba7be3b8c081098fcae3f3e3be0
+  dx_mm: -36.276808176129435
+  dy_mm: -2.479122090040632
+  yaw_deg: 4.258778572203109
+  fitness: 3.008570870211331
+  from_initial:
+    dx_mm: -37.12417270480771
+    dy_mm: -3.085587996800185
+    yaw_deg: 3.8994596868559306
+  swing_mm: 7.6568024583334875
+- kind: translation
+  direction_deg: 182.11
+  chromosome:
+  - 7d6ba7be3a7c081199fc9e3f3e3be1
+  dx_mm: -36.20475118042993
+  dy_mm: -1.3337630030397793
+  yaw_deg: 2.893083629841907
+  fitness: 2.507550884818283
+  from_initial:
+    dx_mm: -36.28009526601124
+    dy_mm: -1.379183121064383
+    yaw_deg: 2.7932929772454873
+  swing_mm: 8.443104906232108
+- kind: translation
+  direction_deg: 175.04
+  chromosome:
+  - 2cdd14784e1f099078fd1ff70f556c
+  dx_mm: -36.35722925939871
+  dy_mm: 3.155501541551666
+  yaw_deg: -2.429495507421567
+  fitness: 2.8523860044221485
+  from_initial:
+    dx_mm: -34.99791432349882
+    dy_mm: 2.891712025373111
+    yaw_deg: -2.4362153503577115
+  swing_mm: 9.268061345550292
+- kind: translation
+  direction_deg: 172.352
+  chromosome:
+  - 9833baa637a9191702f8f8ed564b5c
+  dx_mm: -36.703777136410096
+  dy_mm: 4.928381403202641
+  yaw_deg: -2.6678903317214395
+  fitness: 6.374168971846689
+  from_initial:
+    dx_mm: -37.07167321279516
+    dy_mm: 4.433155252852889
+    yaw_deg: -2.773193148884908
+  swing_mm: 7.504285957543632
 - kind: translation
   direction_deg: 164.777
   chromosome:
@@ -773,31 +890,57 @@ repertoire:
     yaw_deg: 4.119969786214731
   swing_mm: 19.34504770063925
 - kind: translation
-  direction_deg: 187.597
+  direction_deg: 189.892
   chromosome:
-  - 7d6ba7be2b8c080199fcad3f3e3bd0
-  dx_mm: -34.12545502392436
-  dy_mm: -4.551416564763612
-  yaw_deg: 5.4569052776179126
-  fitness: 4.149166482669214
+  - 7d6ab7bd2b8c080299fcad3f3e3ad0
+  dx_mm: -34.719033601552354
+  dy_mm: -6.054278154770186
+  yaw_deg: 4.617549126348285
+  fitness: 3.1984909948826568
   from_initial:
-    dx_mm: -34.25836645802368
-    dy_mm: -4.670253077559587
-    yaw_deg: 5.359286067599595
-  swing_mm: 8.730972574977791
+    dx_mm: -34.84466597161702
+    dy_mm: -6.352675730231269
+    yaw_deg: 4.479737601427257
+  swing_mm: 11.814321728315688
 - kind: translation
-  direction_deg: 180.355
+  direction_deg: 188.555
   chromosome:
-  - a3de7cf0aa9603e11bed6d8085d064
-  dx_mm: -35.33341229320821
-  dy_mm: -0.2188451969756646
-  yaw_deg: 2.153346504913107
-  fitness: 5.471758141679421
+  - 7c6ba7be2b8d180199fcad3f3e3bd0
+  dx_mm: -34.234356788277005
+  dy_mm: -5.149806059436848
+  yaw_deg: 4.3118475430722665
+  fitness: 2.511663980942896
   from_initial:
-    dx_mm: -35.107221625601234
-    dy_mm: -0.04829238334420988
-    yaw_deg: 2.178712344320519
-  swing_mm: 7.51593938924852
+    dx_mm: -34.3806528880405
+    dy_mm: -5.3316892198926125
+    yaw_deg: 4.074366377311736
+  swing_mm: 6.9687463942180266
+- kind: translation
+  direction_deg: 184.661
+  chromosome:
+  - 7d6ba7be3b8c082098fcaf3f3e3be0
+  dx_mm: -34.16904259422007
+  dy_mm: -2.7855051874417356
+  yaw_deg: 2.7354971546152465
+  fitness: 1.9201186940626578
+  from_initial:
+    dx_mm: -34.08369195302427
+    dy_mm: -3.5322724281817584
+    yaw_deg: 2.6106825053977567
+  swing_mm: 8.731559094089816
+- kind: translation
+  direction_deg: 181.17
+  chromosome:
+  - 7d6ba7be3a7c081199fc9e3f3e3bf1
+  dx_mm: -35.23109392078088
+  dy_mm: -0.7196892882755461
+  yaw_deg: 2.995227576927258
+  fitness: 2.2595833623068566
+  from_initial:
+    dx_mm: -35.20506689532664
+    dy_mm: -0.8106117976823389
+    yaw_deg: 2.827257635393876
+  swing_mm: 8.798851314326786
 - kind: translation
   direction_deg: 178.905
   chromosome:
@@ -812,32 +955,70 @@ repertoire:
     yaw_deg: -2.40409151902489
   swing_mm: 8.808132838377642
 - kind: translation
-  direction_deg: 176.005
+  direction_deg: 174.935
   chromosome:
-  - 2ddd04784e1f099178fd1ed70f557c
-  dx_mm: -34.97208933988361
-  dy_mm: 2.442473836750792
-  yaw_deg: -1.9604433128453074
-  fitness: 2.799541358772126
+  - 2cdd14794e2e099188fd1ef70f557c
+  dx_mm: -34.670784875659365
+  dy_mm: 3.0728502978423
+  yaw_deg: -1.9240267595729312
+  fitness: 2.7358459852266575
   from_initial:
-    dx_mm: -34.89176043467744
-    dy_mm: 2.3594264567652394
-    yaw_deg: -1.9955661653526753
-  swing_mm: 12.26927803165594
+    dx_mm: -34.5326969320916
+    dy_mm: 3.252290202477166
+    yaw_deg: -2.0678860641780443
+  swing_mm: 9.083117981345845
 - kind: translation
-  direction_deg: 170.464
+  direction_deg: 172.793
   chromosome:
-  - 7f093fdfb3f5d822c0541f06302b9b
-  - 14876c298dab338efa859e86705867
-  dx_mm: -34.14043905354311
-  dy_mm: 5.735476127509558
-  yaw_deg: 6.127674839931906
-  fitness: 26.041358740656094
+  - 2cdd04884e1f099178fd2ef70f556d
+  dx_mm: -35.08088305256835
+  dy_mm: 4.436359750899406
+  yaw_deg: -4.021084844045524
+  fitness: 4.058766116475459
   from_initial:
-    dx_mm: -34.717548771992355
-    dy_mm: 4.333269003620062
-    yaw_deg: 6.099990702052277
-  swing_mm: 58.28629453255877
+    dx_mm: -34.5481993527224
+    dy_mm: 4.437031661587059
+    yaw_deg: -4.337545229764735
+  swing_mm: 8.121907923047344
+- kind: translation
+  direction_deg: 169.158
+  chromosome:
+  - 9833baa637a9190713e8f8ed564c4c
+  dx_mm: -35.19611320930271
+  dy_mm: 6.740747151521127
+  yaw_deg: -2.8531090464461384
+  fitness: 2.844007574090437
+  from_initial:
+    dx_mm: -35.67347603498056
+    dy_mm: 7.154159442412887
+    yaw_deg: -2.9304094516368564
+  swing_mm: 5.427722082983111
+- kind: translation
+  direction_deg: 164.566
+  chromosome:
+  - 9833c99637a9091704e9f86e564b5c
+  dx_mm: -34.593064678358246
+  dy_mm: 9.550385169761144
+  yaw_deg: -4.244719863868857
+  fitness: 3.5299567874596995
+  from_initial:
+    dx_mm: -34.168576764843
+    dy_mm: 9.710101005447786
+    yaw_deg: -4.163264922151113
+  swing_mm: 7.165252094788161
+- kind: translation
+  direction_deg: 163.459
+  chromosome:
+  - 9834b9a637a9091703e9f86e564b5b
+  dx_mm: -34.265321094431314
+  dy_mm: 10.176541757069778
+  yaw_deg: -4.314625742562109
+  fitness: 3.08090308512324
+  from_initial:
+    dx_mm: -34.50754185942674
+    dy_mm: 9.968071498205
+    yaw_deg: -3.9651639469314355
+  swing_mm: 4.83428047481055
 - kind: translation
   direction_deg: 158.225
   chromosome:
@@ -866,19 +1047,19 @@ repertoire:
     yaw_deg: -9.644982015380679
   swing_mm: 19.96249554793575
 - kind: translation
-  direction_deg: 150.065
+  direction_deg: 148.374
   chromosome:
-  - 01e119f76e8787b1e2a3db9df57ce6
-  - ebe121e788823df33160f47b755de0
-  dx_mm: -35.662975482235154
-  dy_mm: 20.536062924120227
-  yaw_deg: 10.961881249143921
-  fitness: 15.99257048247347
+  - a5c7b374c21ab74a0d785a43427f1d
+  - 4aaaf590bb306b99a6b4dbc1ed8907
+  dx_mm: -35.07852297032467
+  dy_mm: 21.602426259473106
+  yaw_deg: 5.569075937101935
+  fitness: 11.699662769736472
   from_initial:
-    dx_mm: -37.42323130334386
-    dy_mm: 22.253399610229614
-    yaw_deg: 11.267372054145893
-  swing_mm: 25.64364360023549
+    dx_mm: -33.86491401115623
+    dy_mm: 20.257244472487802
+    yaw_deg: 5.685593883397765
+  swing_mm: 15.083348371868162
 - kind: translation
   direction_deg: 141.099
   chromosome:
@@ -979,18 +1160,18 @@ repertoire:
     yaw_deg: -0.027029801709117396
   swing_mm: 55.29079380267653
 - kind: translation
-  direction_deg: 219.711
+  direction_deg: 219.089
   chromosome:
-  - afc79bcc9b7f01adbecc54bd77bd89
-  dx_mm: -32.904490203348985
-  dy_mm: -27.328965528813377
-  yaw_deg: 7.128910521626097
-  fitness: 31.67040081794367
+  - 091c67fa698fc726f12f8c4a735641
+  dx_mm: -32.34286923429026
+  dy_mm: -26.27425177836161
+  yaw_deg: -0.7249690086695879
+  fitness: 7.7190197839895385
   from_initial:
-    dx_mm: -33.0016672093631
-    dy_mm: -27.189268551646194
-    yaw_deg: 6.715353862941279
-  swing_mm: 34.102541724848635
+    dx_mm: -32.925429974291085
+    dy_mm: -26.55621657631781
+    yaw_deg: -0.759289625032476
+  swing_mm: 41.279329878260555
 - kind: translation
   direction_deg: 218.515
   chromosome:
@@ -1031,31 +1212,57 @@ repertoire:
     yaw_deg: 1.984258262924113
   swing_mm: 23.39714826598664
 - kind: translation
-  direction_deg: 200.292
+  direction_deg: 210.254
   chromosome:
-  - 7d6fa7bd2b8c080199fcad3f2c3bd0
-  dx_mm: -32.771891659835674
-  dy_mm: -12.117701914923362
-  yaw_deg: 4.800487226081481
-  fitness: 9.447694405788296
+  - 059670f6a398ae899da073c638c840
+  dx_mm: -33.71550098300174
+  dy_mm: -19.665452741352908
+  yaw_deg: 1.0245460572521374
+  fitness: 6.682493876962817
   from_initial:
-    dx_mm: -33.03510128846261
-    dy_mm: -12.289087868276841
-    yaw_deg: 4.908525023347196
-  swing_mm: 10.6185513564981
+    dx_mm: -34.421392595097515
+    dy_mm: -20.017490798672682
+    yaw_deg: 0.9879201978081077
+  swing_mm: 58.91323605977375
 - kind: translation
-  direction_deg: 199.54
+  direction_deg: 206.739
   chromosome:
-  - 7d6fa7bd2b8c080199fbad773c3bd0
-  dx_mm: -32.063562461841414
-  dy_mm: -11.379705717127468
-  yaw_deg: 5.203669012073331
-  fitness: 9.272894075338382
+  - 96fbcabb6452003cd0b750ae4aa328
+  dx_mm: -33.79811401165131
+  dy_mm: -17.027808977363495
+  yaw_deg: 9.47534446779196
+  fitness: 18.522646184090316
   from_initial:
-    dx_mm: -31.86298004474051
-    dy_mm: -12.144335591144591
-    yaw_deg: 5.417448573475054
-  swing_mm: 11.122264504305148
+    dx_mm: -34.21176428464956
+    dy_mm: -16.99671110521033
+    yaw_deg: 9.453425908419991
+  swing_mm: 20.243121277555936
+- kind: translation
+  direction_deg: 201.893
+  chromosome:
+  - 7d6fa7be1b8c080199fcad3f2c3bd0
+  dx_mm: -32.22169485011711
+  dy_mm: -12.948767200446703
+  yaw_deg: 5.535537843317328
+  fitness: 8.695961539352766
+  from_initial:
+    dx_mm: -32.19918411036396
+    dy_mm: -13.025796566134948
+    yaw_deg: 5.477558688015071
+  swing_mm: 11.017480833330154
+- kind: translation
+  direction_deg: 197.781
+  chromosome:
+  - 67cc45a9b4a3160792e6e8fc59b856
+  dx_mm: -32.43251014221617
+  dy_mm: -10.401155719628786
+  yaw_deg: 3.9427197882128233
+  fitness: 4.3677984910375764
+  from_initial:
+    dx_mm: -32.820936153587176
+    dy_mm: -10.02326181795707
+    yaw_deg: 3.732950988584062
+  swing_mm: 5.8463527845173875
 - kind: translation
   direction_deg: 194.134
   chromosome:
@@ -1070,110 +1277,135 @@ repertoire:
     yaw_deg: 4.187165034456944
   swing_mm: 4.985757290629803
 - kind: translation
-  direction_deg: 192.212
+  direction_deg: 190.731
   chromosome:
-  - 86cffef0bad403e118f6ebf585c6b0
-  dx_mm: -32.143105118597816
-  dy_mm: -6.9566317774571855
-  yaw_deg: 5.23168945857129
-  fitness: 5.495808874657656
+  - 7d6ba7bd2c8c080299fcad3f3e3ad0
+  dx_mm: -33.8662659974775
+  dy_mm: -6.418312629131401
+  yaw_deg: 5.065094622114774
+  fitness: 2.670155337512827
   from_initial:
-    dx_mm: -31.695783674898838
-    dy_mm: -6.445485971334233
-    yaw_deg: 5.016131541984985
-  swing_mm: 10.490705279393415
+    dx_mm: -34.03758633043573
+    dy_mm: -6.540599456300846
+    yaw_deg: 4.94667553063759
+  swing_mm: 9.905763387273707
 - kind: translation
-  direction_deg: 189.105
+  direction_deg: 189.693
   chromosome:
-  - 7d6ba7be2b8c080399fcad3f3e3bd0
-  dx_mm: -32.389531088854994
-  dy_mm: -5.190958208157243
-  yaw_deg: 5.409544009904624
-  fitness: 3.9845203630597092
+  - 7c6ba7be2b8c0801aafcad3f2e4bd0
+  dx_mm: -33.89736140267659
+  dy_mm: -5.79018473238242
+  yaw_deg: 4.955429855258536
+  fitness: 3.3835806553091725
   from_initial:
-    dx_mm: -32.60842798648212
-    dy_mm: -5.228683290779823
-    yaw_deg: 5.180156613950841
-  swing_mm: 9.164798277893237
+    dx_mm: -35.083656342769814
+    dy_mm: -6.283085225442984
+    yaw_deg: 4.553944992227875
+  swing_mm: 7.8677377874546615
 - kind: translation
-  direction_deg: 180.642
+  direction_deg: 185.219
   chromosome:
-  - 2ddd03784e1f099178fd9ed70f557c
-  dx_mm: -33.09390443962535
-  dy_mm: -0.370887044742395
-  yaw_deg: -0.17806817855923912
-  fitness: 7.437146801608898
+  - 7d6ba7be3b8c181098fcae3f3e3be0
+  dx_mm: -33.89246631000751
+  dy_mm: -3.0958955362415184
+  yaw_deg: 3.652281577816335
+  fitness: 1.9369672989673052
   from_initial:
-    dx_mm: -33.02869728724508
-    dy_mm: -0.3574619410329228
-    yaw_deg: -0.28996318569773544
-  swing_mm: 10.301838970166067
+    dx_mm: -34.67832929042161
+    dy_mm: -3.4661430412114687
+    yaw_deg: 3.199239128218673
+  swing_mm: 8.2667614115668
 - kind: translation
-  direction_deg: 176.301
+  direction_deg: 181.462
   chromosome:
-  - ec2d69b645a58b3a05fa6fb7779ed7
-  - 84dbbbf0bb7301e028f35e958875cb
-  dx_mm: -33.15633442545785
-  dy_mm: 2.1434504588363863
-  yaw_deg: 5.780120225879792
-  fitness: 17.897291013233104
+  - 95db9df0bb8503f129f56e8777b1e1
+  dx_mm: -33.05318779887533
+  dy_mm: -0.8433546434439079
+  yaw_deg: 4.578117536690987
+  fitness: 3.530794147498983
   from_initial:
-    dx_mm: -34.71447869307488
-    dy_mm: 2.5315477054237068
-    yaw_deg: 5.240639472437153
-  swing_mm: 25.364101234403858
+    dx_mm: -32.161160836468
+    dy_mm: -1.4719428734962003
+    yaw_deg: 4.6281762062357785
+  swing_mm: 8.99337680476802
 - kind: translation
-  direction_deg: 173.174
+  direction_deg: 178.146
   chromosome:
-  - 7931017a394f09140bfc1ee70f452b
-  dx_mm: -33.87994582328833
-  dy_mm: 4.055791628233472
-  yaw_deg: -5.331166432017825
-  fitness: 8.566729574912864
+  - 2cdd14784e2e099188fd1ef70f557c
+  dx_mm: -33.18968902399632
+  dy_mm: 1.0742443067975036
+  yaw_deg: -2.286919827181316
+  fitness: 3.459478294013635
   from_initial:
-    dx_mm: -34.00793255340222
-    dy_mm: 3.9297277249385556
-    yaw_deg: -5.327018330539925
-  swing_mm: 10.738724504540889
+    dx_mm: -33.11094230553568
+    dy_mm: 0.9873067746048749
+    yaw_deg: -2.3406286901404636
+  swing_mm: 9.223446516192611
 - kind: translation
-  direction_deg: 167.861
+  direction_deg: 174.498
   chromosome:
-  - 9833baa637a9191703e8f8ed564b5c
-  dx_mm: -33.838909925413475
-  dy_mm: 7.278777670573939
-  yaw_deg: -2.8231080157226907
-  fitness: 3.712524372336741
+  - 2cdd04884e1f099178fd1ef70f556d
+  dx_mm: -32.82016494190198
+  dy_mm: 3.1614971178852085
+  yaw_deg: -3.62201972636776
+  fitness: 4.1660153079224775
   from_initial:
-    dx_mm: -34.91383143441745
-    dy_mm: 6.560793462076294
-    yaw_deg: -2.708208504754015
-  swing_mm: 5.401645790746452
+    dx_mm: -33.229453417694586
+    dy_mm: 3.452257675970603
+    yaw_deg: -3.7314776718006963
+  swing_mm: 9.716964896649925
 - kind: translation
-  direction_deg: 165.755
+  direction_deg: 169.959
   chromosome:
-  - 9833baa637a9191703e9f86d564b5c
-  dx_mm: -33.91723502536013
-  dy_mm: 8.611038826251956
-  yaw_deg: -4.208906548171964
-  fitness: 4.780118021624671
+  - 9833baa637a9181703e9f8ed564b5c
+  dx_mm: -32.51299225730443
+  dy_mm: 5.757144464050873
+  yaw_deg: -2.5021122412996615
+  fitness: 2.9499593135435096
   from_initial:
-    dx_mm: -34.21047637916742
-    dy_mm: 8.656396497286874
-    yaw_deg: -4.186695662577146
-  swing_mm: 4.8963155973117445
+    dx_mm: -32.76853272831252
+    dy_mm: 6.0413426304787645
+    yaw_deg: -2.284534307707597
+  swing_mm: 9.344250584877637
 - kind: translation
-  direction_deg: 162.636
+  direction_deg: 167.013
   chromosome:
-  - f99c1fc1e3085bd8e379253160ba4c
-  dx_mm: -33.191565261174645
-  dy_mm: 10.378981079474933
-  yaw_deg: 1.1018580226961454
-  fitness: 8.055316454953426
+  - 9833baa637a9191703e8e8dd464b5b
+  dx_mm: -32.18881592278806
+  dy_mm: 7.423875179587506
+  yaw_deg: -3.000355257346513
+  fitness: 2.594080519511909
   from_initial:
-    dx_mm: -31.373073436538895
-    dy_mm: 9.430740249046792
-    yaw_deg: 0.5288768469306855
-  swing_mm: 27.71380892936375
+    dx_mm: -32.68853107331262
+    dy_mm: 7.389594373555988
+    yaw_deg: -2.6836204277598377
+  swing_mm: 9.485126671775356
+- kind: translation
+  direction_deg: 166.136
+  chromosome:
+  - 9833baa637a9191703e8f8dd464b5c
+  dx_mm: -32.92529372353901
+  dy_mm: 8.126039740361357
+  yaw_deg: -2.6516531615427494
+  fitness: 3.6203909032655597
+  from_initial:
+    dx_mm: -32.96143838932642
+    dy_mm: 4.689745486305536
+    yaw_deg: -3.0664008274602104
+  swing_mm: 8.563447370065095
+- kind: translation
+  direction_deg: 163.295
+  chromosome:
+  - a833b9a637a9091703e9f86e564a5c
+  dx_mm: -33.531850213451655
+  dy_mm: 10.06351004645364
+  yaw_deg: -3.9061232870003164
+  fitness: 2.756953065874227
+  from_initial:
+    dx_mm: -33.44415777305062
+    dy_mm: 10.39028528859337
+    yaw_deg: -3.9452601771918454
+  swing_mm: 6.677599568572861
 - kind: translation
   direction_deg: 156.083
   chromosome:
@@ -1188,19 +1420,19 @@ repertoire:
     yaw_deg: 0.31165945014758956
   swing_mm: 40.64670412145336
 - kind: translation
-  direction_deg: 151.118
+  direction_deg: 150.502
   chromosome:
   - a5c7b374c20ab74b0d785a43427f2d
-  - 4aa9f590bb306b99a6b4dac1ed8907
-  dx_mm: -32.82679438323163
-  dy_mm: 18.108127823717076
-  yaw_deg: 5.357642303871413
-  fitness: 11.628893217771415
+  - 4aaaf590bb306b99a6b4dbc1ed8907
+  dx_mm: -33.863539495689224
+  dy_mm: 19.157422264756747
+  yaw_deg: 5.322441916873178
+  fitness: 10.778339358784867
   from_initial:
-    dx_mm: -31.65166819795387
-    dy_mm: 16.921688995260705
-    yaw_deg: 5.469703647048739
-  swing_mm: 16.188280063189897
+    dx_mm: -32.7073873568318
+    dy_mm: 18.00920497734092
+    yaw_deg: 5.4248740496320496
+  swing_mm: 16.188202758684216
 - kind: translation
   direction_deg: 145.809
   chromosome:
@@ -1215,18 +1447,18 @@ repertoire:
     yaw_deg: -2.4192171682473016
   swing_mm: 23.492696060391147
 - kind: translation
-  direction_deg: 145.712
+  direction_deg: 144.741
   chromosome:
-  - 5038e48802b633ab42fe5241526490
-  dx_mm: -33.892282355783124
-  dy_mm: 23.10953295600799
-  yaw_deg: -7.188839278214553
-  fitness: 27.67033244836532
+  - f6e3988cabbde073c528d90e059670
+  dx_mm: -32.29723046397973
+  dy_mm: 22.833234915457723
+  yaw_deg: 2.426370731594544
+  fitness: 5.149413307246427
   from_initial:
-    dx_mm: -32.692996999997824
-    dy_mm: 23.133712165868225
-    yaw_deg: -7.423281542899844
-  swing_mm: 26.956612531753287
+    dx_mm: -32.857211866333124
+    dy_mm: 22.93202469852194
+    yaw_deg: 2.327934125599138
+  swing_mm: 51.038928426695215
 - kind: translation
   direction_deg: 142.497
   chromosome:
@@ -1377,33 +1609,31 @@ repertoire:
     yaw_deg: -1.0911559572112284
   swing_mm: 14.609276955741977
 - kind: translation
-  direction_deg: 205.165
+  direction_deg: 206.273
   chromosome:
-  - b3c24101ab4fc5784128a3d2b4d1a3
-  - b3c241cced4fc5784128a3d2b4d9a3
-  - 8d9828d365c17885c173db9bf0bb72
-  dx_mm: -30.22997314519095
-  dy_mm: -14.202664764828668
-  yaw_deg: 14.400835728357603
-  fitness: 30.898638819314854
+  - 059670f6a398aea99da073c538d804
+  dx_mm: -31.088635546693848
+  dy_mm: -15.346796056249145
+  yaw_deg: 0.18993199905762553
+  fitness: 6.662431132845443
   from_initial:
-    dx_mm: -30.031965177056982
-    dy_mm: -14.294528824978409
-    yaw_deg: 14.594520351867114
-  swing_mm: 33.56324604611325
+    dx_mm: -31.86724028788334
+    dy_mm: -16.18134168299408
+    yaw_deg: 0.1963640443555862
+  swing_mm: 54.893528335589394
 - kind: translation
-  direction_deg: 202.386
+  direction_deg: 201.601
   chromosome:
-  - 7d6fa5bd2b9c080199f9ad3f2c3bd0
-  dx_mm: -30.877246045628326
-  dy_mm: -12.717626533958493
-  yaw_deg: 4.857477981451823
-  fitness: 7.436191517620502
+  - 83dcbcf0bb8200d119e564b07886b2
+  dx_mm: -30.448034283986246
+  dy_mm: -12.0557419770218
+  yaw_deg: 8.313172882350822
+  fitness: 4.480733645609249
   from_initial:
-    dx_mm: -31.14711818293873
-    dy_mm: -12.711352481882487
-    yaw_deg: 4.997267482874822
-  swing_mm: 12.724818212861294
+    dx_mm: -30.371559160801038
+    dy_mm: -12.0841894192431
+    yaw_deg: 8.257390939551918
+  swing_mm: 4.569649102157115
 - kind: translation
   direction_deg: 201.091
   chromosome:
@@ -1431,70 +1661,122 @@ repertoire:
     yaw_deg: 4.0781669886828125
   swing_mm: 5.273636754900572
 - kind: translation
-  direction_deg: 186.315
+  direction_deg: 194.271
   chromosome:
-  - 83cb9df0ab8401e018f66e8787c1e3
-  dx_mm: -30.47243552274685
-  dy_mm: -3.3722352998024516
-  yaw_deg: 5.247621565203122
-  fitness: 7.226994175071388
+  - 7c5fa6be2b8c080099fcae3f2c3bd1
+  dx_mm: -30.470076352608256
+  dy_mm: -7.75015022730469
+  yaw_deg: 6.237913370101555
+  fitness: 2.900304509049031
   from_initial:
-    dx_mm: -29.615393363456164
-    dy_mm: -3.769965957110138
-    yaw_deg: 5.060367964363987
-  swing_mm: 5.711676804545442
+    dx_mm: -30.17048985394697
+    dy_mm: -8.085318110486549
+    yaw_deg: 6.379402805676475
+  swing_mm: 8.221855554582312
 - kind: translation
-  direction_deg: 179.042
+  direction_deg: 189.519
   chromosome:
-  - a29278d204c6014ac877fc6641d2b3
-  dx_mm: -30.275449085643864
-  dy_mm: 0.5064014190573224
-  yaw_deg: -0.13532192194947126
-  fitness: 5.883643088040141
+  - 7d6aa7be2b8c080399fcad3f3e3bd1
+  dx_mm: -30.951827326860155
+  dy_mm: -5.190182137760072
+  yaw_deg: 4.787316124372998
+  fitness: 2.9569011026267944
   from_initial:
-    dx_mm: -29.62384821259758
-    dy_mm: 0.20649979754034353
-    yaw_deg: -0.21240824991879306
-  swing_mm: 9.228148093723535
+    dx_mm: -31.592416873809455
+    dy_mm: -5.362532569979337
+    yaw_deg: 4.563735360813243
+  swing_mm: 9.058124600970316
 - kind: translation
-  direction_deg: 169.658
+  direction_deg: 186.65
   chromosome:
-  - 742444876a3f0da44bfe1fd71f447d
-  dx_mm: -31.79690629942585
-  dy_mm: 5.802388679660183
-  yaw_deg: -5.975464840553565
-  fitness: 11.28087230705284
+  - 7d6ba7be3c8c070199fcae3f3d3be0
+  dx_mm: -31.577552560692645
+  dy_mm: -3.681740815166581
+  yaw_deg: 4.225438074428707
+  fitness: 2.417507879393419
   from_initial:
-    dx_mm: -31.679536160088354
-    dy_mm: 6.040112143930558
-    yaw_deg: -6.228682937508296
-  swing_mm: 24.95958926575117
+    dx_mm: -31.701314604698467
+    dy_mm: -3.3275023507141537
+    yaw_deg: 4.350180411291874
+  swing_mm: 6.935797381909766
 - kind: translation
-  direction_deg: 167.726
+  direction_deg: 183.119
   chromosome:
-  - 7930017a394f09140afc1ee70f452b
-  dx_mm: -31.78977217134659
-  dy_mm: 6.916238567244835
-  yaw_deg: -4.9342449247606215
-  fitness: 5.952962145134381
+  - 94db9df0ab9503f129f66e8777b1e1
+  dx_mm: -30.15996885536964
+  dy_mm: -1.6436197807265378
+  yaw_deg: 3.843080107748329
+  fitness: 2.2657136060854848
   from_initial:
-    dx_mm: -31.624659396054675
-    dy_mm: 6.44406272774122
-    yaw_deg: -5.036860199543386
-  swing_mm: 10.706137493981373
+    dx_mm: -29.646169774563248
+    dy_mm: -1.9780570838690559
+    yaw_deg: 3.756972647847044
+  swing_mm: 8.226309070600786
 - kind: translation
-  direction_deg: 161.82
+  direction_deg: 179.013
   chromosome:
-  - fd1dc2d1e1085be7ad79253542ca5b
-  dx_mm: -30.153053861503267
-  dy_mm: 9.902277592322523
-  yaw_deg: 0.00991447342682883
-  fitness: 8.64287448973618
+  - 2cdd14784e1e099188fc0ef60f557c
+  dx_mm: -30.25804175970044
+  dy_mm: 0.5213600287552141
+  yaw_deg: -1.7116920743147253
+  fitness: 2.639266257274909
   from_initial:
-    dx_mm: -29.5290850607978
-    dy_mm: 9.640265527175869
-    yaw_deg: 0.07843401852709446
-  swing_mm: 34.93930650863366
+    dx_mm: -30.091374471330347
+    dy_mm: 0.4044638187573091
+    yaw_deg: -1.6900736907881224
+  swing_mm: 9.71547657323292
+- kind: translation
+  direction_deg: 173.456
+  chromosome:
+  - 7c3364884e3c099268fd0fb50f557d
+  dx_mm: -30.169021463170303
+  dy_mm: 3.4608863575701125
+  yaw_deg: -4.634857156477191
+  fitness: 3.9142098225883615
+  from_initial:
+    dx_mm: -29.788965951422632
+    dy_mm: 2.5393848478993544
+    yaw_deg: -4.4848967660261385
+  swing_mm: 5.264512512174564
+- kind: translation
+  direction_deg: 169.525
+  chromosome:
+  - 9833baa637a9191713e9f8ed564b4c
+  dx_mm: -31.035305931064713
+  dy_mm: 5.737853163952784
+  yaw_deg: -3.1663491760109537
+  fitness: 2.8301289521166226
+  from_initial:
+    dx_mm: -32.00708833606767
+    dy_mm: 6.292974914386125
+    yaw_deg: -2.5588223875287364
+  swing_mm: 9.64153930392506
+- kind: translation
+  direction_deg: 166.385
+  chromosome:
+  - 9833baa647a9191703e8f8ed564b6c
+  dx_mm: -30.744015194457738
+  dy_mm: 7.446371351409449
+  yaw_deg: -2.4466712467854674
+  fitness: 2.8476130766935026
+  from_initial:
+    dx_mm: -31.429382159939205
+    dy_mm: 7.6613736720450465
+    yaw_deg: -2.529022769292891
+  swing_mm: 6.960210658467208
+- kind: translation
+  direction_deg: 162.64
+  chromosome:
+  - 9933b9a637a9191703e9f86e564b5d
+  dx_mm: -30.643096083813663
+  dy_mm: 9.579612043454722
+  yaw_deg: -4.077742977598122
+  fitness: 2.30752916018704
+  from_initial:
+    dx_mm: -30.768195585147126
+    dy_mm: 9.615372076650626
+    yaw_deg: -3.929578717577935
+  swing_mm: 5.288632745598903
 - kind: translation
   direction_deg: 159.254
   chromosome:
@@ -1548,18 +1830,18 @@ repertoire:
     yaw_deg: -1.3342272380806552
   swing_mm: 48.76645705708141
 - kind: translation
-  direction_deg: 144.747
+  direction_deg: 144.987
   chromosome:
-  - a7389230099d1f0c2bdce38f642a91
-  dx_mm: -31.670680750240948
-  dy_mm: 22.385454006321645
-  yaw_deg: -1.9349052971003742
-  fitness: 9.412147320564227
+  - a7389330099d1f0c2bdce38f642a91
+  dx_mm: -31.819865069186474
+  dy_mm: 22.291209079420263
+  yaw_deg: -2.17076917881312
+  fitness: 8.595012988218663
   from_initial:
-    dx_mm: -32.03912381378113
-    dy_mm: 22.373245734827105
-    yaw_deg: -1.955128378708207
-  swing_mm: 23.307370576512294
+    dx_mm: -32.17616276549353
+    dy_mm: 22.18723400583272
+    yaw_deg: -2.190121093558418
+  swing_mm: 23.34549382460183
 - kind: translation
   direction_deg: 137.145
   chromosome:
@@ -1670,31 +1952,44 @@ repertoire:
     yaw_deg: -5.1531707070384725
   swing_mm: 14.53157707386407
 - kind: translation
-  direction_deg: 216.658
+  direction_deg: 218.778
   chromosome:
-  - 091c67fa698fc727fb1f8c3a735642
-  dx_mm: -28.931190366049485
-  dy_mm: -21.53196930194747
-  yaw_deg: -1.2835074067795091
-  fitness: 6.07812822031786
+  - 081c67fa698fc717fb1e8c2a735642
+  dx_mm: -28.005304802842822
+  dy_mm: -22.499376944547773
+  yaw_deg: -0.10760268023781179
+  fitness: 6.90288891377921
   from_initial:
-    dx_mm: -30.064180414472542
-    dy_mm: -21.260964575294985
-    yaw_deg: -1.334227262550576
-  swing_mm: 49.42212287938086
+    dx_mm: -28.64707192408994
+    dy_mm: -22.770883769848368
+    yaw_deg: -0.13354814977991922
+  swing_mm: 47.72804887765121
 - kind: translation
-  direction_deg: 212.026
+  direction_deg: 217.646
   chromosome:
-  - 58c76d8bd56c231c70e1f3d4cef662
-  dx_mm: -29.059393338487855
-  dy_mm: -18.17648853284537
-  yaw_deg: 3.2910482218705694
-  fitness: 11.202198834646895
+  - 091c67fa698fd726f11f8c4a735641
+  dx_mm: -28.06058330114841
+  dy_mm: -21.64510852221229
+  yaw_deg: -1.3520425807258432
+  fitness: 4.511322590948887
   from_initial:
-    dx_mm: -29.397908021213713
-    dy_mm: -18.24242225235993
-    yaw_deg: 2.9833462580839454
-  swing_mm: 25.98057560158704
+    dx_mm: -28.628597616839333
+    dy_mm: -22.33380336095741
+    yaw_deg: -1.2149082225927024
+  swing_mm: 53.352259494106804
+- kind: translation
+  direction_deg: 212.828
+  chromosome:
+  - 58c76d9bd56e231c70e0f3d4bff662
+  dx_mm: -28.83899333138605
+  dy_mm: -18.60547427323327
+  yaw_deg: 2.8717528136017156
+  fitness: 8.347122333678872
+  from_initial:
+    dx_mm: -28.789728519979377
+    dy_mm: -19.383470973088134
+    yaw_deg: 2.5135674520134756
+  swing_mm: 25.407005650424
 - kind: translation
   direction_deg: 210.3
   chromosome:
@@ -1709,148 +2004,200 @@ repertoire:
     yaw_deg: 0.25237068469110435
   swing_mm: 49.34636435795096
 - kind: translation
-  direction_deg: 198.947
+  direction_deg: 206.677
   chromosome:
-  - 7d6fa7bd2b8c080199fcad673c33d1
-  dx_mm: -29.80498117555824
-  dy_mm: -10.231575228688515
-  yaw_deg: 3.437515311987222
-  fitness: 8.65611049668769
+  - 83dcacf0bb7201d019d565b18885b2
+  dx_mm: -28.795988285059714
+  dy_mm: -14.46851538181561
+  yaw_deg: 8.159484552308161
+  fitness: 4.012316806611073
   from_initial:
-    dx_mm: -29.92872638076928
-    dy_mm: -10.010433917617984
-    yaw_deg: 3.449656021512503
-  swing_mm: 26.261312921106875
+    dx_mm: -29.519279459798042
+    dy_mm: -15.115543159519438
+    yaw_deg: 8.22654937083324
+  swing_mm: 3.03758260639968
 - kind: translation
-  direction_deg: 197.975
+  direction_deg: 203.729
   chromosome:
-  - 7d6fa7be2b8c080199fcad3f2c3bd0
-  dx_mm: -28.47284250323215
-  dy_mm: -9.237433249864093
-  yaw_deg: 6.546871581652344
-  fitness: 4.5771326996656505
+  - 83dcacf0bb8200d019e565b28885b2
+  dx_mm: -28.833425651133087
+  dy_mm: -12.674232591441877
+  yaw_deg: 7.957815023358634
+  fitness: 4.373500167877974
   from_initial:
-    dx_mm: -28.746856958289115
-    dy_mm: -9.2414177198976
-    yaw_deg: 6.449099158803091
-  swing_mm: 11.453865330288783
+    dx_mm: -27.665509232364005
+    dy_mm: -12.69070576735297
+    yaw_deg: 7.650708484378899
+  swing_mm: 4.10967472197277
 - kind: translation
-  direction_deg: 195.75
+  direction_deg: 202.1
   chromosome:
-  - 83ddbbf0bb7201e028f36ac37885c1
-  dx_mm: -28.32295137581592
-  dy_mm: -7.988035631171323
-  yaw_deg: 7.834184451585914
-  fitness: 7.077533008575852
+  - 83dcbcf0bb8200d119e564b17885b2
+  dx_mm: -28.22559996113965
+  dy_mm: -11.461313587347355
+  yaw_deg: 8.952884081015624
+  fitness: 3.2468063330925716
   from_initial:
-    dx_mm: -27.592102278333595
-    dy_mm: -8.871411444363453
-    yaw_deg: 8.124717449718231
-  swing_mm: 6.817542663970277
+    dx_mm: -27.841081126650337
+    dy_mm: -11.901388471614018
+    yaw_deg: 8.976785442908149
+  swing_mm: 4.584793606033993
 - kind: translation
-  direction_deg: 191.804
+  direction_deg: 197.225
   chromosome:
-  - 84dbbbf0bb7301e028f35e958875c3
-  dx_mm: -28.283679232120747
-  dy_mm: -5.910666477101495
-  yaw_deg: 6.857236789972838
-  fitness: 6.685644752867022
+  - 7d6f97bf1b8c08009afcad2e2c3bd0
+  dx_mm: -28.681866824348994
+  dy_mm: -8.892486347932437
+  yaw_deg: 6.0698061945988915
+  fitness: 4.003507660276802
   from_initial:
-    dx_mm: -27.888017429963732
-    dy_mm: -6.808637798168688
-    yaw_deg: 6.972785136481445
-  swing_mm: 5.757655402540499
+    dx_mm: -28.660891508710048
+    dy_mm: -8.970041736023832
+    yaw_deg: 6.182380344797147
+  swing_mm: 11.007851250072173
 - kind: translation
-  direction_deg: 180.664
+  direction_deg: 193.371
   chromosome:
-  - 85db9df0ab8603f129f56e8777b1e2
-  dx_mm: -28.61489801396398
-  dy_mm: -0.3315745434414926
-  yaw_deg: 4.482069863753605
-  fitness: 4.992740155177798
+  - 7c5fa7be2b8c181099fcae3f2c3bd1
+  dx_mm: -29.645296687155955
+  dy_mm: -7.046884395032897
+  yaw_deg: 5.021871263274439
+  fitness: 2.759157627468754
   from_initial:
-    dx_mm: -28.863806169554998
-    dy_mm: -1.324455845119085
-    yaw_deg: 4.5014295645683156
-  swing_mm: 7.2454879601801325
+    dx_mm: -29.975514080956163
+    dy_mm: -7.156519680839002
+    yaw_deg: 5.208973115275689
+  swing_mm: 8.326922154735257
 - kind: translation
-  direction_deg: 179.773
+  direction_deg: 189.338
   chromosome:
-  - a29278d204c6014ac877fc5641d2b3
-  dx_mm: -29.565867316146097
-  dy_mm: 0.1169201872800683
-  yaw_deg: -0.27200449415571437
-  fitness: 5.387413026741202
+  - 7d6ba8be3c8c080199fcae3f3d3be0
+  dx_mm: -29.13550537364663
+  dy_mm: -4.790762532453739
+  yaw_deg: 4.75718926076598
+  fitness: 3.1477058881194795
   from_initial:
-    dx_mm: -29.463474656710538
-    dy_mm: 0.42593256902809973
-    yaw_deg: -0.42582432657173463
-  swing_mm: 10.222924333793232
+    dx_mm: -29.580205201669052
+    dy_mm: -5.049305667562011
+    yaw_deg: 4.770616026260233
+  swing_mm: 8.452553256621679
 - kind: translation
-  direction_deg: 176.026
+  direction_deg: 185.944
   chromosome:
-  - 7c3366884e3c099268fe0eb50f567d
-  dx_mm: -28.988997518093193
-  dy_mm: 2.0139164638236293
-  yaw_deg: -3.9144973771129052
-  fitness: 5.347034545876128
+  - 83cc9bf0a98102f049f66d9767b1c3
+  dx_mm: -28.92933330159125
+  dy_mm: -3.0119409773845005
+  yaw_deg: 4.622786352826161
+  fitness: 3.0747339870371957
   from_initial:
-    dx_mm: -28.795330052627943
-    dy_mm: 1.906757152469814
-    yaw_deg: -3.8966945309956342
-  swing_mm: 5.393698068858838
+    dx_mm: -28.606023426953143
+    dy_mm: -3.4954200651576195
+    yaw_deg: 4.725565448342648
+  swing_mm: 7.175108823299169
 - kind: translation
-  direction_deg: 168.905
+  direction_deg: 183.3
   chromosome:
-  - 7b2444778a2c0ca16afe1fd70f448e
-  dx_mm: -29.951287268379126
-  dy_mm: 5.873690085169867
-  yaw_deg: -6.300236309763174
-  fitness: 6.627036389215265
+  - 95db9df0bb8513f129f56e8777b1e1
+  dx_mm: -29.028965770506503
+  dy_mm: -1.673643356278498
+  yaw_deg: 3.9446000517082482
+  fitness: 3.7118028542024195
   from_initial:
-    dx_mm: -29.705552245254772
-    dy_mm: 6.276603168414502
-    yaw_deg: -6.5481170392581625
-  swing_mm: 5.967328781434686
+    dx_mm: -28.064353300323567
+    dy_mm: -2.231126834571782
+    yaw_deg: 3.9423536178968774
+  swing_mm: 8.912736121538744
 - kind: translation
-  direction_deg: 167.846
+  direction_deg: 177.168
   chromosome:
-  - 7b2444778a3c0ca16afe1fd70f448c
-  dx_mm: -28.690517696665413
-  dy_mm: 6.178824960437395
-  yaw_deg: -6.5212492406562514
-  fitness: 6.606566560579666
+  - 95db9df0ab8503f129f66e8777b1e1
+  dx_mm: -29.704226835399353
+  dy_mm: 1.469270428545661
+  yaw_deg: 3.082036330404531
+  fitness: 3.084164071057377
   from_initial:
-    dx_mm: -27.88791123241833
-    dy_mm: 6.808414164743063
-    yaw_deg: -6.972731384154134
-  swing_mm: 5.946250976957819
+    dx_mm: -29.594275247721093
+    dy_mm: 1.1934160937432834
+    yaw_deg: 2.9982219032443185
+  swing_mm: 8.580639349705326
 - kind: translation
-  direction_deg: 163.837
+  direction_deg: 176.037
   chromosome:
-  - 7b246377794c0a9c0efe1ee70f447e
-  dx_mm: -28.230163141341016
-  dy_mm: 8.182057218736594
-  yaw_deg: -5.780019272120095
-  fitness: 3.5814743339052484
+  - 95dc9df0ab8503f129f66e8677b1e1
+  dx_mm: -29.67953106632948
+  dy_mm: 2.056391454540593
+  yaw_deg: 3.40296913012096
+  fitness: 3.654891456652887
   from_initial:
-    dx_mm: -27.62907657213465
-    dy_mm: 8.665621371129319
-    yaw_deg: -6.117376799489835
-  swing_mm: 3.1282456155147127
+    dx_mm: -29.342571099888623
+    dy_mm: 1.770554388868769
+    yaw_deg: 3.334364866867514
+  swing_mm: 9.756311953362546
 - kind: translation
-  direction_deg: 161.253
+  direction_deg: 170.346
   chromosome:
-  - 8930017a394f09140afc1ee70f452b
-  dx_mm: -29.98632427332439
-  dy_mm: 10.177047720844019
-  yaw_deg: -4.668603636074165
-  fitness: 8.763836639423033
+  - 7c3462784e1e099178fe1ce60f546b
+  dx_mm: -28.420875245573914
+  dy_mm: 4.834836906740218
+  yaw_deg: -4.450119970575604
+  fitness: 3.1142232026864045
   from_initial:
-    dx_mm: -30.662899866004228
-    dy_mm: 10.62997682955193
-    yaw_deg: -4.514622264311851
-  swing_mm: 10.121848974818139
+    dx_mm: -27.768137230392053
+    dy_mm: 5.144208507487356
+    yaw_deg: -4.453359212594186
+  swing_mm: 2.772056871971661
+- kind: translation
+  direction_deg: 165.948
+  chromosome:
+  - 7c3462784e1d099278fe1ee60f546b
+  dx_mm: -29.19287324475905
+  dy_mm: 7.306525929344924
+  yaw_deg: -5.455039756384924
+  fitness: 3.3096382631726358
+  from_initial:
+    dx_mm: -28.378120593029575
+    dy_mm: 7.35202472404676
+    yaw_deg: -5.585741200658473
+  swing_mm: 3.0866207246232626
+- kind: translation
+  direction_deg: 164.692
+  chromosome:
+  - 9833baa647a9191714e8f8ed564b6c
+  dx_mm: -29.62218294741665
+  dy_mm: 8.10790579757154
+  yaw_deg: -2.6380599016799597
+  fitness: 2.326578410907298
+  from_initial:
+    dx_mm: -30.284581710118097
+    dy_mm: 8.323812277021384
+    yaw_deg: -2.6642032035593957
+  swing_mm: 7.454265198586158
+- kind: translation
+  direction_deg: 158.158
+  chromosome:
+  - 7c1353777a3d2b9a4dfe1fe70f448d
+  dx_mm: -29.34853290430013
+  dy_mm: 11.763799230903873
+  yaw_deg: -5.995254716869934
+  fitness: 2.9250539133230022
+  from_initial:
+    dx_mm: -24.961551643171713
+    dy_mm: 11.625845952238523
+    yaw_deg: -6.126497925274127
+  swing_mm: 2.877997277179228
+- kind: translation
+  direction_deg: 154.815
+  chromosome:
+  - 6c2354777a3d2b9a4dfe1fe70f448d
+  dx_mm: -28.170381076708267
+  dy_mm: 13.24689444893991
+  yaw_deg: -6.964540532640582
+  fitness: 7.6270478618321915
+  from_initial:
+    dx_mm: -29.871743237733476
+    dy_mm: 14.179501152506885
+    yaw_deg: -7.7377418024324545
+  swing_mm: 5.552903796339535
 - kind: translation
   direction_deg: 153.789
   chromosome:
@@ -1892,18 +2239,18 @@ repertoire:
     yaw_deg: -1.3485034912252414
   swing_mm: 53.15147486683704
 - kind: translation
-  direction_deg: 144.041
+  direction_deg: 144.044
   chromosome:
-  - f6e3988ca9bde073c538d80405a670
-  dx_mm: -29.74903433290806
-  dy_mm: 21.581559399986848
-  yaw_deg: 1.5139597416064023
-  fitness: 5.444439186581848
+  - da6e2c00952f89eb45ef74ee87a998
+  dx_mm: -29.594466171355673
+  dy_mm: 21.467114972144408
+  yaw_deg: 5.09916801342461
+  fitness: 8.955802739377319
   from_initial:
-    dx_mm: -29.842202533461997
-    dy_mm: 21.301213675200675
-    yaw_deg: 1.4914908361662682
-  swing_mm: 49.293685603219956
+    dx_mm: -29.262656903981455
+    dy_mm: 22.140324049859334
+    yaw_deg: 5.480236790491935
+  swing_mm: 17.011049233579755
 - kind: translation
   direction_deg: 139.195
   chromosome:
@@ -1944,6 +2291,19 @@ repertoire:
     dy_mm: 29.79110260249581
     yaw_deg: -1.6349413671399533
   swing_mm: 30.904284966117103
+- kind: translation
+  direction_deg: 131.569
+  chromosome:
+  - 1126f64b407f946949ee7793355613
+  dx_mm: -29.416802838097254
+  dy_mm: 33.16903633792212
+  yaw_deg: -7.382666157705749
+  fitness: 48.84924947145364
+  from_initial:
+    dx_mm: -17.17806033959629
+    dy_mm: 14.164174386972984
+    yaw_deg: -4.068539508794967
+  swing_mm: 47.86445165430644
 - kind: translation
   direction_deg: 130.41
   chromosome:
@@ -2112,58 +2472,83 @@ repertoire:
     yaw_deg: -1.3485034995535
   swing_mm: 53.80708057630174
 - kind: translation
-  direction_deg: 215.752
+  direction_deg: 216.082
   chromosome:
-  - 00b940f2cd4feaea9636a01573a9ec
-  - 70adaef43bf0cb5459b511d13862e8
-  dx_mm: -27.27823707874942
-  dy_mm: -19.63903300342043
-  yaw_deg: 2.2867141787995817
-  fitness: 14.12745304505853
+  - 091c67fa598fd726f11f8c3a735642
+  dx_mm: -26.757170163642
+  dy_mm: -19.49847939817909
+  yaw_deg: -1.3624077885620665
+  fitness: 4.3184019452498275
   from_initial:
-    dx_mm: -26.975757994625756
-    dy_mm: -19.82390861988025
-    yaw_deg: 2.012922357010443
-  swing_mm: 51.482791208007484
+    dx_mm: -27.617368948501298
+    dy_mm: -19.944020463869396
+    yaw_deg: -1.3334563896929028
+  swing_mm: 53.8107832397993
 - kind: translation
-  direction_deg: 211.983
+  direction_deg: 211.272
   chromosome:
-  - 059670e6e39c8cadbde073c528d98a
-  dx_mm: -26.507401976452083
-  dy_mm: -16.553001099651553
-  yaw_deg: 2.9903141373613913
-  fitness: 9.150517405501793
+  - 73dbbcf0ab7100e028d275b27884c3
+  dx_mm: -27.657651860373882
+  dy_mm: -16.797409402463728
+  yaw_deg: 8.086620252350306
+  fitness: 3.4174747648221158
   from_initial:
-    dx_mm: -26.879258293482742
-    dy_mm: -16.556158592910354
-    yaw_deg: 2.9322943209955485
-  swing_mm: 48.39310577026589
+    dx_mm: -27.987976676377222
+    dy_mm: -16.92649931810186
+    yaw_deg: 8.063795498112876
+  swing_mm: 2.807181194923328
 - kind: translation
-  direction_deg: 201.522
+  direction_deg: 207.482
   chromosome:
-  - 83dcadf0bb7601e018d475b28885c2
-  dx_mm: -27.099476085337947
-  dy_mm: -10.686593775177741
-  yaw_deg: 6.588011165894323
-  fitness: 5.577323703226667
+  - 83dcacf0bb7101d019d565b18885b2
+  dx_mm: -26.974046387020078
+  dy_mm: -14.030768609082038
+  yaw_deg: 7.892748447989457
+  fitness: 4.329332804581855
   from_initial:
-    dx_mm: -30.187131474011686
-    dy_mm: -11.432641415491831
-    yaw_deg: 7.011683858416888
-  swing_mm: 3.3771400702830294
+    dx_mm: -29.2676815472835
+    dy_mm: -14.817735983524651
+    yaw_deg: 8.08300002991277
+  swing_mm: 3.052423617502881
 - kind: translation
-  direction_deg: 198.667
+  direction_deg: 205.18
   chromosome:
-  - 84db9cf0bb8101e118f563f18885b3
-  dx_mm: -26.315011937690095
-  dy_mm: -8.890202898977382
-  yaw_deg: 6.321867367708858
-  fitness: 4.559041396287988
+  - 83ecacf0bb7201d018d465b28885a2
+  dx_mm: -27.432315807874485
+  dy_mm: -12.896975667710802
+  yaw_deg: 7.215095254923948
+  fitness: 3.0769221864309215
   from_initial:
-    dx_mm: -26.55633614432615
-    dy_mm: -9.21125362731301
-    yaw_deg: 6.17062678286972
-  swing_mm: 3.586690192142697
+    dx_mm: -27.417009939698488
+    dy_mm: -13.102269203113549
+    yaw_deg: 7.084813429356532
+  swing_mm: 5.077865886621794
+- kind: translation
+  direction_deg: 201.988
+  chromosome:
+  - 83dcbcf0bb8210d119e564b17885b2
+  dx_mm: -26.24811693699761
+  dy_mm: -10.598641444328386
+  yaw_deg: 8.456429441928858
+  fitness: 3.373887445460047
+  from_initial:
+    dx_mm: -25.873482910667104
+    dy_mm: -11.007589871959633
+    yaw_deg: 8.477280167843887
+  swing_mm: 4.584872797733043
+- kind: translation
+  direction_deg: 197.331
+  chromosome:
+  - 83cb9df0ab8401e119f56d8687a1e1
+  dx_mm: -27.822444853666987
+  dy_mm: -8.682185731269113
+  yaw_deg: 5.773170655444497
+  fitness: 3.247758028041536
+  from_initial:
+    dx_mm: -28.3335641853252
+    dy_mm: -8.891782061976919
+    yaw_deg: 5.449275842859501
+  swing_mm: 2.9025558390531896
 - kind: translation
   direction_deg: 194.167
   chromosome:
@@ -2178,109 +2563,135 @@ repertoire:
     yaw_deg: 5.2132386021282775
   swing_mm: 2.749562448145454
 - kind: translation
-  direction_deg: 191.525
+  direction_deg: 188.713
   chromosome:
-  - 83cbddf0ab8401e118f66e8787b1e3
-  dx_mm: -26.637352209480778
-  dy_mm: -5.431572911955341
-  yaw_deg: 6.014053842681706
-  fitness: 5.506059423467265
+  - 83db7cf0aaa503e149f66e8677b1e5
+  dx_mm: -26.586563449068652
+  dy_mm: -4.074509512121347
+  yaw_deg: 4.515499014048691
+  fitness: 3.2328126532533634
   from_initial:
-    dx_mm: -27.064788579803693
-    dy_mm: -5.723324342495081
-    yaw_deg: 5.7780509230092605
-  swing_mm: 4.898391988252156
+    dx_mm: -26.562236011278053
+    dy_mm: -4.339724765754333
+    yaw_deg: 4.543965363768555
+  swing_mm: 4.121664345300303
 - kind: translation
-  direction_deg: 187.03
+  direction_deg: 188.197
   chromosome:
-  - 83cb9df0ab8401e119f66e8787b4e1
-  dx_mm: -27.02589901408212
-  dy_mm: -3.332703021917097
-  yaw_deg: 4.990290539342558
-  fitness: 5.582311296874228
+  - 7d6aa8be3c8c080199fcae3f3d3be0
+  dx_mm: -27.739987119066924
+  dy_mm: -3.996055297748568
+  yaw_deg: 3.997881563989003
+  fitness: 2.4351640312079086
   from_initial:
-    dx_mm: -26.57974824384864
-    dy_mm: -3.402837345440834
-    yaw_deg: 4.935567366798387
-  swing_mm: 5.777746756359212
+    dx_mm: -28.412796238321217
+    dy_mm: -5.163051596587087
+    yaw_deg: 4.003418489513802
+  swing_mm: 9.516856947011695
 - kind: translation
-  direction_deg: 183.997
+  direction_deg: 183.585
   chromosome:
-  - 83cc9bf0a98202f14af66d9777b1c3
-  dx_mm: -26.582254855164003
-  dy_mm: -1.857299314365752
-  yaw_deg: 3.7891433409091517
-  fitness: 3.3625524639869755
+  - 95db9df0cb8513f129f56e8777b1f1
+  dx_mm: -27.452979431713544
+  dy_mm: -1.7197917249509889
+  yaw_deg: 4.510569050729234
+  fitness: 2.5720492254262446
   from_initial:
-    dx_mm: -26.48452388933276
-    dy_mm: -1.6774137886783194
-    yaw_deg: 3.4647299663926456
-  swing_mm: 5.666231581275759
+    dx_mm: -26.504597116179074
+    dy_mm: -2.9754776914254615
+    yaw_deg: 4.684379891133011
+  swing_mm: 9.954365141332515
 - kind: translation
-  direction_deg: 176.28
+  direction_deg: 176.564
   chromosome:
-  - 7c3364884e3c099268fd0eb50f567d
-  dx_mm: -26.731002069842503
-  dy_mm: 1.7378797366690695
-  yaw_deg: -3.4527920106155996
-  fitness: 3.5771293279776586
+  - 7c3364884e4c09926afd0eb50f567d
+  dx_mm: -26.92718925072562
+  dy_mm: 1.6166817002066123
+  yaw_deg: -3.324473657168293
+  fitness: 3.1930137505752443
   from_initial:
-    dx_mm: -26.48452809149312
-    dy_mm: 1.677412040144132
-    yaw_deg: -3.4647267906706527
-  swing_mm: 5.603844160342415
+    dx_mm: -26.747284165513438
+    dy_mm: 1.5301886822523298
+    yaw_deg: -3.341685447855098
+  swing_mm: 5.5086943532352075
 - kind: translation
-  direction_deg: 169.119
+  direction_deg: 172.166
   chromosome:
-  - 7c3462784e1d0b9078fd1ed60f557b
-  dx_mm: -26.570717305403516
-  dy_mm: 5.107421621971254
-  yaw_deg: -4.074785228989777
-  fitness: 2.297814082224913
+  - 7c3364884e3c099269fd0fc50f567d
+  dx_mm: -27.54382133259052
+  dy_mm: 3.7895902518437197
+  yaw_deg: -4.00631189976224
+  fitness: 3.1031480936982705
   from_initial:
-    dx_mm: -26.420786017590256
-    dy_mm: 5.3036503701356486
-    yaw_deg: -4.343116432003069
-  swing_mm: 2.0552620719860712
+    dx_mm: -27.383643843974657
+    dy_mm: 3.687956382616058
+    yaw_deg: -3.982864613463122
+  swing_mm: 5.5865132868494625
 - kind: translation
-  direction_deg: 165.823
+  direction_deg: 169.278
   chromosome:
-  - 7c3462784e1d099178fe1ee60f547b
-  dx_mm: -26.432491719133317
-  dy_mm: 6.677151484096212
-  yaw_deg: -5.156553401634593
-  fitness: 3.066539183910911
+  - 7c3462784f1e099178fe0ce60f546b
+  dx_mm: -26.53352737897528
+  dy_mm: 5.024105990478567
+  yaw_deg: -4.575261403383344
+  fitness: 2.222809783862756
   from_initial:
-    dx_mm: -26.209689782700604
-    dy_mm: 6.648026649527237
-    yaw_deg: -5.213238594624095
-  swing_mm: 2.8248800499982485
+    dx_mm: -26.419541790519975
+    dy_mm: 5.070673731857819
+    yaw_deg: -4.514313282431785
+  swing_mm: 2.7935715741505134
 - kind: translation
-  direction_deg: 161.953
+  direction_deg: 166.863
   chromosome:
-  - 7b2463777a4c0a9c0efe1ee70f447e
-  dx_mm: -26.74870163896865
-  dy_mm: 8.715532447055452
-  yaw_deg: -5.906666936597631
-  fitness: 3.8743526892441027
+  - 7c3462784e1d099178fe1ee60f556b
+  dx_mm: -27.466410448532848
+  dy_mm: 6.410502675539163
+  yaw_deg: -4.741973515427507
+  fitness: 2.974509783046302
   from_initial:
-    dx_mm: -26.556336164932453
-    dy_mm: 9.211253529794474
-    yaw_deg: -6.170626773891883
-  swing_mm: 3.3385636223047572
+    dx_mm: -27.322086028998957
+    dy_mm: 6.387803506567242
+    yaw_deg: -4.841561215452767
+  swing_mm: 2.5208337341106555
 - kind: translation
-  direction_deg: 157.679
+  direction_deg: 160.773
   chromosome:
-  - 7b246377694c0a9c0eee3ee70f447e
-  dx_mm: -26.148321573575764
-  dy_mm: 10.735523750184651
-  yaw_deg: -6.368844854122567
-  fitness: 3.2477139606658825
+  - a833b9a637a9191703d9f86e564b5c
+  dx_mm: -27.366714367947914
+  dy_mm: 9.544479297172593
+  yaw_deg: -3.4547408796389263
+  fitness: 2.5486668392844596
   from_initial:
-    dx_mm: -25.509858828593238
-    dy_mm: 11.050822167815662
-    yaw_deg: -6.5625901122836
-  swing_mm: 2.8680291894382597
+    dx_mm: -27.053043400371894
+    dy_mm: 9.814983648493321
+    yaw_deg: -3.4718571639292035
+  swing_mm: 5.730813192424171
+- kind: translation
+  direction_deg: 156.872
+  chromosome:
+  - 7b245377694c0a9c0eee3ed70f446e
+  dx_mm: -27.298100633888804
+  dy_mm: 11.659502342953722
+  yaw_deg: -6.549175078158257
+  fitness: 2.8320893627556676
+  from_initial:
+    dx_mm: -26.945052485189777
+    dy_mm: 11.952895654844918
+    yaw_deg: -6.807031217494363
+  swing_mm: 2.3775954065339744
+- kind: translation
+  direction_deg: 154.021
+  chromosome:
+  - 7b245386694c0a9c0eee3ee70f445e
+  dx_mm: -27.05787595838997
+  dy_mm: 13.184744016254527
+  yaw_deg: -6.787931694764556
+  fitness: 2.997380867798846
+  from_initial:
+    dx_mm: -27.122607121093772
+    dy_mm: 13.899928815510009
+    yaw_deg: -7.111019271250383
+  swing_mm: 2.5039526250810664
 - kind: translation
   direction_deg: 147.438
   chromosome:
@@ -2335,20 +2746,18 @@ repertoire:
     yaw_deg: 1.021782015768905
   swing_mm: 21.90331156470574
 - kind: translation
-  direction_deg: 136.227
+  direction_deg: 138.066
   chromosome:
-  - 497ef9c84f4b2242ea3e82ab148573
-  - 5c9c4c3cdeda384eea9083ab40e63e
-  - 4ac93e72667ed95a2f523dd9bbb9fc
-  dx_mm: -26.968311039597832
-  dy_mm: 25.836868635373598
-  yaw_deg: 0.6198757647327645
-  fitness: 29.056494161973866
+  - f6e3988ca9bde083c528c90e059670
+  dx_mm: -27.177967002180573
+  dy_mm: 24.414125278132445
+  yaw_deg: 0.49421484334484966
+  fitness: 8.684666545631764
   from_initial:
-    dx_mm: -30.895364439197444
-    dy_mm: 26.911362658847533
-    yaw_deg: 0.50833002386051
-  swing_mm: 18.173074563339828
+    dx_mm: -26.970705426668683
+    dy_mm: 24.799447723353964
+    yaw_deg: 0.41717863738079153
+  swing_mm: 52.00929439961469
 - kind: translation
   direction_deg: 135.079
   chromosome:
@@ -2434,6 +2843,20 @@ repertoire:
     yaw_deg: -5.055329782432333
   swing_mm: 52.867866871176275
 - kind: translation
+  direction_deg: 229.283
+  chromosome:
+  - 185af608775e603dbd4d40b03facbf
+  - 38bc7e1e5a5c169a1f862c41f4fccf
+  dx_mm: -24.4055485137492
+  dy_mm: -28.357406723945623
+  yaw_deg: -0.6883839801317461
+  fitness: 36.94574166312475
+  from_initial:
+    dx_mm: -24.588397083697178
+    dy_mm: -27.715732412950853
+    yaw_deg: -0.7555797700375352
+  swing_mm: 35.50340297355752
+- kind: translation
   direction_deg: 227.537
   chromosome:
   - 68fe3f3a62374599fa56e17c9368ad
@@ -2448,18 +2871,18 @@ repertoire:
     yaw_deg: 3.122543812801204
   swing_mm: 40.49528817129203
 - kind: translation
-  direction_deg: 223.835
+  direction_deg: 223.268
   chromosome:
-  - 05b843f7c863d529d8632bad2762d3
-  dx_mm: -25.695586390687176
-  dy_mm: -24.671070037810168
-  yaw_deg: 0.5328851490617657
-  fitness: 28.983716690789347
+  - 091c57fa698fd726f11e8c4a735641
+  dx_mm: -25.542876475302663
+  dy_mm: -24.04378044054248
+  yaw_deg: -0.7893655036004485
+  fitness: 10.905807133041536
   from_initial:
-    dx_mm: -26.43915612140432
-    dy_mm: -25.44766754218796
-    yaw_deg: 0.38215757544533197
-  swing_mm: 80.40864392837594
+    dx_mm: -26.359886926915227
+    dy_mm: -24.234981468123248
+    yaw_deg: -0.8018918516127863
+  swing_mm: 52.54056070327707
 - kind: translation
   direction_deg: 224.238
   chromosome:
@@ -2474,110 +2897,109 @@ repertoire:
     yaw_deg: -1.296144621660659
   swing_mm: 43.485797661051436
 - kind: translation
-  direction_deg: 221.07
+  direction_deg: 218.986
   chromosome:
-  - 44190ecf59bd4795e4c0328176921f
-  - 389a84f2a52bd0c3e457ddde6eefb8
-  dx_mm: -24.746652318379965
-  dy_mm: -21.564972076969035
-  yaw_deg: -2.2203892183139624
-  fitness: 15.418090483766719
+  - 091c66fa698fd726f11f8c3a735642
+  dx_mm: -25.88360937360045
+  dy_mm: -20.949626098005453
+  yaw_deg: -1.6040927846808644
+  fitness: 5.438890283366065
   from_initial:
-    dx_mm: -19.44949657384095
-    dy_mm: -18.79598726678199
-    yaw_deg: -4.851383575847562
-  swing_mm: 49.82056079368683
+    dx_mm: -26.740734224720704
+    dy_mm: -21.435746031453068
+    yaw_deg: -1.5819565443507817
+  swing_mm: 54.30211133780687
 - kind: translation
-  direction_deg: 216.87
+  direction_deg: 215.888
   chromosome:
-  - 0b3d40ec6b5dcb03946c1e1d22ffe2
-  dx_mm: -24.738628792772047
-  dy_mm: -18.55371466781872
-  yaw_deg: 0.14539066907735226
-  fitness: 14.06944010440118
+  - 0f518c8b2465874a3e2d8a3fff1fd5
+  dx_mm: -25.585932457958243
+  dy_mm: -18.51285262315652
+  yaw_deg: -7.107263560758719
+  fitness: 8.344410731536595
   from_initial:
-    dx_mm: -25.326348561221483
-    dy_mm: -18.11237396549665
-    yaw_deg: -0.044184565264513254
-  swing_mm: 40.35991725799178
+    dx_mm: -23.076753329681075
+    dy_mm: -14.579892150899333
+    yaw_deg: -6.2924270740329025
+  swing_mm: 5.015209665160858
 - kind: translation
-  direction_deg: 215.0
+  direction_deg: 214.29
   chromosome:
-  - 946140e52062795594d24510fff085
-  dx_mm: -24.752690983030586
-  dy_mm: -17.331713237768454
-  yaw_deg: -5.921052022101144
-  fitness: 5.488699549216214
+  - 73dbbcf0ab8100e028d285b27884c3
+  dx_mm: -24.979659953116794
+  dy_mm: -17.033541520349786
+  yaw_deg: 7.3063439739098275
+  fitness: 2.9813165103591603
   from_initial:
-    dx_mm: -24.11032610548904
-    dy_mm: -16.935019504845503
-    yaw_deg: -5.93628751670082
-  swing_mm: 4.630125804897847
+    dx_mm: -25.6099202296007
+    dy_mm: -17.18425117327984
+    yaw_deg: 7.31208511681719
+  swing_mm: 3.2271495734011424
 - kind: translation
-  direction_deg: 210.247
+  direction_deg: 213.473
   chromosome:
-  - 7d6fa7bd2b8c0801a4e975de6a8292
-  dx_mm: -24.697615828979053
-  dy_mm: -14.401529614135809
-  yaw_deg: 5.164717644371759
-  fitness: 6.687461476275693
+  - 73dabcf0ab7100e018d275b28885c3
+  dx_mm: -24.025347792233024
+  dy_mm: -15.885917665628806
+  yaw_deg: 6.875403095058031
+  fitness: 3.1422626973975296
   from_initial:
-    dx_mm: -24.980966350533308
-    dy_mm: -15.324556162149598
-    yaw_deg: 4.988975258788422
-  swing_mm: 10.98885037429793
+    dx_mm: -23.945770703484246
+    dy_mm: -15.66658045076354
+    yaw_deg: 6.855156593027858
+  swing_mm: 2.362169972412798
 - kind: translation
-  direction_deg: 209.722
+  direction_deg: 206.161
   chromosome:
-  - 77dbacf0abf201e018d361b28885c1
-  dx_mm: -24.49366675000762
-  dy_mm: -13.983350898871443
-  yaw_deg: 6.0659248928397735
-  fitness: 13.154139275031275
+  - 83dcacf0bb8201e018d465b18885b2
+  dx_mm: -24.478281966129448
+  dy_mm: -12.023974681933145
+  yaw_deg: 6.806476983682954
+  fitness: 3.839257889146323
   from_initial:
-    dx_mm: -24.69541347799087
-    dy_mm: -13.97105855232242
-    yaw_deg: 5.844293669657735
-  swing_mm: 12.35426859205245
+    dx_mm: -24.870497703668224
+    dy_mm: -12.443528420527239
+    yaw_deg: 6.760755714895029
+  swing_mm: 2.990737765596271
 - kind: translation
-  direction_deg: 205.011
+  direction_deg: 202.844
   chromosome:
-  - 73dbacf0ab7201e018d465b28885c3
-  dx_mm: -24.91605129612338
-  dy_mm: -11.624395654041201
-  yaw_deg: 6.184697393575818
-  fitness: 4.134915527017545
+  - 83ecacf0bb7201e018d465b28875c2
+  dx_mm: -24.998263015389874
+  dy_mm: -10.530858503852008
+  yaw_deg: 6.872836055217865
+  fitness: 2.8816852163612117
   from_initial:
-    dx_mm: -21.466918058804694
-    dy_mm: -11.34040094485401
-    yaw_deg: 5.640508802748272
-  swing_mm: 3.5860779991080345
+    dx_mm: -24.386165884023498
+    dy_mm: -10.594264396720378
+    yaw_deg: 6.851423621596749
+  swing_mm: 4.161735058285761
 - kind: translation
-  direction_deg: 198.833
+  direction_deg: 199.277
   chromosome:
-  - 84db9cf0bb8101e118e563f18885b1
-  dx_mm: -25.168998889237088
-  dy_mm: -8.584642760175043
-  yaw_deg: 6.074602153578319
-  fitness: 4.899684090629751
+  - 7d6f97bf1b8c080099fcad2e2c3bd1
+  dx_mm: -25.6725526498887
+  dy_mm: -8.978839532051047
+  yaw_deg: 7.463797298141165
+  fitness: 3.8938305028038496
   from_initial:
-    dx_mm: -25.512882158876153
-    dy_mm: -9.133497413423713
-    yaw_deg: 5.926929657388157
-  swing_mm: 3.9032368809743554
+    dx_mm: -25.880060389920956
+    dy_mm: -8.970296525826907
+    yaw_deg: 7.471215595408901
+  swing_mm: 11.007207775790464
 - kind: translation
-  direction_deg: 194.813
+  direction_deg: 194.175
   chromosome:
-  - 83cb9df0ab8401e118f66e8787b1e3
-  dx_mm: -25.63856473288798
-  dy_mm: -6.78032064644822
-  yaw_deg: 5.596159124557161
-  fitness: 3.155211871738959
+  - 83cb9df0ab8401f119f66e8787b1e1
+  dx_mm: -25.07117172437313
+  dy_mm: -6.332382679618309
+  yaw_deg: 5.328975386576824
+  fitness: 2.9604259425340027
   from_initial:
-    dx_mm: -25.583417081111296
-    dy_mm: -7.03253886359547
-    yaw_deg: 5.336305859305175
-  swing_mm: 2.870069211480572
+    dx_mm: -24.946563274684433
+    dy_mm: -6.464112542101968
+    yaw_deg: 4.95906501563817
+  swing_mm: 2.8677249942553225
 - kind: translation
   direction_deg: 190.869
   chromosome:
@@ -2592,135 +3014,135 @@ repertoire:
     yaw_deg: 4.343129346381192
   swing_mm: 2.0629011397335386
 - kind: translation
-  direction_deg: 186.569
+  direction_deg: 187.69
   chromosome:
-  - 83da9df0ab8403e14af66d9777b1c3
-  dx_mm: -24.77986393947175
-  dy_mm: -2.853362871601199
-  yaw_deg: 4.267897738112314
-  fitness: 2.6138006070024806
+  - 83cb7cf0aaa503e149f66e8687b1e5
+  dx_mm: -24.98673501228941
+  dy_mm: -3.373856610452437
+  yaw_deg: 3.108101007286182
+  fitness: 2.3049865820532918
   from_initial:
-    dx_mm: -24.833835999477454
-    dy_mm: -3.07686793162408
-    yaw_deg: 3.965311131955308
-  swing_mm: 5.2318448759752885
+    dx_mm: -25.342242715844282
+    dy_mm: -3.3140277068413866
+    yaw_deg: 2.699199164988361
+  swing_mm: 2.617311619711896
 - kind: translation
-  direction_deg: 184.328
+  direction_deg: 182.279
   chromosome:
-  - 85db9df1ab8603f129f56e8777b1e3
-  dx_mm: -24.358399046241754
-  dy_mm: -1.843630886198906
-  yaw_deg: 5.104060156007845
-  fitness: 4.263917295110489
+  - 93cc9bf0a98102f04af66d9767b1c3
+  dx_mm: -25.793867052497177
+  dy_mm: -1.0265847584692112
+  yaw_deg: 1.8569236875248587
+  fitness: 1.7454301800579863
   from_initial:
-    dx_mm: -23.591622577204554
-    dy_mm: -2.4401494559608836
-    yaw_deg: 5.11016051316525
-  swing_mm: 7.336310109442539
+    dx_mm: -25.911045733811715
+    dy_mm: -1.0174493440450343
+    yaw_deg: 1.8172261966034784
+  swing_mm: 8.901411642484263
 - kind: translation
-  direction_deg: 176.904
+  direction_deg: 175.922
   chromosome:
-  - a29278d204c6114ac877fc6241d2b1
-  dx_mm: -24.278340992342162
-  dy_mm: 1.313261152964826
-  yaw_deg: -0.5956036577347626
-  fitness: 5.515629333203534
+  - 7c3364884e3c08926afd0eb50f567d
+  dx_mm: -25.401184449898725
+  dy_mm: 1.811182198772921
+  yaw_deg: -3.787863240418675
+  fitness: 4.228439091201077
   from_initial:
-    dx_mm: -25.542748684776644
-    dy_mm: 2.1565519938330966
-    yaw_deg: -0.8533263039802308
-  swing_mm: 10.985365793290736
+    dx_mm: -23.81798376702926
+    dy_mm: 1.347884217898198
+    yaw_deg: -3.6056947164742406
+  swing_mm: 5.304180451778687
 - kind: translation
-  direction_deg: 173.607
+  direction_deg: 171.062
   chromosome:
-  - 6b246377794c0a1c0efe1ee70f547e
-  dx_mm: -25.30646864744493
-  dy_mm: 2.8356103321522017
-  yaw_deg: -5.754627847777407
-  fitness: 5.92858577710421
+  - 7c3486783e1d099178fc1ed70f553e
+  dx_mm: -24.22938787512667
+  dy_mm: 3.8104918319182692
+  yaw_deg: -3.133715433949013
+  fitness: 2.844028754691731
   from_initial:
-    dx_mm: -24.982971205393635
-    dy_mm: 3.1905174344746565
-    yaw_deg: -6.0041913703928005
-  swing_mm: 5.740096146238293
+    dx_mm: -24.027250651117125
+    dy_mm: 3.945414214025558
+    yaw_deg: -3.34732694260299
+  swing_mm: 5.5826102444455215
 - kind: translation
-  direction_deg: 170.081
+  direction_deg: 167.937
   chromosome:
-  - 7c3484784e1d099178fd1ed70f557c
-  dx_mm: -24.780230794927515
-  dy_mm: 4.333207320836091
-  yaw_deg: -3.3130719656922967
-  fitness: 3.1685175828410346
+  - 7c3462784e1d099078fe1ee60f557b
+  dx_mm: -25.74552178212587
+  dy_mm: 5.501847358738363
+  yaw_deg: -4.50283661481404
+  fitness: 2.7653189593824146
   from_initial:
-    dx_mm: -24.562209649052882
-    dy_mm: 4.34229250582981
-    yaw_deg: -3.394243693511355
-  swing_mm: 2.578993017926147
+    dx_mm: -25.116994748530896
+    dy_mm: 5.291736626691657
+    yaw_deg: -4.549286795697287
+  swing_mm: 2.4089660087466287
 - kind: translation
-  direction_deg: 165.714
+  direction_deg: 166.416
   chromosome:
-  - 7c3462784e3d099178fe1ee50f547b
-  dx_mm: -25.405412646194456
-  dy_mm: 6.469180643530373
-  yaw_deg: -5.508124453967039
-  fitness: 3.41858876229307
+  - 9833baa637a9192713d8e8ef564c4c
+  dx_mm: -25.969654098629015
+  dy_mm: 6.275208655366082
+  yaw_deg: -3.1244322904923614
+  fitness: 2.5857545551889807
   from_initial:
-    dx_mm: -25.155359774987648
-    dy_mm: 6.313906886247253
-    yaw_deg: -5.509764328882345
-  swing_mm: 3.144887068894307
+    dx_mm: -26.355265357289788
+    dy_mm: 6.509046409211425
+    yaw_deg: -3.1038415827822994
+  swing_mm: 5.849928616559474
 - kind: translation
-  direction_deg: 160.115
+  direction_deg: 158.006
   chromosome:
-  - 7b2467777a5c0a9c2efe1ef70f447e
-  dx_mm: -24.428352200623806
-  dy_mm: 8.835491131286851
-  yaw_deg: -6.013735380818801
-  fitness: 3.7723113915752746
+  - 7c235377793d2c9a4dfe1fe50f44dd
+  dx_mm: -24.18085204296294
+  dy_mm: 9.766528531396707
+  yaw_deg: -5.80212740155771
+  fitness: 2.25103779603928
   from_initial:
-    dx_mm: -24.419306628224675
-    dy_mm: 9.243630625983192
-    yaw_deg: -6.316661036605976
-  swing_mm: 3.3919419900152894
+    dx_mm: -24.18232904247177
+    dy_mm: 9.640520953020298
+    yaw_deg: -6.210167139454477
+  swing_mm: 2.161428340130732
 - kind: translation
-  direction_deg: 157.277
+  direction_deg: 156.693
   chromosome:
-  - 7c2353777a3d2b9a4dfe0fe70f448d
-  dx_mm: -24.12876925718392
-  dy_mm: 10.104572909773543
-  yaw_deg: -5.721447565245732
-  fitness: 3.038521558067944
+  - 7c2353777a3d2c994dfe1fe50f44dd
+  dx_mm: -24.459999956135928
+  dy_mm: 10.537878913961983
+  yaw_deg: -5.638159474331845
+  fitness: 2.5319930792173326
   from_initial:
-    dx_mm: -24.082683053615163
-    dy_mm: 10.409947051188382
-    yaw_deg: -6.01690294683633
-  swing_mm: 2.4514608256777626
+    dx_mm: -24.402907844191624
+    dy_mm: 10.666393143277679
+    yaw_deg: -5.970902418254476
+  swing_mm: 2.264773485162729
 - kind: translation
-  direction_deg: 153.346
+  direction_deg: 152.945
   chromosome:
-  - 058d2470391a0fd5569aab3be9f86d
-  dx_mm: -25.250206415324442
-  dy_mm: 12.67436695945803
-  yaw_deg: -1.4042886807109007
-  fitness: 19.071938556835235
+  - 7b245376694c0b8c1eee3ee70f446e
+  dx_mm: -25.82189358288812
+  dy_mm: 13.18827901301175
+  yaw_deg: -7.127889832320005
+  fitness: 3.0115838151193843
   from_initial:
-    dx_mm: -26.541995884810277
-    dy_mm: 9.171143175397313
-    yaw_deg: -2.9979772781995098
-  swing_mm: 32.82001314804153
+    dx_mm: -25.17356840684004
+    dy_mm: 13.631324910141753
+    yaw_deg: -7.404094864642169
+  swing_mm: 2.3058016856493553
 - kind: translation
-  direction_deg: 149.009
+  direction_deg: 148.584
   chromosome:
-  - 698334b55cd748be61ffc32f449fad
-  dx_mm: -24.33010309705293
-  dy_mm: 14.613657552940179
-  yaw_deg: -7.324161116597855
-  fitness: 9.193633284128461
+  - 7b245376694c0b9c1eee3ee70f446e
+  dx_mm: -24.114230118970696
+  dy_mm: 14.728420578614767
+  yaw_deg: -7.282522290096889
+  fitness: 3.8953683090463147
   from_initial:
-    dx_mm: -24.51103563894649
-    dy_mm: 14.257172090979816
-    yaw_deg: -7.413292722357029
-  swing_mm: 9.339677003349975
+    dx_mm: -23.994927746350804
+    dy_mm: 15.122389663589887
+    yaw_deg: -7.6003655407939466
+  swing_mm: 3.1783226879067503
 - kind: translation
   direction_deg: 147.906
   chromosome:
@@ -2750,18 +3172,18 @@ repertoire:
     yaw_deg: 9.088092238180346
   swing_mm: 33.95431842604488
 - kind: translation
-  direction_deg: 139.611
+  direction_deg: 139.707
   chromosome:
-  - 0476984b450a9644426f558e354421
-  dx_mm: -25.448342736003646
-  dy_mm: 21.650049406842058
-  yaw_deg: -3.3345666251128234
-  fitness: 41.374310823609996
+  - f6e2998ca9bde073c528d90e059670
+  dx_mm: -24.842686483462188
+  dy_mm: 21.062955802012656
+  yaw_deg: 1.7628811144988255
+  fitness: 6.009192347961955
   from_initial:
-    dx_mm: -24.407317133874606
-    dy_mm: 20.808452231707797
-    yaw_deg: -3.1053703316213586
-  swing_mm: 40.341561373262344
+    dx_mm: -25.120537308482593
+    dy_mm: 21.061319507266067
+    yaw_deg: 1.7524305394273048
+  swing_mm: 53.783583385294435
 - kind: translation
   direction_deg: 130.966
   chromosome:
@@ -2836,6 +3258,33 @@ repertoire:
     yaw_deg: -5.795150648565434
   swing_mm: 35.307036500780036
 - kind: translation
+  direction_deg: 231.671
+  chromosome:
+  - 5a1d5caaa7152a19d6c35e823af63f
+  - 5a1d578aa715a75fb9c14ec432efbf
+  dx_mm: -22.85770540484327
+  dy_mm: -28.91244732828541
+  yaw_deg: 7.113432926036129
+  fitness: 5.315147733393584
+  from_initial:
+    dx_mm: -23.511404807796115
+    dy_mm: -30.080075705943703
+    yaw_deg: 6.955135215539984
+  swing_mm: 4.4903692247056215
+- kind: translation
+  direction_deg: 223.73
+  chromosome:
+  - 7d6ba7be3c8c07019677cd058bb762
+  dx_mm: -23.162736526653724
+  dy_mm: -22.157816716750347
+  yaw_deg: 6.334547636392395
+  fitness: 11.204165194764002
+  from_initial:
+    dx_mm: -25.33401406210808
+    dy_mm: -22.38183572606407
+    yaw_deg: 6.9307112589868325
+  swing_mm: 10.523217508135755
+- kind: translation
   direction_deg: 221.122
   chromosome:
   - 191c63fa698fd726751f8c3a735242
@@ -2849,96 +3298,109 @@ repertoire:
     yaw_deg: -2.932294049538078
   swing_mm: 48.39310519987541
 - kind: translation
-  direction_deg: 215.708
+  direction_deg: 220.279
   chromosome:
-  - 946140e52062795594e24510ff708d
-  dx_mm: -23.434363820182117
-  dy_mm: -16.844163683469954
-  yaw_deg: -6.743867148605535
-  fitness: 6.560248288111047
+  - 0f547d8c2454877a3e3b8a3fff1fd7
+  dx_mm: -22.929021185884746
+  dy_mm: -19.431041222511364
+  yaw_deg: -6.613690656053681
+  fitness: 2.4072240366295157
   from_initial:
-    dx_mm: -23.27777056963062
-    dy_mm: -16.706442246361753
-    yaw_deg: -6.753638953989244
-  swing_mm: 5.876031039168633
+    dx_mm: -22.461064098066974
+    dy_mm: -18.66958107386
+    yaw_deg: -6.86473645198296
+  swing_mm: 3.8197359742162384
 - kind: translation
-  direction_deg: 214.469
+  direction_deg: 215.385
   chromosome:
-  - 63dbbbf0bb8201e028f25bbc7885c2
-  dx_mm: -22.096582786439775
-  dy_mm: -15.16886738192202
-  yaw_deg: 6.257016202997853
-  fitness: 5.660316213329143
+  - 73dbbcf09a7100e018d275b27884c3
+  dx_mm: -23.754412924892275
+  dy_mm: -16.871847408871417
+  yaw_deg: 6.8375019903843075
+  fitness: 2.832131311595168
   from_initial:
-    dx_mm: -22.342775799451374
-    dy_mm: -15.78559093220222
-    yaw_deg: 6.088406809956486
-  swing_mm: 6.3648732712420895
+    dx_mm: -22.71776716148757
+    dy_mm: -16.74497881970719
+    yaw_deg: 6.720520397192685
+  swing_mm: 2.2365412152380535
 - kind: translation
-  direction_deg: 211.573
+  direction_deg: 212.533
   chromosome:
-  - 63dbbbf0bb8201e028f25bb47885c2
-  dx_mm: -22.532144733402383
-  dy_mm: -13.847083632495655
-  yaw_deg: 5.6182448669075455
-  fitness: 6.181837598195969
+  - 73dbbcf0ab7101e029d275b27884d3
+  dx_mm: -23.559985705340154
+  dy_mm: -15.028213670647535
+  yaw_deg: 7.166330989084855
+  fitness: 2.7757428028196807
   from_initial:
-    dx_mm: -22.581837630310243
-    dy_mm: -14.237970462991246
-    yaw_deg: 5.45532186466507
-  swing_mm: 6.685107084506325
+    dx_mm: -23.767487658698833
+    dy_mm: -15.077233591277801
+    yaw_deg: 7.052587831711288
+  swing_mm: 2.6035724579881365
 - kind: translation
-  direction_deg: 205.644
+  direction_deg: 208.748
   chromosome:
-  - 5d6e98be1b5c6403a9fc9e5e2c79bb
-  dx_mm: -22.32285643081645
-  dy_mm: -10.716509693985811
-  yaw_deg: 0.9584866584083055
-  fitness: 4.313398850157229
+  - 82ecacf0bb7201d018d465b28885a2
+  dx_mm: -23.216272229819488
+  dy_mm: -12.735877310470794
+  yaw_deg: 6.477414253588844
+  fitness: 3.157804542223258
   from_initial:
-    dx_mm: -22.54817063188371
-    dy_mm: -11.149419825975846
-    yaw_deg: 0.9318262042479715
-  swing_mm: 6.966755387079212
+    dx_mm: -23.125908555043154
+    dy_mm: -13.009245027631067
+    yaw_deg: 6.308935934366402
+  swing_mm: 2.609325284021252
 - kind: translation
-  direction_deg: 200.208
+  direction_deg: 206.65
   chromosome:
-  - 74db9cf0bb8101e108f563f18875b3
-  dx_mm: -22.631700842400974
-  dy_mm: -8.330390922148364
-  yaw_deg: 5.390019094852711
-  fitness: 5.520459212994761
+  - 83dcacf0bb7202d019d565b18884c2
+  dx_mm: -23.62131814491662
+  dy_mm: -11.85454564317104
+  yaw_deg: 7.41132850035268
+  fitness: 3.086553810278426
   from_initial:
-    dx_mm: -22.34283459233474
-    dy_mm: -8.573372892155833
-    yaw_deg: 5.199793650473493
-  swing_mm: 5.70027954903631
+    dx_mm: -23.76577157082352
+    dy_mm: -12.139108378306288
+    yaw_deg: 7.256103090391683
+  swing_mm: 2.2873663683852947
 - kind: translation
-  direction_deg: 196.121
+  direction_deg: 202.863
   chromosome:
-  - 83cb9df0ab8401e118f66e8787b163
-  dx_mm: -22.82865075386198
-  dy_mm: -6.598167620902103
-  yaw_deg: 6.840382901324842
-  fitness: 4.486593360892639
+  - 6d6f98be2b5c650397fd9d4c2c88c9
+  dx_mm: -22.26071601879519
+  dy_mm: -9.386365131201694
+  yaw_deg: 0.7810055687990378
+  fitness: 2.789339959634996
   from_initial:
-    dx_mm: -22.78800383732474
-    dy_mm: -6.694397866202796
-    yaw_deg: 6.609784045802621
-  swing_mm: 4.161005539603785
+    dx_mm: -22.100690325520805
+    dy_mm: -9.019386975546082
+    yaw_deg: 0.8128684692326532
+  swing_mm: 6.81621494774553
 - kind: translation
-  direction_deg: 192.89
+  direction_deg: 198.258
   chromosome:
-  - 6a928202a2d8a0a77127bea6e985db
-  dx_mm: -23.020868518073513
-  dy_mm: -5.2681448122258345
-  yaw_deg: -1.0899277131160734
-  fitness: 8.080027970114353
+  - 6d6f98be2b5c550397fc9d4d2d89c9
+  dx_mm: -23.164975953857386
+  dy_mm: -7.6422184399212085
+  yaw_deg: 0.648906972089951
+  fitness: 2.9242688058614372
   from_initial:
-    dx_mm: -22.53418639984451
-    dy_mm: -6.233925969417688
-    yaw_deg: -1.6839042776235764
-  swing_mm: 14.88145245268619
+    dx_mm: -22.85847700183751
+    dy_mm: -8.068494592139869
+    yaw_deg: 0.7340299072938089
+  swing_mm: 7.784707643721581
+- kind: translation
+  direction_deg: 191.63
+  chromosome:
+  - 7d6ba7ce3c8d080199fcae3f3c3be0
+  dx_mm: -22.05096842060553
+  dy_mm: -4.5383907045492125
+  yaw_deg: 4.030501948626728
+  fitness: 3.4053851814059994
+  from_initial:
+    dx_mm: -22.055351043124205
+    dy_mm: -4.19166477585699
+    yaw_deg: 3.743764707475101
+  swing_mm: 8.436952701952757
 - kind: translation
   direction_deg: 189.975
   chromosome:
@@ -2953,18 +3415,18 @@ repertoire:
     yaw_deg: 3.1433312360589007
   swing_mm: 2.592430614828072
 - kind: translation
-  direction_deg: 182.887
+  direction_deg: 183.668
   chromosome:
-  - 7a928112a3baa4a77027be98ea85dc
-  dx_mm: -23.247621069481575
-  dy_mm: -1.1722310291116538
-  yaw_deg: -1.715038540741409
-  fitness: 10.207387406280581
+  - 95db9df0bb8523f129f56e8777b1e1
+  dx_mm: -23.880310620361932
+  dy_mm: -1.5309435588138123
+  yaw_deg: 3.109316277181316
+  fitness: 3.7497417046825046
   from_initial:
-    dx_mm: -23.28113974753763
-    dy_mm: 0.08408319219248604
-    yaw_deg: -1.5599311775552376
-  swing_mm: 9.78807405317107
+    dx_mm: -22.920555493528223
+    dy_mm: -2.116822244339963
+    yaw_deg: 3.084276835438226
+  swing_mm: 8.91300332686039
 - kind: translation
   direction_deg: 177.529
   chromosome:
@@ -2992,70 +3454,83 @@ repertoire:
     yaw_deg: -2.629242791766994
   swing_mm: 2.4700860871063033
 - kind: translation
-  direction_deg: 169.634
+  direction_deg: 168.39
   chromosome:
-  - a3de7cf0aa9404e11aed2d8085d064
-  dx_mm: -22.481055217304487
-  dy_mm: 4.112393755129281
-  yaw_deg: 2.8734230939331225
-  fitness: 5.851560672837659
+  - 7c3462784e1d099178fe1ee60f646b
+  dx_mm: -23.948379193398146
+  dy_mm: 4.9201699486784936
+  yaw_deg: -3.8758567499542265
+  fitness: 3.3584766024051342
   from_initial:
-    dx_mm: -22.528513328371528
-    dy_mm: 3.5836389933567805
-    yaw_deg: 2.962487030464038
-  swing_mm: 8.70589700329381
+    dx_mm: -23.675490043068134
+    dy_mm: 4.748521006465144
+    yaw_deg: -3.8991518635584135
+  swing_mm: 2.949855260096392
 - kind: translation
-  direction_deg: 161.537
+  direction_deg: 161.683
   chromosome:
-  - 8b2563778a4c0a9c0eff1ef70f447e
-  dx_mm: -23.434830962504744
-  dy_mm: 7.8244212187844004
-  yaw_deg: -4.829213503268104
-  fitness: 5.907158695249149
+  - 7c3462784e1d099179fe1ee60f537b
+  dx_mm: -23.860708936330916
+  dy_mm: 7.899050547684345
+  yaw_deg: -5.4599393625057555
+  fitness: 2.9557250736312026
   from_initial:
-    dx_mm: -22.96696301643371
-    dy_mm: 8.05598664163201
-    yaw_deg: -5.033483152127882
-  swing_mm: 6.530902150849786
+    dx_mm: -24.412501235623637
+    dy_mm: 7.999724771192592
+    yaw_deg: -5.547966451674807
+  swing_mm: 3.410167393407387
 - kind: translation
-  direction_deg: 156.14
+  direction_deg: 157.314
   chromosome:
-  - 7a0562884f0d4a9179fc0ed60f5479
-  dx_mm: -22.185945316033248
-  dy_mm: 9.812847494942153
-  yaw_deg: -6.328371683639629
-  fitness: 4.1858826819952215
+  - 7b246387694c0a9c0edf3de70e447e
+  dx_mm: -22.16440972155602
+  dy_mm: 9.265175576603738
+  yaw_deg: -6.062309166789339
+  fitness: 2.4405016595508586
   from_initial:
-    dx_mm: -22.32429203106706
-    dy_mm: 10.061903043653118
-    yaw_deg: -6.471062237560599
-  swing_mm: 6.91900348531008
+    dx_mm: -22.148087455366475
+    dy_mm: 9.963613984443887
+    yaw_deg: -6.326477781394834
+  swing_mm: 4.886124775545338
 - kind: translation
-  direction_deg: 155.981
+  direction_deg: 155.472
   chromosome:
-  - a28157d386460361a19bfc5641e4e3
-  dx_mm: -23.893965109213987
-  dy_mm: 10.647542605967768
-  yaw_deg: -0.04805115296630652
-  fitness: 4.115598865576635
+  - 7b246377694c0a9b0eee3de70e447e
+  dx_mm: -22.25012179702759
+  dy_mm: 10.152982350902285
+  yaw_deg: -6.180051091863133
+  fitness: 3.2485067885392467
   from_initial:
-    dx_mm: -23.82129583015668
-    dy_mm: 9.817910094422087
-    yaw_deg: -0.5363995584167334
-  swing_mm: 10.266827309164604
+    dx_mm: -21.95841638113453
+    dy_mm: 10.797605470478297
+    yaw_deg: -6.481809920759616
+  swing_mm: 3.027926392556424
 - kind: translation
-  direction_deg: 144.909
+  direction_deg: 150.415
   chromosome:
-  - e7f7467c1a1083dc40467afe31e1da
-  dx_mm: -22.12691193062502
-  dy_mm: 15.545699120543329
-  yaw_deg: 1.1527557293741346
-  fitness: 3.7972752541322095
+  - f0ab8a01e018d165c2789cc063dc9b
+  dx_mm: -22.23575098391111
+  dy_mm: 12.623985296143337
+  yaw_deg: 6.856430898993576
+  fitness: 3.1451061738282498
   from_initial:
-    dx_mm: -21.90434692358754
-    dy_mm: 15.251645416636924
-    yaw_deg: 0.8499085823633438
-  swing_mm: 32.922986831383355
+    dx_mm: -21.934537723283437
+    dy_mm: 12.666482999963419
+    yaw_deg: 6.749048269912176
+  swing_mm: 3.4981267410747967
+- kind: translation
+  direction_deg: 146.149
+  chromosome:
+  - f0ab8901e028d165c2789cc063db9b
+  dx_mm: -23.401991045358947
+  dy_mm: 15.69660176179761
+  yaw_deg: 7.635992534472104
+  fitness: 2.502242621164546
+  from_initial:
+    dx_mm: -20.620087392636524
+    dy_mm: 12.596624040806713
+    yaw_deg: 6.486990461558799
+  swing_mm: 2.9886973415983467
 - kind: translation
   direction_deg: 142.736
   chromosome:
@@ -3070,31 +3545,31 @@ repertoire:
     yaw_deg: -6.751607316977071
   swing_mm: 5.679081361382766
 - kind: translation
-  direction_deg: 140.67
+  direction_deg: 139.693
   chromosome:
-  - ea698fd726f11f8c3a735642091c67
-  dx_mm: -22.190785570334015
-  dy_mm: 18.182186783234123
-  yaw_deg: -1.1973748483408464
-  fitness: 5.9143565345256555
+  - f0ab7200f028d374c0688dc173dc94
+  dx_mm: -22.864217948351357
+  dy_mm: 19.395285554779242
+  yaw_deg: 6.541882767001258
+  fitness: 3.3817851761945033
   from_initial:
-    dx_mm: -21.86433470284993
-    dy_mm: 18.189471130550114
-    yaw_deg: -1.2981569891336275
-  swing_mm: 52.4071891399231
+    dx_mm: -23.005599266288293
+    dy_mm: 19.650953077211074
+    yaw_deg: 6.4372333745352615
+  swing_mm: 2.9128939955519813
 - kind: translation
-  direction_deg: 139.248
+  direction_deg: 137.398
   chromosome:
-  - a29178d204c6814ac87ffc6641d2b3
-  dx_mm: -23.323767951227715
-  dy_mm: 20.098543064134283
-  yaw_deg: -5.183555099770324
-  fitness: 10.228119266011257
+  - f0ab7200f028d374c0688dc173dc9c
+  dx_mm: -23.07866633701739
+  dy_mm: 21.223597719023616
+  yaw_deg: 7.324375719132581
+  fitness: 2.95438791642435
   from_initial:
-    dx_mm: -21.52655915915435
-    dy_mm: 20.6702217174368
-    yaw_deg: -4.832478030011638
-  swing_mm: 7.9141603956490485
+    dx_mm: -23.120011717073556
+    dy_mm: 21.649735974105056
+    yaw_deg: 7.261255693850887
+  swing_mm: 3.1051456840556826
 - kind: translation
   direction_deg: 135.339
   chromosome:
@@ -3125,19 +3600,18 @@ repertoire:
     yaw_deg: -2.6951956044546064
   swing_mm: 12.337472214224656
 - kind: translation
-  direction_deg: 131.89
+  direction_deg: 130.378
   chromosome:
-  - 0e647e0ad4508b4f4a7ab28555d312
-  - a739933009dd5f0c2bdce38f642a93
-  dx_mm: -23.77895774591694
-  dy_mm: 26.51121229428967
-  yaw_deg: -0.11959849695241254
-  fitness: 33.43536012322604
+  - f0ba7201e018f465828885c393dcac
+  dx_mm: -22.23572916307491
+  dy_mm: 26.147203345122463
+  yaw_deg: 6.890146766588558
+  fitness: 6.404692335712899
   from_initial:
-    dx_mm: -25.080482879239465
-    dy_mm: 26.559356356439373
-    yaw_deg: -0.10062084638346892
-  swing_mm: 31.8506462296498
+    dx_mm: -22.82631600559881
+    dy_mm: 24.961735753139052
+    yaw_deg: 7.098984186371213
+  swing_mm: 5.961629619419432
 - kind: translation
   direction_deg: 128.328
   chromosome:
@@ -3165,6 +3639,20 @@ repertoire:
     dy_mm: 31.232791165798123
     yaw_deg: -6.697289487131521
   swing_mm: 4.531694009265177
+- kind: translation
+  direction_deg: 124.336
+  chromosome:
+  - 497e7ac84f4b2a52ea3e82ab148573
+  - 5c9c4c3cdeca4842ea9083ab40e66f
+  dx_mm: -22.870324576630978
+  dy_mm: 33.48121150096438
+  yaw_deg: -9.734186074040029
+  fitness: 14.636725732087362
+  from_initial:
+    dx_mm: -20.626466543783007
+    dy_mm: 37.478260586516015
+    yaw_deg: -11.378342210114152
+  swing_mm: 22.904753815502655
 - kind: translation
   direction_deg: 123.597
   chromosome:
@@ -3237,99 +3725,122 @@ repertoire:
     yaw_deg: -7.01374745926887
   swing_mm: 4.6198075547484265
 - kind: translation
-  direction_deg: 228.649
+  direction_deg: 229.263
   chromosome:
-  - c4ff8f5e052bb37834f4630e3f61de
-  - c47f8f5e052b9c23bbe9153329f85c
-  - 7643169aa99d9c23ffeb35312cf86d
-  dx_mm: -20.859767883724572
-  dy_mm: -23.7017379528168
-  yaw_deg: 2.0294759472182906
-  fitness: 16.284200707083155
+  - 0f448d7c2453757a4b0c9a1cff1fe6
+  dx_mm: -21.64544355059857
+  dy_mm: -25.132588820559636
+  yaw_deg: -7.869051477964323
+  fitness: 3.752955102685605
   from_initial:
-    dx_mm: -19.308829763329623
-    dy_mm: -20.75872479040702
-    yaw_deg: 2.6948675543587366
-  swing_mm: 12.434634837907524
+    dx_mm: -21.91024499171397
+    dy_mm: -24.638245956050916
+    yaw_deg: -7.970702738868331
+  swing_mm: 3.3721898435808795
 - kind: translation
-  direction_deg: 220.757
+  direction_deg: 226.522
   chromosome:
-  - 68be3f3a62374599fa56e15cd368ad
-  - 0d1509dac7ee8f87065d2202c249be
-  dx_mm: -21.743619746457995
-  dy_mm: -18.740136343924163
-  yaw_deg: 1.8856813567662427
-  fitness: 11.105006568969724
+  - 0f447d7c2453757a4b0c9a1cff1fe6
+  dx_mm: -21.364102093301184
+  dy_mm: -22.530604085113243
+  yaw_deg: -7.7083921143485465
+  fitness: 3.2622656176084
   from_initial:
-    dx_mm: -22.056513592457996
-    dy_mm: -18.573111853504855
-    yaw_deg: 1.641328814713412
-  swing_mm: 48.56513552831911
+    dx_mm: -21.680776063849777
+    dy_mm: -21.905792048294867
+    yaw_deg: -7.8649247537959655
+  swing_mm: 2.6809986585087073
 - kind: translation
-  direction_deg: 219.165
+  direction_deg: 224.702
   chromosome:
-  - 191c63fa698fd72675d8425b5b587e
-  dx_mm: -20.56884490346556
-  dy_mm: -16.75449589261169
-  yaw_deg: 1.6559164201907626
-  fitness: 7.387965975105063
+  - 0f447d7c2453757a4b1c9a1cff1fe6
+  dx_mm: -21.043728969385413
+  dy_mm: -20.826033555002056
+  yaw_deg: -7.714108426955519
+  fitness: 3.195688740127271
   from_initial:
-    dx_mm: -21.813298218764263
-    dy_mm: -17.27934946189351
-    yaw_deg: 1.304491420277297
-  swing_mm: 33.972262214181775
+    dx_mm: -21.183201079487397
+    dy_mm: -20.024021753915804
+    yaw_deg: -7.809280701231822
+  swing_mm: 2.755346991113242
 - kind: translation
-  direction_deg: 214.343
+  direction_deg: 220.67
   chromosome:
-  - 1808b9ce1e25b985017c23bf83e5ed
-  dx_mm: -21.52923072886218
-  dy_mm: -14.710136015307764
-  yaw_deg: -0.7469265268953877
-  fitness: 3.4578317751977243
+  - 0f518d8c2324876a3e1d8a3ffe1fd5
+  dx_mm: -21.06616120126106
+  dy_mm: -18.100817454641493
+  yaw_deg: -6.55963031422222
+  fitness: 3.9922657641343937
   from_initial:
-    dx_mm: -21.737405645904865
-    dy_mm: -14.716133635135822
-    yaw_deg: -0.7876050359961049
-  swing_mm: 32.93733699671019
+    dx_mm: -21.012075536953542
+    dy_mm: -17.786186265449352
+    yaw_deg: -6.778663199288158
+  swing_mm: 3.2127063527977677
 - kind: translation
-  direction_deg: 211.293
+  direction_deg: 219.599
   chromosome:
-  - 72dbacf0ab7201e018d365b38a85c1
-  dx_mm: -20.388876580163785
-  dy_mm: -12.393241664291988
-  yaw_deg: 5.882359067988059
-  fitness: 5.75652845730221
+  - 1f518c8b2465874a3e2d8a3ffe1fc5
+  dx_mm: -20.772828333266755
+  dy_mm: -17.184185045970416
+  yaw_deg: -5.83518221619111
+  fitness: 2.3671185224243056
   from_initial:
-    dx_mm: -20.329274455966
-    dy_mm: -12.33621048158511
-    yaw_deg: 5.7834757030435515
-  swing_mm: 4.452562255095972
+    dx_mm: -21.075170284695446
+    dy_mm: -17.45468422110882
+    yaw_deg: -5.952708072262997
+  swing_mm: 5.086588683631485
 - kind: translation
-  direction_deg: 209.165
+  direction_deg: 216.209
   chromosome:
-  - 73dbacf0ab7201e018d365b28885c1
-  dx_mm: -20.823072167430283
-  dy_mm: -11.620905687864052
-  yaw_deg: 5.6730096543332
-  fitness: 3.700280689250981
+  - 73dabbf0aa7100e018d275b28885c3
+  dx_mm: -20.56294258209161
+  dy_mm: -15.054791898590583
+  yaw_deg: 6.393532549525969
+  fitness: 3.686046798394076
   from_initial:
-    dx_mm: -20.28860147938332
-    dy_mm: -11.445589919033027
-    yaw_deg: 5.689116064404756
-  swing_mm: 2.815059870532046
+    dx_mm: -20.254955494520537
+    dy_mm: -14.798456931614496
+    yaw_deg: 6.369942507861978
+  swing_mm: 2.879021590963063
 - kind: translation
-  direction_deg: 202.644
+  direction_deg: 211.431
   chromosome:
-  - 6d6f98be2b5c650397fc9d4c2c89c9
-  dx_mm: -20.01567442525723
-  dy_mm: -8.349615920415914
-  yaw_deg: 0.8190102426903535
-  fitness: 3.401517077319468
+  - 5e6e98be1b5d6403a9fc9e4d2c79bb
+  dx_mm: -20.780061042357314
+  dy_mm: -12.699759984425025
+  yaw_deg: 0.089737875162157
+  fitness: 3.3011318212150287
   from_initial:
-    dx_mm: -19.691695946260303
-    dy_mm: -7.947328074342945
-    yaw_deg: 0.7020034686663091
-  swing_mm: 7.699068587080973
+    dx_mm: -21.309592621819466
+    dy_mm: -12.799681990732653
+    yaw_deg: 0.14344856533868133
+  swing_mm: 8.158674814451556
+- kind: translation
+  direction_deg: 208.089
+  chromosome:
+  - 82dcacf0bb7201e019d565b18885b2
+  dx_mm: -21.35441818236356
+  dy_mm: -11.3968731029416
+  yaw_deg: 5.754276004512436
+  fitness: 3.1370224932871977
+  from_initial:
+    dx_mm: -22.0528860503075
+    dy_mm: -11.522375080040232
+    yaw_deg: 5.388812493522318
+  swing_mm: 3.8624439515948814
+- kind: translation
+  direction_deg: 202.517
+  chromosome:
+  - 83cc9df1ab8301e11af66e8787a1e2
+  dx_mm: -21.144614783263698
+  dy_mm: -8.76562461186726
+  yaw_deg: 6.166685074392335
+  fitness: 2.904254096954927
+  from_initial:
+    dx_mm: -21.761122676662705
+    dy_mm: -8.841662229728357
+    yaw_deg: 5.747839474301272
+  swing_mm: 4.057534718945174
 - kind: translation
   direction_deg: 197.764
   chromosome:
@@ -3344,18 +3855,18 @@ repertoire:
     yaw_deg: 2.975941487577854
   swing_mm: 5.968257891978653
 - kind: translation
-  direction_deg: 191.55
+  direction_deg: 191.717
   chromosome:
-  - 83da9df0ab8403e129f66f8588b1e2
-  dx_mm: -21.302971379688667
-  dy_mm: -4.353576016617993
-  yaw_deg: 3.4387621389117173
-  fitness: 2.6781235048890037
+  - 83db9df0ab7503f129f53e7787b1e7
+  dx_mm: -20.63010645772254
+  dy_mm: -4.278542984833443
+  yaw_deg: 3.6296263857392272
+  fitness: 2.396599205530779
   from_initial:
-    dx_mm: -21.037754175759122
-    dy_mm: -4.659629262773173
-    yaw_deg: 3.307654726504516
-  swing_mm: 2.9773991551591554
+    dx_mm: -19.280979374729373
+    dy_mm: -4.4829420982143695
+    yaw_deg: 3.4884530315127775
+  swing_mm: 2.0524369475677386
 - kind: translation
   direction_deg: 186.591
   chromosome:
@@ -3370,44 +3881,44 @@ repertoire:
     yaw_deg: 3.0627048050477383
   swing_mm: 2.8735704094753283
 - kind: translation
-  direction_deg: 184.629
+  direction_deg: 181.58
   chromosome:
-  - 83db8cf0aa9503e149f66e8787b1e6
-  dx_mm: -21.799803328302442
-  dy_mm: -1.7652236652554723
-  yaw_deg: 3.117226216924086
-  fitness: 3.073865121552473
+  - 93cc9bf0a98212f14af56d9777b1c3
+  dx_mm: -21.80742656318202
+  dy_mm: -0.6015207786714193
+  yaw_deg: 1.5789823687952622
+  fitness: 2.3339845915800375
   from_initial:
-    dx_mm: -21.79880591439241
-    dy_mm: -1.7348845977595537
-    yaw_deg: 2.893238182533672
-  swing_mm: 2.8913886611563884
+    dx_mm: -21.488321326194683
+    dy_mm: -1.1108811849403168
+    yaw_deg: 1.5305273370191737
+  swing_mm: 8.036746296791222
 - kind: translation
-  direction_deg: 176.074
+  direction_deg: 179.839
   chromosome:
-  - 66cc45a9b4a3160792e6e8b26ac9be
-  dx_mm: -20.074813147368065
-  dy_mm: 1.3777273081759813
-  yaw_deg: 4.711921983157169
-  fitness: 12.09892740980554
+  - 93cc9bf0a98202f24af66d9777b1c3
+  dx_mm: -21.270164002651818
+  dy_mm: 0.05959220214322745
+  yaw_deg: 1.0582334597156748
+  fitness: 1.4748870381538652
   from_initial:
-    dx_mm: -20.938841235002002
-    dy_mm: 1.4012921680183168
-    yaw_deg: 4.4674797275462135
-  swing_mm: 20.48787531942495
+    dx_mm: -18.873184318171653
+    dy_mm: -0.4016535266337
+    yaw_deg: 0.6144056386856633
+  swing_mm: 8.386603537504653
 - kind: translation
-  direction_deg: 174.366
+  direction_deg: 171.734
   chromosome:
-  - 7c2463784e1e0b9068fc1dd60f557b
-  dx_mm: -21.072202173337885
-  dy_mm: 2.0787734556488804
-  yaw_deg: -2.8801192893081407
-  fitness: 2.911897007214978
+  - 7c2462794f0c0a9168fc0ec60f5588
+  dx_mm: -21.462692621815492
+  dy_mm: 3.1178815742388197
+  yaw_deg: -3.2918201857490605
+  fitness: 1.3911930560736443
   from_initial:
-    dx_mm: -20.867081961167482
-    dy_mm: 1.9686942603695028
-    yaw_deg: -3.03561378419445
-  swing_mm: 2.7847640648108487
+    dx_mm: -20.859748132375984
+    dy_mm: 3.0323581139202958
+    yaw_deg: -3.349486844416533
+  swing_mm: 3.1671508622920803
 - kind: translation
   direction_deg: 168.445
   chromosome:
@@ -3422,31 +3933,31 @@ repertoire:
     yaw_deg: -3.307654566555823
   swing_mm: 2.8306257044910432
 - kind: translation
-  direction_deg: 160.389
+  direction_deg: 163.206
   chromosome:
-  - 8b2563778a4c0a9c0efe1ef70f447e
-  dx_mm: -21.871763070116266
-  dy_mm: 7.793048576553003
-  yaw_deg: -4.580774957812739
-  fitness: 5.4513460236076705
+  - 7b2467787a5c1a9c2efd1ee70f447e
+  dx_mm: -20.896856395531017
+  dy_mm: 6.306583923988779
+  yaw_deg: -6.7827747829418765
+  fitness: 3.267068189391229
   from_initial:
-    dx_mm: -21.652184635631812
-    dy_mm: 8.26676435336127
-    yaw_deg: -4.926334837654527
-  swing_mm: 6.051042959872623
+    dx_mm: -20.61519190774616
+    dy_mm: 6.931588855837902
+    yaw_deg: -7.162977660268954
+  swing_mm: 5.050713332631831
 - kind: translation
-  direction_deg: 156.093
+  direction_deg: 156.033
   chromosome:
-  - 7b2463777d4c0a9c0eee1ee70f447e
-  dx_mm: -20.19178903634987
-  dy_mm: 8.950817424766932
-  yaw_deg: -5.852898608720368
-  fitness: 3.110616599222389
+  - 7b246377694c0a9b0eee3de70e457e
+  dx_mm: -21.89632851048266
+  dy_mm: 9.733661022589077
+  yaw_deg: -6.050610898362306
+  fitness: 3.0509671455295684
   from_initial:
-    dx_mm: -20.243789983299045
-    dy_mm: 9.310761606408725
-    yaw_deg: -5.984765755025049
-  swing_mm: 6.768855894088345
+    dx_mm: -21.787122857633953
+    dy_mm: 10.130328993665437
+    yaw_deg: -6.27446563476182
+  swing_mm: 2.7361194270801494
 - kind: translation
   direction_deg: 153.315
   chromosome:
@@ -3461,71 +3972,96 @@ repertoire:
     yaw_deg: -0.9894131245093131
   swing_mm: 7.702545618736134
 - kind: translation
-  direction_deg: 146.496
+  direction_deg: 148.637
   chromosome:
-  - fc0ed60f547a7c0462784e1d099179
-  - 6174d4436eb87de761ae5c83e84021
-  dx_mm: -20.20549126622719
-  dy_mm: 13.375635236562257
-  yaw_deg: -6.036615215479431
-  fitness: 37.38212690712845
+  - f0ab9a01e028d165c2789cc163db9b
+  dx_mm: -20.738719474037396
+  dy_mm: 12.640637673588422
+  yaw_deg: 6.687883984837999
+  fitness: 2.1413704619171567
   from_initial:
-    dx_mm: -21.422246730429418
-    dy_mm: 14.27318655537824
-    yaw_deg: -5.982751415900774
-  swing_mm: 64.53615652804122
+    dx_mm: -21.04186004206695
+    dy_mm: 12.645876355541807
+    yaw_deg: 6.615711554336003
+  swing_mm: 3.2853227665764138
 - kind: translation
-  direction_deg: 142.706
+  direction_deg: 143.631
   chromosome:
-  - ce1e25b985017c23bf83e5ef1808b9
-  dx_mm: -21.709058133794493
-  dy_mm: 16.534403192069597
-  yaw_deg: -1.030047667153158
-  fitness: 3.8234700343475017
+  - f0ab8a01e028d165c2789cc273db9b
+  dx_mm: -20.79648009340699
+  dy_mm: 15.315360219638288
+  yaw_deg: 7.698013589769974
+  fitness: 2.996413712696845
   from_initial:
-    dx_mm: -19.827742422706116
-    dy_mm: 14.946691582793045
-    yaw_deg: -0.5884839719933227
-  swing_mm: 32.69251227691768
+    dx_mm: -20.65904262491551
+    dy_mm: 15.24714483588612
+    yaw_deg: 7.5899854073743525
+  swing_mm: 2.537920367395847
 - kind: translation
-  direction_deg: 139.82
+  direction_deg: 140.291
   chromosome:
-  - f7d7888cf91de0715f3ac07915b57d
-  dx_mm: -21.950433117473956
-  dy_mm: 18.53653484511453
-  yaw_deg: 1.1154398658880074
-  fitness: 12.692704285833415
+  - f1ab7200e128d375c0788dc173dc9d
+  dx_mm: -21.423060531144184
+  dy_mm: 17.79156321911289
+  yaw_deg: 6.740436632404011
+  fitness: 2.2948600874179403
   from_initial:
-    dx_mm: -23.407694434204753
-    dy_mm: 19.149391703173258
-    yaw_deg: 1.2157887047444706
-  swing_mm: 57.05418898046548
+    dx_mm: -20.976808899046322
+    dy_mm: 17.06565941686869
+    yaw_deg: 6.868026506113071
+  swing_mm: 1.6891532006025576
 - kind: translation
-  direction_deg: 133.757
+  direction_deg: 137.33
   chromosome:
-  - a29178d200c6814ac87ffc6641d2b3
-  dx_mm: -20.560968303482888
-  dy_mm: 21.47274708467167
-  yaw_deg: -5.092699729901913
-  fitness: 7.929360634690001
+  - f0ab7200f028d375c0788db173dc9b
+  dx_mm: -21.44331812517995
+  dy_mm: 19.766481455742667
+  yaw_deg: 7.387558584506973
+  fitness: 2.8367192323429102
   from_initial:
-    dx_mm: -20.41920507194705
-    dy_mm: 21.684653363829444
-    yaw_deg: -5.265281704760879
-  swing_mm: 7.972319383749791
+    dx_mm: -21.101605261441506
+    dy_mm: 19.0998594964472
+    yaw_deg: 7.382474544067097
+  swing_mm: 2.2124411049322235
 - kind: translation
-  direction_deg: 127.199
+  direction_deg: 136.685
   chromosome:
-  - f0bb7202f108f465f17987c287dbab
-  dx_mm: -20.594444438328512
-  dy_mm: 27.132933118927276
-  yaw_deg: 5.934270337268655
-  fitness: 11.497423146144877
+  - f0ab7200e127d375b0788dc173dc9c
+  dx_mm: -21.736708797611577
+  dy_mm: 20.494736000955605
+  yaw_deg: 7.577918688915936
+  fitness: 2.5332776323720863
   from_initial:
-    dx_mm: -20.621687302995692
-    dy_mm: 26.564542551408994
-    yaw_deg: 5.835209945529995
-  swing_mm: 11.126370192954026
+    dx_mm: -21.443467258907535
+    dy_mm: 19.90991712907066
+    yaw_deg: 7.676251845996596
+  swing_mm: 2.036088724049392
+- kind: translation
+  direction_deg: 131.739
+  chromosome:
+  - f0bb7201e008d464b17885c293dbab
+  dx_mm: -21.120305811332553
+  dy_mm: 23.67237568862759
+  yaw_deg: 7.356487142598004
+  fitness: 5.00320794500243
+  from_initial:
+    dx_mm: -21.696143105074675
+    dy_mm: 24.338927130226995
+    yaw_deg: 7.375207970026573
+  swing_mm: 5.273252812912891
+- kind: translation
+  direction_deg: 126.93
+  chromosome:
+  - f0bb7200f109f465b17877c183dbab
+  dx_mm: -20.26448494063783
+  dy_mm: 26.959896095377275
+  yaw_deg: 7.155625872692828
+  fitness: 5.077500801058337
+  from_initial:
+    dx_mm: -19.641194984794208
+    dy_mm: 23.875776616619916
+    yaw_deg: 6.710115600935537
+  swing_mm: 3.7609512332328747
 - kind: translation
   direction_deg: 123.956
   chromosome:
@@ -3541,19 +4077,18 @@ repertoire:
     yaw_deg: -3.66579266455856
   swing_mm: 23.86892953900412
 - kind: translation
-  direction_deg: 124.386
+  direction_deg: 124.921
   chromosome:
-  - 9dbaef86ac2b5c9d5d6b9e8f109f32
-  - 3d30680afe04b7f0fefe6de7566f86
-  dx_mm: -21.625221933559395
-  dy_mm: 31.599875132288755
-  yaw_deg: -5.285345674995316
-  fitness: 35.135574468435976
+  - a9b4a21607a0f6d8fc59c84667cc45
+  dx_mm: -20.97494925023843
+  dy_mm: 30.043624160765365
+  yaw_deg: 4.33394837753489
+  fitness: 2.9709749283407385
   from_initial:
-    dx_mm: -21.160916625872535
-    dy_mm: 31.002952585065888
-    yaw_deg: -5.665978243167008
-  swing_mm: 47.40881489822582
+    dx_mm: -21.227996734775594
+    dy_mm: 30.345231059550105
+    yaw_deg: 4.1045978573761115
+  swing_mm: 4.355912673770793
 - kind: translation
   direction_deg: 124.166
   chromosome:
@@ -3641,135 +4176,148 @@ repertoire:
     yaw_deg: -2.8998996164688413
   swing_mm: 19.466173210562822
 - kind: translation
-  direction_deg: 238.358
+  direction_deg: 241.168
   chromosome:
-  - 564b5c9833baa637a9191703e9f86d
-  dx_mm: -18.53927010348682
-  dy_mm: -30.08517163739826
-  yaw_deg: -4.079650929682106
-  fitness: 4.794183790242853
+  - 564b5c9833baa637aa191703f9f86e
+  dx_mm: -18.327284763044183
+  dy_mm: -33.293124770009264
+  yaw_deg: -4.198179790680283
+  fitness: 6.579207336496717
   from_initial:
-    dx_mm: -18.805064482943724
-    dy_mm: -29.861435403638986
-    yaw_deg: -4.186550212840119
-  swing_mm: 4.942688378337018
+    dx_mm: -17.99678254189607
+    dy_mm: -33.01163816400277
+    yaw_deg: -4.215713947885584
+  swing_mm: 6.714759364576119
 - kind: translation
-  direction_deg: 236.721
+  direction_deg: 237.964
   chromosome:
-  - 564b5c9834baa637a9191703e9f86d
-  dx_mm: -18.724714498315983
-  dy_mm: -28.528880213583676
-  yaw_deg: -4.3755048884217
-  fitness: 3.090722626279276
+  - 564b5c9833baa637a9191703e9f86e
+  dx_mm: -18.831061035652134
+  dy_mm: -30.093453931092487
+  yaw_deg: -4.1003643114933395
+  fitness: 4.358032530978319
   from_initial:
-    dx_mm: -19.18732825805202
-    dy_mm: -28.33570974121911
-    yaw_deg: -4.361841987465534
-  swing_mm: 4.239778049702677
+    dx_mm: -18.53269178754692
+    dy_mm: -29.784885402882573
+    yaw_deg: -4.074775881855471
+  swing_mm: 4.617772978286265
 - kind: translation
-  direction_deg: 234.172
+  direction_deg: 236.809
   chromosome:
-  - 0f458d7c2453777a3c0b9a3dfe1fe7
-  dx_mm: -18.91620971660778
-  dy_mm: -26.20099585268717
-  yaw_deg: -6.215283048169144
-  fitness: 3.6251192228351043
+  - 564b5c9834baa637a9191703e9f86e
+  dx_mm: -18.605192116479124
+  dy_mm: -28.441793000085717
+  yaw_deg: -4.293639947447181
+  fitness: 2.6075881645455894
   from_initial:
-    dx_mm: -19.322681306415625
-    dy_mm: -25.73432751032844
-    yaw_deg: -6.45676371720303
-  swing_mm: 2.9567155451971567
+    dx_mm: -19.299298031852555
+    dy_mm: -28.966778791400525
+    yaw_deg: -4.182654695767744
+  swing_mm: 3.9893396160488583
 - kind: translation
-  direction_deg: 232.96
+  direction_deg: 236.258
   chromosome:
-  - 42ca5bfd1dc2d1e1085be6ad792535
-  dx_mm: -19.42521101621943
-  dy_mm: -25.74043958879041
-  yaw_deg: 0.4629619009513876
-  fitness: 8.755818074352337
+  - 564b5c9843baa637a9191703e9f86d
+  dx_mm: -18.158575657986425
+  dy_mm: -27.184342169283227
+  yaw_deg: -4.770920123277614
+  fitness: 2.6650244813005655
   from_initial:
-    dx_mm: -19.9886289338487
-    dy_mm: -26.850740858097804
-    yaw_deg: -0.2942739132798487
-  swing_mm: 32.59099080755739
+    dx_mm: -17.925714306265597
+    dy_mm: -26.899240586635752
+    yaw_deg: -4.661074616011161
+  swing_mm: 4.64686009125757
 - kind: translation
-  direction_deg: 229.544
+  direction_deg: 233.624
   chromosome:
-  - 0f448d7c3453777a3c2b9a4dfe1fe7
-  dx_mm: -19.65829108383556
-  dy_mm: -23.052634061659006
-  yaw_deg: -5.938959803932132
-  fitness: 3.6807232830341547
+  - 0f548d7c2454867a3d1b9a4efe2ff7
+  dx_mm: -18.34952262190535
+  dy_mm: -24.91013876615658
+  yaw_deg: -5.6589081233074285
+  fitness: 3.7353438222327324
   from_initial:
-    dx_mm: -14.906156657668589
-    dy_mm: -15.453081953615511
-    yaw_deg: -4.517654366425754
-  swing_mm: 2.6855185486042563
+    dx_mm: -18.280122691827145
+    dy_mm: -23.390332512354995
+    yaw_deg: -5.666527264005326
+  swing_mm: 3.2627529047210944
 - kind: translation
-  direction_deg: 227.232
+  direction_deg: 229.264
   chromosome:
-  - 0f448d7c2453757a4c1b9a1dff1fe7
-  dx_mm: -19.156573644398456
-  dy_mm: -20.710200642577043
-  yaw_deg: -6.7824110586309185
-  fitness: 4.104575181220422
+  - 0f448d7c3453777a3c2b9b4dfe1fe7
+  dx_mm: -19.086898286629328
+  dy_mm: -22.162161494597434
+  yaw_deg: -5.788059148572209
+  fitness: 3.160268281558738
   from_initial:
-    dx_mm: -19.466203937147174
-    dy_mm: -20.059557753812815
-    yaw_deg: -6.978139404469357
-  swing_mm: 3.5844618494340157
+    dx_mm: -14.074049818306813
+    dy_mm: -14.022457519282396
+    yaw_deg: -4.287814951767091
+  swing_mm: 2.3720403883060284
 - kind: translation
-  direction_deg: 225.481
+  direction_deg: 228.891
   chromosome:
-  - 0f448d6c3453776a3c2b9a4dfe1fe7
-  dx_mm: -18.621140399059335
-  dy_mm: -18.9365672311789
-  yaw_deg: -4.817562472732262
-  fitness: 8.97998789372771
+  - 0f448c7c3453777a3c2b9b4cfe1fe7
+  dx_mm: -18.562024029125592
+  dy_mm: -21.271377105339404
+  yaw_deg: -5.580391927459978
+  fitness: 2.4846359724462097
   from_initial:
-    dx_mm: -16.83635331553036
-    dy_mm: -15.46929742807785
-    yaw_deg: -4.093275437957488
-  swing_mm: 5.475077817571924
+    dx_mm: -14.107623223842888
+    dy_mm: -13.736358621127778
+    yaw_deg: -4.235560741276731
+  swing_mm: 2.3148774757142014
 - kind: translation
-  direction_deg: 223.777
+  direction_deg: 225.284
   chromosome:
-  - 0f448d8c2464877a3e2c9a3fff1fd7
-  dx_mm: -18.09197300929192
-  dy_mm: -17.335780093242164
-  yaw_deg: -5.2241810307240115
-  fitness: 3.1961122815294014
+  - 0f518d7c2324876a3e1d8a3ffe1fd5
+  dx_mm: -19.45093547154986
+  dy_mm: -19.64489338684325
+  yaw_deg: -6.78067125963808
+  fitness: 2.544670207210877
   from_initial:
-    dx_mm: -17.927719058928318
-    dy_mm: -16.670718619603416
-    yaw_deg: -5.526733777709477
-  swing_mm: 4.357884946265976
+    dx_mm: -19.37825371234442
+    dy_mm: -19.213256421798807
+    yaw_deg: -6.983091986233751
+  swing_mm: 2.7722210868067845
 - kind: translation
-  direction_deg: 215.465
+  direction_deg: 221.543
   chromosome:
-  - 2387cfe4f5713cea5593edb234d7eb
-  dx_mm: -19.97894974853733
-  dy_mm: -14.232660524736568
-  yaw_deg: 0.8544023185798132
-  fitness: 5.6335169250738515
+  - 0f518d8c2364876a3e1d8a3ffe1fd5
+  dx_mm: -18.86987651221382
+  dy_mm: -16.72007582586751
+  yaw_deg: -5.397056793021637
+  fitness: 2.3551608538496938
   from_initial:
-    dx_mm: -21.068543050297322
-    dy_mm: -14.89597695155635
-    yaw_deg: 0.7108149233083734
-  swing_mm: 47.15718918186475
+    dx_mm: -19.12617047605863
+    dy_mm: -16.456121587062288
+    yaw_deg: -5.70235493615059
+  swing_mm: 2.7750764963990746
 - kind: translation
-  direction_deg: 213.066
+  direction_deg: 219.42
   chromosome:
-  - a554410376b84b35199446516f558c
-  dx_mm: -19.082759799540554
-  dy_mm: -12.42392596723361
-  yaw_deg: -0.9147549906935133
-  fitness: 6.6729519522528635
+  - 1f518c8b2464875a3e2d8a3ffe0fd5
+  dx_mm: -18.456645390507347
+  dy_mm: -15.171362094438896
+  yaw_deg: -5.276601510873852
+  fitness: 2.3516032278984618
   from_initial:
-    dx_mm: -19.640401366102555
-    dy_mm: -12.259885993185238
-    yaw_deg: -0.9674107296171471
-  swing_mm: 6.098016195748438
+    dx_mm: -18.376351500219048
+    dy_mm: -15.244094969045406
+    yaw_deg: -5.381665968116413
+  swing_mm: 6.640538678756711
+- kind: translation
+  direction_deg: 214.926
+  chromosome:
+  - 73dabcf1ab7100e017d275b28885c3
+  dx_mm: -19.578298701938877
+  dy_mm: -13.671277925001679
+  yaw_deg: 6.098271093698859
+  fitness: 3.5921097412340424
+  from_initial:
+    dx_mm: -19.10197079106163
+    dy_mm: -13.370626219653394
+    yaw_deg: 6.0450136718176
+  swing_mm: 2.4885500322733374
 - kind: translation
   direction_deg: 210.429
   chromosome:
@@ -3784,44 +4332,44 @@ repertoire:
     yaw_deg: 4.854863328178255
   swing_mm: 2.433197374584174
 - kind: translation
-  direction_deg: 206.785
+  direction_deg: 208.654
   chromosome:
-  - 6d6e99bd2c6a7603a9fcad3c1c8ac9
-  dx_mm: -19.356425431508363
-  dy_mm: -9.771339963326348
-  yaw_deg: 2.2455866003622678
-  fitness: 3.8935632449456987
+  - 83ccacf0bb7202d109d565a18884c2
+  dx_mm: -18.222709730467958
+  dy_mm: -9.957733718557495
+  yaw_deg: 6.176844882201292
+  fitness: 2.5851209997229314
   from_initial:
-    dx_mm: -18.42986243293554
-    dy_mm: -9.021177805968662
-    yaw_deg: 2.279406053068882
-  swing_mm: 5.883681721197262
+    dx_mm: -18.56128081912435
+    dy_mm: -10.319948910306088
+    yaw_deg: 5.943173761252776
+  swing_mm: 3.9561872750182214
 - kind: translation
-  direction_deg: 200.711
+  direction_deg: 198.863
   chromosome:
-  - 83cb9df1ab8401e119f66e8787b1e2
-  dx_mm: -18.890457002521657
-  dy_mm: -7.142259221281445
-  yaw_deg: 5.618904789812854
-  fitness: 3.1243521073767635
+  - 83cb9df1aa8301e11af66e8787b1e2
+  dx_mm: -19.463827956114898
+  dy_mm: -6.650043479731153
+  yaw_deg: 5.023558513676592
+  fitness: 2.7797616163137002
   from_initial:
-    dx_mm: -19.518606061639172
-    dy_mm: -7.226492162569968
-    yaw_deg: 5.211039006647474
-  swing_mm: 3.0986462767645917
+    dx_mm: -19.73726883610836
+    dy_mm: -6.67147902454695
+    yaw_deg: 4.630984497481232
+  swing_mm: 3.1285003373741427
 - kind: translation
-  direction_deg: 192.085
+  direction_deg: 192.804
   chromosome:
-  - 83db9df0ab7503f129f54e8787b1e3
-  dx_mm: -19.75361097003011
-  dy_mm: -4.229427266023384
-  yaw_deg: 3.423656336960403
-  fitness: 3.2082691880750556
+  - 83cb9df0ab7503f029f54e8787b1e3
+  dx_mm: -19.188374331740167
+  dy_mm: -4.361029128287441
+  yaw_deg: 3.6947276525907027
+  fitness: 3.020668579532997
   from_initial:
-    dx_mm: -20.418704407260165
-    dy_mm: -4.444415416982079
-    yaw_deg: 3.312999579900285
-  swing_mm: 1.9421370238779625
+    dx_mm: -19.374873022482433
+    dy_mm: -4.61217626646448
+    yaw_deg: 3.509496600893019
+  swing_mm: 3.768177875076399
 - kind: translation
   direction_deg: 187.784
   chromosome:
@@ -3888,110 +4436,135 @@ repertoire:
     yaw_deg: -2.96337243188892
   swing_mm: 3.573599293947126
 - kind: translation
-  direction_deg: 156.95
+  direction_deg: 158.333
   chromosome:
-  - 4aabcc90aa516ab9bfb3bae7ed8947
-  dx_mm: -18.664295583942685
-  dy_mm: 7.9417952972388015
-  yaw_deg: 0.8766379326789457
-  fitness: 3.180363767611794
+  - 7b246377694c0a9b0eee3de70e567e
+  dx_mm: -18.548737281611125
+  dy_mm: 7.368993631879101
+  yaw_deg: -5.1202616894970925
+  fitness: 3.0775026061651363
   from_initial:
-    dx_mm: -18.214216578374778
-    dy_mm: 7.890102902105846
-    yaw_deg: 0.7410176924537457
-  swing_mm: 3.3962247809759556
+    dx_mm: -18.280154233721053
+    dy_mm: 7.695788840672544
+    yaw_deg: -5.295563083711528
+  swing_mm: 2.588300149262315
 - kind: translation
-  direction_deg: 152.488
+  direction_deg: 152.791
   chromosome:
-  - 7c3453777a3c2a9a4dfe1fe70f449d
-  dx_mm: -18.72856137605691
-  dy_mm: 9.754659562081681
-  yaw_deg: -4.573721537189309
-  fitness: 3.2951032556171818
+  - 7b246377694c0a9c0ede3de70e447e
+  dx_mm: -19.30052458073844
+  dy_mm: 9.922997932154082
+  yaw_deg: -5.670931822536085
+  fitness: 2.572474995328986
   from_initial:
-    dx_mm: -25.69632659978447
-    dy_mm: 12.011827647403345
-    yaw_deg: -5.950739690383771
-  swing_mm: 3.634626058509667
+    dx_mm: -18.834233818667226
+    dy_mm: 10.628533686436784
+    yaw_deg: -5.977245860473511
+  swing_mm: 2.432781364930617
 - kind: translation
-  direction_deg: 151.032
+  direction_deg: 151.55
   chromosome:
-  - 5aabbe90aa736bb9aeb4bae6fc8947
-  dx_mm: -18.23319067163218
-  dy_mm: 10.093650285652046
-  yaw_deg: 1.2645242213729921
-  fitness: 4.051463499259509
+  - f0ab8901e028d164c2789cc063db9b
+  dx_mm: -19.759326441897787
+  dy_mm: 10.706312875545066
+  yaw_deg: 6.490162284788134
+  fitness: 1.6938712519294365
   from_initial:
-    dx_mm: -18.22655186550564
-    dy_mm: 10.189784982874345
-    yaw_deg: 1.013281952882256
-  swing_mm: 3.698889843412753
+    dx_mm: -20.261936140360554
+    dy_mm: 11.408242206070561
+    yaw_deg: 6.582967220685711
+  swing_mm: 3.0735526202737304
 - kind: translation
-  direction_deg: 144.698
+  direction_deg: 148.514
   chromosome:
-  - f0ab7a01e028d165c0789cc173db9b
-  dx_mm: -19.374346695845023
-  dy_mm: 13.718583785508956
-  yaw_deg: 7.082775654836141
-  fitness: 3.115745640679069
+  - f0ab8a01e028d165c1789cc063db9b
+  dx_mm: -19.959843977740938
+  dy_mm: 12.224934293504987
+  yaw_deg: 6.418004082382098
+  fitness: 2.032906582423239
   from_initial:
-    dx_mm: -19.245515413115992
-    dy_mm: 13.69779867892276
-    yaw_deg: 6.981011918823772
-  swing_mm: 2.9015264054014867
+    dx_mm: -20.530127268767732
+    dy_mm: 12.674649377505744
+    yaw_deg: 6.511193258050369
+  swing_mm: 3.541410793131204
 - kind: translation
-  direction_deg: 138.576
+  direction_deg: 142.03
   chromosome:
-  - 82a84bd6a2102e819a43810b656be1
-  - 8a8a4bc6b2102f810b53f54b6564e1
-  dx_mm: -19.956744309505396
-  dy_mm: 17.609242941519028
-  yaw_deg: 3.1353684454032456
-  fitness: 7.136448335004061
+  - f1ab8a01e028d545c2789cc173db9b
+  dx_mm: -18.223476684241295
+  dy_mm: 14.222445012328535
+  yaw_deg: 7.075913174237563
+  fitness: 3.0823086949928955
   from_initial:
-    dx_mm: -21.311938858639742
-    dy_mm: 18.09845244496548
-    yaw_deg: 2.745797045991279
-  swing_mm: 21.479709429612708
+    dx_mm: -18.827110856828256
+    dy_mm: 14.282831416889453
+    yaw_deg: 7.215604159436475
+  swing_mm: 2.829317775265324
 - kind: translation
-  direction_deg: 135.886
+  direction_deg: 137.299
   chromosome:
-  - f0ab7201e028d365c0788dc173db9b
-  dx_mm: -18.91843121945721
-  dy_mm: 18.34225864785322
-  yaw_deg: 7.109414981125468
-  fitness: 3.134333900273932
+  - f0ab7201e028d365c0788dc073eb9b
+  dx_mm: -18.902697337156212
+  dy_mm: 17.44350140348449
+  yaw_deg: 6.78922230143974
+  fitness: 2.857385141222373
   from_initial:
-    dx_mm: -18.74188418830316
-    dy_mm: 17.7145676940294
-    yaw_deg: 7.1653069607374205
-  swing_mm: 2.6668985042655424
+    dx_mm: -18.550228452789284
+    dy_mm: 16.795618323947203
+    yaw_deg: 6.864002729732352
+  swing_mm: 3.019622303965486
 - kind: translation
-  direction_deg: 129.69
+  direction_deg: 135.902
   chromosome:
-  - f0bb7200e018e455e28885b383dbac
-  dx_mm: -19.02631231335244
-  dy_mm: 22.925141669413335
-  yaw_deg: 6.375954894421614
-  fitness: 6.13525596376075
+  - f0ab7201f028d375c0788dc173dc9b
+  dx_mm: -19.668592962095985
+  dy_mm: 19.058829409490514
+  yaw_deg: 6.9646702045729025
+  fitness: 2.8482279659338605
   from_initial:
-    dx_mm: -21.206115783928382
-    dy_mm: 24.61163678557177
-    yaw_deg: 6.907737938995358
-  swing_mm: 4.166460353033776
+    dx_mm: -19.07040142962081
+    dy_mm: 18.31569146039222
+    yaw_deg: 6.994379885096459
+  swing_mm: 2.340980189553866
 - kind: translation
-  direction_deg: 128.289
+  direction_deg: 130.357
   chromosome:
-  - f0bb7200e018f465e28885b383dbac
-  dx_mm: -19.852321281494973
-  dy_mm: 25.14698220899316
-  yaw_deg: 6.646180243725695
-  fitness: 6.8884192421263934
+  - f0ba8201e017f466718885c373dcac
+  dx_mm: -18.2560591447741
+  dy_mm: 21.483461355676745
+  yaw_deg: 5.893676832862388
+  fitness: 3.5652103831171447
   from_initial:
-    dx_mm: -21.15413680566687
-    dy_mm: 27.27143209005946
-    yaw_deg: 7.013747390659807
-  swing_mm: 4.4853090219937375
+    dx_mm: -18.058662440775237
+    dy_mm: 20.539321149910926
+    yaw_deg: 6.128586231532883
+  swing_mm: 3.006397787311387
+- kind: translation
+  direction_deg: 132.133
+  chromosome:
+  - f0ba7101e027d365c07885c173db9b
+  dx_mm: -19.947779449588268
+  dy_mm: 22.050947408870023
+  yaw_deg: 6.162182042402952
+  fitness: 2.7948525872603
+  from_initial:
+    dx_mm: -19.808010980130327
+    dy_mm: 21.412288314322364
+    yaw_deg: 6.433226974683158
+  swing_mm: 3.560288366668074
+- kind: translation
+  direction_deg: 126.753
+  chromosome:
+  - f0ca7201e018e465828885e383dcac
+  dx_mm: -18.613521333660202
+  dy_mm: 24.92357787799768
+  yaw_deg: 6.827130431121324
+  fitness: 2.9061563679404077
+  from_initial:
+    dx_mm: -19.704885381079844
+    dy_mm: 25.268319637984447
+    yaw_deg: 7.001537409728785
+  swing_mm: 2.723030469642416
 - kind: translation
   direction_deg: 125.457
   chromosome:
@@ -4006,18 +4579,31 @@ repertoire:
     yaw_deg: 6.456763710847154
   swing_mm: 2.939280530435709
 - kind: translation
-  direction_deg: 122.028
+  direction_deg: 123.176
   chromosome:
-  - a9b4a21607a0e6e8fc59c85667cc45
-  dx_mm: -18.45175820042531
-  dy_mm: 29.49647768136255
-  yaw_deg: 4.399222512135577
-  fitness: 4.268305871851245
+  - a9c4921607a0e6e8fc59c85667cc43
+  dx_mm: -18.60684701258416
+  dy_mm: 28.460647660404653
+  yaw_deg: 4.579357844685618
+  fitness: 3.5985757686716493
   from_initial:
-    dx_mm: -18.528718958173084
-    dy_mm: 29.55186168932539
-    yaw_deg: 4.198805951526337
-  swing_mm: 4.819906853236441
+    dx_mm: -18.987083808787048
+    dy_mm: 28.339847517773073
+    yaw_deg: 4.453163940265781
+  swing_mm: 5.285942348103662
+- kind: translation
+  direction_deg: 121.124
+  chromosome:
+  - a9c4a21607a0e6e8fc59c85668cd43
+  dx_mm: -18.27691423304272
+  dy_mm: 30.269295356771362
+  yaw_deg: 4.2303882857651125
+  fitness: 4.837599584273869
+  from_initial:
+    dx_mm: -18.172680332525115
+    dy_mm: 30.226550265471747
+    yaw_deg: 4.04509148784616
+  swing_mm: 8.040309327865033
 - kind: translation
   direction_deg: 119.518
   chromosome:
@@ -4060,122 +4646,187 @@ repertoire:
     yaw_deg: 6.476641768735593
   swing_mm: 18.386753190328587
 - kind: translation
-  direction_deg: 238.678
+  direction_deg: 243.821
   chromosome:
-  - 574b5c9834aaa637a9191703e9f86d
-  dx_mm: -16.61697604049965
-  dy_mm: -27.306303028318872
-  yaw_deg: -3.548812931500453
-  fitness: 4.76613388703726
+  - 564b5c9733bba547a9190603e9fc6d
+  dx_mm: -16.845909171560898
+  dy_mm: -34.26692010562425
+  yaw_deg: -0.7247255034399096
+  fitness: 4.417333564583061
   from_initial:
-    dx_mm: -16.822930522262805
-    dy_mm: -26.347535921635956
-    yaw_deg: -3.524552239999156
-  swing_mm: 6.4668276522017125
+    dx_mm: -17.29511771929555
+    dy_mm: -33.144911198281264
+    yaw_deg: -0.4003357989080148
+  swing_mm: 5.139419449647028
 - kind: translation
-  direction_deg: 236.268
+  direction_deg: 244.366
   chromosome:
-  - 0f448d7c2244877a3e0c953cfe1fd5
-  dx_mm: -16.705545430019804
-  dy_mm: -25.01894772505743
-  yaw_deg: -7.803608375408782
-  fitness: 7.194298928018485
+  - 564b5c9733bba547a9191703e9fc6d
+  dx_mm: -16.0141776933896
+  dy_mm: -33.373614746842755
+  yaw_deg: -0.7530738392481633
+  fitness: 4.622926054439253
   from_initial:
-    dx_mm: -17.146785183933538
-    dy_mm: -24.56444602426797
-    yaw_deg: -8.18900936001644
-  swing_mm: 6.778248674349146
+    dx_mm: -16.691417772648958
+    dy_mm: -32.2837222064231
+    yaw_deg: -0.5400478669648647
+  swing_mm: 6.182981715303547
 - kind: translation
-  direction_deg: 232.908
+  direction_deg: 239.828
   chromosome:
-  - 0f448d7c2454877a3d1b9a4efe1ff7
-  dx_mm: -16.80744865471847
-  dy_mm: -22.22974997000494
-  yaw_deg: -6.630464038319653
-  fitness: 4.661862821548155
+  - 574b5c9834bbb637980a1703eaf96d
+  dx_mm: -17.468127668618337
+  dy_mm: -30.046727878610525
+  yaw_deg: -1.618732792205161
+  fitness: 2.8384629413105955
   from_initial:
-    dx_mm: -15.379246021694499
-    dy_mm: -19.87000034063716
-    yaw_deg: -6.2495254187981555
-  swing_mm: 3.6142589082363923
+    dx_mm: -18.26567883778287
+    dy_mm: -30.042164593006653
+    yaw_deg: -1.5459920432991205
+  swing_mm: 3.952165059654923
 - kind: translation
-  direction_deg: 229.48
+  direction_deg: 239.854
   chromosome:
-  - 0f448d7c2454877a3d2b9a4efe1ff7
-  dx_mm: -17.54092551605123
-  dy_mm: -20.52362671930934
-  yaw_deg: -6.742011088157349
-  fitness: 4.297978491011792
+  - 564b5d9733bbb547a9191703e9fb6d
+  dx_mm: -16.31346229372341
+  dy_mm: -28.089930685658913
+  yaw_deg: -1.6564596899895432
+  fitness: 2.8805711703380013
   from_initial:
-    dx_mm: -15.796933801827802
-    dy_mm: -18.151530420198156
-    yaw_deg: -6.316409088741177
-  swing_mm: 3.4421149509087066
+    dx_mm: -16.788072995249646
+    dy_mm: -27.844094308359058
+    yaw_deg: -1.6775097238791505
+  swing_mm: 7.70308567881904
 - kind: translation
-  direction_deg: 229.567
+  direction_deg: 236.241
   chromosome:
-  - 0f457e8c2563778a4c0a9c0eff1ef7
-  dx_mm: -16.88856905127676
-  dy_mm: -19.820577510274436
-  yaw_deg: -5.391101375533484
-  fitness: 5.292064864638766
+  - 0f548d7c235486793d1b9a4efe2fe7
+  dx_mm: -17.489947184549102
+  dy_mm: -26.16625618323036
+  yaw_deg: -6.108221947246114
+  fitness: 3.3475009078703506
   from_initial:
-    dx_mm: -17.721205091870367
-    dy_mm: -19.888246051281012
-    yaw_deg: -5.746998477572766
-  swing_mm: 5.170785827624721
+    dx_mm: -17.690137162085918
+    dy_mm: -25.281102291501597
+    yaw_deg: -6.367695245008748
+  swing_mm: 3.0814272529093563
 - kind: translation
-  direction_deg: 225.464
+  direction_deg: 234.294
   chromosome:
-  - 42d4a3929067d376360362b289fc67
-  dx_mm: -16.168166996608623
-  dy_mm: -16.432058488962497
-  yaw_deg: -0.29233900264567103
-  fitness: 6.267650700347076
+  - 0f548d7c245486793d1b9a4efe2fe7
+  dx_mm: -17.621485000150074
+  dy_mm: -24.517170800742452
+  yaw_deg: -5.975393432868641
+  fitness: 3.4586618189257092
   from_initial:
-    dx_mm: -18.710403899851332
-    dy_mm: -17.89169504999447
-    yaw_deg: -0.15602460749941252
-  swing_mm: 6.325439909728111
+    dx_mm: -17.829590466913906
+    dy_mm: -23.805246928380633
+    yaw_deg: -6.124849996805778
+  swing_mm: 2.998939473659352
 - kind: translation
-  direction_deg: 223.195
+  direction_deg: 232.665
   chromosome:
-  - 0f448d8c2464877a3e2c9a3ffe1fd7
-  dx_mm: -16.835769119929378
-  dy_mm: -15.807202671618406
-  yaw_deg: -4.750173804845282
-  fitness: 3.24211721407228
+  - 0f548d7c2454877a3d1b9a4efe1ff7
+  dx_mm: -17.562884077739504
+  dy_mm: -23.025384318377064
+  yaw_deg: -6.759277614035318
+  fitness: 3.3211938011708817
   from_initial:
-    dx_mm: -16.452360658788844
-    dy_mm: -14.93106326026191
-    yaw_deg: -4.997727578716006
-  swing_mm: 3.6646270957440277
+    dx_mm: -17.66513880613098
+    dy_mm: -22.10503562480562
+    yaw_deg: -6.973270258212449
+  swing_mm: 3.363105300196826
 - kind: translation
-  direction_deg: 209.953
+  direction_deg: 232.717
   chromosome:
-  - a554410376b84b45199446516f558c
-  dx_mm: -17.532212204824276
-  dy_mm: -10.102863668170716
-  yaw_deg: -0.9714411203743603
-  fitness: 5.041924059019845
+  - 0f548c7c2454767a3d1b9a4efe2fe7
+  dx_mm: -16.747123394460537
+  dy_mm: -21.997129872617045
+  yaw_deg: -6.001869665283069
+  fitness: 3.583535067086221
   from_initial:
-    dx_mm: -18.22610717062224
-    dy_mm: -10.189484485382602
-    yaw_deg: -1.0131100673650286
-  swing_mm: 3.989031976914389
+    dx_mm: -16.57474787723167
+    dy_mm: -21.479824464983988
+    yaw_deg: -6.035583781075945
+  swing_mm: 3.0383297729780874
 - kind: translation
-  direction_deg: 209.187
+  direction_deg: 227.096
   chromosome:
-  - 6d6f98be2b5c660397fc8d4c2b89c9
-  dx_mm: -17.489923138748743
-  dy_mm: -9.769488988416246
-  yaw_deg: 2.151905104811325
-  fitness: 3.307375940295087
+  - 0f448d8c2464876a3e2c9a3ffe1fc5
+  dx_mm: -16.78236617145638
+  dy_mm: -18.05775961274663
+  yaw_deg: -5.090382875610396
+  fitness: 2.8725558703331417
   from_initial:
-    dx_mm: -17.406169424818433
-    dy_mm: -9.371289016476387
-    yaw_deg: 1.251385629657235
-  swing_mm: 8.569894677457505
+    dx_mm: -20.192400864858445
+    dy_mm: -22.761617324114106
+    yaw_deg: -6.317344249115576
+  swing_mm: 4.173110442420586
+- kind: translation
+  direction_deg: 227.77
+  chromosome:
+  - 0f448d7c2453757a4b0b9a1def0fd6
+  dx_mm: -16.29918893259692
+  dy_mm: -17.95650606897479
+  yaw_deg: -5.228162845390171
+  fitness: 3.567641498340783
+  from_initial:
+    dx_mm: -17.048813265737454
+    dy_mm: -17.38938368055282
+    yaw_deg: -5.566822887682086
+  swing_mm: 2.85153637249752
+- kind: translation
+  direction_deg: 218.92
+  chromosome:
+  - 1f518c8b2464875a3e2d8b3ffe0fd5
+  dx_mm: -17.579282232587357
+  dy_mm: -14.194764712120566
+  yaw_deg: -5.145834188581235
+  fitness: 2.5871467037422744
+  from_initial:
+    dx_mm: -17.458314801072746
+    dy_mm: -14.100552075065762
+    yaw_deg: -5.225678474810717
+  swing_mm: 7.388844276906448
+- kind: translation
+  direction_deg: 219.142
+  chromosome:
+  - 0f448d7c3453677a3c2b9b4dfe1fd7
+  dx_mm: -16.151841498413123
+  dy_mm: -13.145968700228389
+  yaw_deg: -5.823017001229204
+  fitness: 2.5583840099106054
+  from_initial:
+    dx_mm: -16.357780474729548
+    dy_mm: -13.50693915010817
+    yaw_deg: -5.978167800631555
+  swing_mm: 3.2711484182586448
+- kind: translation
+  direction_deg: 214.774
+  chromosome:
+  - 0f618d8d2324876a3e1d8a3ffe1fd5
+  dx_mm: -17.196811390378357
+  dy_mm: -11.940487656535401
+  yaw_deg: -4.547875346408821
+  fitness: 2.578612889828996
+  from_initial:
+    dx_mm: -17.853032357509196
+    dy_mm: -12.447511185465144
+    yaw_deg: -4.877804911064906
+  swing_mm: 3.9415262464863328
+- kind: translation
+  direction_deg: 210.407
+  chromosome:
+  - b554230376b84b46199536616f556c
+  dx_mm: -16.25355615465672
+  dy_mm: -9.538653916827533
+  yaw_deg: -0.1782077268823754
+  fitness: 2.972339589644341
+  from_initial:
+    dx_mm: -16.51279090648665
+    dy_mm: -9.43147378369686
+    yaw_deg: -0.22567254120220961
+  swing_mm: 3.0214629666495796
 - kind: translation
   direction_deg: 200.833
   chromosome:
@@ -4190,18 +4841,18 @@ repertoire:
     yaw_deg: 1.4397408907640832
   swing_mm: 8.071778496161155
 - kind: translation
-  direction_deg: 195.243
+  direction_deg: 192.891
   chromosome:
-  - 5d6fa7be2b5c7603a9fbad5e3c79cb
-  dx_mm: -16.688895838914192
-  dy_mm: -4.5477273691651785
-  yaw_deg: 0.4388512632111285
-  fitness: 3.5855049122834783
+  - 83cb9df0ab7503f029f54e8787b0d3
+  dx_mm: -17.75232506101802
+  dy_mm: -4.062940271500555
+  yaw_deg: 3.9006648329965925
+  fitness: 3.15630294273915
   from_initial:
-    dx_mm: -17.619703108108535
-    dy_mm: -5.907635581773547
-    yaw_deg: 0.2520099750787485
-  swing_mm: 9.557123545704792
+    dx_mm: -18.56442339441114
+    dy_mm: -4.278522191299714
+    yaw_deg: 3.6839478633158507
+  swing_mm: 4.930324771781618
 - kind: translation
   direction_deg: 189.09
   chromosome:
@@ -4242,44 +4893,44 @@ repertoire:
     yaw_deg: -2.2397963299738874
   swing_mm: 3.835771993079077
 - kind: translation
-  direction_deg: 168.078
+  direction_deg: 170.049
   chromosome:
-  - 7c3562784e1c09907aec1ed60f547b
-  dx_mm: -16.87593953683706
-  dy_mm: 3.5630908400133237
-  yaw_deg: -2.3622115587402175
-  fitness: 2.8784613338771483
+  - 7c2462694f0c0a9168fc0ec60f5588
+  dx_mm: -17.566637243238873
+  dy_mm: 3.081995877463002
+  yaw_deg: -2.2535393162516204
+  fitness: 2.124912806784214
   from_initial:
-    dx_mm: -16.324850194165062
-    dy_mm: 3.446033961611187
-    yaw_deg: -2.522576330103665
-  swing_mm: 6.993064386032924
+    dx_mm: -16.622868484688727
+    dy_mm: 2.8853626093547993
+    yaw_deg: -2.254683731790867
+  swing_mm: 1.6841329223055679
 - kind: translation
-  direction_deg: 163.632
+  direction_deg: 161.662
   chromosome:
-  - a29058c386340452a189fc5641d4a3
-  dx_mm: -16.387285333089217
-  dy_mm: 4.813207281039117
-  yaw_deg: -0.46167525803281434
-  fitness: 3.4422234903538973
+  - a29068c386340442a189fc5641d4a3
+  dx_mm: -16.445586869782083
+  dy_mm: 5.450945634126883
+  yaw_deg: -0.4373845138165162
+  fitness: 3.4411896954278265
   from_initial:
-    dx_mm: -17.62207062643729
-    dy_mm: 5.909723378958029
-    yaw_deg: -0.251937471240317
-  swing_mm: 8.772629182998418
+    dx_mm: -15.364692653217352
+    dy_mm: 4.820509909662323
+    yaw_deg: -0.7456555749685645
+  swing_mm: 8.101364464789222
 - kind: translation
-  direction_deg: 157.245
+  direction_deg: 158.058
   chromosome:
-  - 4aabdd90aa7169bbadb4b9e5fc7968
-  dx_mm: -17.429701098785078
-  dy_mm: 7.3105144173950105
-  yaw_deg: 0.04412870470911337
-  fitness: 2.184912256726732
+  - 4aabdd90aa7169baadb4b9e5fc7968
+  dx_mm: -17.91300614780622
+  dy_mm: 7.216175790485016
+  yaw_deg: -0.5090313150989886
+  fitness: 2.1239796559425796
   from_initial:
-    dx_mm: -17.30140218315542
-    dy_mm: 7.5101515826478265
-    yaw_deg: -0.1056963978439359
-  swing_mm: 2.428245558334711
+    dx_mm: -17.905482813241928
+    dy_mm: 7.199850046300669
+    yaw_deg: -0.6730644101421681
+  swing_mm: 2.4832914911885564
 - kind: translation
   direction_deg: 149.29
   chromosome:
@@ -4294,122 +4945,161 @@ repertoire:
     yaw_deg: 0.31063012419311653
   swing_mm: 2.427458529887258
 - kind: translation
-  direction_deg: 150.228
+  direction_deg: 147.716
   chromosome:
-  - 4aabcea0aa726ab9bdb5bae6fc994e
-  dx_mm: -17.923008341113253
-  dy_mm: 10.25295790857968
-  yaw_deg: 0.2512629570776434
-  fitness: 4.7055767132032145
+  - f1ab8a01e028d165c2789cc173db9b
+  dx_mm: -16.410441946119043
+  dy_mm: 10.367874194550058
+  yaw_deg: 5.803300225396056
+  fitness: 2.8801797591942213
   from_initial:
-    dx_mm: -18.049591201639817
-    dy_mm: 9.789340570902528
-    yaw_deg: -0.026463339073258128
-  swing_mm: 7.106912690425299
+    dx_mm: -16.891532679531704
+    dy_mm: 10.827173291079404
+    yaw_deg: 5.930120414104442
+  swing_mm: 2.8509889967387694
 - kind: translation
-  direction_deg: 144.758
+  direction_deg: 142.415
   chromosome:
-  - da6e2c80952fa9eb55ef7eee87a998
-  dx_mm: -17.214835114928604
-  dy_mm: 12.162596380383654
-  yaw_deg: 1.1867562758598218
-  fitness: 14.875660954596219
+  - f0ab8a01f028d165c2689cc173da9b
+  dx_mm: -16.61530808997417
+  dy_mm: 12.788474855240949
+  yaw_deg: 5.979300277511574
+  fitness: 2.3342094943405103
   from_initial:
-    dx_mm: -17.97862063861122
-    dy_mm: 12.114399925648142
-    yaw_deg: 1.1975502843759656
-  swing_mm: 20.384002791900073
+    dx_mm: -17.0719659529072
+    dy_mm: 12.900467405770911
+    yaw_deg: 5.937699226851151
+  swing_mm: 3.389449063360082
 - kind: translation
-  direction_deg: 136.999
+  direction_deg: 135.872
   chromosome:
-  - f0bb7201e028d365c07885c173db9b
-  dx_mm: -17.04400268869853
-  dy_mm: 15.89455415378863
-  yaw_deg: 4.871343020906977
-  fitness: 3.056521444682486
+  - f1ba7201e019e465d19885d383dc9c
+  dx_mm: -16.09190597263675
+  dy_mm: 15.60953261957427
+  yaw_deg: 6.611993410143034
+  fitness: 2.849327062020189
   from_initial:
-    dx_mm: -16.45237696786064
-    dy_mm: 14.931076474853636
-    yaw_deg: 4.997731465319959
-  swing_mm: 3.5649197191788105
+    dx_mm: -16.01407474213359
+    dy_mm: 13.893778324519394
+    yaw_deg: 6.320682138764322
+  swing_mm: 2.165282420450155
 - kind: translation
-  direction_deg: 137.179
+  direction_deg: 136.385
   chromosome:
-  - f0bb7201e028d365c08885c173db9b
-  dx_mm: -17.65292898716326
-  dy_mm: 16.358631976157707
-  yaw_deg: 5.41508400259347
-  fitness: 4.870764042912633
+  - f0b97201e038d365c07884c173db9b
+  dx_mm: -17.92226461262773
+  dy_mm: 17.076101118839016
+  yaw_deg: 5.654022172400312
+  fitness: 2.3492657497494833
   from_initial:
-    dx_mm: -16.208828029382055
-    dy_mm: 14.260650828100063
-    yaw_deg: 5.161357563026007
-  swing_mm: 2.742784831324683
+    dx_mm: -17.913851960226566
+    dy_mm: 16.651393126683065
+    yaw_deg: 5.911779665697543
+  swing_mm: 3.469301173972563
 - kind: translation
-  direction_deg: 130.036
+  direction_deg: 134.883
   chromosome:
-  - f0ba8100e108f563f18875b373da9c
-  dx_mm: -16.581406326436795
-  dy_mm: 19.735744255579306
-  yaw_deg: 5.440259946037885
-  fitness: 5.466934605675737
+  - f0b97201e028d365c07885c173db9b
+  dx_mm: -17.99704480133344
+  dy_mm: 18.070741615589576
+  yaw_deg: 5.103911990023983
+  fitness: 2.611811268627399
   from_initial:
-    dx_mm: -17.721191802050612
-    dy_mm: 19.888258344830845
-    yaw_deg: 5.746999096034637
-  swing_mm: 5.18552791842938
+    dx_mm: -17.93454417169181
+    dy_mm: 17.40058334919792
+    yaw_deg: 5.497658106570976
+  swing_mm: 3.3728400214350907
 - kind: translation
-  direction_deg: 128.927
+  direction_deg: 130.531
   chromosome:
-  - f0bb7201f108f465b17887c283dbab
-  dx_mm: -17.14030663694565
-  dy_mm: 21.221962397873853
-  yaw_deg: 5.919386629513461
-  fitness: 3.331767786210998
+  - f0bc7200f108f466b17877c183dbab
+  dx_mm: -17.790301176207876
+  dy_mm: 20.806666768762607
+  yaw_deg: 6.021907461772733
+  fitness: 2.808680881863091
   from_initial:
-    dx_mm: -17.175843109742708
-    dy_mm: 21.373702422177452
-    yaw_deg: 5.849462474838761
-  swing_mm: 2.6869220842357495
+    dx_mm: -18.210120515656275
+    dy_mm: 20.747520981142987
+    yaw_deg: 6.054929360933751
+  swing_mm: 3.762368345822533
 - kind: translation
-  direction_deg: 127.586
+  direction_deg: 126.095
   chromosome:
-  - f0ba7201e018f465828885c383dcac
-  dx_mm: -17.678467994573232
-  dy_mm: 22.967279007744853
-  yaw_deg: 5.976145022972149
-  fitness: 3.5664414081754847
+  - f0ba7201e019e465c19885d383dcac
+  dx_mm: -16.539861069248214
+  dy_mm: 22.68566391766025
+  yaw_deg: 6.7072412110788795
+  fitness: 3.135415714364708
   from_initial:
-    dx_mm: -19.574396827658816
-    dy_mm: 25.6911339437656
-    yaw_deg: 6.525181502092444
-  swing_mm: 2.8894181989649774
+    dx_mm: -16.849914297902835
+    dy_mm: 22.606046494041188
+    yaw_deg: 6.686198932593621
+  swing_mm: 2.669555388531142
 - kind: translation
-  direction_deg: 123.489
+  direction_deg: 125.269
   chromosome:
-  - f0ba7201e028f467c28885c383dbac
-  dx_mm: -16.040066448309286
-  dy_mm: 24.243583172448112
-  yaw_deg: 5.2003612657254
-  fitness: 4.082777257757813
+  - f0aa8201e018f465c28885c483dbac
+  dx_mm: -17.174673293677444
+  dy_mm: 24.284097759469603
+  yaw_deg: 5.637960507472996
+  fitness: 3.3453543013965312
   from_initial:
-    dx_mm: -16.349657674342666
-    dy_mm: 23.744190853048707
-    yaw_deg: 5.405652790453322
-  swing_mm: 3.2979593992981875
+    dx_mm: -17.37532414868778
+    dy_mm: 23.3276383555779
+    yaw_deg: 5.726379773814543
+  swing_mm: 2.9404936062450173
 - kind: translation
-  direction_deg: 121.539
+  direction_deg: 122.013
   chromosome:
-  - a9b4a21605a0e6e8fc59c85667cc45
-  dx_mm: -17.696775738421103
-  dy_mm: 28.834441949820327
-  yaw_deg: 3.645628488835839
-  fitness: 4.17513710262216
+  - f0ba7201e018f465828885e383dcac
+  dx_mm: -17.0924584123659
+  dy_mm: 27.33993026137572
+  yaw_deg: 6.166908696907721
+  fitness: 3.759705884912246
   from_initial:
-    dx_mm: -18.11490135831294
-    dy_mm: 28.887574198305405
-    yaw_deg: 3.4889715791917113
-  swing_mm: 4.730744589142848
+    dx_mm: -16.548571764962485
+    dy_mm: 24.013651871648225
+    yaw_deg: 6.103998344137033
+  swing_mm: 3.063751587761729
+- kind: translation
+  direction_deg: 121.797
+  chromosome:
+  - a9b4a11605a0e6e8ec59c85667cc45
+  dx_mm: -17.370620064252776
+  dy_mm: 28.018977402981953
+  yaw_deg: 3.654333475526909
+  fitness: 3.832843714339054
+  from_initial:
+    dx_mm: -17.48079226877328
+    dy_mm: 27.865476004522584
+    yaw_deg: 3.484518735530791
+  swing_mm: 5.841201924345029
+- kind: translation
+  direction_deg: 120.133
+  chromosome:
+  - a9b4a21607a0e6e8fc59c75667cc45
+  dx_mm: -17.427104751117792
+  dy_mm: 30.023304455150523
+  yaw_deg: 4.6423536171608255
+  fitness: 5.503102334025878
+  from_initial:
+    dx_mm: -17.82807834691423
+    dy_mm: 30.235764714475984
+    yaw_deg: 4.397727618204746
+  swing_mm: 5.4268567418231495
+- kind: translation
+  direction_deg: 118.007
+  chromosome:
+  - a9b4a21605a0e6ecfc59c85667cc45
+  dx_mm: -17.188947558948655
+  dy_mm: 32.318252775451086
+  yaw_deg: 2.7691234464678214
+  fitness: 7.402074156056735
+  from_initial:
+    dx_mm: -18.200396908942093
+    dy_mm: 32.132922120112106
+    yaw_deg: 2.9074224545222447
+  swing_mm: 6.998966489499588
 - kind: translation
   direction_deg: 116.877
   chromosome:
@@ -4466,96 +5156,135 @@ repertoire:
     yaw_deg: -6.614072914910953
   swing_mm: 11.9089519632244
 - kind: translation
-  direction_deg: 246.895
+  direction_deg: 248.051
   chromosome:
-  - 0f456f4d2107794f500ab27dfe1ef2
-  dx_mm: -15.165250985249612
-  dy_mm: -35.545864544147406
-  yaw_deg: -6.380808383743555
-  fitness: 8.01105595194096
+  - 564b5c9733bba546a9180603e9fc6d
+  dx_mm: -14.40844532257064
+  dy_mm: -35.7530358466219
+  yaw_deg: -1.2601624322319749
+  fitness: 5.02490434768409
   from_initial:
-    dx_mm: -15.70698026514659
-    dy_mm: -35.0598442722878
-    yaw_deg: -6.72081001301913
-  swing_mm: 11.952535069254795
+    dx_mm: -15.143020626718748
+    dy_mm: -35.906304715112
+    yaw_deg: -1.3450853085817926
+  swing_mm: 12.58722071818206
 - kind: translation
-  direction_deg: 241.686
+  direction_deg: 246.634
   chromosome:
-  - 564b5c9833baa637a9191703e9fc6d
-  dx_mm: -15.907662775327466
-  dy_mm: -29.52623976594889
-  yaw_deg: -2.35345362373766
-  fitness: 3.919038843902391
+  - 564b5c8733bba547a9191703e9fc6d
+  dx_mm: -14.01686952440426
+  dy_mm: -32.444033418957545
+  yaw_deg: -0.4779615190677552
+  fitness: 3.963030481220414
   from_initial:
-    dx_mm: -16.319040708921282
-    dy_mm: -30.364104748659322
-    yaw_deg: -2.373637459548928
-  swing_mm: 13.104264888147473
+    dx_mm: -15.239224475677743
+    dy_mm: -32.73509640929035
+    yaw_deg: -0.4806625945078543
+  swing_mm: 10.202442637468597
 - kind: translation
-  direction_deg: 238.197
+  direction_deg: 245.665
   chromosome:
-  - 0f557b7c3462784e1d0bb078ff1ed6
-  dx_mm: -15.680626650112096
-  dy_mm: -25.28775341167133
-  yaw_deg: -5.194371801204999
-  fitness: 4.235184535420463
+  - 85d064a3de7cf0aa8b03e11afd6981
+  dx_mm: -14.246503148419343
+  dy_mm: -31.500917699181862
+  yaw_deg: 0.9797809222849247
+  fitness: 2.8500614449728214
   from_initial:
-    dx_mm: -16.5838017286732
-    dy_mm: -25.210929629978025
-    yaw_deg: -5.509830175069047
-  swing_mm: 3.850311930318489
+    dx_mm: -14.323351809420188
+    dy_mm: -30.51924306607343
+    yaw_deg: 0.8486367653373033
+  swing_mm: 7.177898047251374
 - kind: translation
-  direction_deg: 237.159
+  direction_deg: 242.013
   chromosome:
-  - 0f543a7b3462784e1e09a178fc0ee5
-  dx_mm: -14.422967944078664
-  dy_mm: -22.34475020234408
-  yaw_deg: -4.925599086953071
-  fitness: 2.913218155322372
+  - 564b5c9633bbb547a9191702e9fc6d
+  dx_mm: -15.524550386691274
+  dy_mm: -29.21391816814457
+  yaw_deg: -0.6662815303618529
+  fitness: 2.928275662044828
   from_initial:
-    dx_mm: -14.213749097407506
-    dy_mm: -22.193031951787756
-    yaw_deg: -4.968892004130058
-  swing_mm: 2.967444117859113
+    dx_mm: -15.527237815783122
+    dy_mm: -29.704942561582758
+    yaw_deg: -1.2215789970181345
+  swing_mm: 10.581136791374442
 - kind: translation
-  direction_deg: 234.729
+  direction_deg: 240.617
   chromosome:
-  - 564b5cb833baa637a9191713e9f86d
-  dx_mm: -14.98408716830404
-  dy_mm: -21.18517832975504
-  yaw_deg: -4.111436431412095
-  fitness: 5.193852090717293
+  - 564b5d9733bbb547a9191703e9ec6d
+  dx_mm: -15.54249770318998
+  dy_mm: -27.60295973446999
+  yaw_deg: -1.2361634748663355
+  fitness: 2.610053385953156
   from_initial:
-    dx_mm: -15.57908991648736
-    dy_mm: -20.993343929440005
-    yaw_deg: -4.214312793709244
-  swing_mm: 15.661128064439978
+    dx_mm: -15.733501503886103
+    dy_mm: -27.72959734649756
+    yaw_deg: -1.1732653395237556
+  swing_mm: 8.784781852580414
 - kind: translation
-  direction_deg: 233.612
+  direction_deg: 237.78
   chromosome:
-  - 0f44c87c3453777a3c2b924dfe1fe7
-  dx_mm: -14.004853817170993
-  dy_mm: -19.00412283855613
-  yaw_deg: -4.70585292619237
-  fitness: 4.614844076188959
+  - 0f557b7c3472784e3d0bb078fe1ed6
+  dx_mm: -15.233551195227655
+  dy_mm: -24.172216663076668
+  yaw_deg: -5.510452556431818
+  fitness: 2.5617618410742864
   from_initial:
-    dx_mm: -14.419682111979194
-    dy_mm: -19.092383295639657
-    yaw_deg: -4.876131196504873
-  swing_mm: 4.345009563317929
+    dx_mm: -14.961150184080605
+    dy_mm: -23.698833797570572
+    yaw_deg: -5.523634684580744
+  swing_mm: 2.443140990638841
 - kind: translation
-  direction_deg: 228.567
+  direction_deg: 237.846
   chromosome:
-  - 0f448d7c2453777a4c0f9a1ddf1fe7
-  dx_mm: -15.139019649844201
-  dy_mm: -17.15192863814717
-  yaw_deg: -4.91654558387643
-  fitness: 3.254476224302505
+  - 0f543a7b346278470e09a178fc0ee5
+  dx_mm: -14.793855685313805
+  dy_mm: -23.534571498565477
+  yaw_deg: -4.925411926034531
+  fitness: 2.6961282949677225
   from_initial:
-    dx_mm: -15.236706869956254
-    dy_mm: -16.385657082197206
-    yaw_deg: -5.120754922821848
-  swing_mm: 2.498985762608448
+    dx_mm: -14.817827941929037
+    dy_mm: -23.767328352359986
+    yaw_deg: -4.997554197941884
+  swing_mm: 2.3807351320222754
+- kind: translation
+  direction_deg: 234.54
+  chromosome:
+  - 0f648c7c2452867a3d1b9a4efe2ff7
+  dx_mm: -14.53801292665252
+  dy_mm: -20.411890153372376
+  yaw_deg: -4.281859839714843
+  fitness: 4.012065155137685
+  from_initial:
+    dx_mm: -15.475915396379301
+    dy_mm: -20.757080366076828
+    yaw_deg: -4.850734836630451
+  swing_mm: 3.676023003114944
+- kind: translation
+  direction_deg: 230.045
+  chromosome:
+  - 0f448d7c245377794c0f9a1ddf1fe7
+  dx_mm: -15.349067897251494
+  dy_mm: -18.321380905701492
+  yaw_deg: -5.18790086522699
+  fitness: 4.064522997288047
+  from_initial:
+    dx_mm: -15.490447256381524
+    dy_mm: -18.163587134846203
+    yaw_deg: -5.503520215120977
+  swing_mm: 3.1984748725069583
+- kind: translation
+  direction_deg: 228.879
+  chromosome:
+  - 0f448e7c2453777a4c0f9a1ddf1fe7
+  dx_mm: -15.509471908745521
+  dy_mm: -17.765906620742697
+  yaw_deg: -5.047237003603703
+  fitness: 2.7537358626653066
+  from_initial:
+    dx_mm: -15.263233500749134
+    dy_mm: -16.505062981818043
+    yaw_deg: -5.153707702917867
+  swing_mm: 2.538277461638482
 - kind: translation
   direction_deg: 224.903
   chromosome:
@@ -4570,31 +5299,31 @@ repertoire:
     yaw_deg: -5.0942216900575845
   swing_mm: 3.5473658779025907
 - kind: translation
-  direction_deg: 222.885
+  direction_deg: 219.492
   chromosome:
-  - 0f448d8c2464877a4e2c9b3ffe1f96
-  dx_mm: -14.86805369019184
-  dy_mm: -13.809228318249973
-  yaw_deg: -4.912526494254747
-  fitness: 2.1238762544117846
+  - 0f757d8b2463966a3e2c9a3efe1fdd
+  dx_mm: -15.825039224893118
+  dy_mm: -13.041634362056987
+  yaw_deg: -3.989679519493704
+  fitness: 1.8369491438163044
   from_initial:
-    dx_mm: -14.864000847086809
-    dy_mm: -11.590350593801402
-    yaw_deg: -5.546946738530842
-  swing_mm: 3.892700070700593
+    dx_mm: -16.100716388339993
+    dy_mm: -12.900388332457604
+    yaw_deg: -4.3078102220344405
+  swing_mm: 2.4550946474975404
 - kind: translation
-  direction_deg: 220.192
+  direction_deg: 216.475
   chromosome:
-  - fc99474aabfd90aa926ab9aeb4bae7
-  dx_mm: -14.167325605106132
-  dy_mm: -11.969007068430404
-  yaw_deg: 0.18325210505376557
-  fitness: 5.008579050808564
+  - 1f518d8c2364776a3e2d8b3ffe0fd4
+  dx_mm: -14.877690578609393
+  dy_mm: -10.998850603564147
+  yaw_deg: -4.800877754729563
+  fitness: 2.799062260494889
   from_initial:
-    dx_mm: -14.06697807546486
-    dy_mm: -12.05504739533437
-    yaw_deg: 0.056376040618246664
-  swing_mm: 4.487729186627425
+    dx_mm: -14.856531419969244
+    dy_mm: -11.157413748484123
+    yaw_deg: -4.87563287149116
+  swing_mm: 8.238935890019896
 - kind: translation
   direction_deg: 211.649
   chromosome:
@@ -4661,18 +5390,18 @@ repertoire:
     yaw_deg: 0.5079034694136272
   swing_mm: 2.8436036131227596
 - kind: translation
-  direction_deg: 175.115
+  direction_deg: 175.767
   chromosome:
-  - 957d7e157a23d841675b588fed5c45
-  dx_mm: -15.438754177096099
-  dy_mm: 1.3195329999471188
-  yaw_deg: 0.602101262528882
-  fitness: 3.4511639303427457
+  - 956d6d168a2dd7425b5b585de94d76
+  dx_mm: -14.680277340347985
+  dy_mm: 1.0865152475383648
+  yaw_deg: 0.4758396801268801
+  fitness: 2.0346603826016567
   from_initial:
-    dx_mm: -16.255720186407313
-    dy_mm: 3.276501654681258
-    yaw_deg: 1.3373434205398869
-  swing_mm: 2.6782791487779014
+    dx_mm: -14.916133658732965
+    dy_mm: 1.1477213027135416
+    yaw_deg: 0.548599740109035
+  swing_mm: 1.9949753436609365
 - kind: translation
   direction_deg: 170.088
   chromosome:
@@ -4687,18 +5416,18 @@ repertoire:
     yaw_deg: 1.8566630276341543
   swing_mm: 2.052035905577272
 - kind: translation
-  direction_deg: 159.083
+  direction_deg: 159.62
   chromosome:
-  - a29165c376371362b299fc5441d4a3
-  dx_mm: -14.461657221313498
-  dy_mm: 5.527431461910233
-  yaw_deg: -0.3122169477562128
-  fitness: 3.0168909038092373
+  - a29165c376371362b299fc5441d5a3
+  dx_mm: -15.14475147273422
+  dy_mm: 5.626158778463848
+  yaw_deg: -0.11028557944932735
+  fitness: 2.865637182902896
   from_initial:
-    dx_mm: -14.478160566504275
-    dy_mm: 5.674034341384351
-    yaw_deg: -0.7231930217671829
-  swing_mm: 7.476607109455065
+    dx_mm: -14.758973189017135
+    dy_mm: 5.993972989360581
+    yaw_deg: -0.6997977345424751
+  swing_mm: 7.499705884052423
 - kind: translation
   direction_deg: 155.199
   chromosome:
@@ -4726,18 +5455,18 @@ repertoire:
     yaw_deg: -0.1388494654221873
   swing_mm: 3.281831561235324
 - kind: translation
-  direction_deg: 147.821
+  direction_deg: 145.47
   chromosome:
-  - e53062795594e24510ff700d946140
-  dx_mm: -15.983521757334323
-  dy_mm: 10.057201545554005
-  yaw_deg: -4.098511843013117
-  fitness: 3.9517920343457225
+  - f0bb7211e02cd365c06885b173db9b
+  dx_mm: -14.940835751958307
+  dy_mm: 10.279955681867222
+  yaw_deg: 5.875326326242784
+  fitness: 2.850660524620484
   from_initial:
-    dx_mm: -16.10508751958438
-    dy_mm: 9.684059767691176
-    yaw_deg: -3.912213490112956
-  swing_mm: 6.457466834350981
+    dx_mm: -15.697395378034049
+    dy_mm: 10.962123910660848
+    yaw_deg: 6.009037028462468
+  swing_mm: 5.474282054844161
 - kind: translation
   direction_deg: 139.721
   chromosome:
@@ -4752,109 +5481,109 @@ repertoire:
     yaw_deg: 4.38559420464384
   swing_mm: 3.686205573949704
 - kind: translation
-  direction_deg: 133.768
+  direction_deg: 137.349
   chromosome:
-  - bc2d5c5603a8ecad4e2c7aca5d6f97
-  dx_mm: -14.03853431047549
-  dy_mm: 14.6555926717629
-  yaw_deg: 1.0903120481663122
-  fitness: 4.857829468084137
+  - f0ba7211e02cd365c17885c173db9b
+  dx_mm: -15.469773164400483
+  dy_mm: 14.250618671784327
+  yaw_deg: 4.349935688753842
+  fitness: 2.049677020333034
   from_initial:
-    dx_mm: -14.186142079472118
-    dy_mm: 14.597293248231072
-    yaw_deg: 1.0327021449197635
-  swing_mm: 5.8432471012273215
+    dx_mm: -15.561232170569298
+    dy_mm: 13.908205605989401
+    yaw_deg: 4.696742773917088
+  swing_mm: 3.5645358845940747
 - kind: translation
-  direction_deg: 130.726
+  direction_deg: 131.085
   chromosome:
-  - 0376c74b45189545616f458eb45435
-  dx_mm: -14.310863060319253
-  dy_mm: 16.622908805291495
-  yaw_deg: -0.5573968517023689
-  fitness: 3.0391505582861655
+  - f0bb7201e018d365b17885c283dbab
+  dx_mm: -14.820802270018685
+  dy_mm: 16.9982154327111
+  yaw_deg: 5.921134462528769
+  fitness: 2.9151176505338805
   from_initial:
-    dx_mm: -13.506535104866678
-    dy_mm: 16.258245867665728
-    yaw_deg: -0.3288165013449388
-  swing_mm: 2.8862904238316105
+    dx_mm: -14.835105249753362
+    dy_mm: 16.524417760143212
+    yaw_deg: 5.954309487033153
+  swing_mm: 2.7309466802862996
 - kind: translation
-  direction_deg: 130.017
+  direction_deg: 129.88
   chromosome:
-  - f0bb7201e008d465b17885c283dbab
-  dx_mm: -15.718844087596324
-  dy_mm: 18.72200080826481
-  yaw_deg: 6.286336927113327
-  fitness: 3.0821997237279812
+  - f0bb7201e018d464b17885c283dbbb
+  dx_mm: -15.359863029323332
+  dy_mm: 18.383360804410856
+  yaw_deg: 6.235871564359805
+  fitness: 2.978545542209301
   from_initial:
-    dx_mm: -15.796932548244019
-    dy_mm: 18.151528861523875
-    yaw_deg: 6.3164087161071105
-  swing_mm: 3.5405560042404627
+    dx_mm: -15.497016814791058
+    dy_mm: 17.795534701504817
+    yaw_deg: 6.241250521967891
+  swing_mm: 2.709686100643887
 - kind: translation
-  direction_deg: 124.511
+  direction_deg: 125.601
   chromosome:
-  - f0ab7c03f129f5ee8787b2ea23dd8d
-  dx_mm: -14.234935874345567
-  dy_mm: 20.70335218288445
-  yaw_deg: 5.155200785327468
-  fitness: 9.214805232819138
+  - f0ba7201f008e465c29885c383dcac
+  dx_mm: -14.858968988606202
+  dy_mm: 20.75437569070798
+  yaw_deg: 6.223927121721056
+  fitness: 3.3369084845728545
   from_initial:
-    dx_mm: -14.144705927350145
-    dy_mm: 20.447967427388374
-    yaw_deg: 5.119013842747548
-  swing_mm: 20.30610353703806
+    dx_mm: -15.228128304142041
+    dy_mm: 20.556041576073802
+    yaw_deg: 6.188033649032012
+  swing_mm: 2.866896427663923
 - kind: translation
-  direction_deg: 122.074
+  direction_deg: 125.47
   chromosome:
-  - f0bb7201e128f36ac38885c183ddbb
-  dx_mm: -14.071453023289472
-  dy_mm: 22.454657119051916
-  yaw_deg: 6.704197770023114
-  fitness: 4.168712013948684
+  - f0ba7201e019e465d19885d383dc9c
+  dx_mm: -15.866150392096696
+  dy_mm: 22.26801019930113
+  yaw_deg: 6.335073113088827
+  fitness: 2.794640705942086
   from_initial:
-    dx_mm: -14.367931693685469
-    dy_mm: 22.328911690546875
-    yaw_deg: 6.872637105555996
-  swing_mm: 4.001037841139149
+    dx_mm: -16.505536713727214
+    dy_mm: 22.176899064850133
+    yaw_deg: 6.39722749498871
+  swing_mm: 2.3893069610909863
 - kind: translation
-  direction_deg: 119.719
+  direction_deg: 118.927
   chromosome:
-  - f0bb7301e028f35e918875c483dcbb
-  dx_mm: -14.585243098002358
-  dy_mm: 25.55138774551405
-  yaw_deg: 6.573658764966285
-  fitness: 6.712570087392373
+  - a9b4a11605a0e6e8ec58c85667bc45
+  dx_mm: -14.306158623749088
+  dy_mm: 25.887129033566467
+  yaw_deg: 3.7889065637562767
+  fitness: 3.2100006034748905
   from_initial:
-    dx_mm: -15.183697633642494
-    dy_mm: 25.019682643916987
-    yaw_deg: 6.9196268320528045
-  swing_mm: 5.9011937197335875
+    dx_mm: -14.619072476936598
+    dy_mm: 26.053645072409857
+    yaw_deg: 3.4652060049402045
+  swing_mm: 4.95270730368071
 - kind: translation
-  direction_deg: 119.949
+  direction_deg: 120.985
   chromosome:
-  - f0bb7301e028f35e958875c383dcbb
-  dx_mm: -15.140997821250698
-  dy_mm: 26.278560270688033
-  yaw_deg: 6.910836975717109
-  fitness: 7.197525701861767
+  - b9c4a31607a0e6e8fc59c85667cc44
+  dx_mm: -15.890621647683668
+  dy_mm: 26.462242460146005
+  yaw_deg: 4.54450561166867
+  fitness: 5.829273449657268
   from_initial:
-    dx_mm: -15.066137598327934
-    dy_mm: 24.248188669596896
-    yaw_deg: 7.10424677810784
-  swing_mm: 6.467495692188494
+    dx_mm: -16.439156638985406
+    dy_mm: 26.553567614236773
+    yaw_deg: 4.358257615763486
+  swing_mm: 7.409963083255539
 - kind: translation
-  direction_deg: 119.022
+  direction_deg: 116.732
   chromosome:
-  - f0bad403e118f6ebf685c6b086cffc
-  dx_mm: -15.853752986812275
-  dy_mm: 28.57550369222549
-  yaw_deg: 5.175764630840886
-  fitness: 6.373035308401746
+  - a9b4a21605a0e6e8fd5ac85668cc45
+  dx_mm: -14.311769161044428
+  dy_mm: 28.416741853882485
+  yaw_deg: 2.9531689114911646
+  fitness: 5.2785517720743025
   from_initial:
-    dx_mm: -16.234402679643214
-    dy_mm: 28.764351126543602
-    yaw_deg: 5.059061598216789
-  swing_mm: 9.94695683683479
+    dx_mm: -14.516698196018089
+    dy_mm: 27.917865826936797
+    yaw_deg: 2.7789811427645694
+  swing_mm: 9.434566669012142
 - kind: translation
   direction_deg: 112.592
   chromosome:
@@ -4869,71 +5598,122 @@ repertoire:
     yaw_deg: -3.6287639509681577
   swing_mm: 9.235592479970116
 - kind: translation
-  direction_deg: 112.723
+  direction_deg: 112.863
   chromosome:
-  - 794f520ab38dfe1ee20f55ef4d2107
-  dx_mm: -14.243414182158066
-  dy_mm: 34.01222504677575
-  yaw_deg: -3.302047279453097
-  fitness: 5.751080685801874
+  - f2aaac01e01cff7d0184d1ed95de3c
+  dx_mm: -14.3364938853947
+  dy_mm: 34.00095829941611
+  yaw_deg: 4.190031649563185
+  fitness: 3.55359667226442
   from_initial:
-    dx_mm: -13.626596251033723
-    dy_mm: 33.84887975067866
-    yaw_deg: -3.602892839217324
-  swing_mm: 9.597201374869952
+    dx_mm: -14.344136850825794
+    dy_mm: 34.500857264613714
+    yaw_deg: 3.9282300968822232
+  swing_mm: 7.070903713051028
 - kind: translation
-  direction_deg: 112.371
+  direction_deg: 110.353
   chromosome:
-  - 4c3ecd6a2e4ad55d2c3987befe50a1
-  - 72f2915038c78802c233a961331240
-  dx_mm: -15.041879305109015
-  dy_mm: 36.5471804704203
-  yaw_deg: 0.93050173035167
-  fitness: 15.947509890900383
+  - f2aaac02e02cff7d0084d1cc95fe3c
+  dx_mm: -14.038095025046898
+  dy_mm: 37.8421879575632
+  yaw_deg: 4.6325182079914065
+  fitness: 4.8132790931387515
   from_initial:
-    dx_mm: -15.231154057328357
-    dy_mm: 35.853589049036515
-    yaw_deg: 0.3658760223823323
-  swing_mm: 14.099004341943706
+    dx_mm: -14.1022575000917
+    dy_mm: 38.37723026478103
+    yaw_deg: 4.351147334298352
+  swing_mm: 8.506855179431358
 - kind: translation
-  direction_deg: 250.09
+  direction_deg: 251.199
   chromosome:
-  - 0f556f4d2107794f520ab27dfe1ee2
-  dx_mm: -13.272652391064161
-  dy_mm: -36.6444049372994
-  yaw_deg: -4.924658493957635
-  fitness: 8.12518256270091
+  - 85e16493de8cf0aa8402e119ee7d80
+  dx_mm: -12.89615504261382
+  dy_mm: -37.879733183033416
+  yaw_deg: 3.454912119619431
+  fitness: 5.514285310822717
   from_initial:
-    dx_mm: -13.885057818171378
-    dy_mm: -36.31346270834279
-    yaw_deg: -5.473056499537394
-  swing_mm: 11.485241051270402
+    dx_mm: -12.027814279272855
+    dy_mm: -36.76125747435778
+    yaw_deg: 3.1231090322247708
+  swing_mm: 9.381806605157703
 - kind: translation
-  direction_deg: 248.715
+  direction_deg: 249.909
   chromosome:
-  - 86b0adb2def8f0aa9001e27dfe1ee2
-  dx_mm: -12.554813458601362
-  dy_mm: -32.225698248614286
-  yaw_deg: 3.4186689995790163
-  fitness: 9.329151384960637
+  - 85d16493de8cf0aa8402e119de7d70
+  dx_mm: -12.637752576126834
+  dy_mm: -34.55130163257019
+  yaw_deg: 4.268013288136813
+  fitness: 5.281159194228247
   from_initial:
-    dx_mm: -12.95304227164763
-    dy_mm: -30.588218933899316
-    yaw_deg: 3.178866422484975
-  swing_mm: 8.417724555828842
+    dx_mm: -11.493373365941162
+    dy_mm: -35.8477252253994
+    yaw_deg: 3.664286345705473
+  swing_mm: 6.542798194195619
 - kind: translation
-  direction_deg: 240.042
+  direction_deg: 248.398
   chromosome:
-  - 574b5c9833baa637a9191703e9e86d
-  dx_mm: -13.96869531093464
-  dy_mm: -24.235838281339745
-  yaw_deg: -2.8434543730030732
-  fitness: 5.718780301288265
+  - 564b5c8733bba547a9191703f9ec6d
+  dx_mm: -13.178951324130274
+  dy_mm: -33.282299839749555
+  yaw_deg: -0.3771826490283085
+  fitness: 4.848405528832552
   from_initial:
-    dx_mm: -14.368147270258998
-    dy_mm: -24.326662988286344
-    yaw_deg: -2.796372189228053
-  swing_mm: 8.683285214686455
+    dx_mm: -13.568181650634767
+    dy_mm: -33.16795339558059
+    yaw_deg: -0.5185665541868403
+  swing_mm: 7.916796824422801
+- kind: translation
+  direction_deg: 246.569
+  chromosome:
+  - 85d065a3de7cf0aa8303e10afd6981
+  dx_mm: -13.211596343971795
+  dy_mm: -30.48458028481955
+  yaw_deg: 0.6333457841756529
+  fitness: 2.596999498999725
+  from_initial:
+    dx_mm: -13.540491201428978
+    dy_mm: -29.646013081106553
+    yaw_deg: 0.6455112895501482
+  swing_mm: 7.183038067068373
+- kind: translation
+  direction_deg: 244.249
+  chromosome:
+  - 85d064a3de6cf0aa8303e11afd6980
+  dx_mm: -13.93925245540748
+  dy_mm: -28.897210351195156
+  yaw_deg: 0.43347289963725955
+  fitness: 2.768180573738492
+  from_initial:
+    dx_mm: -14.387727025696185
+    dy_mm: -28.867244066206247
+    yaw_deg: 0.5394011291383092
+  swing_mm: 7.314957990971508
+- kind: translation
+  direction_deg: 245.216
+  chromosome:
+  - 75d074a3de7cf0ba9404e31aed6880
+  dx_mm: -12.09269455271659
+  dy_mm: -26.190147084615052
+  yaw_deg: 2.07622937716495
+  fitness: 3.4734702439098326
+  from_initial:
+    dx_mm: -12.318439825348712
+    dy_mm: -25.707406053666027
+    yaw_deg: 2.1519608254334206
+  swing_mm: 12.795553501181006
+- kind: translation
+  direction_deg: 241.491
+  chromosome:
+  - 574a5c9823bca637a9191703e9ec6d
+  dx_mm: -13.826481535221664
+  dy_mm: -25.45572155240029
+  yaw_deg: -0.7040717804403467
+  fitness: 2.977712823400448
+  from_initial:
+    dx_mm: -13.832226800590883
+    dy_mm: -25.299693563935666
+    yaw_deg: -0.73573818813875
+  swing_mm: 12.431967830922959
 - kind: translation
   direction_deg: 240.851
   chromosome:
@@ -4948,44 +5728,44 @@ repertoire:
     yaw_deg: -4.343133832808872
   swing_mm: 2.2092996547753936
 - kind: translation
-  direction_deg: 235.635
+  direction_deg: 236.56
   chromosome:
-  - 564a5cb833baa637a9191713e9f86d
-  dx_mm: -13.913830544621657
-  dy_mm: -20.347561397652086
-  yaw_deg: -4.107860565141395
-  fitness: 4.972053504043234
+  - 0f545a7c2462784e3e092578fc0ee5
+  dx_mm: -13.988706104285686
+  dy_mm: -21.18248895242518
+  yaw_deg: -5.011625075280939
+  fitness: 2.784704110575676
   from_initial:
-    dx_mm: -14.466242867037327
-    dy_mm: -20.217756575568345
-    yaw_deg: -4.193057810170569
-  swing_mm: 15.364605238516296
+    dx_mm: -13.729147685887474
+    dy_mm: -20.66326243585775
+    yaw_deg: -5.0546308347810545
+  swing_mm: 5.578926134428022
 - kind: translation
-  direction_deg: 235.649
+  direction_deg: 236.587
   chromosome:
-  - 0f457e8b2463778a6c0a9c0efe1ef7
-  dx_mm: -12.785178170770248
-  dy_mm: -18.706679099686934
-  yaw_deg: -5.441536792910546
-  fitness: 5.476347344346271
+  - 0f547a7b2462784e1e092178fc0ee5
+  dx_mm: -12.69543548358686
+  dy_mm: -19.244321375474783
+  yaw_deg: -5.396145587460948
+  fitness: 2.8170889595186974
   from_initial:
-    dx_mm: -12.875146414208857
-    dy_mm: -18.324713082541763
-    yaw_deg: -5.675686841579802
-  swing_mm: 6.1014953422114635
+    dx_mm: -13.591476922422807
+    dy_mm: -19.811602684956
+    yaw_deg: -5.708224137396693
+  swing_mm: 3.768002572224448
 - kind: translation
-  direction_deg: 235.082
+  direction_deg: 230.789
   chromosome:
-  - fe418a2eab49647294f03bc16d3bbb
-  dx_mm: -12.29617928573791
-  dy_mm: -17.61439590909059
-  yaw_deg: -1.2622867103751259
-  fitness: 6.2338538916958415
+  - 0f458d7c245377794c0f9a1dde1fe7
+  dx_mm: -13.193343235322114
+  dy_mm: -16.170543691157498
+  yaw_deg: -4.750913494880724
+  fitness: 2.4844871256796934
   from_initial:
-    dx_mm: -12.108028100690907
-    dy_mm: -17.294207286261518
-    yaw_deg: -1.2807815260502209
-  swing_mm: 12.822261941852872
+    dx_mm: -10.187488720495717
+    dy_mm: -10.420229246964608
+    yaw_deg: -4.075495113209698
+  swing_mm: 2.106748210545988
 - kind: translation
   direction_deg: 227.63
   chromosome:
@@ -5000,44 +5780,44 @@ repertoire:
     yaw_deg: -0.1319516936946261
   swing_mm: 3.1417920403453747
 - kind: translation
-  direction_deg: 222.193
+  direction_deg: 227.532
   chromosome:
-  - 0f448d8c2464877a3e2c9b3ffe0f97
-  dx_mm: -13.750857582312188
-  dy_mm: -12.465365703440963
-  yaw_deg: -4.446520413619286
-  fitness: 2.382563756765904
+  - 0f448d7c2452777a4c0f9a1dde1fe7
+  dx_mm: -12.564941251808058
+  dy_mm: -13.727796953657135
+  yaw_deg: -4.375688190153033
+  fitness: 2.2820927745196835
   from_initial:
-    dx_mm: -14.485110683354376
-    dy_mm: -11.524715693668046
-    yaw_deg: -5.45797147801849
-  swing_mm: 4.153752235110345
+    dx_mm: -9.377171336128622
+    dy_mm: -7.588176983516162
+    yaw_deg: -3.4175681896050927
+  swing_mm: 2.3758831733953185
 - kind: translation
-  direction_deg: 223.378
+  direction_deg: 222.399
   chromosome:
-  - fc59684aabdb909a7169bba5b4aae7
-  dx_mm: -12.14027598782538
-  dy_mm: -11.47173538786934
-  yaw_deg: 0.16620122593231657
-  fitness: 3.3580630756249015
+  - fc59684aabdb909a7169cba5b4aae7
+  dx_mm: -12.760674057890807
+  dy_mm: -11.651526152593906
+  yaw_deg: 0.3765866116889006
+  fitness: 3.2870460514396416
   from_initial:
-    dx_mm: -12.066532693229664
-    dy_mm: -11.424487365918232
-    yaw_deg: -0.22773142874165728
-  swing_mm: 3.7718443529660974
+    dx_mm: -12.81039395517131
+    dy_mm: -11.886624790900592
+    yaw_deg: 0.05269261364397501
+  swing_mm: 4.653061214553833
 - kind: translation
-  direction_deg: 211.023
+  direction_deg: 214.301
   chromosome:
-  - 5e6f98be2b5c7603a9fcad4e2c79c8
-  dx_mm: -13.883561194303354
-  dy_mm: -8.349616351551319
-  yaw_deg: 1.1232301534658797
-  fitness: 4.502569674883566
+  - 946160d362a26953d4e23510ef608d
+  dx_mm: -13.814703631027529
+  dy_mm: -9.424164587621782
+  yaw_deg: -4.617945534496363
+  fitness: 2.5983724366894876
   from_initial:
-    dx_mm: -14.022753646888612
-    dy_mm: -8.427860456906688
-    yaw_deg: 1.1140452963694114
-  swing_mm: 10.282129074110552
+    dx_mm: -14.346256717243985
+    dy_mm: -9.877409090149737
+    yaw_deg: -4.811674542727826
+  swing_mm: 7.509798445808683
 - kind: translation
   direction_deg: 209.762
   chromosome:
@@ -5052,18 +5832,18 @@ repertoire:
     yaw_deg: -4.6140459984900115
   swing_mm: 8.12127898242455
 - kind: translation
-  direction_deg: 206.259
+  direction_deg: 201.299
   chromosome:
-  - 5d6e9abe2b5c6603abdc9d4d3c89c8
-  dx_mm: -12.078945620354737
-  dy_mm: -5.959129116827565
-  yaw_deg: 1.1620818341602444
-  fitness: 2.50968328929388
+  - 0e51ad8c2464875a3e2d8a3ffe1fd5
+  dx_mm: -13.742751537212003
+  dy_mm: -5.357702970541136
+  yaw_deg: -3.1099154830656675
+  fitness: 2.2651793762011048
   from_initial:
-    dx_mm: -12.15829631785152
-    dy_mm: -6.357305037698103
-    yaw_deg: 1.0256723825496878
-  swing_mm: 7.546992660391628
+    dx_mm: -13.761123231475201
+    dy_mm: -5.294871121892916
+    yaw_deg: -3.2846560779966993
+  swing_mm: 3.592564245505413
 - kind: translation
   direction_deg: 191.853
   chromosome:
@@ -5091,44 +5871,44 @@ repertoire:
     yaw_deg: 1.561688541046678
   swing_mm: 2.256324477221834
 - kind: translation
-  direction_deg: 179.373
+  direction_deg: 179.716
   chromosome:
-  - 6a829216b289a4a78127bda4e975de
-  dx_mm: -12.478664205677386
-  dy_mm: 0.13648401124803256
-  yaw_deg: -1.1570587761571256
-  fitness: 3.6338917920702682
+  - 956d7d168a2dd8425b5b585de94d76
+  dx_mm: -13.448279666331487
+  dy_mm: 0.06676145489975777
+  yaw_deg: 0.7630078014280276
+  fitness: 2.377715818719822
   from_initial:
-    dx_mm: -12.71259969120966
-    dy_mm: 0.545597274397272
-    yaw_deg: -0.9797932121940579
-  swing_mm: 3.1518106230010865
+    dx_mm: -13.768649570584143
+    dy_mm: 0.28297691785116025
+    yaw_deg: 0.6257101396031746
+  swing_mm: 1.937633746716183
 - kind: translation
-  direction_deg: 167.82
+  direction_deg: 167.691
   chromosome:
-  - 9325e7bd2b8c080199fcad773c3bd0
-  dx_mm: -12.854632135343646
-  dy_mm: 2.774483826975705
-  yaw_deg: -0.07000951924694848
-  fitness: 12.133653386261987
+  - 4aabcea0aa726a99b9a4bae2fca956
+  dx_mm: -12.707764992176914
+  dy_mm: 2.772803966980076
+  yaw_deg: -0.8996579662058215
+  fitness: 2.8540735316009185
   from_initial:
-    dx_mm: -14.207994697031463
-    dy_mm: 2.3870411143391523
-    yaw_deg: -0.36605217188093847
-  swing_mm: 18.153231169330144
+    dx_mm: -11.864578963206043
+    dy_mm: 2.6885350592291073
+    yaw_deg: -1.2041092474734476
+  swing_mm: 2.2550257434410788
 - kind: translation
-  direction_deg: 155.962
+  direction_deg: 156.951
   chromosome:
-  - a29067d386330362b099fc5641d4a3
-  dx_mm: -13.200517237827636
-  dy_mm: 5.887663923804336
-  yaw_deg: -0.9243159768593331
-  fitness: 3.6053863660958774
+  - a29174c376371362b299fc5441d4a3
+  dx_mm: -13.523742038180458
+  dy_mm: 5.754187587804683
+  yaw_deg: -0.3867752101258337
+  fitness: 2.544604883648955
   from_initial:
-    dx_mm: -12.319981299755982
-    dy_mm: 5.022230231390206
-    yaw_deg: -1.2090670537837136
-  swing_mm: 9.068580845256397
+    dx_mm: -13.884247546817958
+    dy_mm: 5.472984604857813
+    yaw_deg: -0.7004384410596876
+  swing_mm: 7.040868135878197
 - kind: translation
   direction_deg: 150.241
   chromosome:
@@ -5143,44 +5923,44 @@ repertoire:
     yaw_deg: 4.614046002522458
   swing_mm: 7.884609090371078
 - kind: translation
-  direction_deg: 144.139
+  direction_deg: 146.531
   chromosome:
-  - 6a9e9f109f721dbaef86ac2b1c9d5d
-  dx_mm: -12.232698772724046
-  dy_mm: 8.84243524949116
-  yaw_deg: 4.975043490314281
-  fitness: 2.4364305613222292
+  - 6a9e9f109f721dbaef86ac2b1c8d5d
+  dx_mm: -13.711456737316945
+  dy_mm: 9.064677505955613
+  yaw_deg: 5.414058964817151
+  fitness: 2.302335814381971
   from_initial:
-    dx_mm: -11.781359711465338
-    dy_mm: 6.056849486369463
-    yaw_deg: 4.118601969967733
-  swing_mm: 7.022230229203107
+    dx_mm: -13.814426302346169
+    dy_mm: 9.011388679224533
+    yaw_deg: 5.219863781098449
+  swing_mm: 6.6220739524779395
 - kind: translation
-  direction_deg: 137.872
+  direction_deg: 139.48
   chromosome:
-  - be2c5c7602aaec9e4e2c79ca5f6c93
-  dx_mm: -12.399959020256716
-  dy_mm: 11.215254665661202
-  yaw_deg: 0.1126274078466832
-  fitness: 3.0809374057366647
+  - f1ba7211f018e465c29885c383dcaa
+  dx_mm: -12.968084949892443
+  dy_mm: 11.083754310375141
+  yaw_deg: 5.137906801608764
+  fitness: 2.4311295336870304
   from_initial:
-    dx_mm: -11.6223060130367
-    dy_mm: 10.695520553433688
-    yaw_deg: -0.12800860277246157
-  swing_mm: 6.416596761861592
+    dx_mm: -14.742610696392026
+    dy_mm: 14.626332352885242
+    yaw_deg: 6.142187504387703
+  swing_mm: 2.506467064566319
 - kind: translation
-  direction_deg: 134.164
+  direction_deg: 135.026
   chromosome:
-  - be2c5c7602aafc9e4e2c79ca5f6c97
-  dx_mm: -13.250303792172009
-  dy_mm: 13.64286883340831
-  yaw_deg: 0.5758340682068841
-  fitness: 3.3409676512425674
+  - be2c5c7602abfc9e4e2c79ca5f6c97
+  dx_mm: -13.41436282286926
+  dy_mm: 13.402034795569598
+  yaw_deg: 0.5088843711714618
+  fitness: 2.908594603263246
   from_initial:
-    dx_mm: -13.425716311657025
-    dy_mm: 13.792301753675275
-    yaw_deg: 0.39551152080413865
-  swing_mm: 6.299831949879077
+    dx_mm: -13.680664877160636
+    dy_mm: 13.655131586078026
+    yaw_deg: 0.3761097534908217
+  swing_mm: 6.22272635745508
 - kind: translation
   direction_deg: 132.42
   chromosome:
@@ -5195,44 +5975,44 @@ repertoire:
     yaw_deg: -0.18578498098839544
   swing_mm: 2.8870656624309725
 - kind: translation
-  direction_deg: 127.265
+  direction_deg: 128.736
   chromosome:
-  - 0376984b450a9644426e558eb55421
-  dx_mm: -12.280990487274675
-  dy_mm: 16.141617205320287
-  yaw_deg: -0.04266499510282587
-  fitness: 2.624707641110953
+  - 139f5192d4421ec51a9ead6bd143d6
+  dx_mm: -13.988725092523296
+  dy_mm: 17.43855540032388
+  yaw_deg: -0.07210442694904393
+  fitness: 2.5148686661158206
   from_initial:
-    dx_mm: -12.53023602684647
-    dy_mm: 15.579170660269728
-    yaw_deg: 0.020421829510930148
-  swing_mm: 3.2882595626220144
+    dx_mm: -14.184965415432666
+    dy_mm: 17.234553072880725
+    yaw_deg: -0.06283436622771013
+  swing_mm: 7.568746029603093
 - kind: translation
-  direction_deg: 123.64
+  direction_deg: 121.785
   chromosome:
-  - 058d2472391a0fd5569aab3bd14ebc
-  dx_mm: -12.060748515454252
-  dy_mm: 18.125174552323223
-  yaw_deg: 1.6857696035463894
-  fitness: 8.691638906936156
+  - f1aa9702e11af66f9287c0e383cc9c
+  dx_mm: -12.378099096814307
+  dy_mm: 19.97543663123856
+  yaw_deg: 4.494466268789282
+  fitness: 2.736705674301767
   from_initial:
-    dx_mm: -13.058348630897557
-    dy_mm: 18.510985713030706
-    yaw_deg: 1.818821472480836
-  swing_mm: 40.59860858382131
+    dx_mm: -12.65624699342644
+    dy_mm: 19.85988669452897
+    yaw_deg: 4.466998670618268
+  swing_mm: 3.0913673798229175
 - kind: translation
-  direction_deg: 122.881
+  direction_deg: 124.6
   chromosome:
-  - f0bb8301e038f45f769882c383dcbb
-  dx_mm: -13.693699195964271
-  dy_mm: 21.182419801042524
-  yaw_deg: 6.939731518303964
-  fitness: 6.673519459134235
+  - f0ba7201f028f467c28885b373dcad
+  dx_mm: -13.9847665786149
+  dy_mm: 20.27185044723911
+  yaw_deg: 4.867864013969632
+  fitness: 3.8439539010415342
   from_initial:
-    dx_mm: -14.244442838831342
-    dy_mm: 21.04326143176417
-    yaw_deg: 7.092254906287727
-  swing_mm: 6.789282776907102
+    dx_mm: -14.1037219347108
+    dy_mm: 19.95936176564586
+    yaw_deg: 5.31160136001132
+  swing_mm: 3.8014107599656506
 - kind: translation
   direction_deg: 119.855
   chromosome:
@@ -5247,71 +6027,109 @@ repertoire:
     yaw_deg: 4.047024720139732
   swing_mm: 1.8270926593328995
 - kind: translation
-  direction_deg: 115.828
+  direction_deg: 117.075
   chromosome:
-  - 948c65a6244bf8931d592b1d657343
-  - f0ab8503f11af65e8787a1e184cb9c
-  dx_mm: -12.495345266690304
-  dy_mm: 25.815967156283072
-  yaw_deg: 1.8832811053793233
-  fitness: 19.456770838400313
+  - f0aaa702e11af66f9287c0f293cd3e
+  dx_mm: -12.833769068887388
+  dy_mm: 25.106141372636714
+  yaw_deg: 4.039583094429482
+  fitness: 3.0197337062462264
   from_initial:
-    dx_mm: -12.85968423063265
-    dy_mm: 26.173962555070997
-    yaw_deg: 1.9447211174067112
-  swing_mm: 19.59406537738195
+    dx_mm: -12.835359359524286
+    dy_mm: 24.72301347058349
+    yaw_deg: 3.966250202871375
+  swing_mm: 3.5184111078777933
 - kind: translation
-  direction_deg: 115.592
+  direction_deg: 116.491
   chromosome:
-  - f0aa9111a11df54d8286b0adb3ddb8
-  dx_mm: -12.919351034692122
-  dy_mm: 26.974848757832298
-  yaw_deg: 4.596251410567926
-  fitness: 7.016257082828729
+  - f0aaa702e11af66f8287c0e283cd3e
+  dx_mm: -13.092735963823383
+  dy_mm: 26.270525988351388
+  yaw_deg: 4.290125367383368
+  fitness: 2.965793545235265
   from_initial:
-    dx_mm: -13.357458335065875
-    dy_mm: 26.378249977346673
-    yaw_deg: 4.739135275366985
-  swing_mm: 9.673651879701024
+    dx_mm: -13.036197314730941
+    dy_mm: 25.921508974988463
+    yaw_deg: 4.256649547428639
+  swing_mm: 3.907294219705224
 - kind: translation
-  direction_deg: 110.782
+  direction_deg: 115.362
   chromosome:
-  - f0aa9001a11df54d8286b0adb3ddf8
-  dx_mm: -12.37127699573982
-  dy_mm: 32.59820303561816
-  yaw_deg: 5.178371261013016
-  fitness: 6.243233247425095
+  - a9b4a20605a0d6e8fc59c85667cc45
+  dx_mm: -13.967329315182866
+  dy_mm: 29.465316704001303
+  yaw_deg: 3.622145087499896
+  fitness: 9.00846392650414
   from_initial:
-    dx_mm: -11.630532518560074
-    dy_mm: 32.471805595265415
-    yaw_deg: 5.163938811461396
-  swing_mm: 10.221583409392833
+    dx_mm: -14.462472790117356
+    dy_mm: 29.508053841617038
+    yaw_deg: 3.599297739526459
+  swing_mm: 9.201287474140168
 - kind: translation
-  direction_deg: 110.973
+  direction_deg: 112.229
   chromosome:
-  - f2aaac03e01cff7d0084d1cd95ff3c
-  dx_mm: -13.232031729267598
-  dy_mm: 34.518747806689575
-  yaw_deg: 4.82129707924013
-  fitness: 4.720678939682225
+  - f2aaac01e01cff6d0184d1ed95dc3c
+  dx_mm: -12.502619679351923
+  dy_mm: 30.592351931278536
+  yaw_deg: 3.1748564686385077
+  fitness: 2.5535367896177794
   from_initial:
-    dx_mm: -13.519419018606614
-    dy_mm: 35.52925693032089
-    yaw_deg: 4.236133710177768
-  swing_mm: 9.579274654443038
+    dx_mm: -12.519233789152805
+    dy_mm: 31.124980788701592
+    yaw_deg: 3.032611089665451
+  swing_mm: 6.231016553833593
 - kind: translation
-  direction_deg: 110.015
+  direction_deg: 112.002
   chromosome:
-  - f0aa9001e11df54d8286b0adb2def8
-  dx_mm: -13.276602072307652
-  dy_mm: 36.44693897599461
-  yaw_deg: 5.189039984453682
-  fitness: 8.251175395575478
+  - f2aaac01e01cff6d0184d1ed95dd3c
+  dx_mm: -13.560299166403208
+  dy_mm: 33.55990384875554
+  yaw_deg: 3.42779187904336
+  fitness: 3.1011633583957
   from_initial:
-    dx_mm: -13.885061146344896
-    dy_mm: 36.31346861476794
-    yaw_deg: 5.473050878127197
-  swing_mm: 11.584498722973333
+    dx_mm: -13.789472340489704
+    dy_mm: 33.975788835446906
+    yaw_deg: 3.2205100610645445
+  swing_mm: 6.723508197813128
+- kind: translation
+  direction_deg: 111.473
+  chromosome:
+  - f0ba9303d10afd4ea085c0e4a3dd7c
+  dx_mm: -13.771717385464516
+  dy_mm: 35.01053143194622
+  yaw_deg: 3.851462621320603
+  fitness: 3.472747703547324
+  from_initial:
+    dx_mm: -13.643368782054305
+    dy_mm: 35.27043616328536
+    yaw_deg: 3.6205915417268657
+  swing_mm: 7.142308575174927
+- kind: translation
+  direction_deg: 109.289
+  chromosome:
+  - f2a9ac02e01cff7d0184d1cd95fe3c
+  dx_mm: -12.823957586466745
+  dy_mm: 36.64132045183217
+  yaw_deg: 3.975085514755291
+  fitness: 4.149234346025952
+  from_initial:
+    dx_mm: -13.002737485878125
+    dy_mm: 36.52200824061817
+    yaw_deg: 3.8411772279305048
+  swing_mm: 8.137439513967918
+- kind: translation
+  direction_deg: 109.167
+  chromosome:
+  - f2a9ac02e01cff7d0184d0cd95fe3c
+  dx_mm: -13.446854387684464
+  dy_mm: 38.68486928311267
+  yaw_deg: 3.6076686393729185
+  fitness: 4.094923930243961
+  from_initial:
+    dx_mm: -13.392580701670656
+    dy_mm: 38.26883332735292
+    yaw_deg: 3.441134678699439
+  swing_mm: 8.159951867790816
 - kind: translation
   direction_deg: 255.016
   chromosome:
@@ -5326,96 +6144,96 @@ repertoire:
     yaw_deg: 4.746427548095134
   swing_mm: 8.256176206468796
 - kind: translation
-  direction_deg: 254.281
+  direction_deg: 252.641
   chromosome:
-  - 84d1cd95ff3ce2abac03e01dff7d00
-  dx_mm: -10.631679354790833
-  dy_mm: -37.77536408425715
-  yaw_deg: 4.71808217439366
-  fitness: 5.6005857343101
+  - 85d16393de8cf0aa8402e119de7d72
+  dx_mm: -11.345736526033523
+  dy_mm: -36.294323746897334
+  yaw_deg: 3.4222117273639796
+  fitness: 2.763790659290281
   from_initial:
-    dx_mm: -10.805720193857127
-    dy_mm: -36.975272834795206
-    yaw_deg: 5.07228032031681
-  swing_mm: 12.668379482473096
+    dx_mm: -11.643122020461961
+    dy_mm: -36.797987107735565
+    yaw_deg: 3.3519870113845114
+  swing_mm: 5.447354920726353
 - kind: translation
-  direction_deg: 252.278
+  direction_deg: 253.107
   chromosome:
-  - 84d1cd95df3cf2aaac03e11cff7d00
-  dx_mm: -10.885628760154184
-  dy_mm: -34.06504165043515
-  yaw_deg: 2.9757061001440492
-  fitness: 4.425941027874318
+  - 85d16493de8cf0aa8403e119ed7d80
+  dx_mm: -10.588446090158033
+  dy_mm: -34.86515997253749
+  yaw_deg: 3.278773592441568
+  fitness: 2.7742919495020306
   from_initial:
-    dx_mm: -10.76331585742527
-    dy_mm: -34.08506551033267
-    yaw_deg: 3.234161631284904
-  swing_mm: 7.283281593693278
+    dx_mm: -10.75941091786017
+    dy_mm: -34.88342472099683
+    yaw_deg: 3.06687662245016
+  swing_mm: 7.125113750875542
 - kind: translation
-  direction_deg: 253.003
+  direction_deg: 252.328
   chromosome:
-  - 85d064a3de7cf0aa9403e11aed6d80
-  dx_mm: -10.193540082283832
-  dy_mm: -33.34834953394403
-  yaw_deg: 2.0484919941874082
-  fitness: 5.776575052624986
+  - 85d16493deacf0aa8403e11aee7d80
+  dx_mm: -10.236941354100741
+  dy_mm: -32.13132575399455
+  yaw_deg: 3.3897552772861497
+  fitness: 3.2785699108645807
   from_initial:
-    dx_mm: -10.278644357709
-    dy_mm: -33.27720445212705
-    yaw_deg: 2.0856202947401363
-  swing_mm: 7.07914610864808
+    dx_mm: -10.42733757249633
+    dy_mm: -31.946702989363043
+    yaw_deg: 3.2186191829248876
+  swing_mm: 7.47794914278999
 - kind: translation
-  direction_deg: 252.177
+  direction_deg: 252.098
   chromosome:
-  - 0f556f4d2107894f521ab27dfe1ae2
-  dx_mm: -10.007029812073764
-  dy_mm: -31.12499024514011
-  yaw_deg: -3.941020178804343
-  fitness: 8.045996219750831
+  - 85e16493de8cf1aa8403e11aee7d81
+  dx_mm: -10.301787211561845
+  dy_mm: -31.891862398623744
+  yaw_deg: 3.55540346709522
+  fitness: 3.670574799976916
   from_initial:
-    dx_mm: -10.763200917716656
-    dy_mm: -31.974731811611854
-    yaw_deg: -3.9435938808021835
-  swing_mm: 13.75640615344636
+    dx_mm: -10.539075349232101
+    dy_mm: -32.46345369792801
+    yaw_deg: 3.4580034821674803
+  swing_mm: 7.496692537237989
 - kind: translation
-  direction_deg: 249.129
+  direction_deg: 248.783
   chromosome:
-  - 0f54797a2462884e1d0a9178fe0ed5
-  dx_mm: -10.78878767364965
-  dy_mm: -28.295363491417266
-  yaw_deg: -4.8839797707233945
-  fitness: 7.232923436942417
+  - 75d064a3de6bf0ba9404e10aed6881
+  dx_mm: -11.06099295824791
+  dy_mm: -28.491706337821274
+  yaw_deg: 2.17486505183568
+  fitness: 3.8965964627903027
   from_initial:
-    dx_mm: -11.211237410201447
-    dy_mm: -28.240997650826223
-    yaw_deg: -5.09920651240763
-  swing_mm: 7.11962047306875
+    dx_mm: -11.319368658080897
+    dy_mm: -28.590400130111302
+    yaw_deg: 2.2899460047133093
+  swing_mm: 11.347222158242442
 - kind: translation
-  direction_deg: 247.217
+  direction_deg: 249.554
   chromosome:
-  - 85d064a3de7cf0aa9403e11aed6980
-  dx_mm: -11.095665482764046
-  dy_mm: -26.417389275666597
-  yaw_deg: 2.2627468660312218
-  fitness: 3.480023945501284
+  - 85c074a3df7cf0ba9403e12aed6880
+  dx_mm: -10.134336397227349
+  dy_mm: -27.183009559001725
+  yaw_deg: 2.7818547873428336
+  fitness: 2.500792130094421
   from_initial:
-    dx_mm: -11.200247044708457
-    dy_mm: -26.667784867124386
-    yaw_deg: 2.3861874783624466
-  swing_mm: 8.575291809751702
+    dx_mm: -10.322118674032886
+    dy_mm: -26.705490486658945
+    yaw_deg: 2.8651824323461588
+  swing_mm: 10.32287076561934
 - kind: translation
-  direction_deg: 247.823
+  direction_deg: 245.751
   chromosome:
-  - 0f567d7c3364884e3c099268fd0eb5
-  dx_mm: -10.16422315544601
-  dy_mm: -24.9356356523699
-  yaw_deg: -3.5447328228535566
-  fitness: 4.0042380078399935
+  - 85d064a3de7cf0aa8303f11aed6980
+  dx_mm: -11.101960861045495
+  dy_mm: -24.646389023134777
+  yaw_deg: 1.3097132794033808
+  fitness: 3.1214968142912443
   from_initial:
-    dx_mm: -9.779482202399352
-    dy_mm: -24.66993498194096
-    yaw_deg: -3.4647260964406774
-  swing_mm: 5.603844203748954
+    dx_mm: -11.222133468806396
+    dy_mm: -24.20877708691033
+    yaw_deg: 1.2980970391204218
+  swing_mm: 8.074904031942841
 - kind: translation
   direction_deg: 243.831
   chromosome:
@@ -5430,44 +6248,44 @@ repertoire:
     yaw_deg: -3.7131659943901507
   swing_mm: 1.5862067543176395
 - kind: translation
-  direction_deg: 243.45
+  direction_deg: 242.989
   chromosome:
-  - 42d4a3929167d176360362b289ec67
-  dx_mm: -10.97045435397542
-  dy_mm: -21.955186827754957
-  yaw_deg: 1.3687027170034118
-  fitness: 5.779338688068779
+  - 0f567f7c3364884e38099268ed0eb5
+  dx_mm: -10.37183366327537
+  dy_mm: -20.346601123154194
+  yaw_deg: -2.5914974320214643
+  fitness: 2.8204156218168146
   from_initial:
-    dx_mm: -11.43021949995537
-    dy_mm: -22.04761760560324
-    yaw_deg: 1.242135660810252
-  swing_mm: 7.747991238452166
+    dx_mm: -10.872015762164846
+    dy_mm: -20.9114885794807
+    yaw_deg: -2.654021572689232
+  swing_mm: 5.518152391176473
 - kind: translation
-  direction_deg: 238.576
+  direction_deg: 239.17
   chromosome:
-  - fc60ae2ebc29627294e13ae56d2bbd
-  dx_mm: -11.002033836083244
-  dy_mm: -18.006932408901186
-  yaw_deg: -0.9386297220252425
-  fitness: 4.06218139094226
+  - fc60ae2ebc29627294e13ad66d3cbd
+  dx_mm: -11.102420850469791
+  dy_mm: -18.60209078036469
+  yaw_deg: -0.9287490040743487
+  fitness: 3.265621670342234
   from_initial:
-    dx_mm: -11.03771310360777
-    dy_mm: -17.88356255741852
-    yaw_deg: -1.1208126045679088
-  swing_mm: 8.851006747584107
+    dx_mm: -11.198903280100545
+    dy_mm: -18.364655888361998
+    yaw_deg: -0.9905073547694008
+  swing_mm: 11.419376529341399
 - kind: translation
-  direction_deg: 235.271
+  direction_deg: 237.123
   chromosome:
-  - 564b5c98339aa637a9191703e1f9bb
-  dx_mm: -11.500542585029311
-  dy_mm: -16.590639425253457
-  yaw_deg: -2.569886678164447
-  fitness: 5.306935225344467
+  - fc60af2ebd29627294e13ad66d3cbd
+  dx_mm: -10.688938958686972
+  dy_mm: -16.537001280681377
+  yaw_deg: -0.7282886209512396
+  fitness: 3.174142337370637
   from_initial:
-    dx_mm: -13.643760301984448
-    dy_mm: -19.657751611822302
-    yaw_deg: -2.852498387133048
-  swing_mm: 5.417029411396396
+    dx_mm: -10.910584132522098
+    dy_mm: -16.941573416185424
+    yaw_deg: -0.7998494247982255
+  swing_mm: 11.871373281948415
 - kind: translation
   direction_deg: 231.273
   chromosome:
@@ -5482,57 +6300,57 @@ repertoire:
     yaw_deg: -1.439423395182825
   swing_mm: 7.935348001953711
 - kind: translation
-  direction_deg: 230.621
+  direction_deg: 232.339
   chromosome:
-  - fc79684aabdb90aa7169bbadb4aae5
-  dx_mm: -11.225232619124725
-  dy_mm: -13.67621448569762
-  yaw_deg: 0.34797961063710703
-  fitness: 2.672991958456665
+  - fc89464aabce91aa636ab99ea4bbef
+  dx_mm: -10.220881872976147
+  dy_mm: -13.242933813911048
+  yaw_deg: 0.23423470307078323
+  fitness: 2.271202975341289
   from_initial:
-    dx_mm: -10.894602731897852
-    dy_mm: -13.173179596488604
-    yaw_deg: -0.07706124020384461
-  swing_mm: 2.461998911602619
+    dx_mm: -10.641332733308351
+    dy_mm: -12.967766402626427
+    yaw_deg: -0.09652529973492589
+  swing_mm: 2.3090971279294337
 - kind: translation
-  direction_deg: 226.6
+  direction_deg: 223.845
   chromosome:
-  - 41d592a29067d376341362b08add56
-  dx_mm: -11.331592576180032
-  dy_mm: -11.982633700986689
-  yaw_deg: -0.9439891430515126
-  fitness: 2.9436604274044673
+  - ec89464aabce90aa636ab99ea4bac6
+  dx_mm: -10.892866304855783
+  dy_mm: -10.462399305718227
+  yaw_deg: 1.102023620775583
+  fitness: 2.7921447043652385
   from_initial:
-    dx_mm: -11.601150062796904
-    dy_mm: -12.353762065098955
-    yaw_deg: -0.9704219936986349
-  swing_mm: 7.472742631328392
+    dx_mm: -10.911337641597617
+    dy_mm: -10.064448002731098
+    yaw_deg: 0.8892298202694453
+  swing_mm: 2.529409155956785
 - kind: translation
-  direction_deg: 220.512
+  direction_deg: 220.637
   chromosome:
-  - 849b98f0bb8101e118e563f18884b1
-  dx_mm: -10.038711114827612
-  dy_mm: -8.577468089186688
-  yaw_deg: 3.9000618974218035
-  fitness: 3.3733188156300713
+  - 849b98f0bb8101e118e564f18884b1
+  dx_mm: -10.468769879085151
+  dy_mm: -8.984421878510728
+  yaw_deg: 3.938958122570541
+  fitness: 3.1141491362408757
   from_initial:
-    dx_mm: -10.772763943528497
-    dy_mm: -9.277227634291593
-    yaw_deg: 3.84120234333642
-  swing_mm: 6.161325224020462
+    dx_mm: -10.827588867205991
+    dy_mm: -9.607518838098278
+    yaw_deg: 3.8373949136856718
+  swing_mm: 6.249686099175803
 - kind: translation
-  direction_deg: 207.761
+  direction_deg: 210.853
   chromosome:
-  - 946160e462a27953d4e24510ef608d
-  dx_mm: -11.47045647108521
-  dy_mm: -6.037734799427907
-  yaw_deg: -4.079708919410497
-  fitness: 4.266398153416598
+  - 946160e362a26953d4e24510ef608d
+  dx_mm: -11.847238564520303
+  dy_mm: -7.0771998097985485
+  yaw_deg: -4.664575036853861
+  fitness: 3.0713415957421586
   from_initial:
-    dx_mm: -11.87500223308179
-    dy_mm: -6.371612168602603
-    yaw_deg: -4.401945090963603
-  swing_mm: 8.473058992092414
+    dx_mm: -12.319968896811865
+    dy_mm: -7.643319220865854
+    yaw_deg: -4.845334287426527
+  swing_mm: 6.548567017046072
 - kind: translation
   direction_deg: 205.428
   chromosome:
@@ -5573,18 +6391,18 @@ repertoire:
     yaw_deg: -0.9985458916269733
   swing_mm: 3.7984567278586217
 - kind: translation
-  direction_deg: 178.912
+  direction_deg: 179.011
   chromosome:
-  - 957d6d168a2dd8425b5b585de94d76
-  dx_mm: -11.443231213599086
-  dy_mm: 0.2174010902339893
-  yaw_deg: 0.5809323237883846
-  fitness: 1.9929009863700653
+  - 93cc9bf0a98202f34af66d9877b1c3
+  dx_mm: -11.653283642297241
+  dy_mm: 0.20118195963746016
+  yaw_deg: 0.06683859626223337
+  fitness: 1.618821798964726
   from_initial:
-    dx_mm: -11.649979741800164
-    dy_mm: 0.48138985071616486
-    yaw_deg: 0.4045073379943627
-  swing_mm: 2.236793274234109
+    dx_mm: -10.783317393890488
+    dy_mm: -0.13000848410316176
+    yaw_deg: -0.023824644488755837
+  swing_mm: 8.503404682439722
 - kind: translation
   direction_deg: 168.49
   chromosome:
@@ -5599,18 +6417,18 @@ repertoire:
     yaw_deg: -0.8639091502600103
   swing_mm: 5.65205287226026
 - kind: translation
-  direction_deg: 152.478
+  direction_deg: 159.825
   chromosome:
-  - 4aabdc91aa936ac9ae94b9e6fc8947
-  dx_mm: -11.398989764911168
-  dy_mm: 5.939439501539148
-  yaw_deg: -0.3483998306241262
-  fitness: 3.4952997616333974
+  - a29165c376371362b299fc5441c4a3
+  dx_mm: -11.741733282770893
+  dy_mm: 4.314298330632201
+  yaw_deg: -0.556204064719362
+  fitness: 2.7263516153105485
   from_initial:
-    dx_mm: -11.929214930910893
-    dy_mm: 6.247797962071463
-    yaw_deg: -0.3890530665372117
-  swing_mm: 3.020306338513265
+    dx_mm: -11.338574729025233
+    dy_mm: 4.945585567473619
+    yaw_deg: -0.6929512696773641
+  swing_mm: 7.641116099413618
 - kind: translation
   direction_deg: 150.588
   chromosome:
@@ -5625,31 +6443,31 @@ repertoire:
     yaw_deg: 4.312248375362308
   swing_mm: 7.947021498681668
 - kind: translation
-  direction_deg: 142.724
+  direction_deg: 140.474
   chromosome:
-  - 4aabdc90aa936ac9aeb4b9e4bc8858
-  dx_mm: -10.610865574217193
-  dy_mm: 8.076195329356286
-  yaw_deg: 0.3341758257186749
-  fitness: 4.44136001983679
+  - 4aabdc909a936ac9aeb4b9e4bd886a
+  dx_mm: -10.565548918032874
+  dy_mm: 8.71767731632409
+  yaw_deg: 0.2096066687514182
+  fitness: 3.9801934569254835
   from_initial:
-    dx_mm: -10.378298962143182
-    dy_mm: 8.132348283343122
-    yaw_deg: 0.19043538909277544
-  swing_mm: 8.53180448127509
+    dx_mm: -10.368695209643153
+    dy_mm: 8.767693084665103
+    yaw_deg: 0.06905308812030177
+  swing_mm: 6.399600447091412
 - kind: translation
-  direction_deg: 136.913
+  direction_deg: 137.245
   chromosome:
-  - be2b5c7603a8dc9d4d3c89c95d6e97
-  dx_mm: -10.765309040209164
-  dy_mm: 10.069384044416292
-  yaw_deg: 1.748163597209764
-  fitness: 3.3369265446089926
+  - be1b5c7603a8dc9d4d3c89c85d6e97
+  dx_mm: -11.568679618474714
+  dy_mm: 10.695745178429103
+  yaw_deg: 1.0695197624705006
+  fitness: 2.911043170528549
   from_initial:
-    dx_mm: -11.171408512717393
-    dy_mm: 9.617406306436195
-    yaw_deg: 1.4713390662622863
-  swing_mm: 7.132500544073515
+    dx_mm: -11.593512126703613
+    dy_mm: 10.48546393606242
+    yaw_deg: 0.7974584805983468
+  swing_mm: 7.369624976647984
 - kind: translation
   direction_deg: 127.746
   chromosome:
@@ -5664,44 +6482,44 @@ repertoire:
     yaw_deg: 0.07707466436708031
   swing_mm: 2.7744887050427534
 - kind: translation
-  direction_deg: 127.461
+  direction_deg: 127.545
   chromosome:
-  - cc2d59560398ecad3e2c79ca5d6f96
-  dx_mm: -11.392364786820798
-  dy_mm: 14.867739363758332
-  yaw_deg: 1.139641375888766
-  fitness: 2.804335676986346
+  - 0386964b551a9644526f558eb55424
+  dx_mm: -11.010101661576286
+  dy_mm: 14.325520703555389
+  yaw_deg: -0.015701202556905325
+  fitness: 2.5707509753725764
   from_initial:
-    dx_mm: -12.165423759685272
-    dy_mm: 15.405979949532394
-    yaw_deg: 1.1802519559193558
-  swing_mm: 7.740513814309746
+    dx_mm: -10.167139218331432
+    dy_mm: 12.52558116991301
+    yaw_deg: 0.2244498708322077
+  swing_mm: 2.594600676008796
 - kind: translation
-  direction_deg: 123.501
+  direction_deg: 124.348
   chromosome:
-  - f0ab7503f121f6678789b1e283cb9d
-  dx_mm: -10.773079874348959
-  dy_mm: 16.275566517820913
-  yaw_deg: 3.993645164693292
-  fitness: 6.029625318821189
+  - 139f5192d4421ec51a9dad6bd143d6
+  dx_mm: -11.20554667939805
+  dy_mm: 16.397269210770403
+  yaw_deg: 0.4103927195608913
+  fitness: 3.0051277130998875
   from_initial:
-    dx_mm: -11.237130210484638
-    dy_mm: 15.484314414272687
-    yaw_deg: 4.144692292781444
-  swing_mm: 5.453240020689607
+    dx_mm: -11.726024482502826
+    dy_mm: 16.427245198365085
+    yaw_deg: 0.37967692129664327
+  swing_mm: 7.743358383987833
 - kind: translation
-  direction_deg: 121.053
+  direction_deg: 120.632
   chromosome:
-  - 039f5192d4421ec51a9d8d6bd143d6
-  dx_mm: -10.892266584661378
-  dy_mm: 18.089704197621057
-  yaw_deg: 1.0631091917358833
-  fitness: 3.6490791289665374
+  - f1aa9302e11af66f9287c0e283cc9c
+  dx_mm: -11.700553672707326
+  dy_mm: 19.759033944706676
+  yaw_deg: 4.236237768452202
+  fitness: 2.881771522726433
   from_initial:
-    dx_mm: -11.037784392261777
-    dy_mm: 17.883670279836256
-    yaw_deg: 1.1207945770839316
-  swing_mm: 8.885781703160388
+    dx_mm: -12.042887377716216
+    dy_mm: 19.715377628639352
+    yaw_deg: 4.206488933556508
+  swing_mm: 3.2316648273953446
 - kind: translation
   direction_deg: 118.382
   chromosome:
@@ -5729,174 +6547,200 @@ repertoire:
     yaw_deg: 3.6878132805880046
   swing_mm: 1.504282443850255
 - kind: translation
-  direction_deg: 112.797
+  direction_deg: 113.674
   chromosome:
-  - f0aa9302e11af66f8287c0e283cd9c
-  dx_mm: -10.163352685589835
-  dy_mm: 24.181593111002663
-  yaw_deg: 4.271027417464001
-  fitness: 3.5793240070919916
+  - f0aa9702e11bf66f9287c0e283cd3e
+  dx_mm: -10.973080674413453
+  dy_mm: 25.02858025580626
+  yaw_deg: 3.8259900491587455
+  fitness: 3.0739697781137743
   from_initial:
-    dx_mm: -10.412572386117356
-    dy_mm: 24.201984714389763
-    yaw_deg: 4.42520450981656
-  swing_mm: 3.657583408990522
+    dx_mm: -11.213105638463558
+    dy_mm: 24.66088239802781
+    yaw_deg: 3.7969809509309043
+  swing_mm: 4.077433898091863
 - kind: translation
-  direction_deg: 111.738
+  direction_deg: 110.581
   chromosome:
-  - 082756601cea8577bf5ebfe17144be
-  dx_mm: -11.010664893516473
-  dy_mm: 27.615816109222926
-  yaw_deg: -1.9688206732144027
-  fitness: 32.76066447078126
+  - f0aa9413e10afd5d8085c0f4a2df7c
+  dx_mm: -10.270906733865194
+  dy_mm: 27.352260343144014
+  yaw_deg: 1.2063590875293673
+  fitness: 3.5825216559854995
   from_initial:
-    dx_mm: -10.70155555664441
-    dy_mm: 26.617361742723944
-    yaw_deg: -2.1474391954569754
-  swing_mm: 41.98164520750916
+    dx_mm: -10.648536104156257
+    dy_mm: 28.038926540073746
+    yaw_deg: 1.023433025085088
+  swing_mm: 6.967619779074136
 - kind: translation
-  direction_deg: 108.202
+  direction_deg: 111.104
   chromosome:
-  - f0aa9413e10afd5d8085c0e4a3de7c
-  dx_mm: -10.099024774694275
-  dy_mm: 30.711967020708112
-  yaw_deg: 1.43685199056026
-  fitness: 4.354901640481082
+  - f0aaa413d10afc5e8085c0e4a2de7c
+  dx_mm: -10.996327917550621
+  dy_mm: 28.49201834120692
+  yaw_deg: 1.9448386303350906
+  fitness: 2.7820856610408176
   from_initial:
-    dx_mm: -10.266484528592155
-    dy_mm: 30.662179479473487
-    yaw_deg: 1.2627511969891367
-  swing_mm: 6.7272252156718935
+    dx_mm: -11.07502793288819
+    dy_mm: 28.637053941523945
+    yaw_deg: 1.7048413115671155
+  swing_mm: 7.435406818202344
 - kind: translation
-  direction_deg: 109.454
+  direction_deg: 110.984
   chromosome:
-  - 7a2f9b12917ffc1ee50f556b5c2183
-  dx_mm: -11.906022806037647
-  dy_mm: 33.70784767174287
-  yaw_deg: -1.4267208655153474
-  fitness: 5.047794104599546
+  - f0ba9413d10afd4d8085c0e4a3dd7c
+  dx_mm: -11.69680695878409
+  dy_mm: 30.496981727358033
+  yaw_deg: 3.090443844919071
+  fitness: 3.279962685741875
   from_initial:
-    dx_mm: -11.738436833229695
-    dy_mm: 33.33895201990314
-    yaw_deg: -1.6226286558959286
-  swing_mm: 6.959643705181924
+    dx_mm: -11.759720317830455
+    dy_mm: 30.547522396199838
+    yaw_deg: 2.9095751699904597
+  swing_mm: 7.322062768069786
 - kind: translation
-  direction_deg: 108.7
+  direction_deg: 107.398
   chromosome:
-  - f0aa9403e11afd6d8085c064a3de7c
-  dx_mm: -11.641769285549302
-  dy_mm: 34.39351649883825
-  yaw_deg: 0.6983605297198914
-  fitness: 6.366714927571437
+  - f29aac01e01cff7d0184d2ed95de3c
+  dx_mm: -10.607020976261202
+  dy_mm: 33.85124850143532
+  yaw_deg: 2.659340565523772
+  fitness: 3.9163314771903113
   from_initial:
-    dx_mm: -11.622958908556141
-    dy_mm: 34.169109526564554
-    yaw_deg: 0.5628737132035556
-  swing_mm: 6.850695380434837
+    dx_mm: -10.845184232911564
+    dy_mm: 34.425914228141174
+    yaw_deg: 2.623732202447418
+  swing_mm: 6.695740074985019
 - kind: translation
-  direction_deg: 105.201
+  direction_deg: 108.36
   chromosome:
-  - 794f520ab37dfe1ee20f556f4d2107
-  dx_mm: -10.207373307803714
-  dy_mm: 37.56609011345803
-  yaw_deg: -5.329085701007231
-  fitness: 8.033296119147796
+  - f2a9ac12e01cff7d0184d1cd95fe3c
+  dx_mm: -11.451687403481007
+  dy_mm: 34.505460319336855
+  yaw_deg: 3.2850512978552215
+  fitness: 4.797371526653331
   from_initial:
-    dx_mm: -9.354259904317942
-    dy_mm: 36.990754182209216
-    yaw_deg: -5.473926903115113
-  swing_mm: 11.23197681929087
+    dx_mm: -11.48622993601896
+    dy_mm: 34.54470532648269
+    yaw_deg: 3.2114772119413924
+  swing_mm: 8.136702314504673
 - kind: translation
-  direction_deg: 255.172
+  direction_deg: 106.638
   chromosome:
-  - 84d1cd95ff3ce2abac03e01cff7d00
-  dx_mm: -9.965408868912665
-  dy_mm: -37.644087669738845
-  yaw_deg: 4.956614587239702
-  fitness: 5.225082764687119
+  - f0aa9413e10bfe5d8075c0e4a3de7c
+  dx_mm: -11.268257171740046
+  dy_mm: 37.708198948109555
+  yaw_deg: -0.3007622524179411
+  fitness: 5.203805275760237
   from_initial:
-    dx_mm: -10.505142908441561
-    dy_mm: -36.96520277080711
-    yaw_deg: 5.240028929589995
-  swing_mm: 12.362884823730502
+    dx_mm: -11.604651389964209
+    dy_mm: 37.52028004561496
+    yaw_deg: -0.39221683094355175
+  swing_mm: 7.973527848667131
 - kind: translation
-  direction_deg: 255.601
+  direction_deg: 255.157
   chromosome:
-  - 84d1cd95ff3cf2aaac03e01cff7d00
-  dx_mm: -9.006264365668315
-  dy_mm: -35.079161291742466
-  yaw_deg: 4.806922028997263
-  fitness: 4.714366736110994
+  - 85d16393de8cf0aa8403e119ee7d80
+  dx_mm: -9.641042731461514
+  dy_mm: -36.37847617417209
+  yaw_deg: 2.6244233287622736
+  fitness: 2.824468873521449
   from_initial:
-    dx_mm: -9.946133458009955
-    dy_mm: -36.690287862186445
-    yaw_deg: 4.236133735518853
-  swing_mm: 9.462456072076185
+    dx_mm: -9.9173772379626
+    dy_mm: -36.96393514625375
+    yaw_deg: 2.5652690661853894
+  swing_mm: 6.302216200026735
 - kind: translation
-  direction_deg: 254.504
+  direction_deg: 255.547
   chromosome:
-  - 85d06493de7cf0aa9403e11aed6d80
-  dx_mm: -9.017119935543914
-  dy_mm: -32.52428961518883
-  yaw_deg: 3.406359961455993
-  fitness: 3.440949630963554
+  - 85d16493ce8cf0aa8402e119ee7d80
+  dx_mm: -9.10597222310102
+  dy_mm: -35.32931207549476
+  yaw_deg: 3.416057857132028
+  fitness: 2.4899197102278423
   from_initial:
-    dx_mm: -9.131166932824868
-    dy_mm: -32.508332875190774
-    yaw_deg: 3.34621556670301
-  swing_mm: 8.091566225206453
+    dx_mm: -8.910836972957972
+    dy_mm: -35.69964601188899
+    yaw_deg: 2.8221951484793273
+  swing_mm: 5.281453231146619
 - kind: translation
-  direction_deg: 252.657
+  direction_deg: 254.012
   chromosome:
-  - 2dfb395d6d87be2d4c880399feb537
-  dx_mm: -8.914687900384433
-  dy_mm: -28.54573634112686
-  yaw_deg: 0.235899565435516
-  fitness: 5.76939885279313
+  - 85d16493de8bf0aa8412e119ee7d80
+  dx_mm: -9.511428900592806
+  dy_mm: -33.196120984823025
+  yaw_deg: 3.5327190969274174
+  fitness: 2.775961930778418
   from_initial:
-    dx_mm: -8.957893158781749
-    dy_mm: -28.237728640223086
-    yaw_deg: 0.2123963099691642
-  swing_mm: 9.755598919093586
+    dx_mm: -9.864332856078477
+    dy_mm: -33.641060147526346
+    yaw_deg: 3.490785188442323
+  swing_mm: 7.254990092104024
 - kind: translation
-  direction_deg: 250.9
+  direction_deg: 255.505
   chromosome:
-  - 0f54797a2462884e1d0a9178fc0ed6
-  dx_mm: -9.151578855739725
-  dy_mm: -26.427599448301024
-  yaw_deg: -4.395649834125386
-  fitness: 5.460083442509752
+  - 85d06493de8cf0aa8403e11aed7d80
+  dx_mm: -8.124825595810234
+  dy_mm: -31.42724661032065
+  yaw_deg: 3.2317265963654416
+  fitness: 3.662947742328409
   from_initial:
-    dx_mm: -10.179035978534646
-    dy_mm: -27.041837990486805
-    yaw_deg: -4.50142970712286
-  swing_mm: 7.245487842652867
+    dx_mm: -8.703844158104713
+    dy_mm: -31.555092902593355
+    yaw_deg: 3.059362023999682
+  swing_mm: 7.42908731260974
 - kind: translation
-  direction_deg: 250.964
+  direction_deg: 254.143
   chromosome:
-  - 0f54797a2462884e1d099378fc0ed6
-  dx_mm: -8.624366911525417
-  dy_mm: -24.995874206064762
-  yaw_deg: -4.371042890000426
-  fitness: 6.516338423371321
+  - 85d06483de8cf0a99403e11bed4cd5
+  dx_mm: -8.061096679058462
+  dy_mm: -28.3790273660209
+  yaw_deg: 2.3634034697715722
+  fitness: 3.48571007242618
   from_initial:
-    dx_mm: -8.98551927861928
-    dy_mm: -25.208906399073506
-    yaw_deg: -4.4237531042837706
-  swing_mm: 8.247915061995805
+    dx_mm: -7.947199122741805
+    dy_mm: -28.472209868749893
+    yaw_deg: 2.3407910678714576
+  swing_mm: 9.574063728427738
 - kind: translation
-  direction_deg: 246.802
+  direction_deg: 251.481
   chromosome:
-  - 0f558b7c2562784e1d09907afd5ed6
-  dx_mm: -9.68182539671119
-  dy_mm: -22.59113465624853
-  yaw_deg: -3.5185149285687345
-  fitness: 4.5541882592503145
+  - 85d06493de7cf0aa9503e11aed6980
+  dx_mm: -9.217704334614911
+  dy_mm: -27.517819323734585
+  yaw_deg: 3.8125284109292927
+  fitness: 2.4219282579977808
   from_initial:
-    dx_mm: -9.964484461888219
-    dy_mm: -22.574788021578872
-    yaw_deg: -3.7153934773801733
-  swing_mm: 4.376526184492807
+    dx_mm: -9.083923289002703
+    dy_mm: -27.83011248148549
+    yaw_deg: 3.7936576895116105
+  swing_mm: 8.474471451166144
+- kind: translation
+  direction_deg: 248.671
+  chromosome:
+  - 75e064a2de7cf0ba9404e119ed6880
+  dx_mm: -9.538253039529875
+  dy_mm: -24.42826529190151
+  yaw_deg: 1.2530343980566316
+  fitness: 2.667438508481535
+  from_initial:
+    dx_mm: -9.66034079797776
+    dy_mm: -24.28783803871518
+    yaw_deg: 1.2889345273938022
+  swing_mm: 11.059915151618693
+- kind: translation
+  direction_deg: 248.769
+  chromosome:
+  - 85d064a3de7cf0ba9403e319ec6a80
+  dx_mm: -9.317042467993232
+  dy_mm: -23.981989134070883
+  yaw_deg: 3.587880845629356
+  fitness: 3.2711050338872028
+  from_initial:
+    dx_mm: -9.330683657669143
+    dy_mm: -23.765870808149767
+    yaw_deg: 3.5503038293956335
+  swing_mm: 9.509870593009005
 - kind: translation
   direction_deg: 245.965
   chromosome:
@@ -5924,83 +6768,83 @@ repertoire:
     yaw_deg: -3.035613825385562
   swing_mm: 2.1658994753964396
 - kind: translation
-  direction_deg: 243.987
+  direction_deg: 243.957
   chromosome:
-  - 0f558b7c2562784e1d09907afc1ed6
-  dx_mm: -8.23944911712982
-  dy_mm: -16.883383484886288
-  yaw_deg: -2.3052564786663945
-  fitness: 1.6492182733366643
+  - 0f558b7c2562784e1c09907afc1ed6
+  dx_mm: -8.305748266130848
+  dy_mm: -16.997195925268734
+  yaw_deg: -2.318180681330858
+  fitness: 1.6200925608549224
   from_initial:
-    dx_mm: -9.269407912538234
-    dy_mm: -17.826711218725368
-    yaw_deg: -2.701479622539045
-  swing_mm: 2.000565985222366
+    dx_mm: -9.365178396349634
+    dy_mm: -17.960759669745272
+    yaw_deg: -2.7391469901656875
+  swing_mm: 1.8496615819722086
 - kind: translation
-  direction_deg: 239.493
+  direction_deg: 242.228
   chromosome:
-  - 0f557d7c3365774d3c09a058fc0ec6
-  dx_mm: -8.493342621141224
-  dy_mm: -14.414818586842514
-  yaw_deg: -2.339116280619538
-  fitness: 1.8077628073112642
+  - 0f557d7c3365784d3c09a058ec0ec6
+  dx_mm: -8.079425255949374
+  dy_mm: -15.342274738170406
+  yaw_deg: -1.9958132086627898
+  fitness: 1.4903507284936448
   from_initial:
-    dx_mm: -8.852591291214571
-    dy_mm: -14.572069258689048
-    yaw_deg: -2.4746593233021454
-  swing_mm: 1.7330127036800975
+    dx_mm: -8.127758765773896
+    dy_mm: -14.356545634176491
+    yaw_deg: -2.144114916714488
+  swing_mm: 2.265975714562541
 - kind: translation
-  direction_deg: 232.94
+  direction_deg: 235.379
   chromosome:
-  - fc89464aabce90aa636ab99ea4bac6
-  dx_mm: -9.14580791311823
-  dy_mm: -12.110298073699196
-  yaw_deg: 0.7218387237569017
-  fitness: 3.653450795725913
+  - fc89464aaace90aa645ab99ea4bac6
+  dx_mm: -9.04459109255909
+  dy_mm: -13.100464916059597
+  yaw_deg: 0.01092259282102706
+  fitness: 3.2474425418078248
   from_initial:
-    dx_mm: -9.477663990664583
-    dy_mm: -11.757223523166516
-    yaw_deg: 0.47333205348920177
-  swing_mm: 2.7419204219446622
+    dx_mm: -9.29778731227037
+    dy_mm: -12.684693068478484
+    yaw_deg: -0.3085146361953579
+  swing_mm: 2.5263916411814646
 - kind: translation
-  direction_deg: 232.512
+  direction_deg: 229.205
   chromosome:
-  - fa1fe70f458d7c24c373dbbbf09b73
-  dx_mm: -8.108613528704522
-  dy_mm: -10.57205189315518
-  yaw_deg: -2.27242029337586
-  fitness: 4.48148752436772
+  - fc89464aaace90aa646ab99ea4bac7
+  dx_mm: -9.861380680039318
+  dy_mm: -11.426503830839449
+  yaw_deg: 0.8309069598696743
+  fitness: 3.1813347650231174
   from_initial:
-    dx_mm: -8.12081626051919
-    dy_mm: -11.056234679214633
-    yaw_deg: -2.686844307697629
-  swing_mm: 13.268742074164841
+    dx_mm: -10.130917203539926
+    dy_mm: -11.208985111573288
+    yaw_deg: 0.5891154634668603
+  swing_mm: 3.1011752947717066
 - kind: translation
-  direction_deg: 227.078
+  direction_deg: 227.482
   chromosome:
-  - 41d4a3a29059d386390352c089fc36
-  dx_mm: -8.436630300066817
-  dy_mm: -9.071848864748716
-  yaw_deg: -1.5667264779482686
-  fitness: 3.985932609441374
+  - 0f448d7c2452777a4c0f9a1dde1fef
+  dx_mm: -8.130509926751381
+  dy_mm: -8.867233538114048
+  yaw_deg: -2.4328764631364717
+  fitness: 2.9438508101477443
   from_initial:
-    dx_mm: -9.453438206677971
-    dy_mm: -8.942221750755994
-    yaw_deg: -1.6253421214322166
-  swing_mm: 8.60141024205608
+    dx_mm: -8.5064522979529
+    dy_mm: -8.468264293508982
+    yaw_deg: -2.678933747950895
+  swing_mm: 3.9302149790659624
 - kind: translation
-  direction_deg: 219.589
+  direction_deg: 220.543
   chromosome:
-  - be1fe70d458d7c24c473dbbbf09b73
-  dx_mm: -8.753976530788323
-  dy_mm: -7.239004496665976
-  yaw_deg: -0.5453752809279654
-  fitness: 5.729945610645569
+  - 849ba8f0bb8101e118e564f18883b1
+  dx_mm: -9.1584371542316
+  dy_mm: -7.8338769989636265
+  yaw_deg: 4.174495476101377
+  fitness: 3.4185739448435246
   from_initial:
-    dx_mm: -8.925920248983218
-    dy_mm: -6.32488561170103
-    yaw_deg: -1.0204855391935597
-  swing_mm: 14.213914353130955
+    dx_mm: -9.393812472388321
+    dy_mm: -8.594550375347913
+    yaw_deg: 4.161319681771667
+  swing_mm: 6.680947125806881
 - kind: translation
   direction_deg: 207.267
   chromosome:
@@ -6028,31 +6872,31 @@ repertoire:
     yaw_deg: 1.2557550486309923
   swing_mm: 2.3096828522835446
 - kind: translation
-  direction_deg: 187.276
+  direction_deg: 184.802
   chromosome:
-  - 6a928402a2d8a4c77225bea6e985db
-  dx_mm: -9.207465119509514
-  dy_mm: -1.1755217815582248
-  yaw_deg: -1.0990704872259385
-  fitness: 3.0323865306483144
+  - 6a928402a2d8a4c77225bea6e985dc
+  dx_mm: -8.53720391626436
+  dy_mm: -0.7172416666181141
+  yaw_deg: -0.6801199749565766
+  fitness: 2.409070671618631
   from_initial:
-    dx_mm: -9.089777083962968
-    dy_mm: -0.873545480453638
-    yaw_deg: -0.8237962268296714
-  swing_mm: 7.947858635032267
+    dx_mm: -8.720777101476168
+    dy_mm: -1.0298350835814214
+    yaw_deg: -0.8081048934344324
+  swing_mm: 8.284910926913446
 - kind: translation
-  direction_deg: 167.158
+  direction_deg: 175.587
   chromosome:
-  - 7c2462784d0c0a9168fc0ed60f578a
-  dx_mm: -8.538672480298178
-  dy_mm: 1.9465712327447384
-  yaw_deg: -0.6296735639741728
-  fitness: 2.6825450579685817
+  - 93ec9bf0a98202f34af66d9877b1c3
+  dx_mm: -9.876350270234347
+  dy_mm: 0.7621380301364395
+  yaw_deg: 1.0709003829316226
+  fitness: 1.6856507974515784
   from_initial:
-    dx_mm: -7.392648189590319
-    dy_mm: 1.3019928036343107
-    yaw_deg: -0.6081805498983064
-  swing_mm: 3.7167994727473435
+    dx_mm: -9.237681075550157
+    dy_mm: 0.682807420893319
+    yaw_deg: 0.7010581677801051
+  swing_mm: 8.514452486443028
 - kind: translation
   direction_deg: 160.487
   chromosome:
@@ -6080,31 +6924,31 @@ repertoire:
     yaw_deg: -0.8525209987717888
   swing_mm: 1.3603053934939418
 - kind: translation
-  direction_deg: 141.169
+  direction_deg: 140.66
   chromosome:
-  - ba2b5c7611a8dc9d4d3c89c95d6e97
-  dx_mm: -8.86961528578244
-  dy_mm: 7.139222876393079
-  yaw_deg: -2.078500744278249
-  fitness: 4.118578250179015
+  - 4aabdc909aa36acaaeb4b9e4bd886a
+  dx_mm: -9.367745421278816
+  dy_mm: 7.678257723171079
+  yaw_deg: 0.0500485051244172
+  fitness: 4.04262774497828
   from_initial:
-    dx_mm: -9.020508442512975
-    dy_mm: 7.4973673728404675
-    yaw_deg: -1.9924726776863309
-  swing_mm: 7.3578483385387985
+    dx_mm: -9.234150422786884
+    dy_mm: 7.769739237573625
+    yaw_deg: -0.08114516220060944
+  swing_mm: 8.260966144240996
 - kind: translation
-  direction_deg: 133.884
+  direction_deg: 138.515
   chromosome:
-  - be2b5c7613a8dc9d4d3c89c95d6e97
-  dx_mm: -8.63666553760751
-  dy_mm: 8.979844241725687
-  yaw_deg: 1.5742624588118324
-  fitness: 3.049609585902907
+  - ca2b5c7611a8dc9d4d3c89ca5d6e97
+  dx_mm: -9.542938239476584
+  dy_mm: 8.438325640014192
+  yaw_deg: -0.8657798299341583
+  fitness: 2.727622476325083
   from_initial:
-    dx_mm: -8.409230690344572
-    dy_mm: 9.50132869722518
-    yaw_deg: 1.2058588989602297
-  swing_mm: 6.9535071263053965
+    dx_mm: -9.677087541015668
+    dy_mm: 8.536651643190288
+    yaw_deg: -0.9769341777034635
+  swing_mm: 4.985977510975436
 - kind: translation
   direction_deg: 132.871
   chromosome:
@@ -6119,31 +6963,31 @@ repertoire:
     yaw_deg: 1.418798110757378
   swing_mm: 8.69494350029602
 - kind: translation
-  direction_deg: 126.403
+  direction_deg: 125.899
   chromosome:
-  - 0376b95b45399546616f559cb55431
-  dx_mm: -9.320746743141445
-  dy_mm: 12.641178673029955
-  yaw_deg: -0.48269040317747053
-  fitness: 2.944225170322824
+  - 139f5192e4421ec51a9d8d6bd143d6
+  dx_mm: -9.591837915481424
+  dy_mm: 13.251222406892326
+  yaw_deg: 0.8423741382088714
+  fitness: 2.7172861990531696
   from_initial:
-    dx_mm: -9.477664020366818
-    dy_mm: 11.757223551703255
-    yaw_deg: -0.47333205435481757
-  swing_mm: 2.590969676892995
+    dx_mm: -9.43148996311708
+    dy_mm: 12.641496979803314
+    yaw_deg: 1.023043078337775
+  swing_mm: 10.583323235078607
 - kind: translation
-  direction_deg: 119.707
+  direction_deg: 122.888
   chromosome:
-  - f0aa8203f139f65fa788b2c383cc9a
-  dx_mm: -8.673275068714432
-  dy_mm: 15.201781149694387
-  yaw_deg: 2.523741926830449
-  fitness: 2.7931416461089977
+  - 139f5192e4521ec51a9d8d6bd143d6
+  dx_mm: -9.112476092373988
+  dy_mm: 14.092276338903734
+  yaw_deg: 0.798126410397995
+  fitness: 2.4813733574053236
   from_initial:
-    dx_mm: -8.8528383010318
-    dy_mm: 14.572563647622363
-    yaw_deg: 2.4747770147109645
-  swing_mm: 2.072589820529963
+    dx_mm: -9.618032892149706
+    dy_mm: 13.64094246230429
+    yaw_deg: 0.7940182625488001
+  swing_mm: 10.251045783108738
 - kind: translation
   direction_deg: 116.572
   chromosome:
@@ -6158,18 +7002,18 @@ repertoire:
     yaw_deg: 2.5665150921304307
   swing_mm: 3.0947449564860037
 - kind: translation
-  direction_deg: 113.009
+  direction_deg: 116.904
   chromosome:
-  - f0aa8403e229f46f9787b1e183db9c
-  dx_mm: -8.395064194566896
-  dy_mm: 19.76874682502206
-  yaw_deg: 2.8939118796687877
-  fitness: 2.5378575508282815
+  - f0ab7503f129f56e8787b1e383db9d
+  dx_mm: -9.534437687481294
+  dy_mm: 18.79014180010475
+  yaw_deg: 2.6355510870141012
+  fitness: 1.4603931483949102
   from_initial:
-    dx_mm: -8.320622279435534
-    dy_mm: 19.237414349812973
-    yaw_deg: 3.0356137890010673
-  swing_mm: 2.2708177973745793
+    dx_mm: -9.771471610943355
+    dy_mm: 18.389180329631643
+    yaw_deg: 2.780957150681761
+  swing_mm: 1.4004864182053252
 - kind: translation
   direction_deg: 114.36
   chromosome:
@@ -6184,137 +7028,213 @@ repertoire:
     yaw_deg: 2.5974213382034983
   swing_mm: 1.8797887512322544
 - kind: translation
-  direction_deg: 112.282
+  direction_deg: 112.839
   chromosome:
-  - f0aa9302e11af66f9287c0e283cd9c
-  dx_mm: -9.66939736325617
-  dy_mm: 23.597501658358382
-  yaw_deg: 4.137517941253735
-  fitness: 3.693880541624479
+  - f0aa9702e21af66f9288c0e283cd3e
+  dx_mm: -9.856069164899491
+  dy_mm: 23.40182528759523
+  yaw_deg: 3.86918004933647
+  fitness: 2.526686669761224
   from_initial:
-    dx_mm: -10.099036245462536
-    dy_mm: 23.508903972285474
-    yaw_deg: 4.319314322708988
-  swing_mm: 3.975288236028837
+    dx_mm: -10.351946307515234
+    dy_mm: 23.21500266764144
+    yaw_deg: 3.9547378585196227
+  swing_mm: 3.563599401096986
 - kind: translation
-  direction_deg: 108.111
+  direction_deg: 110.653
   chromosome:
-  - f0ab7503f129f5ee8787b2e2a3dd8d
-  dx_mm: -8.096528744630026
-  dy_mm: 24.755177450560424
-  yaw_deg: 3.319287645062471
-  fitness: 6.161707402942453
+  - f0aa9413e10afd5c8085c0f4a2df7c
+  dx_mm: -9.716022395003524
+  dy_mm: 25.77716347539869
+  yaw_deg: 1.3087391979312253
+  fitness: 3.3488741989452437
   from_initial:
-    dx_mm: -8.93338810046924
-    dy_mm: 23.794342960827326
-    yaw_deg: 3.162868351123523
-  swing_mm: 5.57614649422792
+    dx_mm: -10.098210703505211
+    dy_mm: 26.79749815267022
+    yaw_deg: 1.11925066212008
+  swing_mm: 7.025554933353309
 - kind: translation
-  direction_deg: 109.057
+  direction_deg: 107.844
   chromosome:
-  - 884e7c099268fd0e950f567d7c3364
-  dx_mm: -9.260445066390918
-  dy_mm: 26.80771153563412
-  yaw_deg: -3.093940199917559
-  fitness: 5.370807119041013
+  - f0aa9413d10aed4d8085c0e4a3dd7c
+  dx_mm: -8.476299571229308
+  dy_mm: 26.33185499721532
+  yaw_deg: 3.176388451495791
+  fitness: 3.1672194574025587
   from_initial:
-    dx_mm: -9.503336868960933
-    dy_mm: 27.959388763211322
-    yaw_deg: -3.4964735568647822
-  swing_mm: 6.497165480501043
+    dx_mm: -8.138586783650744
+    dy_mm: 26.135189786597515
+    yaw_deg: 2.76660657469196
+  swing_mm: 6.2427761375899635
 - kind: translation
-  direction_deg: 106.06
+  direction_deg: 107.874
   chromosome:
-  - f0aa9403e01aed5d8086d064a3de7c
-  dx_mm: -8.274295574227187
-  dy_mm: 28.74267144323099
-  yaw_deg: 2.8379113495838286
-  fitness: 4.748574871252584
+  - f0aa9413d10afd4c8085c0e4a3dd7c
+  dx_mm: -9.383866136126876
+  dy_mm: 29.098226199598116
+  yaw_deg: 2.4755943537471063
+  fitness: 2.772993711459168
   from_initial:
-    dx_mm: -8.47639576775749
-    dy_mm: 29.315636591502972
-    yaw_deg: 2.5900214099614227
-  swing_mm: 6.341163109941441
+    dx_mm: -9.58291428126843
+    dy_mm: 29.627831529661265
+    yaw_deg: 2.3547847177966763
+  swing_mm: 6.073704742830175
 - kind: translation
-  direction_deg: 106.377
+  direction_deg: 105.411
   chromosome:
-  - 7a2f9b12927ffc1ee50f556b5c2183
-  dx_mm: -9.997655719695913
-  dy_mm: 34.0187417948397
-  yaw_deg: -1.9073813710244845
-  fitness: 5.845884984675895
+  - f1ab9403e01aed5d7076d063a3dd6c
+  dx_mm: -8.540606531588258
+  dy_mm: 30.98262866857745
+  yaw_deg: 1.5164793252633841
+  fitness: 2.8735903460257597
   from_initial:
-    dx_mm: -10.278653616649953
-    dy_mm: 33.27720127281883
-    yaw_deg: -2.085619465858238
-  swing_mm: 6.8919289746937284
+    dx_mm: -8.472877437453596
+    dy_mm: 31.44435664818139
+    yaw_deg: 1.326970843818229
+  swing_mm: 8.956286990101638
 - kind: translation
-  direction_deg: 259.34
+  direction_deg: 105.645
   chromosome:
-  - 44b9547c2a64563f3884040d7d87f4
-  - 44b9517c2a64563a38cc039d61b390
-  dx_mm: -7.13791372565735
-  dy_mm: -37.91993355594727
-  yaw_deg: -1.7495459568668599
-  fitness: 6.508229750214739
+  - f2a9ac02e01cfe7d0184d1cd96fe3c
+  dx_mm: -9.14617455488346
+  dy_mm: 32.65815993575242
+  yaw_deg: 1.9872860694803003
+  fitness: 4.0469688667135095
   from_initial:
-    dx_mm: -6.102446493476951
-    dy_mm: -38.02986847619835
-    yaw_deg: -1.5126041277429205
-  swing_mm: 4.827952053182162
+    dx_mm: -9.22218816107539
+    dy_mm: 32.69986450949699
+    yaw_deg: 1.865899690239343
+  swing_mm: 8.6848004049257
 - kind: translation
-  direction_deg: 259.677
+  direction_deg: 102.66
   chromosome:
-  - 44b9547c2a64563f3884040d7d87f4
-  - 44b9517c2a24563a38cc039d61b390
-  dx_mm: -6.298582017238976
-  dy_mm: -34.578903289449606
-  yaw_deg: -1.6569903040978824
-  fitness: 6.714030057576392
+  - f0ab8503e02aed5d7076d063a3dd7c
+  dx_mm: -8.016889657076003
+  dy_mm: 35.68897396881816
+  yaw_deg: 2.0183333987147725
+  fitness: 3.1725083491704686
   from_initial:
-    dx_mm: -4.515744598753339
-    dy_mm: -35.16934661373819
-    yaw_deg: -1.878317770656192
-  swing_mm: 4.959080740716079
+    dx_mm: -8.430634032710806
+    dy_mm: 36.58938609782474
+    yaw_deg: 2.049559840521564
+  swing_mm: 8.560327489938752
 - kind: translation
-  direction_deg: 256.633
+  direction_deg: 104.612
   chromosome:
-  - 0f556f5d2107896f521ab27dfe1af1
-  dx_mm: -6.553733233945124
-  dy_mm: -27.579809343909076
-  yaw_deg: -4.375501312171398
-  fitness: 6.240645090265132
+  - f0ab9403e01aed5d7076d063a3dd7c
+  dx_mm: -9.41595497023736
+  dy_mm: 36.11814189579859
+  yaw_deg: 2.2220228700638307
+  fitness: 3.3572238504717946
   from_initial:
-    dx_mm: -7.377449552812426
-    dy_mm: -27.427364681143526
-    yaw_deg: -4.537544954372388
-  swing_mm: 12.64839571441787
+    dx_mm: -9.661080176292137
+    dy_mm: 36.42098730544283
+    yaw_deg: 2.1316217683614367
+  swing_mm: 8.960450756931099
 - kind: translation
-  direction_deg: 252.842
+  direction_deg: 259.224
   chromosome:
-  - 86b5e283cda9f0aa8603e129f66f96
-  dx_mm: -7.631124157979313
-  dy_mm: -24.71688571746601
-  yaw_deg: 3.979858405088497
-  fitness: 3.538224030163458
+  - 85b2c383dc9af0ba82027139fe5fa6
+  dx_mm: -6.88149860386839
+  dy_mm: -36.15705511574956
+  yaw_deg: 3.2225622982943722
+  fitness: 4.530681608040359
   from_initial:
-    dx_mm: -7.628641552031889
-    dy_mm: -25.109047889401346
-    yaw_deg: 3.8833642182526087
-  swing_mm: 5.545588628622132
+    dx_mm: -6.984769670068444
+    dy_mm: -36.193339844488136
+    yaw_deg: 3.15946654363138
+  swing_mm: 4.719207389936474
 - kind: translation
-  direction_deg: 253.167
+  direction_deg: 257.407
   chromosome:
-  - 87b1e183dbdcf0aa8403e129f46e97
-  dx_mm: -6.703496739532609
-  dy_mm: -22.15700285457255
-  yaw_deg: 4.263555728908937
-  fitness: 6.242489417688941
+  - 84d1dd94df3cf2abab03e11cfe6d01
+  dx_mm: -7.701850023870573
+  dy_mm: -34.47527807237998
+  yaw_deg: 4.289465051263377
+  fitness: 3.259435164018946
   from_initial:
-    dx_mm: -6.7967392112503715
-    dy_mm: -21.72282616757302
-    yaw_deg: 4.070072498491205
-  swing_mm: 5.610039984574667
+    dx_mm: -9.072683292711378
+    dy_mm: -34.40522402685689
+    yaw_deg: 4.008887578626566
+  swing_mm: 6.153126570450142
+- kind: translation
+  direction_deg: 259.266
+  chromosome:
+  - 85d06693de8bf1aac403e10aed7d80
+  dx_mm: -6.137293470824096
+  dy_mm: -32.37615760915881
+  yaw_deg: 4.5820977549735655
+  fitness: 2.3957767258999696
+  from_initial:
+    dx_mm: -6.119369721592702
+    dy_mm: -32.42189263423076
+    yaw_deg: 4.47861631665138
+  swing_mm: 6.621571380588459
+- kind: translation
+  direction_deg: 256.951
+  chromosome:
+  - 85d06493de8cf1aa8403e10aed7d80
+  dx_mm: -7.251777174136455
+  dy_mm: -31.288868180112303
+  yaw_deg: 3.551844694063212
+  fitness: 2.5856401374598055
+  from_initial:
+    dx_mm: -7.3128846135154575
+    dy_mm: -31.47768115252178
+    yaw_deg: 3.483953784913065
+  swing_mm: 6.171083660046137
+- kind: translation
+  direction_deg: 257.708
+  chromosome:
+  - 85d06493dd8cf1aa8403e10aed7d80
+  dx_mm: -6.447352038421625
+  dy_mm: -29.589580903459865
+  yaw_deg: 3.4371083831681517
+  fitness: 2.376771101174075
+  from_initial:
+    dx_mm: -6.414043018841471
+    dy_mm: -30.014447377508596
+    yaw_deg: 3.4416346068182655
+  swing_mm: 6.119287240952225
+- kind: translation
+  direction_deg: 255.284
+  chromosome:
+  - 85c074a3de7cf0ba9403e01aed6980
+  dx_mm: -6.899021220571781
+  dy_mm: -26.268172317564826
+  yaw_deg: 3.9069666956229945
+  fitness: 3.0480670561865923
+  from_initial:
+    dx_mm: -7.110278279985571
+    dy_mm: -26.032175617795033
+    yaw_deg: 3.8860758887056708
+  swing_mm: 10.007918044595515
+- kind: translation
+  direction_deg: 255.365
+  chromosome:
+  - 85d16493d68cf0aa8403e119ed7d80
+  dx_mm: -6.523315095030777
+  dy_mm: -24.981001004476887
+  yaw_deg: 2.6008429290520803
+  fitness: 2.16950884313358
+  from_initial:
+    dx_mm: -6.603525931581499
+    dy_mm: -24.907946271170736
+    yaw_deg: 2.825959561553887
+  swing_mm: 7.5918449659435545
+- kind: translation
+  direction_deg: 252.544
+  chromosome:
+  - 85d06483ce8cf0a99403e11bed4d80
+  dx_mm: -7.470692730078874
+  dy_mm: -23.7572583809337
+  yaw_deg: 3.569504698789867
+  fitness: 2.3754605326686944
+  from_initial:
+    dx_mm: -7.438884476559182
+    dy_mm: -24.107916260704602
+    yaw_deg: 3.4784828832855608
+  swing_mm: 7.683081829581131
 - kind: translation
   direction_deg: 253.467
   chromosome:
@@ -6342,18 +7262,18 @@ repertoire:
     yaw_deg: -0.2727821447195366
   swing_mm: 1.9334298883340275
 - kind: translation
-  direction_deg: 250.047
+  direction_deg: 245.492
   chromosome:
-  - ed5c47956d7d167b24c741585b5a7d
-  dx_mm: -6.304899808962439
-  dy_mm: -17.367026238921724
-  yaw_deg: 1.2329126962534298
-  fitness: 2.789900681192523
+  - 0f557b7c2463784e1e0b9068fb1dd6
+  dx_mm: -7.8159296060809496
+  dy_mm: -17.14405035817309
+  yaw_deg: -2.3909376954583217
+  fitness: 1.8110226308482924
   from_initial:
-    dx_mm: -3.5266179995162137
-    dy_mm: -16.24148008354349
-    yaw_deg: -0.17866794104899636
-  swing_mm: 2.311431310808812
+    dx_mm: -8.148585473571787
+    dy_mm: -16.986002583866398
+    yaw_deg: -2.563257757977848
+  swing_mm: 1.8611456609288066
 - kind: translation
   direction_deg: 243.495
   chromosome:
@@ -6381,18 +7301,18 @@ repertoire:
     yaw_deg: -2.720852996939395
   swing_mm: 1.823476961462346
 - kind: translation
-  direction_deg: 235.397
+  direction_deg: 236.476
   chromosome:
-  - fc89464aabce90aa636a999ea4bac6
-  dx_mm: -7.805447607621917
-  dy_mm: -11.313539597956346
-  yaw_deg: -0.3664891059852365
-  fitness: 2.4144991613326874
+  - 0f557d7c3365774d3c09a058ec0ec6
+  dx_mm: -7.3972435389891
+  dy_mm: -11.165672541262396
+  yaw_deg: -1.7458245515890614
+  fitness: 2.2983214605415103
   from_initial:
-    dx_mm: -8.350327053392041
-    dy_mm: -11.482887640419722
-    yaw_deg: -0.5276075486361368
-  swing_mm: 2.6282580062286907
+    dx_mm: -7.680286026655794
+    dy_mm: -11.335880212280175
+    yaw_deg: -1.9331360129266146
+  swing_mm: 2.605391246627638
 - kind: translation
   direction_deg: 232.506
   chromosome:
@@ -6407,57 +7327,57 @@ repertoire:
     yaw_deg: 2.4069546912791058
   swing_mm: 7.045578797106401
 - kind: translation
-  direction_deg: 230.345
+  direction_deg: 230.41
   chromosome:
-  - e975de6a829216b289a5b78127bda4
-  dx_mm: -6.195750099910136
-  dy_mm: -7.474650256777532
-  yaw_deg: -1.3092862605395212
-  fitness: 4.250033964153765
+  - e975de6a829216b189a5b78127bda4
+  dx_mm: -6.460002878306016
+  dy_mm: -7.811674077524957
+  yaw_deg: -1.4552458727689679
+  fitness: 3.7260125278950205
   from_initial:
-    dx_mm: -5.4190325464056155
-    dy_mm: -7.907609078040532
-    yaw_deg: -1.7061058850412791
-  swing_mm: 5.112397879340928
+    dx_mm: -5.594704333850215
+    dy_mm: -7.970734261019814
+    yaw_deg: -1.52594705222733
+  swing_mm: 4.933351641038234
 - kind: translation
-  direction_deg: 208.339
+  direction_deg: 215.736
   chromosome:
-  - 83cc9bf0aa8a23f219a65f6687b2c4
-  dx_mm: -7.722208103912308
-  dy_mm: -4.164731498507692
-  yaw_deg: 2.094718385798415
-  fitness: 3.306343850894483
+  - 83ccacf0bb7105e028d465a38985c2
+  dx_mm: -7.068924580400947
+  dy_mm: -5.086248678972187
+  yaw_deg: 2.579890791625872
+  fitness: 2.9468896249117496
   from_initial:
-    dx_mm: -7.188860136096023
-    dy_mm: -4.338442266571008
-    yaw_deg: 1.6609401737293514
-  swing_mm: 5.150977812198862
+    dx_mm: -7.600261818168954
+    dy_mm: -5.603079988476968
+    yaw_deg: 2.4937290805995262
+  swing_mm: 6.663747467594722
 - kind: translation
-  direction_deg: 203.215
+  direction_deg: 205.937
   chromosome:
-  - 0f448d8c2454877a3e2c9b3efe0797
-  dx_mm: -6.913907242599729
-  dy_mm: -2.965418757548963
-  yaw_deg: -2.5641943793315285
-  fitness: 5.088228581281598
+  - 83ccabf0ab7205e028d465a38885c2
+  dx_mm: -7.965071799448513
+  dy_mm: -3.874069485304476
+  yaw_deg: 1.8315784000883137
+  fitness: 4.047687249077246
   from_initial:
-    dx_mm: -7.216134275536149
-    dy_mm: -3.334349902167783
-    yaw_deg: -2.699526764497133
-  swing_mm: 9.284355251921788
+    dx_mm: -8.506657941043935
+    dy_mm: -4.3326841629745925
+    yaw_deg: 1.531244511264804
+  swing_mm: 6.166758840317187
 - kind: translation
-  direction_deg: 183.986
+  direction_deg: 182.323
   chromosome:
-  - 4d6e9abe2b5c6603aadc8d4c3c89c8
-  dx_mm: -6.335548497975435
-  dy_mm: -0.4414272334029483
-  yaw_deg: 0.8572400454793735
-  fitness: 6.333181744615008
+  - f4b97201e028d365e07885c174db9b
+  dx_mm: -6.762080308959947
+  dy_mm: -0.27428241478423926
+  yaw_deg: 1.6744026038303506
+  fitness: 3.4967437151725314
   from_initial:
-    dx_mm: -7.683570236185734
-    dy_mm: -0.7357218611668044
-    yaw_deg: 0.5509140345942992
-  swing_mm: 7.531415706271344
+    dx_mm: -6.657351164800439
+    dy_mm: -0.21227396372145843
+    yaw_deg: 1.7750249129861855
+  swing_mm: 3.7456107797509186
 - kind: translation
   direction_deg: 167.787
   chromosome:
@@ -6472,44 +7392,44 @@ repertoire:
     yaw_deg: -0.8502190203389113
   swing_mm: 1.9463691189193244
 - kind: translation
-  direction_deg: 162.81
+  direction_deg: 154.406
   chromosome:
-  - f0bb7211e02cd365c06805c173db9b
-  dx_mm: -7.674418777116893
-  dy_mm: 2.3741375784611725
-  yaw_deg: 4.931674559742948
-  fitness: 6.400695499289762
+  - 4a8bce909b2c6b9b3283ca49ec7a37
+  dx_mm: -7.7054501049090245
+  dy_mm: 3.69082803764898
+  yaw_deg: -0.7033466932590953
+  fitness: 1.8998426273714724
   from_initial:
-    dx_mm: -7.918543157982461
-    dy_mm: 1.9774394135384536
-    yaw_deg: 4.79552652844668
-  swing_mm: 6.262162326289484
+    dx_mm: -7.706390532458688
+    dy_mm: 3.30394702963974
+    yaw_deg: -1.0582360571038774
+  swing_mm: 1.6751845207875633
 - kind: translation
-  direction_deg: 151.704
+  direction_deg: 148.685
   chromosome:
-  - f08a8403d129a66f8787b1e283cb9c
-  dx_mm: -7.474334787008782
-  dy_mm: 4.023843032359282
-  yaw_deg: 1.4598311121207512
-  fitness: 3.824039173909294
+  - f08a8303d128a56f8787a1e283cb9c
+  dx_mm: -7.344881866658367
+  dy_mm: 4.468417901601443
+  yaw_deg: 1.98673084349429
+  fitness: 3.0333335956965572
   from_initial:
-    dx_mm: -7.963023580740417
-    dy_mm: 4.309448401396548
-    yaw_deg: 1.6760858770289653
-  swing_mm: 3.851568632665607
+    dx_mm: -7.599243870204525
+    dy_mm: 4.524588300880487
+    yaw_deg: 2.055784184124605
+  swing_mm: 3.2348258836094876
 - kind: translation
-  direction_deg: 136.175
+  direction_deg: 134.211
   chromosome:
-  - e370c6795944e24d20ff708d9470e0
-  dx_mm: -6.460774625209572
-  dy_mm: 6.201180161927569
-  yaw_deg: -2.8473069341107706
-  fitness: 3.25066003835175
+  - f0ab7613f1a8e55e9787b2e383db9d
+  dx_mm: -6.511232303355801
+  dy_mm: 6.6930302650088125
+  yaw_deg: 0.7285097085641066
+  fitness: 2.798671392351777
   from_initial:
-    dx_mm: -5.427221499597213
-    dy_mm: 5.5039075332995395
-    yaw_deg: -2.5945347709552267
-  swing_mm: 9.43147946924164
+    dx_mm: -6.190729444318211
+    dy_mm: 5.485531977422142
+    yaw_deg: 0.6606205749233485
+  swing_mm: 6.410417533204206
 - kind: translation
   direction_deg: 126.866
   chromosome:
@@ -6589,58 +7509,70 @@ repertoire:
     yaw_deg: 2.877663436836955
   swing_mm: 2.5015002926522856
 - kind: translation
-  direction_deg: 109.002
+  direction_deg: 107.911
   chromosome:
-  - f0ab7503f129f5fe838792e2a3d58d
-  dx_mm: -7.388519054919074
-  dy_mm: 21.455374752001653
-  yaw_deg: 3.0549959962222055
-  fitness: 3.965147676148148
+  - f09a9403e11aed6d8086c06493de7d
+  dx_mm: -6.931066761407573
+  dy_mm: 21.445454756015124
+  yaw_deg: 4.053456273747756
+  fitness: 2.9505057009894937
   from_initial:
-    dx_mm: -7.392479643455391
-    dy_mm: 21.503862441876908
-    yaw_deg: 2.5844960629766236
-  swing_mm: 3.7167425091278368
+    dx_mm: -6.856403658239632
+    dy_mm: 20.8687999629922
+    yaw_deg: 3.9261328851960386
+  swing_mm: 8.488350852801208
 - kind: translation
-  direction_deg: 104.035
+  direction_deg: 108.76
   chromosome:
-  - 884e3c099268fd0eb50f567d7c3364
-  dx_mm: -6.286453088491092
-  dy_mm: 25.148425422069124
-  yaw_deg: -3.1923562360915274
-  fitness: 3.6813146409421833
+  - f09a9413d10afd4d8085c0e493dd7c
+  dx_mm: -7.677454750337441
+  dy_mm: 22.604678087432312
+  yaw_deg: 2.6115861099239943
+  fitness: 1.6794374430391255
   from_initial:
-    dx_mm: -6.588862699401775
-    dy_mm: 25.706636347968146
-    yaw_deg: -3.4647210185139636
-  swing_mm: 5.875892883484564
+    dx_mm: -7.701154718074373
+    dy_mm: 22.586181047273787
+    yaw_deg: 2.4592880606775807
+  swing_mm: 5.687064923180964
 - kind: translation
-  direction_deg: 106.848
+  direction_deg: 106.005
   chromosome:
-  - 422b47bc48c97037ae96afcd3ddb27
-  - f0bb7301e028f35fb58875c473dcba
-  dx_mm: -7.910533362985735
-  dy_mm: 26.12253607227875
-  yaw_deg: 2.997793829183665
-  fitness: 9.916082836355267
+  - f0aa9403e11aed5d8086d064a2de6c
+  dx_mm: -7.233659928624467
+  dy_mm: 25.21841582072103
+  yaw_deg: 2.2959505507807147
+  fitness: 2.8882474675690317
   from_initial:
-    dx_mm: -9.847562276743952
-    dy_mm: 28.24429473195137
-    yaw_deg: 3.2373567117478603
-  swing_mm: 6.697615982420709
+    dx_mm: -7.4407596318436395
+    dy_mm: 25.536606635494547
+    yaw_deg: 1.8857578683619294
+  swing_mm: 6.170901483901831
 - kind: translation
-  direction_deg: 105.754
+  direction_deg: 103.439
   chromosome:
-  - f0aa9403e11aed6d8086d064a3de7c
-  dx_mm: -7.975535989940409
-  dy_mm: 28.272176150633346
-  yaw_deg: 2.5260545077134857
-  fitness: 4.445273396434216
+  - f0aa9403e11aed5d8086d064a3de6c
+  dx_mm: -6.595775904518229
+  dy_mm: 27.602670879423595
+  yaw_deg: 2.7398506047206306
+  fitness: 4.015475548953287
   from_initial:
-    dx_mm: -8.72441482917287
-    dy_mm: 28.97746223989581
-    yaw_deg: 2.5304621048283753
-  swing_mm: 6.871948179988583
+    dx_mm: -6.431352233053264
+    dy_mm: 27.65985678468815
+    yaw_deg: 2.3596556096777164
+  swing_mm: 6.3217150815032985
+- kind: translation
+  direction_deg: 104.459
+  chromosome:
+  - f0aa9403e01aed5d7086d063a3dd7c
+  dx_mm: -7.306433882796815
+  dy_mm: 28.33486132888585
+  yaw_deg: 2.7960412431661634
+  fitness: 4.126431538618925
+  from_initial:
+    dx_mm: -6.795569496802106
+    dy_mm: 28.009245709807647
+    yaw_deg: 2.6969039059896307
+  swing_mm: 6.137566082847576
 - kind: translation
   direction_deg: 101.45
   chromosome:
@@ -6669,98 +7601,136 @@ repertoire:
     yaw_deg: 1.5126044708430713
   swing_mm: 4.7419450406166845
 - kind: translation
-  direction_deg: 261.375
+  direction_deg: 101.638
   chromosome:
-  - c3f543655d7392ae69c690122f81f8
-  - 57f50b656ce18aaa4bc6a2102f812b
-  dx_mm: -5.71671192252529
-  dy_mm: -37.687696212739226
-  yaw_deg: -0.7308136851919855
-  fitness: 13.949687445731053
+  - 0f5d7b7c3462784e1d0b9058fd1ed6
+  - 1f9eb56674aac45d295c2ef534a7d9
+  dx_mm: -7.8269509494649405
+  dy_mm: 38.003076390585775
+  yaw_deg: -7.428097488264406
+  fitness: 14.710828695151896
   from_initial:
-    dx_mm: -6.197585011984855
-    dy_mm: -38.51011161598466
-    yaw_deg: -0.9752344025233195
-  swing_mm: 12.578861536794548
+    dx_mm: -7.412999851892543
+    dy_mm: 38.61544771770581
+    yaw_deg: -6.782983516815956
+  swing_mm: 15.71679496500281
 - kind: translation
-  direction_deg: 261.277
+  direction_deg: 263.085
   chromosome:
-  - 44b9547c2a64563f3884040d7d87f4
-  - 44b9517c2a64563a38cc1ede10ab39
-  dx_mm: -4.786013152237583
-  dy_mm: -31.193946963256202
-  yaw_deg: 1.4636135033748836
-  fitness: 7.336262805667502
+  - 5b875777cd048bb760170791e5f8fc
+  dx_mm: -4.376407326686196
+  dy_mm: -36.086948443031346
+  yaw_deg: 4.576945617997962
+  fitness: 4.535838965565791
   from_initial:
-    dx_mm: -6.744101630200598
-    dy_mm: -29.018891516591033
-    yaw_deg: 1.0195324549136444
-  swing_mm: 5.656567240529651
+    dx_mm: -4.305590468230073
+    dy_mm: -35.94589451144117
+    yaw_deg: 4.356635452291673
+  swing_mm: 6.850028599458523
 - kind: translation
-  direction_deg: 259.821
+  direction_deg: 263.046
   chromosome:
-  - 86d1cd95ff3ce2abac03e01cff7d00
-  dx_mm: -5.143157125920926
-  dy_mm: -28.6434872202545
-  yaw_deg: 6.237882161710501
-  fitness: 5.835969163342097
+  - 5b784777cd038bb760170791e5f8fb
+  dx_mm: -4.315146270835389
+  dy_mm: -35.376388413060695
+  yaw_deg: 4.615054887068411
+  fitness: 5.819178661721141
   from_initial:
-    dx_mm: -4.9793191541982
-    dy_mm: -28.397568407145783
-    yaw_deg: 6.08215026346526
-  swing_mm: 12.314122191170727
+    dx_mm: -3.5179836102186797
+    dy_mm: -34.724419006198616
+    yaw_deg: 4.513303102557267
+  swing_mm: 9.163128787087532
 - kind: translation
-  direction_deg: 261.558
+  direction_deg: 260.527
   chromosome:
-  - 5b885467cd148bb362160796e5f9fc
-  dx_mm: -4.058539868050568
-  dy_mm: -27.34564314051002
-  yaw_deg: 2.1313370705168158
-  fitness: 5.1370675852417245
+  - 5b876777cd048bb760171791e5f8fc
+  dx_mm: -5.6309027329786865
+  dy_mm: -33.74777723210704
+  yaw_deg: 3.9663838484636393
+  fitness: 5.514369442029712
   from_initial:
-    dx_mm: -4.243707507527917
-    dy_mm: -26.97350187935413
-    yaw_deg: 2.006060123038224
-  swing_mm: 5.878601082921832
+    dx_mm: -5.481804726631775
+    dy_mm: -34.32918571397025
+    yaw_deg: 3.50710219907994
+  swing_mm: 7.394577296367325
 - kind: translation
-  direction_deg: 260.663
+  direction_deg: 259.58
   chromosome:
-  - 77b1e283db9cf0aa8403e129f46f97
-  dx_mm: -4.139823104183561
-  dy_mm: -25.17824829817922
-  yaw_deg: 4.921821229557805
-  fitness: 4.827196252724046
+  - 87a1c383cc9af0aa8200f138ff5f27
+  dx_mm: -5.785642588581911
+  dy_mm: -31.46308511391249
+  yaw_deg: 3.4204810295986956
+  fitness: 2.8033424830266043
   from_initial:
-    dx_mm: -4.6713388334710615
-    dy_mm: -25.47504560391279
-    yaw_deg: 4.774278471295191
-  swing_mm: 4.126696513295315
+    dx_mm: -6.171538580517153
+    dy_mm: -32.04788859197843
+    yaw_deg: 3.074655217591063
+  swing_mm: 3.9963182737542584
 - kind: translation
-  direction_deg: 259.492
+  direction_deg: 259.56
   chromosome:
-  - 87b2c383cc9af0aa8202f139f65fa6
-  dx_mm: -4.145627788625415
-  dy_mm: -22.349786259097215
-  yaw_deg: 3.2472994167934788
-  fitness: 2.183600808880707
+  - 87b1c383cc9af0aa8200f139ff5f26
+  dx_mm: -5.339455115062641
+  dy_mm: -28.979323466283027
+  yaw_deg: 3.5651381325782294
+  fitness: 3.2501690545440285
   from_initial:
-    dx_mm: -4.26017319139332
-    dy_mm: -22.426156413920218
-    yaw_deg: 3.0187972822521494
-  swing_mm: 2.163589190345903
+    dx_mm: -5.202971055473784
+    dy_mm: -28.724110299858694
+    yaw_deg: 3.718040974460139
+  swing_mm: 4.086876836783394
 - kind: translation
-  direction_deg: 255.882
+  direction_deg: 257.753
   chromosome:
-  - 86b5e283cda9f1aa8603e129f66f96
-  dx_mm: -5.274901272711306
-  dy_mm: -20.971945732432133
-  yaw_deg: 4.340493496288168
-  fitness: 3.682919153852982
+  - 85d06493ce7cf0aa9d03e11aed6980
+  dx_mm: -5.983455280511645
+  dy_mm: -27.56603962743911
+  yaw_deg: 4.67135916720499
+  fitness: 1.8289028011189972
   from_initial:
-    dx_mm: -5.242376991256492
-    dy_mm: -20.880627264281248
-    yaw_deg: 4.1816384295004605
-  swing_mm: 6.198365000427329
+    dx_mm: -6.087775428637137
+    dy_mm: -27.574664985080403
+    yaw_deg: 4.613275656085598
+  swing_mm: 6.361112646450097
+- kind: translation
+  direction_deg: 260.92
+  chromosome:
+  - 87b1c383cc9af1aa8200f139ff5f16
+  dx_mm: -4.082431746994375
+  dy_mm: -25.54448267757902
+  yaw_deg: 3.7220500443256945
+  fitness: 3.0546247660512957
+  from_initial:
+    dx_mm: -3.8362194505986595
+    dy_mm: -25.15042995599724
+    yaw_deg: 3.9392560663975362
+  swing_mm: 5.22977768727954
+- kind: translation
+  direction_deg: 256.556
+  chromosome:
+  - 85d06493d68cf0aa9403e11bed5d80
+  dx_mm: -5.605020529444236
+  dy_mm: -23.446952361091967
+  yaw_deg: 2.308429363901856
+  fitness: 2.0227472301758875
+  from_initial:
+    dx_mm: -5.746657324248274
+    dy_mm: -23.26338101076186
+    yaw_deg: 2.2926965640062487
+  swing_mm: 8.18850519545364
+- kind: translation
+  direction_deg: 257.894
+  chromosome:
+  - 85b5e283cda9f0aa8713e139f66f96
+  dx_mm: -4.324980517798256
+  dy_mm: -20.16467028120661
+  yaw_deg: 4.462655447966256
+  fitness: 2.7983477673505024
+  from_initial:
+    dx_mm: -4.789092420218362
+    dy_mm: -20.707366767130054
+    yaw_deg: 4.123792852863605
+  swing_mm: 7.310880742170785
 - kind: translation
   direction_deg: 257.487
   chromosome:
@@ -6775,31 +7745,31 @@ repertoire:
     yaw_deg: -0.7937021386763946
   swing_mm: 2.432313573074175
 - kind: translation
-  direction_deg: 255.696
+  direction_deg: 251.475
   chromosome:
-  - 7c31e382da8cf0aa9503f049f66e87
-  dx_mm: -4.165430851452319
-  dy_mm: -16.33723354275015
-  yaw_deg: 3.853638961326883
-  fitness: 3.252912153435135
+  - 0f567f6c3364884e38099268ed0eb5
+  dx_mm: -5.8305399555123065
+  dy_mm: -17.400504707022996
+  yaw_deg: -0.8596940221344591
+  fitness: 2.382530825725572
   from_initial:
-    dx_mm: -4.6497310650269466
-    dy_mm: -16.797183450967225
-    yaw_deg: 3.5505653769845065
-  swing_mm: 11.515419071925894
+    dx_mm: -6.3890953101321895
+    dy_mm: -17.296174791723143
+    yaw_deg: -0.8375567771982994
+  swing_mm: 7.627013303377164
 - kind: translation
-  direction_deg: 254.41
+  direction_deg: 254.201
   chromosome:
-  - ed5d27956e7d149a25d741595b587d
-  dx_mm: -4.0130731172346294
-  dy_mm: -14.382726454169381
-  yaw_deg: 0.2744073760234137
-  fitness: 4.156149655109455
+  - ed5d17956d7d149a27d741595b587d
+  dx_mm: -4.225379778727429
+  dy_mm: -14.93306509482434
+  yaw_deg: 0.6224016849714148
+  fitness: 2.6362109005455534
   from_initial:
-    dx_mm: -4.32569113215428
-    dy_mm: -13.627544764375964
-    yaw_deg: 0.03777297722262926
-  swing_mm: 3.8510266467630396
+    dx_mm: -5.244266119474919
+    dy_mm: -15.461524951055623
+    yaw_deg: 0.8345728164091998
+  swing_mm: 2.131914962290643
 - kind: translation
   direction_deg: 250.477
   chromosome:
@@ -6814,149 +7784,148 @@ repertoire:
     yaw_deg: -0.05169730455475876
   swing_mm: 1.5394833809028476
 - kind: translation
-  direction_deg: 249.132
+  direction_deg: 248.158
   chromosome:
-  - e975de6a829216b289a4a78127bda4
-  dx_mm: -4.464328411281718
-  dy_mm: -11.71030746005667
-  yaw_deg: -0.8826251936235463
-  fitness: 2.2702266772370296
+  - e975da6a829616b289a4a79127bda4
+  dx_mm: -4.60327218999526
+  dy_mm: -11.484349629523706
+  yaw_deg: -0.20168567173285462
+  fitness: 1.812027614621645
   from_initial:
-    dx_mm: -4.447302861453737
-    dy_mm: -11.921803036777971
-    yaw_deg: -0.9797927043763482
-  swing_mm: 2.2947561926608455
+    dx_mm: -4.425598850196329
+    dy_mm: -11.815733573593059
+    yaw_deg: -0.1335146374912543
+  swing_mm: 1.7258142297566832
 - kind: translation
-  direction_deg: 236.953
+  direction_deg: 246.309
   chromosome:
-  - 0f557b7c3462764e1d099078dc1ed6
-  dx_mm: -5.686299423238967
-  dy_mm: -8.740489931598196
-  yaw_deg: -1.291974134753517
-  fitness: 3.6789597689947398
+  - e975de6a829216a08995b78127bda4
+  dx_mm: -4.3099327773199345
+  dy_mm: -9.822639720026537
+  yaw_deg: -0.7684397306459523
+  fitness: 1.9489561604187498
   from_initial:
-    dx_mm: -5.778039005863804
-    dy_mm: -7.629442092221486
-    yaw_deg: -1.5499949728185112
-  swing_mm: 6.315199676809983
+    dx_mm: -3.771644184275612
+    dy_mm: -9.901477594676646
+    yaw_deg: -0.6788906409497084
+  swing_mm: 2.7830667679204284
 - kind: translation
-  direction_deg: 238.723
+  direction_deg: 240.605
   chromosome:
-  - fd5d27956d7d367a44dc61685b589d
-  dx_mm: -4.742210977667938
-  dy_mm: -7.8065284713817285
-  yaw_deg: -1.3570058626524197
-  fitness: 5.633720845703108
+  - e875de6a829216c289a5b68127bda4
+  dx_mm: -4.003524517748307
+  dy_mm: -7.106622719371211
+  yaw_deg: -0.4783495215314021
+  fitness: 2.341265811038087
   from_initial:
-    dx_mm: -5.591982513389244
-    dy_mm: -8.444846891622678
-    yaw_deg: -1.5206603807434365
-  swing_mm: 8.593362954568352
+    dx_mm: -3.3509501147028895
+    dy_mm: -7.154572057979084
+    yaw_deg: -0.42047324428458893
+  swing_mm: 5.333331004654138
 - kind: translation
-  direction_deg: 225.511
+  direction_deg: 233.431
   chromosome:
-  - ec60ae2ebd29627284e33ae16d29bb
-  dx_mm: -5.440513782681975
-  dy_mm: -5.538415557318435
-  yaw_deg: -0.1404369825961215
-  fitness: 3.4249862075123905
+  - e875de6a829216c289a5b78127bda4
+  dx_mm: -4.35682565425552
+  dy_mm: -5.873140799807075
+  yaw_deg: -1.1054805993821168
+  fitness: 3.0109569094220276
   from_initial:
-    dx_mm: -5.376595442561258
-    dy_mm: -5.7639025644653445
-    yaw_deg: -0.19659737612184802
-  swing_mm: 10.819874983202228
+    dx_mm: -3.6930800136024646
+    dy_mm: -5.79848196032575
+    yaw_deg: -0.9828141504527985
+  swing_mm: 7.031943962201157
 - kind: translation
-  direction_deg: 214.313
+  direction_deg: 209.133
   chromosome:
-  - 83ccacf0bb7205e018d465b38885c2
-  dx_mm: -5.498013199802898
-  dy_mm: -3.7522604870724354
-  yaw_deg: 1.8228784529226054
-  fitness: 3.6822129219011464
+  - 83ccabf1ab7205e029d475a38885c2
+  dx_mm: -5.376887230281861
+  dy_mm: -2.996845442742331
+  yaw_deg: 1.7502239895910074
+  fitness: 2.761935921861895
   from_initial:
-    dx_mm: -6.472287432013656
-    dy_mm: -4.24813824660622
-    yaw_deg: 1.575212104968364
-  swing_mm: 7.7132161498836505
+    dx_mm: -5.874828017287646
+    dy_mm: -3.2630622101716553
+    yaw_deg: 1.43290411802189
+  swing_mm: 7.249644935643368
 - kind: translation
-  direction_deg: 187.444
+  direction_deg: 184.303
   chromosome:
-  - f35e958a75c384dbbbf0bb7301e030
-  - 8e5251c78d174aee2e34aba60bc40f
-  dx_mm: -5.4930889910635665
-  dy_mm: -0.7177606418866607
-  yaw_deg: 4.980672279016357
-  fitness: 29.911876152604894
+  - 7c2562784d1c0a9169dc0dd60d548a
+  dx_mm: -5.939772105889581
+  dy_mm: -0.4468939716177588
+  yaw_deg: -0.6208282343188152
+  fitness: 3.3036736184418425
   from_initial:
-    dx_mm: -6.042036056688312
-    dy_mm: 1.6650141686090312
-    yaw_deg: 5.016490143297053
-  swing_mm: 54.52449995187581
+    dx_mm: -6.111487507796311
+    dy_mm: -0.5128924135517374
+    yaw_deg: -0.835933963768303
+  swing_mm: 6.134154138223736
 - kind: translation
-  direction_deg: 177.01
+  direction_deg: 176.521
   chromosome:
-  - 7c2562784d1c0a9168dc0ed60d548a
-  dx_mm: -5.708621419927322
-  dy_mm: 0.2981304584029825
-  yaw_deg: -0.881531675000057
-  fitness: 3.5379570861078284
+  - 7c2562784d1c0a9169dc0ed60d548a
+  dx_mm: -5.585981669492087
+  dy_mm: 0.33955468991021864
+  yaw_deg: -0.8478948108297463
+  fitness: 3.53447878961321
   from_initial:
-    dx_mm: -5.7415542556621
-    dy_mm: 0.1827815559998627
-    yaw_deg: -1.007503308031315
-  swing_mm: 5.950493389447358
+    dx_mm: -5.697242506424569
+    dy_mm: 0.24063307478041313
+    yaw_deg: -1.0084926199820723
+  swing_mm: 5.90163313243082
 - kind: translation
-  direction_deg: 151.673
+  direction_deg: 151.176
   chromosome:
-  - 0b448d8c2464877a3e2c9b3fee1f97
-  dx_mm: -5.087459190587154
-  dy_mm: 2.742402415498563
-  yaw_deg: -0.9223907265540536
-  fitness: 2.6243877914512983
+  - 83f129f67e8688b1f283db9ef0af8e
+  dx_mm: -4.744026053875958
+  dy_mm: 2.610643551738238
+  yaw_deg: 0.34596175025886533
+  fitness: 2.040093841900976
   from_initial:
-    dx_mm: -5.010321478600669
-    dy_mm: 2.767722000354649
-    yaw_deg: -1.059822572736868
-  swing_mm: 2.3729438452989235
+    dx_mm: -5.038103002374444
+    dy_mm: 2.762746013336741
+    yaw_deg: 0.1867073967101148
+  swing_mm: 3.5421943289187148
 - kind: translation
-  direction_deg: 136.456
+  direction_deg: 126.993
   chromosome:
-  - 139f5192d6441dc50e958d7bd142d6
-  dx_mm: -4.970990948720472
-  dy_mm: 4.72451414022524
-  yaw_deg: 0.7678314873650351
-  fitness: 9.803546605160427
+  - f08a8403d129f56e8787b1e283cb9c
+  dx_mm: -4.380589416376832
+  dy_mm: 5.8147353109728925
+  yaw_deg: 0.47258768900850245
+  fitness: 2.4201162431510737
   from_initial:
-    dx_mm: -4.174012750138774
-    dy_mm: 3.7593761227661577
-    yaw_deg: 0.7573573645594763
-  swing_mm: 14.997414097752758
+    dx_mm: -5.107652059172723
+    dy_mm: 6.203004633830516
+    yaw_deg: 0.6529894385302614
+  swing_mm: 2.9478600878587664
 - kind: translation
-  direction_deg: 126.41
+  direction_deg: 131.987
   chromosome:
-  - f370c6795854e24d04ef708d947064
-  dx_mm: -5.631861955351116
-  dy_mm: 7.635982450529057
-  yaw_deg: -2.6125858707970453
-  fitness: 2.8562424630767698
+  - f370c6795944e24d20ff708d9470e0
+  dx_mm: -5.687633271317185
+  dy_mm: 6.319741464047604
+  yaw_deg: -2.307836352058859
+  fitness: 2.7292040370160833
   from_initial:
-    dx_mm: -5.858592157121875
-    dy_mm: 7.592128089215434
-    yaw_deg: -2.649225939392712
-  swing_mm: 7.59845226741079
+    dx_mm: -3.7758854717263137
+    dy_mm: 5.647807404179439
+    yaw_deg: -1.7323760129043788
+  swing_mm: 8.065227368920345
 - kind: translation
-  direction_deg: 123.937
+  direction_deg: 124.781
   chromosome:
-  - f370c6795854e24d04ef708d947063
-  dx_mm: -5.423031369803445
-  dy_mm: 8.059037858980393
-  yaw_deg: -2.4318381485440277
-  fitness: 3.1658811385491314
+  - f0bb7513f1a8e56e8787b2e383db9d
+  dx_mm: -5.669688900625105
+  dy_mm: 8.163362435080687
+  yaw_deg: 0.940051702276264
+  fitness: 2.8262043615742973
   from_initial:
-    dx_mm: -5.46299987677578
-    dy_mm: 7.660817146542438
-    yaw_deg: -2.5227250727107178
-  swing_mm: 6.999500537662621
+    dx_mm: -5.312314401617022
+    dy_mm: 5.574958616074931
+    yaw_deg: 0.5980212232609925
+  swing_mm: 8.775047361852101
 - kind: translation
   direction_deg: 113.461
   chromosome:
@@ -6971,44 +7940,44 @@ repertoire:
     yaw_deg: 0.7361774417199053
   swing_mm: 2.7915031019683605
 - kind: translation
-  direction_deg: 108.317
+  direction_deg: 107.053
   chromosome:
-  - f0aa8403e229f46f978a394f09142a
-  dx_mm: -4.442656068718545
-  dy_mm: 13.420074687352129
-  yaw_deg: 0.5283840961009414
-  fitness: 10.173434238050287
+  - 883e3c199268dd0db50f557d7c2364
+  dx_mm: -4.163741263111024
+  dy_mm: 13.574257077396325
+  yaw_deg: -2.1850716975461504
+  fitness: 5.134487260871623
   from_initial:
-    dx_mm: -4.120993767310255
-    dy_mm: 13.212386441218344
-    yaw_deg: 0.7411000340502606
-  swing_mm: 22.29179856526369
+    dx_mm: -4.479789800527405
+    dy_mm: 14.334592656169152
+    yaw_deg: -2.4008204324767775
+  swing_mm: 5.893071251000985
 - kind: translation
-  direction_deg: 105.334
+  direction_deg: 107.035
   chromosome:
-  - 883e3c099268fd0cb70f567d7c3324
-  dx_mm: -4.14988295139539
-  dy_mm: 15.133841115285762
-  yaw_deg: -2.6866170891022696
-  fitness: 3.462297642967193
+  - f4ba1503e11aed6d8085d074a3de7c
+  dx_mm: -4.47299583333562
+  dy_mm: 14.59828224860981
+  yaw_deg: 1.353575053903701
+  fitness: 2.6001896308891306
   from_initial:
-    dx_mm: -4.688755985976544
-    dy_mm: 16.03191051829295
-    yaw_deg: -2.8686340753195485
-  swing_mm: 7.9238626910863745
+    dx_mm: -4.059318836367961
+    dy_mm: 13.604897154724824
+    yaw_deg: 0.7098987556865514
+  swing_mm: 9.209814316366616
 - kind: translation
-  direction_deg: 107.228
+  direction_deg: 109.02
   chromosome:
-  - f4aa1403e11aed6d8085d064a3de7c
-  dx_mm: -5.153518189307967
-  dy_mm: 16.6197733717793
-  yaw_deg: -0.22691706575937837
-  fitness: 4.288446191094641
+  - f4ba1503e11aed6d8185d064a3de7c
+  dx_mm: -5.662397358183143
+  dy_mm: 16.42642288360193
+  yaw_deg: 1.095426596995035
+  fitness: 3.0844810550687414
   from_initial:
-    dx_mm: -5.299485962614804
-    dy_mm: 15.930684137523455
-    yaw_deg: -0.7247152251630519
-  swing_mm: 7.962455282723284
+    dx_mm: -5.164736897241891
+    dy_mm: 14.801604430762472
+    yaw_deg: 0.24226374019935193
+  swing_mm: 8.4468613155631
 - kind: translation
   direction_deg: 103.357
   chromosome:
@@ -7023,32 +7992,31 @@ repertoire:
     yaw_deg: 0.7937313352762682
   swing_mm: 2.5028421927006583
 - kind: translation
-  direction_deg: 101.325
+  direction_deg: 101.393
   chromosome:
-  - 784d1c0a9178fc1ed60f557b7c2463
-  dx_mm: -4.168616607892384
-  dy_mm: 20.815003163401798
-  yaw_deg: -2.7803614824519407
-  fitness: 3.662974545038115
+  - 784d1c0a9178fc1ed60f557b7c2464
+  dx_mm: -4.118075103571351
+  dy_mm: 20.43695657623826
+  yaw_deg: -2.6147743979148355
+  fitness: 2.939403620196721
   from_initial:
-    dx_mm: -3.915670052755567
-    dy_mm: 21.29139391725917
-    yaw_deg: -3.017040055400116
-  swing_mm: 3.12809803560689
+    dx_mm: -3.770375216106609
+    dy_mm: 21.437716726558445
+    yaw_deg: -2.9167584407731115
+  swing_mm: 2.9278904502296292
 - kind: translation
-  direction_deg: 101.123
+  direction_deg: 102.646
   chromosome:
-  - 44b9547c2a645639e283db9df574e6
-  - ebe321e788823cf33060f473755de0
-  dx_mm: -4.49014958394571
-  dy_mm: 22.837866077694915
-  yaw_deg: -0.19736823272814968
-  fitness: 54.40513519100508
+  - 884e3c099268fc0eb50f567d7c3374
+  dx_mm: -5.141901380281221
+  dy_mm: 22.917314208739455
+  yaw_deg: -2.6925004034763074
+  fitness: 2.271431168794301
   from_initial:
-    dx_mm: -4.191367280010867
-    dy_mm: 22.911811577004734
-    yaw_deg: -0.5882996630510977
-  swing_mm: 64.19354812939429
+    dx_mm: -5.2427815756475304
+    dy_mm: 23.254759233147222
+    yaw_deg: -2.7193150653021445
+  swing_mm: 5.4886698455006675
 - kind: translation
   direction_deg: 101.533
   chromosome:
@@ -7063,18 +8031,70 @@ repertoire:
     yaw_deg: -3.9255362549207393
   swing_mm: 5.55508238169848
 - kind: translation
-  direction_deg: 101.057
+  direction_deg: 101.416
   chromosome:
-  - 884e3c0292e9fd0eb50f548eb54421
-  dx_mm: -5.218081284891854
-  dy_mm: 26.70291908975338
-  yaw_deg: -4.203167115005389
-  fitness: 1.820517679108507
+  - 884e3c0292e9fd0eb50f548eb54423
+  dx_mm: -5.520216332903322
+  dy_mm: 27.338603527092424
+  yaw_deg: -4.143555283327835
+  fitness: 1.7351303348194433
   from_initial:
-    dx_mm: -5.795289239307313
-    dy_mm: 28.973421269370867
-    yaw_deg: -4.272584800054518
-  swing_mm: 11.781078608634735
+    dx_mm: -6.132635222786462
+    dy_mm: 30.149539547138765
+    yaw_deg: -4.33657362660819
+  swing_mm: 11.781196635863163
+- kind: translation
+  direction_deg: 101.118
+  chromosome:
+  - f0aa9403e11aed6d8086d0558e9fbd
+  dx_mm: -5.5406170464681495
+  dy_mm: 28.19455814331782
+  yaw_deg: 0.5140392666487561
+  fitness: 11.126181386721646
+  from_initial:
+    dx_mm: -5.492925284896142
+    dy_mm: 28.52386222717586
+    yaw_deg: 0.5689249691155085
+  swing_mm: 26.092303863404783
+- kind: translation
+  direction_deg: 100.35
+  chromosome:
+  - 884e3c0192e9fd0eb50f548eb54423
+  dx_mm: -5.736358356272839
+  dy_mm: 31.410757160674216
+  yaw_deg: -2.600986897873878
+  fitness: 1.3958042793217298
+  from_initial:
+    dx_mm: -5.14847651336667
+    dy_mm: 31.354846321227626
+    yaw_deg: -2.9426831855515685
+  swing_mm: 11.781447098573132
+- kind: translation
+  direction_deg: 99.019
+  chromosome:
+  - a378a90a0603e9f86d84389d9831ea
+  dx_mm: -5.203389812096635
+  dy_mm: 32.782133906861446
+  yaw_deg: -4.593242754609539
+  fitness: 6.402354297149823
+  from_initial:
+    dx_mm: -5.1324064436996455
+    dy_mm: 32.72252356834984
+    yaw_deg: -4.7726107974795955
+  swing_mm: 6.887544167624384
+- kind: translation
+  direction_deg: 96.82
+  chromosome:
+  - a377a9190603ebf86d74389d9832fa
+  dx_mm: -4.124433021926704
+  dy_mm: 34.48748495022877
+  yaw_deg: -4.211621596256533
+  fitness: 5.108230359940855
+  from_initial:
+    dx_mm: -4.389218579686285
+    dy_mm: 34.528278935123815
+    yaw_deg: -4.3032914831398905
+  swing_mm: 8.505086025750803
 - kind: translation
   direction_deg: 98.589
   chromosome:
@@ -7104,58 +8124,96 @@ repertoire:
     yaw_deg: 1.186508395051158
   swing_mm: 12.510510539469932
 - kind: translation
-  direction_deg: 264.065
+  direction_deg: 264.837
   chromosome:
-  - 85c6b086cffef0bad403e118f6ebf5
-  dx_mm: -3.3933675115356063
-  dy_mm: -32.64179734678061
-  yaw_deg: 4.998305235315762
-  fitness: 5.578666862564409
+  - 5b885777cd048bb750170791f5f8fc
+  dx_mm: -3.5374114791418783
+  dy_mm: -39.14632344703477
+  yaw_deg: 3.2904523853146914
+  fitness: 3.1704807054718014
   from_initial:
-    dx_mm: -3.6619901224702764
-    dy_mm: -32.12681578786935
-    yaw_deg: 5.0185190059151115
-  swing_mm: 10.022437033880413
+    dx_mm: -3.512883128364112
+    dy_mm: -39.26240521060051
+    yaw_deg: 3.1695188375499064
+  swing_mm: 7.852191770165105
 - kind: translation
-  direction_deg: 264.295
+  direction_deg: 266.144
   chromosome:
-  - 44b9547c2a64563f3884040d7c87f4
-  - 45b9517c2a60563a38cc1ede10ab39
-  dx_mm: -3.1657544434228306
-  dy_mm: -31.690809110295064
-  yaw_deg: 2.5761118974114803
-  fitness: 10.750059842355288
+  - 5b885777cd048bb760170791e5f8fc
+  dx_mm: -2.4537067891467337
+  dy_mm: -36.40401167764827
+  yaw_deg: 4.234369134927446
+  fitness: 3.0849141527736044
   from_initial:
-    dx_mm: -4.418583498129587
-    dy_mm: -31.181620263665916
-    yaw_deg: 2.1763121266965766
-  swing_mm: 9.609319771048341
+    dx_mm: -2.509573671487797
+    dy_mm: -36.10052465938389
+    yaw_deg: 4.055045258013875
+  swing_mm: 6.9912648316013035
 - kind: translation
-  direction_deg: 265.31
+  direction_deg: 264.621
   chromosome:
-  - 3e1dad0662b8bf41a686faceb4067f
-  dx_mm: -2.39887326204644
-  dy_mm: -29.23857030355712
-  yaw_deg: -1.9917101856512702
-  fitness: 14.322105876711662
+  - 5b784777cd048bb760170791e5f8fc
+  dx_mm: -3.256319167294679
+  dy_mm: -34.581355051399804
+  yaw_deg: 4.731846328300706
+  fitness: 3.2586489553521645
   from_initial:
-    dx_mm: -2.7020469265454032
-    dy_mm: -29.93622424437523
-    yaw_deg: -1.8357766961201505
-  swing_mm: 34.04045177727437
+    dx_mm: -3.3491842852462606
+    dy_mm: -34.42853909140514
+    yaw_deg: 4.554720560671365
+  swing_mm: 8.8460014557764
 - kind: translation
-  direction_deg: 261.686
+  direction_deg: 264.234
   chromosome:
-  - 87b1c383cc9af0aa8200f139fe5f26
-  dx_mm: -3.8009606940324705
-  dy_mm: -26.009496917204338
-  yaw_deg: 3.6484131189749913
-  fitness: 3.474109555880122
+  - 5b885777cd048bb762161890e5f8fc
+  dx_mm: -3.3014584085088456
+  dy_mm: -32.69394873335473
+  yaw_deg: 3.4780758627564508
+  fitness: 3.488827377045448
   from_initial:
-    dx_mm: -3.7820847297523406
-    dy_mm: -25.75026519504946
-    yaw_deg: 3.4281886187393495
-  swing_mm: 3.5564202012914583
+    dx_mm: -3.3178384988613665
+    dy_mm: -31.966230981791696
+    yaw_deg: 3.2316525992280223
+  swing_mm: 7.698755324562681
+- kind: translation
+  direction_deg: 266.351
+  chromosome:
+  - 5b784777cd048bb760270791e5f8fc
+  dx_mm: -2.0244565884792207
+  dy_mm: -31.74647758683042
+  yaw_deg: 4.205771878925802
+  fitness: 2.7345677082973925
+  from_initial:
+    dx_mm: -2.1546844577058906
+    dy_mm: -31.568644142130715
+    yaw_deg: 4.072882738128372
+  swing_mm: 8.75871016553886
+- kind: translation
+  direction_deg: 264.487
+  chromosome:
+  - 5b885677cd048bb762261890e5f8fb
+  dx_mm: -2.791296763754027
+  dy_mm: -28.921382350427805
+  yaw_deg: 3.1267538934695676
+  fitness: 2.9353579325638917
+  from_initial:
+    dx_mm: -2.870287149950779
+    dy_mm: -28.51783172758
+    yaw_deg: 2.908697493751369
+  swing_mm: 6.816757686085726
+- kind: translation
+  direction_deg: 263.034
+  chromosome:
+  - 87b2c383dc9af0aa8202f139fe5fa6
+  dx_mm: -3.205734197690573
+  dy_mm: -26.237043946322597
+  yaw_deg: 3.3422822570810315
+  fitness: 2.677320986024158
+  from_initial:
+    dx_mm: -3.5917002121959016
+    dy_mm: -24.17636800022999
+    yaw_deg: 3.0085172881360105
+  swing_mm: 3.396659237879963
 - kind: translation
   direction_deg: 263.731
   chromosome:
@@ -7222,70 +8280,70 @@ repertoire:
     yaw_deg: 2.0176153319678183
   swing_mm: 2.1528920474825446
 - kind: translation
-  direction_deg: 256.207
+  direction_deg: 258.93
   chromosome:
-  - ed5d27956d7d149a25d741595b587d
-  dx_mm: -3.7872345654623647
-  dy_mm: -15.426877234238727
-  yaw_deg: 0.5527141251122417
-  fitness: 3.092789615304396
+  - 88b1e283cb8df0aa8303e249f66f77
+  dx_mm: -2.8119203197570597
+  dy_mm: -14.372912183358638
+  yaw_deg: 1.7371703473616047
+  fitness: 1.7368245365363606
   from_initial:
-    dx_mm: -3.0262306157753187
-    dy_mm: -14.801003221222539
-    yaw_deg: -0.024033970182794902
-  swing_mm: 2.437310275769658
+    dx_mm: -3.3403258140612935
+    dy_mm: -17.536070344926248
+    yaw_deg: 1.7687547647306412
+  swing_mm: 3.173439826505825
 - kind: translation
-  direction_deg: 256.307
+  direction_deg: 260.259
   chromosome:
-  - e94d76957d6d168a21d8425b5b587e
-  dx_mm: -2.9859901614657316
-  dy_mm: -12.25566192717867
-  yaw_deg: 1.151987942244866
-  fitness: 2.444409562740775
+  - e94d76957d6d168a10d8425b5b587e
+  dx_mm: -2.176844886767618
+  dy_mm: -12.680313310281177
+  yaw_deg: 0.25130886544899655
+  fitness: 1.8583336075719088
   from_initial:
-    dx_mm: -3.4095165651566375
-    dy_mm: -12.258999764873396
-    yaw_deg: 0.9797932794000197
-  swing_mm: 2.392420645144266
+    dx_mm: -2.757659795244209
+    dy_mm: -12.260654012764844
+    yaw_deg: -0.05168873524521625
+  swing_mm: 1.604015181358167
 - kind: translation
-  direction_deg: 250.944
+  direction_deg: 256.457
   chromosome:
-  - e94d76958d6d168a21d8425b5b587e
-  dx_mm: -3.872403405100039
-  dy_mm: -11.210431810562751
-  yaw_deg: 0.22071880028793597
-  fitness: 2.6425585438427333
+  - f9459f6a829215b299a3c3d127bca4
+  dx_mm: -2.879862833855001
+  dy_mm: -11.955762584803786
+  yaw_deg: -0.6272615832270643
+  fitness: 2.1798650322686624
   from_initial:
-    dx_mm: -4.854009610352674
-    dy_mm: -11.14801524574012
-    yaw_deg: -0.06981484799075338
-  swing_mm: 2.430819156335765
+    dx_mm: -3.0894639107758186
+    dy_mm: -12.186690848265352
+    yaw_deg: -0.7958864291414993
+  swing_mm: 2.0471611989297958
 - kind: translation
-  direction_deg: 248.818
+  direction_deg: 248.811
   chromosome:
-  - e975de6b829216b299a4c2d127bca4
-  dx_mm: -3.826485563520719
-  dy_mm: -9.87447993037691
-  yaw_deg: -0.45618448010784146
-  fitness: 2.267808975417306
+  - ed1ec60e05797c3256684e1d499069
+  dx_mm: -3.3406726398029605
+  dy_mm: -8.617890028676063
+  yaw_deg: -1.1925786866884844
+  fitness: 1.2731863123870488
   from_initial:
-    dx_mm: -3.7644784068166337
-    dy_mm: -10.017128985105568
-    yaw_deg: -0.49365102450093623
-  swing_mm: 2.8203157247810213
+    dx_mm: -2.6527075019294126
+    dy_mm: -8.863113855778863
+    yaw_deg: -1.5275825983375695
+  swing_mm: 2.651283297706146
 - kind: translation
-  direction_deg: 245.26
+  direction_deg: 250.612
   chromosome:
-  - f9559f6a829216b299a4c3d127bca4
-  dx_mm: -3.5768887006754833
-  dy_mm: -7.762600960088138
-  yaw_deg: -0.34596736922486976
-  fitness: 3.029762793722537
+  - f9559f6a829316b299a4c3d127bca4
+  dx_mm: -2.768967275508671
+  dy_mm: -7.868119642636553
+  yaw_deg: -0.6364976115273004
+  fitness: 2.5219410765518373
   from_initial:
-    dx_mm: -3.4797387248826985
-    dy_mm: -7.980796354364585
-    yaw_deg: -0.3136668385555355
-  swing_mm: 5.3431743596316235
+    dx_mm: -2.923993452923465
+    dy_mm: -8.060104634166644
+    yaw_deg: -0.5403950437543704
+  swing_mm: 5.071376211497397
 - kind: translation
   direction_deg: 232.15
   chromosome:
@@ -7300,44 +8358,57 @@ repertoire:
     yaw_deg: -0.126230713477921
   swing_mm: 3.651988381778868
 - kind: translation
-  direction_deg: 131.292
+  direction_deg: 221.72
   chromosome:
-  - e360c2795944e24d20fe708d9470a0
-  dx_mm: -3.421887160528131
-  dy_mm: 3.896100337283464
-  yaw_deg: -1.9490510892688993
-  fitness: 3.7120029591320134
+  - 83ccabf1ab7205e028d465a38885c2
+  dx_mm: -3.8188474005338184
+  dy_mm: -3.404850796712992
+  yaw_deg: 1.2282439748460416
+  fitness: 3.974712611938975
   from_initial:
-    dx_mm: -2.733149784826767
-    dy_mm: 2.857499798807895
-    yaw_deg: -1.3761906074212904
-  swing_mm: 11.267120627031375
+    dx_mm: -4.822289300642
+    dy_mm: -3.871020245100537
+    yaw_deg: 0.9776389624472419
+  swing_mm: 7.171469279273347
 - kind: translation
-  direction_deg: 132.355
+  direction_deg: 138.008
   chromosome:
-  - f08a8403d129f66f8787b1e283cb9c
-  dx_mm: -3.7602038909623214
-  dy_mm: 4.124472266878079
-  yaw_deg: 0.12843895611733472
-  fitness: 3.110986047957324
+  - f0ab7513f1a8e56e8787b2e383db9d
+  dx_mm: -3.8029937548682513
+  dy_mm: 3.4232894377631746
+  yaw_deg: 0.262134391473979
+  fitness: 3.5299977711370563
   from_initial:
-    dx_mm: -3.767506838768181
-    dy_mm: 4.214228717425976
-    yaw_deg: 0.13298644656574396
-  swing_mm: 4.694220734149373
+    dx_mm: -3.759148525985007
+    dy_mm: 3.0454203096958916
+    yaw_deg: 0.15256773327869966
+  swing_mm: 10.19473892772837
 - kind: translation
-  direction_deg: 118.673
+  direction_deg: 125.565
   chromosome:
-  - e360c2785944e24d20fe708d9470a0
-  dx_mm: -3.7337059785212547
-  dy_mm: 6.8273176788618235
-  yaw_deg: -1.4968425666288456
-  fitness: 3.368128784570056
+  - f0ab7523f1a8e56e8787b3e383db9d
+  dx_mm: -3.368180300208664
+  dy_mm: 4.710702800525319
+  yaw_deg: 0.22512042689895978
+  fitness: 2.500278048425162
   from_initial:
-    dx_mm: 0.9642275698305929
-    dy_mm: 6.107948302814981
-    yaw_deg: 0.5481550532087511
-  swing_mm: 8.701495034228412
+    dx_mm: -2.8026226211368575
+    dy_mm: 2.3484399308464403
+    yaw_deg: 0.11504412891203263
+  swing_mm: 9.444965425146865
+- kind: translation
+  direction_deg: 117.504
+  chromosome:
+  - e360c2785944e24d20fe708d9470b0
+  dx_mm: -3.663117184608131
+  dy_mm: 7.035452846114176
+  yaw_deg: -1.6653437192881113
+  fitness: 2.5440771663650112
+  from_initial:
+    dx_mm: -5.114656562424457
+    dy_mm: 6.648579928870194
+    yaw_deg: -1.801985158961542
+  swing_mm: 8.26892369238362
 - kind: translation
   direction_deg: 103.133
   chromosome:
@@ -7365,57 +8436,57 @@ repertoire:
     yaw_deg: -0.9797904295239648
   swing_mm: 2.5508010838635276
 - kind: translation
-  direction_deg: 98.868
+  direction_deg: 102.641
   chromosome:
-  - 684e1d099077fc1eb50f557b7c3472
-  dx_mm: -2.0828657772856842
-  dy_mm: 13.34978282900829
-  yaw_deg: -1.9746162770096078
-  fitness: 2.8213791798377317
+  - 883e2c099268fd0cb70f567d7c3324
+  dx_mm: -2.9805370535957847
+  dy_mm: 13.28950970981823
+  yaw_deg: -2.327416709470152
+  fitness: 2.7061594656603356
   from_initial:
-    dx_mm: -3.208488460375592
-    dy_mm: 9.857083689083002
-    yaw_deg: -1.5759678434122186
-  swing_mm: 2.9570300380791417
+    dx_mm: -3.367800119785468
+    dy_mm: 14.054192124129608
+    yaw_deg: -2.460459103456719
+  swing_mm: 7.923658659526947
 - kind: translation
-  direction_deg: 102.284
+  direction_deg: 99.779
   chromosome:
-  - 149a25d741595b587ded5d27956d0f
-  dx_mm: -3.361311255578132
-  dy_mm: 15.437478265801719
-  yaw_deg: 1.9424014068545155
-  fitness: 3.4401651916420684
+  - 793d1c0a9178ec0ed60f567b7c2464
+  dx_mm: -2.508580849571476
+  dy_mm: 14.554228094786316
+  yaw_deg: -2.0568297487001193
+  fitness: 2.0645261206285523
   from_initial:
-    dx_mm: -3.373082522898281
-    dy_mm: 15.710785037243582
-    yaw_deg: 1.5912620292019932
-  swing_mm: 3.1670292918245937
+    dx_mm: -2.6171584795286122
+    dy_mm: 14.794448142897288
+    yaw_deg: -2.0956124178004747
+  swing_mm: 4.31229740233706
 - kind: translation
-  direction_deg: 101.638
+  direction_deg: 100.529
   chromosome:
-  - a4baf51352c1a9fc6733d2a4a29069
-  dx_mm: -3.556064854594902
-  dy_mm: 17.265077010643054
-  yaw_deg: 0.8785020149651145
-  fitness: 5.201607016036725
+  - 793d1c0a9178ec1ed60f567b7c2464
+  dx_mm: -3.235615617308554
+  dy_mm: 17.407895233944043
+  yaw_deg: -2.4778158753953394
+  fitness: 2.026456115950363
   from_initial:
-    dx_mm: -4.109901986064997
-    dy_mm: 16.209560279973722
-    yaw_deg: 0.6845624158587158
-  swing_mm: 9.909178106281399
+    dx_mm: -3.3571654269866835
+    dy_mm: 17.380593673480064
+    yaw_deg: -2.5302666912518896
+  swing_mm: 4.312268848218345
 - kind: translation
-  direction_deg: 98.048
+  direction_deg: 100.316
   chromosome:
-  - 784d1c0a9178fc0ed60f54897c2462
-  dx_mm: -2.7386166758586485
-  dy_mm: 19.368426605626176
-  yaw_deg: -2.5775779637668883
-  fitness: 1.9301011606058882
+  - 793d1c0a9178ec1ed60f557b7c2463
+  dx_mm: -3.6339577073886185
+  dy_mm: 19.96379118835135
+  yaw_deg: -2.9897824244197784
+  fitness: 1.8051944444593988
   from_initial:
-    dx_mm: -2.7696064874019704
-    dy_mm: 19.440425850412474
-    yaw_deg: -2.639033996270843
-  swing_mm: 3.300687603663809
+    dx_mm: -3.379110406290305
+    dy_mm: 20.740269524505003
+    yaw_deg: -3.384086694792824
+  swing_mm: 3.878876585444061
 - kind: translation
   direction_deg: 99.359
   chromosome:
@@ -7456,60 +8527,83 @@ repertoire:
     yaw_deg: -4.000247067094609
   swing_mm: 3.152031054973884
 - kind: translation
-  direction_deg: 96.693
+  direction_deg: 95.327
   chromosome:
-  - 777a3c0ca35afe1fe70f548d7c2444
-  dx_mm: -3.4340142590478737
-  dy_mm: 29.262859096169688
-  yaw_deg: -4.95566295773836
-  fitness: 5.8710900814020786
+  - 784e1d099178fe1de60f547b7c3462
+  dx_mm: -2.526583714939112
+  dy_mm: 27.094536614322315
+  yaw_deg: -4.894293111090844
+  fitness: 2.7906028392063975
   from_initial:
-    dx_mm: -3.2424298117432806
-    dy_mm: 29.22693239602571
-    yaw_deg: -5.170939719880744
-  swing_mm: 5.3197406737076935
+    dx_mm: -2.655619651355746
+    dy_mm: 27.37253915128069
+    yaw_deg: -4.841714911847103
+  swing_mm: 2.4877464980292308
 - kind: translation
-  direction_deg: 95.362
+  direction_deg: 94.831
   chromosome:
-  - 0f447e8b2463778a4c0b9c0b656be1
-  - 8aaa4bc6b2102f810b53f54b6764e1
-  dx_mm: -2.904845504872435
-  dy_mm: 30.948500385134324
-  yaw_deg: -4.606525658629151
-  fitness: 26.854751440763362
+  - 784e1e099287fe1dd60f545b7c3461
+  dx_mm: -2.4733592973727676
+  dy_mm: 29.267281663528344
+  yaw_deg: -5.266422498577187
+  fitness: 2.658680369630461
   from_initial:
-    dx_mm: -2.9842334655650333
-    dy_mm: 31.40913411990829
-    yaw_deg: -4.843754577559654
-  swing_mm: 24.836302721442003
+    dx_mm: -2.4448276857546145
+    dy_mm: 29.20565915565278
+    yaw_deg: -5.273805026501682
+  swing_mm: 2.9226377844638964
 - kind: translation
-  direction_deg: 95.649
+  direction_deg: 97.206
   chromosome:
-  - 5ed62fca2408bc213fb50aa23060b4
-  - f0aa9503f149f65e16a818f5ea113a
-  dx_mm: -3.212894159285077
-  dy_mm: 32.4804069210226
-  yaw_deg: 6.819728111898298
-  fitness: 38.0689821612866
+  - f09a9001e13df55d828690adb2def8
+  dx_mm: -3.8464309845395097
+  dy_mm: 30.42003362190036
+  yaw_deg: 4.268515397423775
+  fitness: 6.723423296000986
   from_initial:
-    dx_mm: -5.458722967678602
-    dy_mm: 39.82723867946813
-    yaw_deg: 8.593494550255057
-  swing_mm: 37.6988445600183
+    dx_mm: -4.476790558353753
+    dy_mm: 30.450661611331206
+    yaw_deg: 4.511543161472965
+  swing_mm: 10.907111005875375
 - kind: translation
-  direction_deg: 95.752
+  direction_deg: 95.848
   chromosome:
-  - 6f56cca564351376b84b4509944651
-  - 3d249127cd843cb8d2dc5b3de5a2c2
-  dx_mm: -3.9023606461531335
-  dy_mm: 38.742112458341154
-  yaw_deg: -6.1449014974355105
-  fitness: 44.39740208952353
+  - a377a80b0603e9f86d74389d9831ea
+  dx_mm: -3.4606761381730076
+  dy_mm: 33.79100269786868
+  yaw_deg: -4.568663613619716
+  fitness: 5.343281445826671
   from_initial:
-    dx_mm: -3.6635451686169653
-    dy_mm: 38.44474926286144
-    yaw_deg: -6.21803701399204
-  swing_mm: 46.11291648350055
+    dx_mm: -3.5695995362880537
+    dy_mm: 34.383834184103165
+    yaw_deg: -4.753004695626405
+  swing_mm: 8.934002350644972
+- kind: translation
+  direction_deg: 93.281
+  chromosome:
+  - a377a90a0603e9f86d74389d9831ea
+  dx_mm: -2.02937397915571
+  dy_mm: 35.4043843989008
+  yaw_deg: -4.703137977897999
+  fitness: 3.6096956549179118
+  from_initial:
+    dx_mm: -1.9844621064102883
+    dy_mm: 35.21683807029149
+    yaw_deg: -4.768151562247866
+  swing_mm: 9.714376243683029
+- kind: translation
+  direction_deg: 94.69
+  chromosome:
+  - b377a91a0403e9f86f74399d9722fa
+  dx_mm: -3.237366673436621
+  dy_mm: 39.46026968038116
+  yaw_deg: -4.1919888504404765
+  fitness: 9.420671378979804
+  from_initial:
+    dx_mm: -1.902555567554582
+    dy_mm: 39.045642129349744
+    yaw_deg: -4.27472900096648
+  swing_mm: 10.460865102623771
 - kind: translation
   direction_deg: 267.602
   chromosome:
@@ -7525,96 +8619,109 @@ repertoire:
     yaw_deg: 1.1610370836830328
   swing_mm: 13.39478059078879
 - kind: translation
-  direction_deg: 268.407
+  direction_deg: 269.16
   chromosome:
-  - 5b885767cd058bb762160792e5f9fc
-  dx_mm: -0.979499118746574
-  dy_mm: -35.22674484765318
-  yaw_deg: 4.344294939587799
-  fitness: 3.369490526741883
+  - 5b885767cd048bb7621607a2f5f9fc
+  dx_mm: -0.537826333592073
+  dy_mm: -36.687510757338636
+  yaw_deg: 4.564087138150029
+  fitness: 2.790102378025785
   from_initial:
-    dx_mm: -1.054485184009672
-    dy_mm: -35.24828636887879
-    yaw_deg: 4.220604020505888
-  swing_mm: 5.6252211597966095
+    dx_mm: -0.61205345646502
+    dy_mm: -36.55502055170416
+    yaw_deg: 4.469736867098034
+  swing_mm: 7.173953761781911
 - kind: translation
-  direction_deg: 268.448
+  direction_deg: 266.838
   chromosome:
-  - 8875b37bda9cf0bc8300e108f563f1
-  dx_mm: -0.9052039058363488
-  dy_mm: -33.40583831961493
-  yaw_deg: 7.9630080669150916
-  fitness: 11.136643160562357
+  - 5b885768cd058bb762160891e5f8fc
+  dx_mm: -1.913151996252579
+  dy_mm: -34.63644377139647
+  yaw_deg: 3.741564467760959
+  fitness: 3.088972183117526
   from_initial:
-    dx_mm: -0.6859686706910906
-    dy_mm: -33.347820440713456
-    yaw_deg: 7.809160189808096
-  swing_mm: 11.452063644317771
+    dx_mm: -2.314668942197458
+    dy_mm: -34.55287402286324
+    yaw_deg: 3.526333870431783
+  swing_mm: 6.432706145970043
 - kind: translation
-  direction_deg: 268.899
+  direction_deg: 267.936
   chromosome:
-  - 88759373da9cf0bc8100e108f5de7c
-  dx_mm: -0.613680167935281
-  dy_mm: -31.924458630070394
-  yaw_deg: 5.9474514261756015
-  fitness: 6.802593958969246
+  - 5b885768cd058bb762150891e5f8ec
+  dx_mm: -1.199095995655565
+  dy_mm: -33.27410501951402
+  yaw_deg: 3.3923493846576807
+  fitness: 2.035884130923889
   from_initial:
-    dx_mm: -0.9060696146782182
-    dy_mm: -31.940419859165694
-    yaw_deg: 5.8237118596242174
-  swing_mm: 6.710783336916286
+    dx_mm: -1.3350543474577152
+    dy_mm: -33.116821622484025
+    yaw_deg: 3.2297844587447466
+  swing_mm: 6.824690520083535
 - kind: translation
-  direction_deg: 269.282
+  direction_deg: 266.426
   chromosome:
-  - 8885b384db9cf0bb8101e11af563f2
-  dx_mm: -0.36072659266247226
-  dy_mm: -28.799636672590005
-  yaw_deg: 5.944549151429837
-  fitness: 4.685109634487665
+  - 5b885777cd059bb752161890e5f8fc
+  dx_mm: -1.928399626050719
+  dy_mm: -30.876320309993353
+  yaw_deg: 4.295276967382698
+  fitness: 2.5906237430016725
   from_initial:
-    dx_mm: -0.33411139448474086
-    dy_mm: -29.4301469407204
-    yaw_deg: 6.156961130784742
-  swing_mm: 3.853437167059283
+    dx_mm: -1.9603443264214755
+    dy_mm: -31.20243803472549
+    yaw_deg: 4.098183273838098
+  swing_mm: 8.681075361536818
 - kind: translation
-  direction_deg: 266.255
+  direction_deg: 266.227
   chromosome:
-  - 87b1e283cb9df0ab8301e119f66e87
-  dx_mm: -1.781110295916016
-  dy_mm: -27.211676267753393
-  yaw_deg: 5.3870979842928675
-  fitness: 3.1747413400575795
+  - 5b885677cd048bc762261890e5f8fc
+  dx_mm: -1.858945477347178
+  dy_mm: -28.186031257155335
+  yaw_deg: 3.818879147758751
+  fitness: 2.9181936929974444
   from_initial:
-    dx_mm: -1.8620554136768028
-    dy_mm: -27.153801989590207
-    yaw_deg: 5.196974100468614
-  swing_mm: 2.8363934976806013
+    dx_mm: -2.168411419861377
+    dy_mm: -28.18171998838958
+    yaw_deg: 3.6283966614842904
+  swing_mm: 8.683571552360664
 - kind: translation
-  direction_deg: 265.89
+  direction_deg: 269.811
   chromosome:
-  - 87b2c383cc9af0aa8202f139fe5fa6
-  dx_mm: -1.765926868676648
-  dy_mm: -24.578715539255054
-  yaw_deg: 3.4538757639638598
-  fitness: 3.375613561692864
+  - 5b884576cd048bb762261890e5f8fc
+  dx_mm: -0.08925845455241377
+  dy_mm: -27.08163402925252
+  yaw_deg: 3.435057371339845
+  fitness: 2.8130667316300393
   from_initial:
-    dx_mm: -1.4982638408024378
-    dy_mm: -24.155024312479732
-    yaw_deg: 3.658185605273381
-  swing_mm: 3.9992939136333185
+    dx_mm: -0.6610936170777283
+    dy_mm: -26.91780388777898
+    yaw_deg: 3.1887246640830518
+  swing_mm: 8.083038503418084
 - kind: translation
-  direction_deg: 267.967
+  direction_deg: 266.655
   chromosome:
-  - 9b9d6bd154b601be7592c4440fc43f
-  dx_mm: -0.7819076553038944
-  dy_mm: -22.03031029103211
-  yaw_deg: 1.6778022477930397
-  fitness: 7.4396105460695425
+  - 87b2c384cc9af0aa8202f139fe5fa6
+  dx_mm: -1.414537752131872
+  dy_mm: -24.199708155716024
+  yaw_deg: 2.740555692148575
+  fitness: 2.6659228557705092
   from_initial:
-    dx_mm: -1.0664435963418697
-    dy_mm: -22.14899808085634
-    yaw_deg: 1.3884209161928447
-  swing_mm: 13.297920689732752
+    dx_mm: -1.5327132987284382
+    dy_mm: -24.408070792470763
+    yaw_deg: 3.4341155379911488
+  swing_mm: 5.0803667536644745
+- kind: translation
+  direction_deg: 269.785
+  chromosome:
+  - 86b1e383cb9df0aa8411e12cf66f57
+  dx_mm: -0.08700110361161144
+  dy_mm: -23.16784408794202
+  yaw_deg: 4.680793216729334
+  fitness: 2.6381254367477447
+  from_initial:
+    dx_mm: -0.40121733911009955
+    dy_mm: -22.83770075972354
+    yaw_deg: 4.552957150647002
+  swing_mm: 4.352702186039269
 - kind: translation
   direction_deg: 267.695
   chromosome:
@@ -7642,44 +8749,44 @@ repertoire:
     yaw_deg: 2.508785075435568
   swing_mm: 4.033599375336594
 - kind: translation
-  direction_deg: 266.056
+  direction_deg: 267.929
   chromosome:
-  - 0f557c783453683c1c099068fc1ed6
-  dx_mm: -1.1116561341622808
-  dy_mm: -16.123955362050072
-  yaw_deg: -1.6560938951205482
-  fitness: 9.730207938670137
+  - 85b1e383cb9df0aa8421e22af66e67
+  dx_mm: -0.5864441617054312
+  dy_mm: -16.216201079394715
+  yaw_deg: 4.0820689529354945
+  fitness: 3.5283896256236638
   from_initial:
-    dx_mm: -1.3341173390101393
-    dy_mm: -15.978500899710784
-    yaw_deg: -1.7624836044868377
-  swing_mm: 9.452628478897191
+    dx_mm: -0.7016353541410993
+    dy_mm: -17.35253149786187
+    yaw_deg: 4.103761999458042
+  swing_mm: 5.258017668997682
 - kind: translation
-  direction_deg: 262.161
+  direction_deg: 263.703
   chromosome:
-  - 87bae283db9df0ab8513f129f56f89
-  dx_mm: -1.9801798742245444
-  dy_mm: -14.383333834692086
-  yaw_deg: 2.3517373677810314
-  fitness: 4.279143988369717
+  - 87b2e283db9df0ab7613f129f56f89
+  dx_mm: -1.6298103512649151
+  dy_mm: -14.769951437976815
+  yaw_deg: 1.9864090861190626
+  fitness: 2.61128090847846
   from_initial:
-    dx_mm: -1.684958182751476
-    dy_mm: -13.81063467338952
-    yaw_deg: 2.075137909422146
-  swing_mm: 5.044494346492738
+    dx_mm: -1.7430135962132285
+    dy_mm: -14.803484482772296
+    yaw_deg: 1.8977091397604657
+  swing_mm: 4.036702328649882
 - kind: translation
-  direction_deg: 262.665
+  direction_deg: 261.112
   chromosome:
-  - 0f556f4d2207894f521ab27df60ae6
-  dx_mm: -1.7142129201074343
-  dy_mm: -13.317517819261843
-  yaw_deg: -1.2737313549929454
-  fitness: 6.12926698824124
+  - 88bae283db9ef0ab8513f129f56f89
+  dx_mm: -1.9023906840006575
+  dy_mm: -12.165451094370622
+  yaw_deg: 2.6799969859060235
+  fitness: 4.5304101839890425
   from_initial:
-    dx_mm: -2.5568009989474594
-    dy_mm: -13.32004465012003
-    yaw_deg: -1.651339159838321
-  swing_mm: 14.436724406703428
+    dx_mm: -1.681754260271718
+    dy_mm: -11.592902185322982
+    yaw_deg: 2.5309049225094236
+  swing_mm: 10.292486452210438
 - kind: translation
   direction_deg: 261.347
   chromosome:
@@ -7694,57 +8801,57 @@ repertoire:
     yaw_deg: -0.1662011011316795
   swing_mm: 2.40190141800876
 - kind: translation
-  direction_deg: 261.353
+  direction_deg: 260.546
   chromosome:
-  - e977de6b809216f099a4c2d127bca4
-  dx_mm: -1.2520846285264602
-  dy_mm: -8.233472418855804
-  yaw_deg: -0.9086921802954897
-  fitness: 3.996217921208643
+  - ef708c947060f371ce785854e24d14
+  dx_mm: -1.5071931829804013
+  dy_mm: -9.051344701327817
+  yaw_deg: -2.3801488719683124
+  fitness: 3.3088796499452
   from_initial:
-    dx_mm: -0.7072655186878912
-    dy_mm: -6.1129923179100505
-    yaw_deg: -0.7566597566510767
-  swing_mm: 5.932845268302181
+    dx_mm: -1.449542056877579
+    dy_mm: -8.714200673830684
+    yaw_deg: -2.3557515060072376
+  swing_mm: 3.927334306011997
 - kind: translation
-  direction_deg: 259.962
+  direction_deg: 260.331
   chromosome:
-  - f9459f6a829216b299a4c3d127bca4
-  dx_mm: -1.3080696909120717
-  dy_mm: -7.3894848562802755
-  yaw_deg: -0.7264283985030064
-  fitness: 3.8321181766213765
+  - f9459f6a829216a299a4c3d127bca4
+  dx_mm: -1.1828102932584879
+  dy_mm: -6.9423325849117665
+  yaw_deg: -0.7268489155300507
+  fitness: 3.7008353191132595
   from_initial:
-    dx_mm: -1.0457119812167615
-    dy_mm: -7.663350912373842
-    yaw_deg: -0.897448280412242
-  swing_mm: 5.604866798284698
+    dx_mm: -0.9236629327026984
+    dy_mm: -7.29292752352083
+    yaw_deg: -0.9347622363041269
+  swing_mm: 5.431307717710798
 - kind: translation
-  direction_deg: 264.526
+  direction_deg: 258.738
   chromosome:
-  - a955da6a839616b699a5a68127bda4
-  dx_mm: -0.5055949647682225
-  dy_mm: -5.275890116923147
-  yaw_deg: 0.8565672682076317
-  fitness: 6.961614203728639
+  - f9459f6a839216b299a4c3d127bca4
+  dx_mm: -1.1559474860015677
+  dy_mm: -5.8050743153726945
+  yaw_deg: -0.43466150862139885
+  fitness: 2.597140228880512
   from_initial:
-    dx_mm: 0.5081482776953788
-    dy_mm: -5.606832814018606
-    yaw_deg: 0.5272156308602028
-  swing_mm: 7.375007862183581
+    dx_mm: -1.0025953842951374
+    dy_mm: -6.298578461667169
+    yaw_deg: -0.7094381266856806
+  swing_mm: 5.5813761788574405
 - kind: translation
-  direction_deg: 111.283
+  direction_deg: 95.732
   chromosome:
-  - 05e018d465b28885c373dbacf2d43a
-  dx_mm: -1.9335369564268108
-  dy_mm: 4.963601817519817
-  yaw_deg: 1.546621399283321
-  fitness: 4.542643864235203
+  - 947060f360c6c95854e24d44db588e
+  dx_mm: -0.54638762165748
+  dy_mm: 5.442884612215778
+  yaw_deg: -0.09357691371964785
+  fitness: 1.6587524088010979
   from_initial:
-    dx_mm: -1.3871653211810058
-    dy_mm: 5.692377055720832
-    yaw_deg: 1.461358162403958
-  swing_mm: 4.446728655518121
+    dx_mm: -0.14441891168192786
+    dy_mm: 5.443645672383742
+    yaw_deg: 0.05538871098346878
+  swing_mm: 12.39898896334571
 - kind: translation
   direction_deg: 104.838
   chromosome:
@@ -7772,31 +8879,31 @@ repertoire:
     yaw_deg: -0.3111317127927879
   swing_mm: 5.165515188816254
 - kind: translation
-  direction_deg: 96.492
+  direction_deg: 97.19
   chromosome:
-  - 883e3c099268dd0cb50f557d7c3364
-  dx_mm: -1.284267085100906
-  dy_mm: 11.28549499354044
-  yaw_deg: -1.8831492685970694
-  fitness: 4.070965417968598
+  - 783d1c0a9178ec1ed50f567b7c2464
+  dx_mm: -1.5041522212659617
+  dy_mm: 11.922637449987556
+  yaw_deg: -1.3785972205809598
+  fitness: 3.249399587643224
   from_initial:
-    dx_mm: -1.7228776733173623
-    dy_mm: 8.639238293636465
-    yaw_deg: -1.2765693540726737
-  swing_mm: 8.189512378900414
+    dx_mm: -2.096276790410109
+    dy_mm: 12.591243851574829
+    yaw_deg: -1.5551339740238677
+  swing_mm: 3.5807993713991273
 - kind: translation
-  direction_deg: 90.394
+  direction_deg: 97.525
   chromosome:
-  - d386351252c1a9f4673392a4a28069
-  dx_mm: -0.09171884748101984
-  dy_mm: 13.337267186089772
-  yaw_deg: -3.2903098086403406
-  fitness: 7.733005294532987
+  - 783d1c0a9178ec1ed60f567b7c2464
+  dx_mm: -1.7343532669434332
+  dy_mm: 13.128732300890587
+  yaw_deg: -1.6530426194862606
+  fitness: 3.110108251902649
   from_initial:
-    dx_mm: 0.36625311121136106
-    dy_mm: 13.177482929703661
-    yaw_deg: -4.020110245693364
-  swing_mm: 11.066928973400634
+    dx_mm: -1.8860243473905787
+    dy_mm: 12.595998471926954
+    yaw_deg: -1.539055020484649
+  swing_mm: 3.48777657690741
 - kind: translation
   direction_deg: 97.147
   chromosome:
@@ -7811,31 +8918,31 @@ repertoire:
     yaw_deg: -2.0659501091030696
   swing_mm: 3.3198109676507728
 - kind: translation
-  direction_deg: 94.897
+  direction_deg: 91.553
   chromosome:
-  - 784d1d0a9076ec0ed60f54797c2462
-  dx_mm: -1.5281264577919524
-  dy_mm: 17.837030649618203
-  yaw_deg: -2.4660213887821727
-  fitness: 2.848070937165441
+  - c386331352b088fc5641d4a4a29067
+  dx_mm: -0.4644439640649505
+  dy_mm: 17.12719145185008
+  yaw_deg: -1.005286093287244
+  fitness: 2.3349363242513856
   from_initial:
-    dx_mm: -1.8871607056021131
-    dy_mm: 18.078811513363974
-    yaw_deg: -2.5087855742686487
-  swing_mm: 4.365029112013941
+    dx_mm: 0.2484746515628578
+    dy_mm: 15.117748199750912
+    yaw_deg: -1.032418375136072
+  swing_mm: 8.855289837843598
 - kind: translation
-  direction_deg: 95.533
+  direction_deg: 94.515
   chromosome:
-  - 784e1d09907aec1ed60f547b7c2562
-  dx_mm: -1.893721581300564
-  dy_mm: 19.54846344219729
-  yaw_deg: -2.7262303636121583
-  fitness: 2.5581692640055156
+  - 794d1c0a9178ec1ed60f557b7c2463
+  dx_mm: -1.4489715116574284
+  dy_mm: 18.348343686766444
+  yaw_deg: -3.1119809758497112
+  fitness: 1.947403851285179
   from_initial:
-    dx_mm: -1.922861464612647
-    dy_mm: 19.598358710777756
-    yaw_deg: -2.963372726658208
-  swing_mm: 3.7570065157268644
+    dx_mm: -1.6787060060786536
+    dy_mm: 18.801507268980693
+    yaw_deg: -3.393999598757598
+  swing_mm: 3.6074593482021413
 - kind: translation
   direction_deg: 94.384
   chromosome:
@@ -7850,31 +8957,31 @@ repertoire:
     yaw_deg: -3.443655924142117
   swing_mm: 5.380510248786057
 - kind: translation
-  direction_deg: 93.098
+  direction_deg: 92.765
   chromosome:
-  - 784e1d0990e9fc0ef60f55697c3256
-  dx_mm: -1.2178611696342092
-  dy_mm: 22.505245795170985
-  yaw_deg: -4.215076859537181
-  fitness: 3.689761330041855
+  - 784e1d09907aec1ee60f545b7c2546
+  dx_mm: -1.0637492747671018
+  dy_mm: 22.02598622332288
+  yaw_deg: -3.9157017271059966
+  fitness: 2.9682198142884393
   from_initial:
-    dx_mm: -0.6280057947457373
-    dy_mm: 22.35216320331978
-    yaw_deg: -4.597464358516104
-  swing_mm: 3.6864513421575893
+    dx_mm: -1.0410585435386763
+    dy_mm: 22.05265513033149
+    yaw_deg: -4.071995997571914
+  swing_mm: 3.8007933885626186
 - kind: translation
-  direction_deg: 92.58
+  direction_deg: 93.451
   chromosome:
-  - d157b60362b399fc6841d4a3929076
-  dx_mm: -1.1023981519898336
-  dy_mm: 24.46263873694611
-  yaw_deg: -0.14519566794616987
-  fitness: 3.8198169929660235
+  - c277360362b399fc6841d4a2929076
+  dx_mm: -1.5244604001062645
+  dy_mm: 25.276563336541567
+  yaw_deg: 0.03777050670194243
+  fitness: 2.6998242751763653
   from_initial:
-    dx_mm: -1.0311019708396276
-    dy_mm: 24.130780617984726
-    yaw_deg: -0.28938347018725663
-  swing_mm: 7.269613601002678
+    dx_mm: -1.54852729989285
+    dy_mm: 24.734808999612017
+    yaw_deg: 0.06331091142895358
+  swing_mm: 9.162960079726943
 - kind: translation
   direction_deg: 93.681
   chromosome:
@@ -7889,44 +8996,70 @@ repertoire:
     yaw_deg: -5.213238612728161
   swing_mm: 2.770453444467962
 - kind: translation
-  direction_deg: 91.178
+  direction_deg: 90.358
   chromosome:
-  - 877a3e0c953cfe1fd70f448d7c2244
-  dx_mm: -0.6118522642508653
-  dy_mm: 29.757467036597113
-  yaw_deg: -7.7999460714785
-  fitness: 7.340019489631629
+  - 784e1d099188fe1ee60f546b7c3462
+  dx_mm: -0.17549347363289558
+  dy_mm: 28.067936150702362
+  yaw_deg: -5.575289922668334
+  fitness: 2.9651175627615256
   from_initial:
-    dx_mm: -0.08921676536471296
-    dy_mm: 28.983070355125523
-    yaw_deg: -8.124718152414722
-  swing_mm: 6.796888167502265
+    dx_mm: -0.04996246489584975
+    dy_mm: 27.94338599203019
+    yaw_deg: -5.603771839253179
+  swing_mm: 3.299577235567479
 - kind: translation
-  direction_deg: 92.881
+  direction_deg: 91.211
   chromosome:
-  - 777a3c0ca35afe1fe70f448d7c2444
-  dx_mm: -1.550488021827026
-  dy_mm: 30.810181668926234
-  yaw_deg: -5.870946038702073
-  fitness: 7.253643141000373
+  - a477a90b0603d9f86d74389d9831fa
+  dx_mm: -0.655769445229771
+  dy_mm: 31.016560465407302
+  yaw_deg: -3.490510794333622
+  fitness: 3.9578313154318847
   from_initial:
-    dx_mm: -1.950799226004978
-    dy_mm: 33.29694796816926
-    yaw_deg: -6.513436809288831
-  swing_mm: 5.346442339057323
+    dx_mm: -0.8454068759467075
+    dy_mm: 31.11774353971634
+    yaw_deg: -3.7109453377308097
+  swing_mm: 8.785953835534148
 - kind: translation
-  direction_deg: 92.106
+  direction_deg: 91.845
   chromosome:
-  - a477a91a0603e9f86d74489d9832fa
-  dx_mm: -1.2916887866687607
-  dy_mm: 35.130657186538066
-  yaw_deg: -4.0310499564490385
-  fitness: 3.3874470771419047
+  - a477a90a0603d9f86d74389d9831fa
+  dx_mm: -1.0518848342016316
+  dy_mm: 32.65416620596805
+  yaw_deg: -3.174001891240575
+  fitness: 3.2637014988941586
   from_initial:
-    dx_mm: -1.243232705633089
-    dy_mm: 34.93472267685673
-    yaw_deg: -4.099556866535249
-  swing_mm: 5.629850952917854
+    dx_mm: -1.2374064077041582
+    dy_mm: 32.28260557719321
+    yaw_deg: -3.3345440905285426
+  swing_mm: 9.3233200349078
+- kind: translation
+  direction_deg: 90.042
+  chromosome:
+  - a477a9090603e9f86d74389d9831fa
+  dx_mm: -0.0254406732268129
+  dy_mm: 34.96970704560904
+  yaw_deg: -3.7663172505079574
+  fitness: 2.818551757413103
+  from_initial:
+    dx_mm: -0.36940992727045036
+    dy_mm: 34.356301668672494
+    yaw_deg: -3.8275980252334114
+  swing_mm: 9.366147416424665
+- kind: translation
+  direction_deg: 90.403
+  chromosome:
+  - a477990a0603e9f86d75389d9831f9
+  dx_mm: -0.25973766056930725
+  dy_mm: 36.92999441102941
+  yaw_deg: -3.440759580460048
+  fitness: 2.9604867924404745
+  from_initial:
+    dx_mm: -0.31854437336174957
+    dy_mm: 36.56941285480459
+    yaw_deg: -3.6567585811364594
+  swing_mm: 6.820417007047895
 - kind: translation
   direction_deg: 272.062
   chromosome:
@@ -7941,83 +9074,122 @@ repertoire:
     yaw_deg: -0.4391401883621493
   swing_mm: 37.77592845061127
 - kind: translation
-  direction_deg: 270.868
+  direction_deg: 270.416
   chromosome:
-  - 5b885567cf258bb762160792e5f9fc
-  dx_mm: 0.4586370994579525
-  dy_mm: -30.273026604788743
-  yaw_deg: 3.440556831653515
-  fitness: 3.7297081550925104
+  - 5b885567cf258bb762060792f5f9fc
+  dx_mm: 0.2654691650336065
+  dy_mm: -36.57556466315105
+  yaw_deg: 3.2684269591536204
+  fitness: 3.7671281538651735
   from_initial:
-    dx_mm: 0.46582487341968465
-    dy_mm: -30.190338726448893
-    yaw_deg: 3.297164044601698
-  swing_mm: 9.969050716481185
+    dx_mm: 0.16011368981969232
+    dy_mm: -36.366476999162465
+    yaw_deg: 3.185911672372088
+  swing_mm: 10.840959015367956
 - kind: translation
-  direction_deg: 270.985
+  direction_deg: 270.533
   chromosome:
-  - 8885b384db9cf0bb8101e118f563f1
-  dx_mm: 0.48328086911184864
-  dy_mm: -28.09626216736307
-  yaw_deg: 6.118153635106321
-  fitness: 4.7573055252653385
+  - 5b885767cd058bb762160890e5f8fc
+  dx_mm: 0.3177279391468589
+  dy_mm: -34.14612715923607
+  yaw_deg: 4.096601666570624
+  fitness: 3.2202242493109345
   from_initial:
-    dx_mm: 0.5540634506914422
-    dy_mm: -28.10301039285442
-    yaw_deg: 6.1706268031040725
-  swing_mm: 3.770725397373168
+    dx_mm: 0.01459261412829346
+    dy_mm: -33.97168685562734
+    yaw_deg: 3.9078636717310644
+  swing_mm: 6.2665638487602555
 - kind: translation
-  direction_deg: 270.611
+  direction_deg: 270.918
   chromosome:
-  - 8885b384db9cf0bb8101e118e563f1
-  dx_mm: 0.2881818302585394
-  dy_mm: -27.00281150637815
-  yaw_deg: 5.82845987604037
-  fitness: 5.217189734830223
+  - 5b885767cd048bb8621607a2e6f9fc
+  dx_mm: 0.5232051152016779
+  dy_mm: -32.66330266573948
+  yaw_deg: 4.58820385851053
+  fitness: 2.7672668000824876
   from_initial:
-    dx_mm: 0.4679377601258945
-    dy_mm: -27.176093592229797
-    yaw_deg: 5.886273174292034
-  swing_mm: 4.157134064551577
+    dx_mm: 0.6723096935583713
+    dy_mm: -32.56225685792458
+    yaw_deg: 4.39942416094756
+  swing_mm: 6.941015539764536
 - kind: translation
-  direction_deg: 274.522
+  direction_deg: 273.027
   chromosome:
-  - 8885b184db9cf0bb8111e11af563f2
-  dx_mm: 1.9572952965861852
-  dy_mm: -24.750292707755314
-  yaw_deg: 5.498288965494791
-  fitness: 3.5373721754490264
+  - 5b895467cf268cb762160792e5f9fc
+  dx_mm: 1.621101097761906
+  dy_mm: -30.655629720135902
+  yaw_deg: 3.939984411706289
+  fitness: 3.2232482476285296
   from_initial:
-    dx_mm: 2.074599332475393
-    dy_mm: -25.690822198924227
-    yaw_deg: 5.770876309941079
-  swing_mm: 2.849741473420822
+    dx_mm: 1.3493015602988707
+    dy_mm: -30.705614921117885
+    yaw_deg: 3.909577676395412
+  swing_mm: 10.9619882101388
 - kind: translation
-  direction_deg: 274.152
+  direction_deg: 270.07
   chromosome:
-  - 8875b374cf9ce1bb8901e108f563d1
-  dx_mm: 1.6386207114998879
-  dy_mm: -22.572489638472895
-  yaw_deg: 5.351647734681313
-  fitness: 4.7845412620938355
+  - 5b885767cd059bb653161890e5f8fb
+  dx_mm: 0.036128969598771016
+  dy_mm: -29.58146257318112
+  yaw_deg: 4.133198393559768
+  fitness: 2.726243745006317
   from_initial:
-    dx_mm: 1.4472772439578812
-    dy_mm: -22.542392539383663
-    yaw_deg: 5.279885784477244
-  swing_mm: 9.884561116633904
+    dx_mm: -0.2054916404213835
+    dy_mm: -29.616997856609338
+    yaw_deg: 3.9422610998905774
+  swing_mm: 7.514139295846057
 - kind: translation
-  direction_deg: 271.983
+  direction_deg: 271.544
   chromosome:
-  - 2c79cb5d6f96cc2d5b540398ecad3e
-  dx_mm: 0.7356035126359672
-  dy_mm: -21.242012382211886
-  yaw_deg: 1.504473615108658
-  fitness: 5.112779853977157
+  - 5b885767cd059bb762161890e5f9ec
+  dx_mm: 0.7295024981084334
+  dy_mm: -27.072375361368103
+  yaw_deg: 3.894922432788107
+  fitness: 2.9455845321488234
   from_initial:
-    dx_mm: 1.0022137665945765
-    dy_mm: -20.19309766919179
-    yaw_deg: 1.350802138178842
-  swing_mm: 8.011208405725483
+    dx_mm: 0.3479219263092038
+    dy_mm: -27.776163586798738
+    yaw_deg: 3.7615738771991274
+  swing_mm: 9.087565899652768
+- kind: translation
+  direction_deg: 272.873
+  chromosome:
+  - 86b1e383cb9df0aa8611e02af66f67
+  dx_mm: 1.2092156807288297
+  dy_mm: -24.091051072511007
+  yaw_deg: 5.41582343907906
+  fitness: 2.892276943650815
+  from_initial:
+    dx_mm: 1.0926052586693948
+    dy_mm: -24.38097710099658
+    yaw_deg: 5.382906113131733
+  swing_mm: 4.596648522585343
+- kind: translation
+  direction_deg: 273.13
+  chromosome:
+  - 86b1e383cb9ef0aa8411e02bf66f47
+  dx_mm: 1.3109203662440434
+  dy_mm: -23.97599147491549
+  yaw_deg: 5.237784492695184
+  fitness: 3.1625009604661405
+  from_initial:
+    dx_mm: 0.8995435050738176
+    dy_mm: -24.402040028429823
+    yaw_deg: 5.238949324051187
+  swing_mm: 4.003334428589141
+- kind: translation
+  direction_deg: 274.384
+  chromosome:
+  - 2c89c96d6e99be2b5d660397fc9d4c
+  dx_mm: 1.5658909233436895
+  dy_mm: -20.425912816987296
+  yaw_deg: 2.0588440006603794
+  fitness: 2.8261767865471303
+  from_initial:
+    dx_mm: 1.5083779687188683
+    dy_mm: -22.88003441903795
+    yaw_deg: 1.8077358777549324
+  swing_mm: 7.568035345433052
 - kind: translation
   direction_deg: 274.192
   chromosome:
@@ -8045,44 +9217,44 @@ repertoire:
     yaw_deg: 0.5406312733862799
   swing_mm: 10.23889200166982
 - kind: translation
-  direction_deg: 276.484
+  direction_deg: 275.814
   chromosome:
-  - 85b1e383cb9df0aa8421e12af66f67
-  dx_mm: 1.6797378907724216
-  dy_mm: -14.778420996243046
-  yaw_deg: 5.32030901565547
-  fitness: 3.3386972169426725
+  - 2c79cb5d6f98be2b5b7603a3fc9d3e
+  dx_mm: 1.6144654918771728
+  dy_mm: -15.854858835216309
+  yaw_deg: 1.881064327656988
+  fitness: 2.994084684436875
   from_initial:
-    dx_mm: 1.2003002643066818
-    dy_mm: -16.11217993619389
-    yaw_deg: 5.332746512624726
-  swing_mm: 4.735176599652291
+    dx_mm: 1.8302855590342153
+    dy_mm: -16.194560786354778
+    yaw_deg: 1.7129672885685496
+  swing_mm: 8.898496365562732
 - kind: translation
-  direction_deg: 273.57
+  direction_deg: 274.127
   chromosome:
-  - f66f828031e283cc8cf0aa9303e11a
-  dx_mm: 0.7820538080147447
-  dy_mm: -12.535475897623682
-  yaw_deg: 1.1617119430265128
-  fitness: 9.317508485168986
+  - ef608d946560e362a27952d4e26510
+  dx_mm: 0.9211743495299074
+  dy_mm: -12.765990356813631
+  yaw_deg: -3.152360262044674
+  fitness: 4.760670216958984
   from_initial:
-    dx_mm: -1.7376752287590151
-    dy_mm: -10.084637972186103
-    yaw_deg: 2.2329744082252594
-  swing_mm: 12.607957664470398
+    dx_mm: 0.34025130309297497
+    dy_mm: -11.30501791749599
+    yaw_deg: -2.514626399527786
+  swing_mm: 8.359125272842514
 - kind: translation
-  direction_deg: 271.815
+  direction_deg: 272.82
   chromosome:
-  - ef708d947060f370c6795854e24d04
-  dx_mm: 0.3390616948174146
-  dy_mm: -10.699299047180478
-  yaw_deg: -2.5779545822818974
-  fitness: 2.3791216072576264
+  - ef708c947060f371ce675854e24d05
+  dx_mm: 0.5547191399934519
+  dy_mm: -11.262637130614253
+  yaw_deg: -2.133553423750206
+  fitness: 1.9544776924985074
   from_initial:
-    dx_mm: 0.01795062723656915
-    dy_mm: -9.911813723803283
-    yaw_deg: -2.4069535294933924
-  swing_mm: 6.709291980187042
+    dx_mm: 0.22768567159060393
+    dy_mm: -10.62168900116078
+    yaw_deg: -1.9336829085375322
+  swing_mm: 5.496022205593515
 - kind: translation
   direction_deg: 276.351
   chromosome:
@@ -8097,57 +9269,57 @@ repertoire:
     yaw_deg: -2.6630543103316118
   swing_mm: 6.382539162728482
 - kind: translation
-  direction_deg: 273.12
+  direction_deg: 284.144
   chromosome:
-  - e94c72957d6d168a21c9625b4b597e
-  dx_mm: 0.3778626194007605
-  dy_mm: -6.931282151285851
-  yaw_deg: -0.10629349060561288
-  fitness: 7.3757036886970715
+  - ee1fe70d4d8d7b2453777a3c0b9a3d
+  dx_mm: 1.6255008836474913
+  dy_mm: -6.450520754740344
+  yaw_deg: -0.5903755403417779
+  fitness: 2.5614063192922467
   from_initial:
-    dx_mm: -0.9380237435189585
-    dy_mm: -8.519059595919094
-    yaw_deg: 0.3515583241091834
-  swing_mm: 6.8927095636617715
+    dx_mm: -0.6080541627715822
+    dy_mm: -5.220580604273457
+    yaw_deg: -0.7435102986450438
+  swing_mm: 2.8403069037407365
 - kind: translation
-  direction_deg: 288.105
+  direction_deg: 280.824
   chromosome:
-  - fe1fc70d4d8d7c2453777a3c099a3d
-  dx_mm: 1.8483675130987123
-  dy_mm: -5.653342250736793
-  yaw_deg: -1.0420284981758445
-  fitness: 3.333710002422177
+  - ee1fe70d4d8d7c2453777a3c0a9a3d
+  dx_mm: 1.1123651340576786
+  dy_mm: -5.817878841667646
+  yaw_deg: -0.8945759278427663
+  fitness: 3.0974373063728664
   from_initial:
-    dx_mm: 1.5203549949239583
-    dy_mm: -5.718035657520863
-    yaw_deg: -1.2371554974908405
-  swing_mm: 4.730211182794143
+    dx_mm: 0.7234944215178137
+    dy_mm: -5.850742539847549
+    yaw_deg: -1.1280118039930604
+  swing_mm: 3.6873901315785917
 - kind: translation
-  direction_deg: 88.224
+  direction_deg: 88.112
   chromosome:
-  - 16b299a4c7c027bca4b9559e6a82b2
-  dx_mm: 0.17765325980012725
-  dy_mm: 5.727914740177937
-  yaw_deg: 0.5605512501817012
-  fitness: 5.0819019597380315
+  - 947060f370c6c95854e24c45db588d
+  dx_mm: 0.18061825580443794
+  dy_mm: 5.479024439598426
+  yaw_deg: 0.37427816847640216
+  fitness: 2.5963109080637814
   from_initial:
-    dx_mm: -0.9268008129394242
-    dy_mm: 4.983744145350089
-    yaw_deg: 0.06243116695580127
-  swing_mm: 10.147461967655628
+    dx_mm: -1.6116223535198406
+    dy_mm: 4.967358503688587
+    yaw_deg: 0.015121267147233811
+  swing_mm: 10.440610120790941
 - kind: translation
-  direction_deg: 87.109
+  direction_deg: 88.931
   chromosome:
-  - 947060f370c6c95854e24d44db588d
-  dx_mm: 0.31428588518167533
-  dy_mm: 6.223242109332721
-  yaw_deg: 0.3645640994321193
-  fitness: 4.174003373828496
+  - 947060f370c6c95854e24d44db588e
+  dx_mm: 0.11828108941507318
+  dy_mm: 6.337284183657469
+  yaw_deg: 0.3525703417064658
+  fitness: 3.6525747899179217
   from_initial:
-    dx_mm: -3.4424948896854914
-    dy_mm: 5.230711436083214
-    yaw_deg: -0.8939663761424589
-  swing_mm: 10.614964253704837
+    dx_mm: -3.438096083089441
+    dy_mm: 5.309846503491848
+    yaw_deg: -0.8916713671543457
+  swing_mm: 10.428063621943268
 - kind: translation
   direction_deg: 88.145
   chromosome:
@@ -8227,83 +9399,122 @@ repertoire:
     yaw_deg: -1.439298704908726
   swing_mm: 7.935208192239352
 - kind: translation
-  direction_deg: 86.917
+  direction_deg: 89.64
   chromosome:
-  - 784e1d099178fe1ee60e547b7c3462
-  dx_mm: 1.1075909883621777
-  dy_mm: 20.56154530584091
-  yaw_deg: -5.349712898896664
-  fitness: 3.167184207193968
+  - 784e1d09907aec1ef60f545b7c2546
+  dx_mm: 0.13591754240882603
+  dy_mm: 21.602933010977026
+  yaw_deg: -4.3659935601490165
+  fitness: 2.6931981984204616
   from_initial:
-    dx_mm: 0.8412214349422945
-    dy_mm: 20.796406453134853
-    yaw_deg: -5.211039018474362
-  swing_mm: 3.132352816933424
+    dx_mm: 0.025239455322983887
+    dy_mm: 21.45743817201146
+    yaw_deg: -4.556307490759348
+  swing_mm: 3.925888136845382
 - kind: translation
-  direction_deg: 89.234
+  direction_deg: 89.3
   chromosome:
-  - d277360362b399fc6841d4a2929066
-  dx_mm: 0.31422712044018797
-  dy_mm: 23.495435664837775
-  yaw_deg: -0.6175170404256426
-  fitness: 4.329104339666445
+  - d277360362b389fc6841d4a2929076
+  dx_mm: 0.2772305386898465
+  dy_mm: 22.67473550507841
+  yaw_deg: -0.5626845939132998
+  fitness: 3.914712008929805
   from_initial:
-    dx_mm: 0.6051704192375611
-    dy_mm: 23.08663389004638
-    yaw_deg: -0.8419869318634193
-  swing_mm: 8.560755688062333
+    dx_mm: 0.5627947791204547
+    dy_mm: 22.46796306301175
+    yaw_deg: -0.7440766690741196
+  swing_mm: 7.9353456678666765
 - kind: translation
-  direction_deg: 87.729
+  direction_deg: 85.831
   chromosome:
-  - 778a4c0a9c0efe1ef70f447e8b2463
-  dx_mm: 0.9696189229687876
-  dy_mm: 24.45417677638266
-  yaw_deg: -5.2646087837245705
-  fitness: 5.315654787603913
+  - 877b4d2c9a5efe2fe70f447d7c2454
+  dx_mm: 1.8430248142675651
+  dy_mm: 25.286088248559984
+  yaw_deg: -7.001732222819594
+  fitness: 3.1739474566400854
   from_initial:
-    dx_mm: 1.0697050510800727
-    dy_mm: 24.348999216692032
-    yaw_deg: -5.3667146779290755
-  swing_mm: 5.71918374175476
+    dx_mm: 1.7468731866585998
+    dy_mm: 24.855702229612
+    yaw_deg: -7.125973956647026
+  swing_mm: 3.7389994500299273
 - kind: translation
-  direction_deg: 86.374
+  direction_deg: 89.851
   chromosome:
-  - 677d3c0ba089fe1fc70f445c7d2344
-  dx_mm: 1.733969807053317
-  dy_mm: 27.359667340556534
-  yaw_deg: -6.928536701825415
-  fitness: 2.8371342054157207
+  - 794e1d0990e9fd0ef60f55697c3256
+  dx_mm: 0.06912096751061828
+  dy_mm: 26.592578549181567
+  yaw_deg: -6.1217635464877675
+  fitness: 2.7757988192357232
   from_initial:
-    dx_mm: 1.5964884720026513
-    dy_mm: 27.26601384879121
-    yaw_deg: -7.004114480330205
-  swing_mm: 4.720724695922293
+    dx_mm: 0.2845497243786219
+    dy_mm: 26.70226679046264
+    yaw_deg: -6.483691709501195
+  swing_mm: 4.500590638542132
 - kind: translation
-  direction_deg: 89.078
+  direction_deg: 86.068
   chromosome:
-  - 776a4c0a9c0efe1ee70f447e7b2463
-  dx_mm: 0.4511967552298167
-  dy_mm: 28.029341832039684
-  yaw_deg: -6.113955684627708
-  fitness: 4.648211583204634
+  - 877b3c2c9a5ffe2fe70f448d7c2454
+  dx_mm: 1.9637644627175166
+  dy_mm: 28.57233679883818
+  yaw_deg: -7.2052043469047415
+  fitness: 2.9433268452914643
   from_initial:
-    dx_mm: 0.8718805530570981
-    dy_mm: 27.801861097563734
-    yaw_deg: -6.3419746043717495
-  swing_mm: 3.7894367012455867
+    dx_mm: 1.9207830869232325
+    dy_mm: 28.02517022298486
+    yaw_deg: -7.311884412724806
+  swing_mm: 3.093699755857216
 - kind: translation
-  direction_deg: 89.424
+  direction_deg: 89.156
   chromosome:
-  - 9386351312c1a9fc6733d2a4a29068
-  dx_mm: 0.3025893239123907
-  dy_mm: 30.11937094616362
-  yaw_deg: -1.6441292198948059
-  fitness: 6.590975665270639
+  - a476a90b0503d9f86d74389d9831fa
+  dx_mm: 0.46857088519910406
+  dy_mm: 31.822406802818662
+  yaw_deg: -3.6379946635370866
+  fitness: 2.712921631893132
   from_initial:
-    dx_mm: 0.27905371745233876
-    dy_mm: 29.94059975182414
-    yaw_deg: -1.8573274020234956
-  swing_mm: 15.243433961550286
+    dx_mm: 0.517380227516951
+    dy_mm: 31.555926656061814
+    yaw_deg: -3.777602779550712
+  swing_mm: 8.862955692428269
+- kind: translation
+  direction_deg: 89.887
+  chromosome:
+  - a477a90a0603e9f76d74389d9831fa
+  dx_mm: 0.0669951836164849
+  dy_mm: 33.8299345118692
+  yaw_deg: -3.7343437960856734
+  fitness: 2.7213244027583756
+  from_initial:
+    dx_mm: -0.05208576048288096
+    dy_mm: 33.28975165275119
+    yaw_deg: -3.9571178009967327
+  swing_mm: 10.320160653005034
+- kind: translation
+  direction_deg: 89.611
+  chromosome:
+  - a477a9191603e9f86d74489d9832f9
+  dx_mm: 0.23513208326417298
+  dy_mm: 34.632698345278165
+  yaw_deg: -4.3692474420150536
+  fitness: 2.6556364375159722
+  from_initial:
+    dx_mm: 0.20777461182125145
+    dy_mm: 34.534373797009444
+    yaw_deg: -4.4501281552334095
+  swing_mm: 6.027036187864251
+- kind: translation
+  direction_deg: 89.763
+  chromosome:
+  - a477a90a0603e9f85d74389d9831fa
+  dx_mm: 0.1499364319440808
+  dy_mm: 36.30638813426502
+  yaw_deg: -4.161323286437348
+  fitness: 2.923997196560961
+  from_initial:
+    dx_mm: 0.059613572265517514
+    dy_mm: 35.78451623761537
+    yaw_deg: -4.365647470538441
+  swing_mm: 9.552995899203843
 - kind: translation
   direction_deg: 87.886
   chromosome:
@@ -8318,19 +9529,31 @@ repertoire:
     yaw_deg: 0.4397488932361389
   swing_mm: 37.500686916109274
 - kind: translation
-  direction_deg: 275.415
+  direction_deg: 274.467
   chromosome:
-  - 44b1547c2a64563f1884040d7d87f4
-  - 44b9517c2b24563a38cc039d61b390
-  dx_mm: 3.2466210291626716
-  dy_mm: -34.2504712193475
-  yaw_deg: -0.5176474414610843
-  fitness: 16.126685899279604
+  - 3e1dbf0652b8bf45a686daceb4067e
+  dx_mm: 2.745333249630696
+  dy_mm: -35.140447756916146
+  yaw_deg: -0.07529183133512038
+  fitness: 7.3263405487970115
   from_initial:
-    dx_mm: 2.129984758013859
-    dy_mm: -33.222065515003614
-    yaw_deg: -0.678832011391721
-  swing_mm: 14.80531467093091
+    dx_mm: 5.106905865905542
+    dy_mm: -33.615188110896504
+    yaw_deg: 0.37548941236904515
+  swing_mm: 29.089397149009248
+- kind: translation
+  direction_deg: 273.992
+  chromosome:
+  - 5b895367cf268cb762160792e6f9fc
+  dx_mm: 2.1423711992106096
+  dy_mm: -30.696834984429408
+  yaw_deg: 4.064439272937337
+  fitness: 3.4715475675638032
+  from_initial:
+    dx_mm: 2.148448810177086
+    dy_mm: -30.145840457952335
+    yaw_deg: 3.7126459162614327
+  swing_mm: 10.956504962794641
 - kind: translation
   direction_deg: 275.261
   chromosome:
@@ -8345,57 +9568,57 @@ repertoire:
     yaw_deg: 5.961218306089616
   swing_mm: 2.833968322950972
 - kind: translation
-  direction_deg: 276.999
+  direction_deg: 277.898
   chromosome:
-  - 7884c283dbabf0bc7201d018d365b1
-  dx_mm: 3.3775329308060407
-  dy_mm: -27.51279432337418
-  yaw_deg: 7.576592001713296
-  fitness: 3.4716441768298245
+  - 7894c284dbabf0bc7101d018d375b2
+  dx_mm: 3.876009857672295
+  dy_mm: -27.938673708120497
+  yaw_deg: 7.858722073988302
+  fitness: 3.0124963831399194
   from_initial:
-    dx_mm: 4.0286413883258145
-    dy_mm: -20.684198569954525
-    yaw_deg: 6.465068646829264
-  swing_mm: 3.1940723304384444
+    dx_mm: 3.86180870689322
+    dy_mm: -27.977229999278187
+    yaw_deg: 7.84381755728657
+  swing_mm: 3.1550757980916146
 - kind: translation
-  direction_deg: 275.341
+  direction_deg: 275.903
   chromosome:
-  - 2ca9c96d6f98bd2b5c760398fc8d5d
-  dx_mm: 2.340728325714637
-  dy_mm: -25.0373797876509
-  yaw_deg: -0.22455560124606025
-  fitness: 4.129150539205811
+  - 2c89d96d6f89bd2b5d660297fc9e3c
+  dx_mm: 2.537021129488892
+  dy_mm: -24.537159668547066
+  yaw_deg: 0.9807539453134393
+  fitness: 2.8452483541869187
   from_initial:
-    dx_mm: 1.3912188742924454
-    dy_mm: -22.62918955927437
-    yaw_deg: 0.16068295769622182
-  swing_mm: 5.041524707186761
+    dx_mm: 2.2381727227013393
+    dy_mm: -24.251141428627765
+    yaw_deg: 0.9285817353874062
+  swing_mm: 5.720359442999907
 - kind: translation
-  direction_deg: 277.39
+  direction_deg: 279.668
   chromosome:
-  - 8885b184db9cf0bb8111e11ad563f2
-  dx_mm: 2.991447032244916
-  dy_mm: -23.06300167581732
-  yaw_deg: 5.443918880880312
-  fitness: 3.0061989812949728
+  - 8985b184db9cf0bb8011e11ad563f2
+  dx_mm: 3.7891157285844375
+  dy_mm: -22.242684080233726
+  yaw_deg: 6.01016945121221
+  fitness: 2.6368492790143367
   from_initial:
-    dx_mm: 3.26500854613752
-    dy_mm: -23.542299311091522
-    yaw_deg: 5.617798050384211
-  swing_mm: 2.4072033512939535
+    dx_mm: 3.818364277077256
+    dy_mm: -22.203980381176244
+    yaw_deg: 5.953672733711092
+  swing_mm: 2.0363442187595706
 - kind: translation
-  direction_deg: 277.829
+  direction_deg: 277.106
   chromosome:
-  - 2c89c96d6f99be2b5c660397fc9d4c
-  dx_mm: 3.0190377861224666
-  dy_mm: -21.95764947153594
-  yaw_deg: 1.466263951322106
-  fitness: 3.2707906342357522
+  - 2c89c96d6f89be2b5d660397fc9e3c
+  dx_mm: 2.5855556367089703
+  dy_mm: -20.740460852945766
+  yaw_deg: 1.4217840896175875
+  fitness: 2.1622751495170562
   from_initial:
-    dx_mm: 2.6047687141112092
-    dy_mm: -20.458669212088694
-    yaw_deg: 1.4066724112531916
-  swing_mm: 7.871499569284291
+    dx_mm: 2.329160969695552
+    dy_mm: -23.222436991278926
+    yaw_deg: 1.3826197919669443
+  swing_mm: 6.964547860533313
 - kind: translation
   direction_deg: 280.905
   chromosome:
@@ -8423,18 +9646,18 @@ repertoire:
     yaw_deg: 1.6675598447454638
   swing_mm: 9.300172053212467
 - kind: translation
-  direction_deg: 279.999
+  direction_deg: 282.55
   chromosome:
-  - 3c89c95d6e97ae2b5c7603a8dc9d4d
-  dx_mm: 2.5707946498797694
-  dy_mm: -14.581914547830497
-  yaw_deg: 0.019632059608637467
-  fitness: 2.849305986848089
+  - ef608d946160e362a27953d0e24510
+  dx_mm: 3.1547150809389137
+  dy_mm: -14.171150165733948
+  yaw_deg: -4.58082846735447
+  fitness: 2.006159453255595
   from_initial:
-    dx_mm: 2.5099187532882783
-    dy_mm: -13.83764374078089
-    yaw_deg: 0.08824038073569812
-  swing_mm: 7.320229244980294
+    dx_mm: 3.1518879481087207
+    dy_mm: -13.585831070863454
+    yaw_deg: -4.592090622868692
+  swing_mm: 8.50533112693568
 - kind: translation
   direction_deg: 280.519
   chromosome:
@@ -8462,44 +9685,57 @@ repertoire:
     yaw_deg: -3.202670805001887
   swing_mm: 7.646776995084162
 - kind: translation
-  direction_deg: 289.887
+  direction_deg: 294.192
   chromosome:
-  - fe1fe70d4d8d7c2453777a3c0b9a3d
-  dx_mm: 3.024075218441397
-  dy_mm: -8.360001714305557
-  yaw_deg: -1.3940126091898957
-  fitness: 3.302517859585641
+  - 883e3c099268fc0eb40f5e7d7c3374
+  dx_mm: 3.6787648065829552
+  dy_mm: -8.188602344050928
+  yaw_deg: 0.4884140060421932
+  fitness: 3.272599689195824
   from_initial:
-    dx_mm: 2.1245347909466794
-    dy_mm: -7.9868413086532275
-    yaw_deg: -1.7050078223502267
-  swing_mm: 3.4055988825131895
+    dx_mm: 3.545991887026424
+    dy_mm: -8.244202016765351
+    yaw_deg: 0.4115503784008994
+  swing_mm: 8.332478188861991
 - kind: translation
-  direction_deg: 302.264
+  direction_deg: 288.731
   chromosome:
-  - 6d29bbec60ae2ebd29627284e33ae1
-  dx_mm: 3.955542040500923
-  dy_mm: -6.265812544260095
-  yaw_deg: -0.20656846586866004
-  fitness: 2.8606897745054485
+  - fe1fe70d4d8d7c2453777a3c0b9b5d
+  dx_mm: 2.6886419444941883
+  dy_mm: -7.92889943805148
+  yaw_deg: -1.6118692174688354
+  fitness: 2.5993384615153152
   from_initial:
-    dx_mm: 3.822345043440899
-    dy_mm: -6.894868551131384
-    yaw_deg: -0.1976629577759082
-  swing_mm: 11.09307212044719
+    dx_mm: 2.168176039189995
+    dy_mm: -7.978951209745994
+    yaw_deg: -1.8890898797144093
+  swing_mm: 3.3777208953811986
 - kind: translation
-  direction_deg: 293.142
+  direction_deg: 298.076
   chromosome:
-  - 7885c283dbabf0bb7241e108d465b1
-  dx_mm: 2.502505942382709
-  dy_mm: -5.855059162174905
-  yaw_deg: 2.2691275257839654
-  fitness: 3.767948623619808
+  - 883f3c0a9268fc0eb40f5e7d7c3374
+  dx_mm: 3.161973285394121
+  dy_mm: -5.927722025009974
+  yaw_deg: -0.11347498913921764
+  fitness: 3.1232292305061344
   from_initial:
-    dx_mm: 2.851276915548356
-    dy_mm: -2.7975629647278457
-    yaw_deg: 1.0780016805011439
-  swing_mm: 5.5262951280183215
+    dx_mm: 3.0363390345013856
+    dy_mm: -5.8845788936166
+    yaw_deg: -0.10778414743544754
+  swing_mm: 10.438419424161069
+- kind: translation
+  direction_deg: 320.273
+  chromosome:
+  - 4b597ee94b76957d6d179a21c9624b
+  dx_mm: 3.86154462835799
+  dy_mm: -3.2090357011460937
+  yaw_deg: 0.4131229650730378
+  fitness: 2.696319294708261
+  from_initial:
+    dx_mm: 3.575196844707116
+    dy_mm: -3.434613334409969
+    yaw_deg: 0.12133165838668797
+  swing_mm: 7.203011068174755
 - kind: translation
   direction_deg: 39.925
   chromosome:
@@ -8514,18 +9750,18 @@ repertoire:
     yaw_deg: -0.9330398032912314
   swing_mm: 4.726863636946833
 - kind: translation
-  direction_deg: 58.305
+  direction_deg: 64.958
   chromosome:
-  - 9373dc8b65c29c9f6b55b8209bd6af
-  dx_mm: 3.0011904044063114
-  dy_mm: 4.860269755692887
-  yaw_deg: 0.17984242863886174
-  fitness: 5.109161777619117
+  - 0f408d7c26c60f557e7f708c9471e0
+  dx_mm: 2.5386643472995374
+  dy_mm: 5.433677831911563
+  yaw_deg: -1.0293093082364804
+  fitness: 3.8546994716609584
   from_initial:
-    dx_mm: 3.459422724592895
-    dy_mm: 4.252740047042271
-    yaw_deg: 0.15781160616981957
-  swing_mm: 4.817243712833264
+    dx_mm: 2.3283471252458097
+    dy_mm: 5.104403381136853
+    yaw_deg: -1.012514258227523
+  swing_mm: 6.43681488924614
 - kind: translation
   direction_deg: 58.882
   chromosome:
@@ -8540,31 +9776,31 @@ repertoire:
     yaw_deg: 0.1968648423543818
   swing_mm: 10.98592850467382
 - kind: translation
-  direction_deg: 66.839
+  direction_deg: 72.269
   chromosome:
-  - 5b480a9526707f565aa564450376ab
-  dx_mm: 3.928156954420074
-  dy_mm: 9.182262399788634
-  yaw_deg: -0.15857243141761895
-  fitness: 5.297107242378548
+  - 01e028f159b27885c183dbabf1bc72
+  dx_mm: 3.1686431487346596
+  dy_mm: 9.910102599666478
+  yaw_deg: 2.9816883795622466
+  fitness: 2.790021794761383
   from_initial:
-    dx_mm: 4.439215002947697
-    dy_mm: 9.485745169346325
-    yaw_deg: -0.10122063279652842
-  swing_mm: 7.686145868778493
+    dx_mm: 3.06560116620556
+    dy_mm: 10.437335847781146
+    yaw_deg: 3.201926479118973
+  swing_mm: 6.561557826614809
 - kind: translation
-  direction_deg: 74.484
+  direction_deg: 73.639
   chromosome:
-  - 01e028f159c27885c183db9bf1bc72
-  dx_mm: 2.9835838044191947
-  dy_mm: 10.746752342264346
-  yaw_deg: 3.113236924310213
-  fitness: 3.5376763896437637
+  - 01e028f159c37985c183db9bf1bc72
+  dx_mm: 3.5164982583945914
+  dy_mm: 11.97844488907182
+  yaw_deg: 2.872407102872277
+  fitness: 2.5686805610047787
   from_initial:
-    dx_mm: 2.540463181554923
-    dy_mm: 10.770729860831997
-    yaw_deg: 3.121361040032337
-  swing_mm: 7.129507768588876
+    dx_mm: 3.16262417102611
+    dy_mm: 11.937502989121779
+    yaw_deg: 2.711761617068381
+  swing_mm: 7.055976560366349
 - kind: translation
   direction_deg: 79.047
   chromosome:
@@ -8592,18 +9828,18 @@ repertoire:
     yaw_deg: -1.471342947701091
   swing_mm: 7.132502100502652
 - kind: translation
-  direction_deg: 78.639
+  direction_deg: 78.231
   chromosome:
-  - d377340362c179fc5841d4a3a29067
-  dx_mm: 3.5167286520224965
-  dy_mm: 17.502055516704395
-  yaw_deg: -1.3032682879534174
-  fitness: 4.38884867805286
+  - a0aa746ab9beb4b9e6fc89464aabde
+  dx_mm: 3.641888559196743
+  dy_mm: 17.479307793976286
+  yaw_deg: 0.046551825524461785
+  fitness: 3.4031447564128885
   from_initial:
-    dx_mm: 4.611701101488061
-    dy_mm: 18.62300055912462
-    yaw_deg: -1.2280884513032526
-  swing_mm: 8.41890007034055
+    dx_mm: 3.251721644403638
+    dy_mm: 17.353907477140062
+    yaw_deg: -0.22862038518152034
+  swing_mm: 2.9294958642703834
 - kind: translation
   direction_deg: 79.027
   chromosome:
@@ -8644,84 +9880,83 @@ repertoire:
     yaw_deg: -1.406670136509385
   swing_mm: 7.871485065410306
 - kind: translation
-  direction_deg: 81.34
+  direction_deg: 85.431
   chromosome:
-  - 487208d55d4a58fdf9f6e6b8e98e03
-  dx_mm: 3.7240363905598253
-  dy_mm: 24.449409278584397
-  yaw_deg: 3.203633477067552
-  fitness: 47.81987377335601
+  - 877b3d2c9a5ffe2fe70f447d7c2454
+  dx_mm: 2.0387669469811915
+  dy_mm: 25.51358885608734
+  yaw_deg: -7.039906497781844
+  fitness: 3.3162018513306104
   from_initial:
-    dx_mm: 3.2744621000012106
-    dy_mm: 23.515674107909273
-    yaw_deg: 3.034190946160464
-  swing_mm: 46.97370408041361
+    dx_mm: 1.9271674296119412
+    dy_mm: 25.07638252091257
+    yaw_deg: -7.164453825496376
+  swing_mm: 3.2070557669483826
 - kind: translation
-  direction_deg: 84.584
+  direction_deg: 84.942
   chromosome:
-  - 877a3d2b9a4efe1ff70f448d7c2454
-  dx_mm: 2.562116567332848
-  dy_mm: 27.024592094878322
-  yaw_deg: -6.767009349390816
-  fitness: 5.025942485462728
+  - 877a3c2c9a5ffe2fd70f447d7c2454
+  dx_mm: 2.3412549841755963
+  dy_mm: 26.449659766620407
+  yaw_deg: -6.799776455682512
+  fitness: 3.4580766209133893
   from_initial:
-    dx_mm: 2.1107860152833746
-    dy_mm: 23.970100318418243
-    yaw_deg: -6.316408931509796
-  swing_mm: 3.4789789267243396
+    dx_mm: 2.0442520326480484
+    dy_mm: 25.949461610099057
+    yaw_deg: -6.905453596588854
+  swing_mm: 3.233603846788904
 - kind: translation
-  direction_deg: 84.929
+  direction_deg: 85.58
   chromosome:
-  - 877a3d2c9a4efe2fe70f448d7c2454
-  dx_mm: 2.6424398067142314
-  dy_mm: 29.780266282906133
-  yaw_deg: -7.24411039602111
-  fitness: 3.5038666171875414
+  - 877a3c2c9a5ffe2fe70f448d7c2454
+  dx_mm: 2.2813374630594216
+  dy_mm: 29.51239980357075
+  yaw_deg: -7.175379338402416
+  fitness: 3.3358750830116244
   from_initial:
-    dx_mm: 2.44149973597405
-    dy_mm: 29.13448542723899
-    yaw_deg: -7.335517075903615
-  swing_mm: 3.14482043196725
+    dx_mm: 2.0748970434028426
+    dy_mm: 28.9277433989012
+    yaw_deg: -7.260013571009789
+  swing_mm: 3.109573234773409
 - kind: translation
-  direction_deg: 82.64
+  direction_deg: 84.545
   chromosome:
-  - 87723d2c9a4efe2fe70f448d7c2454
-  dx_mm: 3.9643953211618825
-  dy_mm: 30.690985325698183
-  yaw_deg: -7.911492444440315
-  fitness: 6.3034589461038735
+  - 876b3d2c8a5ffe2fe70f448d7c2354
+  dx_mm: 2.995298021588467
+  dy_mm: 31.362945852196873
+  yaw_deg: -7.326082699058722
+  fitness: 3.7372470269077844
   from_initial:
-    dx_mm: 3.5793517980099168
-    dy_mm: 31.38442792597188
-    yaw_deg: -8.354189765684112
-  swing_mm: 5.0468600549442195
+    dx_mm: 2.6548700983276623
+    dy_mm: 32.70983564079224
+    yaw_deg: -7.481107770806482
+  swing_mm: 2.7311486997759875
 - kind: translation
-  direction_deg: 83.509
+  direction_deg: 86.088
   chromosome:
-  - 837a3d2c9a4efe2fe70f448d7c2354
-  dx_mm: 3.755370970647021
-  dy_mm: 33.00857845362185
-  yaw_deg: -7.0892402115476045
-  fitness: 5.937867882778171
+  - 867a3d2c8a5ffe2fe70f448d7c2354
+  dx_mm: 2.2159810443006567
+  dy_mm: 32.401928938974656
+  yaw_deg: -6.533593974272933
+  fitness: 4.13317653893877
   from_initial:
-    dx_mm: 3.7232572368843186
-    dy_mm: 32.492347191593225
-    yaw_deg: -7.228121741261985
-  swing_mm: 5.8502783118832875
+    dx_mm: 2.5397652258099463
+    dy_mm: 29.22684317889779
+    yaw_deg: -6.4488777946450115
+  swing_mm: 2.553816684585759
 - kind: translation
-  direction_deg: 83.886
+  direction_deg: 83.602
   chromosome:
-  - 6d3dfc4b2e5cd7542d3a07befe54b0
-  - 7264885038e48802f6338b63331341
-  dx_mm: 3.68701963284886
-  dy_mm: 34.42352837135341
-  yaw_deg: -2.624705698990123
-  fitness: 16.117779769233067
+  - c1e2404bf98179253140ba59f89d47
+  dx_mm: 3.8941017997198277
+  dy_mm: 34.72535796831498
+  yaw_deg: -0.2938775745287173
+  fitness: 4.09663658228785
   from_initial:
-    dx_mm: 2.763224497470542
-    dy_mm: 38.412319477073005
-    yaw_deg: -2.1251459026866617
-  swing_mm: 30.841580295796078
+    dx_mm: 3.9101455345170457
+    dy_mm: 35.82753013106739
+    yaw_deg: -0.41823942531723196
+  swing_mm: 27.95407511401586
 - kind: translation
   direction_deg: 277.306
   chromosome:
@@ -8736,44 +9971,83 @@ repertoire:
     yaw_deg: 0.2995363430735438
   swing_mm: 29.697627336778538
 - kind: translation
-  direction_deg: 278.433
+  direction_deg: 278.95
   chromosome:
-  - a8a90ad94d6d068c296434b00ecf44
-  dx_mm: 4.281848136525041
-  dy_mm: -28.880431598659193
-  yaw_deg: 0.690207257516434
-  fitness: 4.676938446768467
+  - 3e1dbf0662b8bf45a686dabfb4167e
+  dx_mm: 5.228567519554036
+  dy_mm: -33.19774165741277
+  yaw_deg: 0.49102566455094954
+  fitness: 2.9722578565431115
   from_initial:
-    dx_mm: 4.603354314637982
-    dy_mm: -29.48948790665761
-    yaw_deg: 0.40389280404727573
-  swing_mm: 41.63937627924728
+    dx_mm: 5.180666173945992
+    dy_mm: -33.93812603239367
+    yaw_deg: 0.6013583496799553
+  swing_mm: 29.759269599017138
 - kind: translation
-  direction_deg: 280.819
+  direction_deg: 278.452
   chromosome:
-  - 2c89c96d6f98bd2b5c760398fc9d5d
-  dx_mm: 4.7168259447260805
-  dy_mm: -24.683109188415358
-  yaw_deg: 0.1865196029451407
-  fitness: 5.393846890699533
+  - 7894c283dbabf0bc7201d018d375b2
+  dx_mm: 4.472453241013991
+  dy_mm: -30.097772812837864
+  yaw_deg: 7.408333588773267
+  fitness: 2.664118745280323
   from_initial:
-    dx_mm: 3.9068337436969776
-    dy_mm: -24.125856452606477
-    yaw_deg: 0.26974760549346233
-  swing_mm: 6.144844477803262
+    dx_mm: 5.279497914846367
+    dy_mm: -22.36852967324478
+    yaw_deg: 6.3137287983531145
+  swing_mm: 3.0914375301523873
 - kind: translation
-  direction_deg: 281.571
+  direction_deg: 278.376
   chromosome:
-  - 2c89cb5d6fb8be2b6c8603a7fc9d3c
-  dx_mm: 4.5701361151393165
-  dy_mm: -22.321582807878862
-  yaw_deg: 2.0660739512569206
-  fitness: 4.513932140750296
+  - 3e1dbf0662b8bf45a686caceb4167e
+  dx_mm: 4.359357902195063
+  dy_mm: -29.606672605521887
+  yaw_deg: -0.32507469952175183
+  fitness: 2.567035218843823
   from_initial:
-    dx_mm: 4.629795393465778
-    dy_mm: -22.206774950792603
-    yaw_deg: 1.8901120617159133
-  swing_mm: 9.04783835127336
+    dx_mm: 4.1624710455791005
+    dy_mm: -30.02644309332908
+    yaw_deg: -0.20521290407960582
+  swing_mm: 31.13326712655061
+- kind: translation
+  direction_deg: 279.392
+  chromosome:
+  - 7984c283dbabf0bc7201d018d365b2
+  dx_mm: 4.354774141052161
+  dy_mm: -26.327611251856588
+  yaw_deg: 6.35311914621283
+  fitness: 6.8508136243162685
+  from_initial:
+    dx_mm: 4.729081232588102
+    dy_mm: -22.123550860696106
+    yaw_deg: 5.789322319126441
+  swing_mm: 4.168148282244614
+- kind: translation
+  direction_deg: 279.569
+  chromosome:
+  - 2c89c96d6f89bd2b5d660397fc9e3c
+  dx_mm: 4.228242137671337
+  dy_mm: -25.080395488090073
+  yaw_deg: 0.5674017276151576
+  fitness: 4.007588398797997
+  from_initial:
+    dx_mm: 3.6619913836833384
+    dy_mm: -25.267609789735463
+    yaw_deg: 0.6729741919316933
+  swing_mm: 5.856179689338647
+- kind: translation
+  direction_deg: 282.778
+  chromosome:
+  - 2c89cb5d6fb7be2b7c8603a3fc9d3c
+  dx_mm: 5.096040228703895
+  dy_mm: -22.471028200121197
+  yaw_deg: 1.818205620986646
+  fitness: 2.925531338928849
+  from_initial:
+    dx_mm: 3.8343046433895087
+    dy_mm: -25.942907507865392
+    yaw_deg: 1.8622502937285215
+  swing_mm: 8.549826403115745
 - kind: translation
   direction_deg: 282.818
   chromosome:
@@ -8788,44 +10062,44 @@ repertoire:
     yaw_deg: 2.4006954060496617
   swing_mm: 9.020955733413205
 - kind: translation
-  direction_deg: 281.856
+  direction_deg: 284.843
   chromosome:
-  - 2c89cb5d6f98be2b5c8603a7fc9d3e
-  dx_mm: 4.062884761211422
-  dy_mm: -19.35415742297458
-  yaw_deg: 1.405069555975809
-  fitness: 2.4821903391908897
+  - 9985b174dc9cf0bb8011e11ad463f2
+  dx_mm: 5.194265977766632
+  dy_mm: -19.600567324183558
+  yaw_deg: 5.254846829191347
+  fitness: 2.3995850822948754
   from_initial:
-    dx_mm: 3.825879691905196
-    dy_mm: -19.118182489673277
-    yaw_deg: 1.247262203388837
-  swing_mm: 8.904668051528695
+    dx_mm: 5.469824192519896
+    dy_mm: -19.647045516658274
+    yaw_deg: 5.376228217328885
+  swing_mm: 2.2519624806257834
 - kind: translation
-  direction_deg: 282.719
+  direction_deg: 286.075
   chromosome:
-  - 2c89cb5d6f98be2adc8603a7fc9d3e
-  dx_mm: 4.055424582215876
-  dy_mm: -17.967939487097357
-  yaw_deg: 2.294913977982884
-  fitness: 3.6454444578645155
+  - 2c894b5d6f98be2b54870397fcac4e
+  dx_mm: 4.776239981457421
+  dy_mm: -16.575001397694123
+  yaw_deg: 3.521186889071988
+  fitness: 3.0641780075363974
   from_initial:
-    dx_mm: 3.4526725851095392
-    dy_mm: -17.97545197951804
-    yaw_deg: 2.0785561922413387
-  swing_mm: 10.338784027461877
+    dx_mm: 5.122112853674075
+    dy_mm: -16.295489128030972
+    yaw_deg: 3.416847671020623
+  swing_mm: 9.78426697148548
 - kind: translation
-  direction_deg: 287.816
+  direction_deg: 287.113
   chromosome:
-  - 2c894b5d6f98be2b548603a7fcad3e
-  dx_mm: 5.112784493294546
-  dy_mm: -15.90876057810501
-  yaw_deg: 3.5519675213226742
-  fitness: 3.4451946299360596
+  - 2c894b5d6f98be2b548603a7fcac4e
+  dx_mm: 4.614180545338728
+  dy_mm: -14.986365637928165
+  yaw_deg: 3.4497779921804783
+  fitness: 3.2266970600258893
   from_initial:
-    dx_mm: 0.002894124856758556
-    dy_mm: -18.577112943953566
-    yaw_deg: 3.064989643151595
-  swing_mm: 8.716154744276038
+    dx_mm: 4.734963007234271
+    dy_mm: -14.081975609877409
+    yaw_deg: 3.4875843704661125
+  swing_mm: 9.874721401388955
 - kind: translation
   direction_deg: 294.509
   chromosome:
@@ -8840,70 +10114,70 @@ repertoire:
     yaw_deg: 4.614045987569941
   swing_mm: 7.758260348692859
 - kind: translation
-  direction_deg: 295.467
+  direction_deg: 292.164
   chromosome:
-  - 77fc7641d4a3b29087d3863f0352c0
-  dx_mm: 5.514483123591088
-  dy_mm: -11.578562039412237
-  yaw_deg: -1.5438509646179481
-  fitness: 6.218793302275642
+  - 2c894b5d6f979e2b548603a7fcad3e
+  dx_mm: 4.594720586173093
+  dy_mm: -11.279236122181395
+  yaw_deg: 1.6668329621197149
+  fitness: 4.332778593851237
   from_initial:
-    dx_mm: 5.045892904759283
-    dy_mm: -12.26070122669418
-    yaw_deg: -1.610545620371838
-  swing_mm: 11.308289383443213
+    dx_mm: 4.98184071789664
+    dy_mm: -11.809353396761448
+    yaw_deg: 1.5701155450051747
+  swing_mm: 6.444340704208788
 - kind: translation
-  direction_deg: 304.434
+  direction_deg: 298.859
   chromosome:
-  - 86a7ab0c8f396b8f9f108f721db2fb
-  dx_mm: 5.714157459310914
-  dy_mm: -8.334710060173608
-  yaw_deg: 2.85603260469646
-  fitness: 3.0454554455510543
+  - 86a79c0c8f396b8f9f108f721db2fb
+  dx_mm: 4.575050699882011
+  dy_mm: -8.30160165961098
+  yaw_deg: 2.712944268142987
+  fitness: 2.701847642738914
   from_initial:
-    dx_mm: 5.811511698862947
-    dy_mm: -8.029370734955172
-    yaw_deg: 2.406954930813687
-  swing_mm: 7.302713377036327
+    dx_mm: 4.660801823429691
+    dy_mm: -7.8228821835158895
+    yaw_deg: 2.3126285450423074
+  swing_mm: 8.157403202716383
 - kind: translation
-  direction_deg: 300.963
+  direction_deg: 305.987
   chromosome:
-  - 8885b184db9cf8bb8111e11ef563f2
-  dx_mm: 4.18871064269552
-  dy_mm: -6.981516102767607
-  yaw_deg: 2.355083465770304
-  fitness: 4.414898900703761
+  - 86a7ac0c8f396b8f9f118f721db2fb
+  dx_mm: 4.492465539021241
+  dy_mm: -6.186365405087343
+  yaw_deg: 2.1715556850712043
+  fitness: 2.1556740016193627
   from_initial:
-    dx_mm: 4.246106891059458
-    dy_mm: -7.102852146895671
-    yaw_deg: 2.323698134249941
-  swing_mm: 4.034731593575499
+    dx_mm: 4.568065392456982
+    dy_mm: -5.687616377888142
+    yaw_deg: 1.5951998991354193
+  swing_mm: 6.369455757604977
 - kind: translation
-  direction_deg: 314.941
+  direction_deg: 313.936
   chromosome:
-  - f65e8787b1e184cb9cf8ab8503f22a
-  dx_mm: 4.894400821278441
-  dy_mm: -4.904511217278195
-  yaw_deg: 0.5164204481448161
-  fitness: 6.411786139368423
+  - 8885b184db9cf8bb7121e11ef463f2
+  dx_mm: 4.441143131558759
+  dy_mm: -4.60918429686858
+  yaw_deg: 1.2803245752921097
+  fitness: 2.4408004639395853
   from_initial:
-    dx_mm: 5.588242037835702
-    dy_mm: -4.780360362430053
-    yaw_deg: 0.4358121549165079
-  swing_mm: 5.427816073854992
+    dx_mm: 7.684284757979298
+    dy_mm: -10.895948830131568
+    yaw_deg: 5.137534557999153
+  swing_mm: 2.1655925730650476
 - kind: translation
-  direction_deg: 335.128
+  direction_deg: 326.53
   chromosome:
-  - 4b597ee94b76957d6d169a21c9625b
-  dx_mm: 5.939015921582729
-  dy_mm: -2.7532260556354133
-  yaw_deg: -0.04145772583114161
-  fitness: 3.204100431445825
+  - 4b597ee94c76957c6d178a21c9615b
+  dx_mm: 5.853015523487182
+  dy_mm: -3.8696275726357143
+  yaw_deg: 0.2496670490713035
+  fitness: 2.1938750273175534
   from_initial:
-    dx_mm: 5.695648248502249
-    dy_mm: -2.8734940855103965
-    yaw_deg: -0.42614391752229974
-  swing_mm: 6.362399995808845
+    dx_mm: 5.635053507631445
+    dy_mm: -3.993012641440932
+    yaw_deg: -0.11114018823703901
+  swing_mm: 5.293838439894671
 - kind: translation
   direction_deg: 356.787
   chromosome:
@@ -8918,44 +10192,44 @@ repertoire:
     yaw_deg: 1.2353520614074718
   swing_mm: 4.701856879900376
 - kind: translation
-  direction_deg: 15.932
+  direction_deg: 1.578
   chromosome:
-  - 02e129f46f8787b1e283cb9df479bb
-  dx_mm: 4.815012322134205
-  dy_mm: 1.3745264412054723
-  yaw_deg: -0.7487288490589946
-  fitness: 5.577707161130682
+  - b66f7788b1e283cb7df09a8303e149
+  dx_mm: 5.646087014571453
+  dy_mm: 0.15550350604578708
+  yaw_deg: 0.795069195796737
+  fitness: 3.658808957918067
   from_initial:
-    dx_mm: 5.646300079248313
-    dy_mm: 1.6291796079789032
-    yaw_deg: -0.4972057898364529
-  swing_mm: 4.68190916306197
+    dx_mm: 5.631505083341442
+    dy_mm: 0.7026164335065205
+    yaw_deg: 0.9457233006578921
+  swing_mm: 4.593057545401731
 - kind: translation
-  direction_deg: 33.268
+  direction_deg: 29.105
   chromosome:
-  - 795854e24d84ef548d946060f370c6
-  dx_mm: 4.988416481224794
-  dy_mm: 3.2727507655594184
-  yaw_deg: -1.3105993930232804
-  fitness: 3.25143382071552
+  - 099068fc1ed60f55fc7b3453694e1c
+  dx_mm: 5.951274659002019
+  dy_mm: 3.313170509420069
+  yaw_deg: -0.5783648428667888
+  fitness: 2.700875010407957
   from_initial:
-    dx_mm: 4.845005265662962
-    dy_mm: 4.791913115556934
-    yaw_deg: -1.5187302849343334
-  swing_mm: 4.359676472042463
+    dx_mm: 5.421965263265762
+    dy_mm: 4.272189883291486
+    yaw_deg: -1.422011314581072
+  swing_mm: 3.6173782095703833
 - kind: translation
-  direction_deg: 39.405
+  direction_deg: 39.108
   chromosome:
-  - a4c3d127bca4e9559f6a829216b299
-  dx_mm: 5.171869503043046
-  dy_mm: 4.24905249469322
-  yaw_deg: -0.6262845953112304
-  fitness: 3.728685325823742
+  - a4c3d127bba4e955af6a819216b29a
+  dx_mm: 5.3499886242829096
+  dy_mm: 4.349131243453549
+  yaw_deg: -0.5055903368042974
+  fitness: 2.9647152187083297
   from_initial:
-    dx_mm: 5.001145370917868
-    dy_mm: 4.5437038706275805
-    yaw_deg: -0.7136523083201743
-  swing_mm: 5.727429007027016
+    dx_mm: 5.229992396215515
+    dy_mm: 4.6064960487505635
+    yaw_deg: -0.4956373361260498
+  swing_mm: 7.1287649369490165
 - kind: translation
   direction_deg: 52.351
   chromosome:
@@ -8970,31 +10244,31 @@ repertoire:
     yaw_deg: -4.010869355631632
   swing_mm: 8.785594688676074
 - kind: translation
-  direction_deg: 58.121
+  direction_deg: 60.19
   chromosome:
-  - 01e018d466f2808dc373d3acf0bb72
-  dx_mm: 5.777975165646594
-  dy_mm: 9.290182481570014
-  yaw_deg: 1.3728221819529405
-  fitness: 7.012165009131322
+  - 7953d4e24510ef607d944160e362a2
+  dx_mm: 5.446054734763987
+  dy_mm: 9.505333966365527
+  yaw_deg: -3.6032067142077038
+  fitness: 2.4735694096011707
   from_initial:
-    dx_mm: 8.577492233076873
-    dy_mm: 14.982713703466242
-    yaw_deg: 2.2220821048688117
-  swing_mm: 8.64389759436417
+    dx_mm: 5.057367136628681
+    dy_mm: 9.601543832278344
+    yaw_deg: -3.5530210605672456
+  swing_mm: 6.757686373434924
 - kind: translation
-  direction_deg: 64.713
+  direction_deg: 65.119
   chromosome:
-  - 03e109f66f8587b1e293da9df2ab84
-  dx_mm: 5.570638399853371
-  dy_mm: 11.791796629926509
-  yaw_deg: 3.0702159769660957
-  fitness: 5.190368374510218
+  - 23f102f65f8787b1e183cb9df1ab85
+  dx_mm: 4.652113039330064
+  dy_mm: 10.030859929409466
+  yaw_deg: 2.1028736697205392
+  fitness: 4.881689188392471
   from_initial:
-    dx_mm: 5.514202612643663
-    dy_mm: 12.061608818242192
-    yaw_deg: 2.9774592947066463
-  swing_mm: 5.10970421414084
+    dx_mm: 4.784571979493402
+    dy_mm: 10.1932416994054
+    yaw_deg: 2.4035893563218034
+  swing_mm: 4.075848983790756
 - kind: translation
   direction_deg: 64.985
   chromosome:
@@ -9009,109 +10283,174 @@ repertoire:
     yaw_deg: -4.614045995029147
   swing_mm: 7.810408845818193
 - kind: translation
-  direction_deg: 70.659
+  direction_deg: 69.582
   chromosome:
-  - 01e0a8e365c07885c173db9bf0ba72
-  dx_mm: 5.069759992373233
-  dy_mm: 14.443753830181127
-  yaw_deg: 4.629784892115137
-  fitness: 3.6350275975618476
+  - 01e0a8e365c07885c173db9bf1ba72
+  dx_mm: 5.379136586554331
+  dy_mm: 14.449932999949562
+  yaw_deg: 4.53528422147364
+  fitness: 2.9467088698454136
   from_initial:
-    dx_mm: 5.1344321684712995
-    dy_mm: 15.099993350212019
-    yaw_deg: 4.634547615648716
-  swing_mm: 6.188406958077132
+    dx_mm: -2.4676345606817063
+    dy_mm: 5.195564142732661
+    yaw_deg: 2.2398790784160743
+  swing_mm: 7.328221139201188
 - kind: translation
-  direction_deg: 74.193
+  direction_deg: 74.743
   chromosome:
-  - 7953d4e24510ef608d946160e36222
-  dx_mm: 5.065691967651794
-  dy_mm: 17.893704440545157
-  yaw_deg: -5.0251827248214544
-  fitness: 5.358265684362244
+  - a0aa746ab9aeb4b9e6fb89464aabde
+  dx_mm: 4.621994127670413
+  dy_mm: 16.945626530805676
+  yaw_deg: 0.24509712733178163
+  fitness: 3.4831081649904876
   from_initial:
-    dx_mm: 4.714623217305234
-    dy_mm: 17.435370140870628
-    yaw_deg: -4.938282820400034
-  swing_mm: 7.224143437791493
+    dx_mm: 4.279339685662667
+    dy_mm: 16.85097281786538
+    yaw_deg: -0.027285022308196755
+  swing_mm: 2.9652916747198983
 - kind: translation
-  direction_deg: 76.824
+  direction_deg: 77.024
   chromosome:
-  - a0aa736ab9beb4bae6fc89464aabde
-  dx_mm: 4.2656088331636415
-  dy_mm: 18.221216356405915
-  yaw_deg: 0.09273913432698998
-  fitness: 3.229760703122218
+  - a0aa746ab9beb4bae6fc89464aabde
+  dx_mm: 4.2145271504130974
+  dy_mm: 18.289556579561875
+  yaw_deg: 0.10363570003634721
+  fitness: 3.1904202463635016
   from_initial:
-    dx_mm: 3.7970181134650742
-    dy_mm: 18.152990855784974
-    yaw_deg: -0.22184515068918717
-  swing_mm: 3.166546847660747
+    dx_mm: 3.7398443276880426
+    dy_mm: 18.20496041481793
+    yaw_deg: -0.2182654331577027
+  swing_mm: 3.1619534363661104
 - kind: translation
-  direction_deg: 76.149
+  direction_deg: 77.903
   chromosome:
-  - 90a9736bb9aeb4bae6fc89475aabce
-  dx_mm: 4.98972793430336
-  dy_mm: 20.236559202083768
-  yaw_deg: 1.3957728783039667
-  fitness: 4.710902908426969
+  - d376371362b399fc6841d4a3929066
+  dx_mm: 4.317233342930585
+  dy_mm: 20.143786669160875
+  yaw_deg: -1.4543118437234648
+  fitness: 3.293779966360438
   from_initial:
-    dx_mm: 4.767294380068132
-    dy_mm: 20.330518597435905
-    yaw_deg: 1.0812155827405603
-  swing_mm: 4.228604648260967
+    dx_mm: 3.682019747806496
+    dy_mm: 19.030905703872314
+    yaw_deg: -1.559606873361335
+  swing_mm: 7.907037480744807
 - kind: translation
-  direction_deg: 79.501
+  direction_deg: 79.529
   chromosome:
-  - d376360362b289fc6742d4a3929067
-  dx_mm: 4.47110763406992
-  dy_mm: 24.125419092228675
-  yaw_deg: -0.02738748724772208
-  fitness: 5.5760896084331595
+  - 877b3d2c9e5ffe2fe70f447d7c2454
+  dx_mm: 4.160297811802356
+  dy_mm: 22.510348339214588
+  yaw_deg: -6.944884156782347
+  fitness: 3.4522380815875673
   from_initial:
-    dx_mm: 3.2054828908415343
-    dy_mm: 22.707338748718087
-    yaw_deg: -0.4536086678101681
-  swing_mm: 6.499912544222859
+    dx_mm: 3.90597592215462
+    dy_mm: 22.3145009115975
+    yaw_deg: -7.051756852187758
+  swing_mm: 3.397307181604732
 - kind: translation
-  direction_deg: 81.275
+  direction_deg: 77.819
   chromosome:
-  - 5756f5f130bb9bcb4ff973d626b292
-  dx_mm: 4.28223091301172
-  dy_mm: 27.90285570459946
-  yaw_deg: -0.4264688488045093
-  fitness: 5.295941780598239
+  - 776a4d0a9c0eee1ef70f447e7b3473
+  dx_mm: 5.2168879902142695
+  dy_mm: 24.16730024613451
+  yaw_deg: -5.996809674574587
+  fitness: 2.985179565962438
   from_initial:
-    dx_mm: 4.60336621998173
-    dy_mm: 29.48948975771042
-    yaw_deg: -0.4038995047080047
-  swing_mm: 42.61552872256094
+    dx_mm: 5.428195389878913
+    dy_mm: 23.914637061835258
+    yaw_deg: -6.2093306686176435
+  swing_mm: 2.1958347734599264
 - kind: translation
-  direction_deg: 79.611
+  direction_deg: 81.519
   chromosome:
-  - 6cdad080cd60467eeb2387d3e5f757
-  dx_mm: 5.464918359225579
-  dy_mm: 29.80839887138078
-  yaw_deg: 5.707973104724873
-  fitness: 14.345695716449747
+  - c1e2404bf98079354140bb49e98d47
+  dx_mm: 4.11022303867217
+  dy_mm: 27.563662196204827
+  yaw_deg: -0.5178946984554452
+  fitness: 2.597324987748153
   from_initial:
-    dx_mm: 5.4442652400786855
-    dy_mm: 29.14266199494684
-    yaw_deg: 5.242144861649401
-  swing_mm: 44.12264401647768
+    dx_mm: 3.942664645372295
+    dy_mm: 27.875108419828525
+    yaw_deg: -0.6642327466680489
+  swing_mm: 26.925497874009412
 - kind: translation
-  direction_deg: 82.854
+  direction_deg: 80.53
   chromosome:
-  - c1e2404bf98179253140ba59f99d47
-  dx_mm: 4.3591905652931695
-  dy_mm: 34.77179705677116
-  yaw_deg: -0.12576905001149546
-  fitness: 3.7174418450462188
+  - c1e2404bf98079354140bb49e99d47
+  dx_mm: 4.9850985173673195
+  dy_mm: 29.88669036730508
+  yaw_deg: 0.11681560392540043
+  fitness: 3.3883567305139564
   from_initial:
-    dx_mm: 4.315724706375484
-    dy_mm: 35.5057671633083
-    yaw_deg: -0.29953548791555373
-  swing_mm: 29.59180318687329
+    dx_mm: 4.734468597314926
+    dy_mm: 30.23623169414796
+    yaw_deg: -0.03450806164091205
+  swing_mm: 29.0264361422738
+- kind: translation
+  direction_deg: 80.166
+  chromosome:
+  - c2e2404be98079344140bb59e99d47
+  dx_mm: 5.253885484167129
+  dy_mm: 30.308361676893707
+  yaw_deg: -0.4600559358153324
+  fitness: 2.7381843399693877
+  from_initial:
+    dx_mm: 5.307054090940313
+    dy_mm: 31.07402695540977
+    yaw_deg: -0.5497764471719482
+  swing_mm: 31.213756605045855
+- kind: translation
+  direction_deg: 80.311
+  chromosome:
+  - c1e3404bf98179353140b95af89d47
+  dx_mm: 5.750384822969262
+  dy_mm: 33.679672455137066
+  yaw_deg: -0.579783525511817
+  fitness: 2.5817031625401556
+  from_initial:
+    dx_mm: 6.580785948384579
+    dy_mm: 37.068055374152145
+    yaw_deg: -0.4492419960821857
+  swing_mm: 26.480308647900458
+- kind: translation
+  direction_deg: 81.909
+  chromosome:
+  - c1e2404bf88179253140ba58f89d47
+  dx_mm: 4.925616590097146
+  dy_mm: 34.648513404980996
+  yaw_deg: -0.609825288358442
+  fitness: 3.950743543967126
+  from_initial:
+    dx_mm: 5.1018997949487375
+    dy_mm: 35.61192317436634
+    yaw_deg: -0.9015616499715354
+  swing_mm: 27.753387052830035
+- kind: translation
+  direction_deg: 81.567
+  chromosome:
+  - c1e2404bf98179253140b959f89d47
+  dx_mm: 5.3932738201376775
+  dy_mm: 36.379906838060066
+  yaw_deg: -0.07966022291812444
+  fitness: 4.3762057285375775
+  from_initial:
+    dx_mm: 5.3210535462621396
+    dy_mm: 37.20650976869744
+    yaw_deg: -0.23785039972373434
+  swing_mm: 27.467760835112912
+- kind: translation
+  direction_deg: 279.874
+  chromosome:
+  - 38d98e059678f7e3988ca9bde073b5
+  dx_mm: 6.677302862366483
+  dy_mm: -38.36067509407318
+  yaw_deg: -0.08811856891443207
+  fitness: 11.960215875413617
+  from_initial:
+    dx_mm: 6.92361226305231
+    dy_mm: -39.04102121496853
+    yaw_deg: 0.020575693057322448
+  swing_mm: 39.53272000164298
 - kind: translation
   direction_deg: 279.924
   chromosome:
@@ -9126,18 +10465,70 @@ repertoire:
     yaw_deg: 0.1720620993300894
   swing_mm: 55.25453965573349
 - kind: translation
-  direction_deg: 283.427
+  direction_deg: 281.286
   chromosome:
-  - 28d98a059670e6e39c8cadbde073c5
-  dx_mm: 7.072446682747703
-  dy_mm: -29.624782920835543
-  yaw_deg: 3.032902363486399
-  fitness: 9.100368834944428
+  - a8a90ae94d6d068c296434b00ecf44
+  dx_mm: 6.938940734879267
+  dy_mm: -34.77173177316968
+  yaw_deg: -0.5243045296446621
+  fitness: 7.8909516028058
   from_initial:
-    dx_mm: 7.439694886516397
-    dy_mm: -30.679828708294277
-    yaw_deg: 2.932294192248996
-  swing_mm: 48.569749287177174
+    dx_mm: 7.0579458657948075
+    dy_mm: -35.140569636181816
+    yaw_deg: -0.5578824144206201
+  swing_mm: 35.452191003552024
+- kind: translation
+  direction_deg: 282.005
+  chromosome:
+  - a8a90ae94d6d068c296434b00ecf54
+  dx_mm: 6.960753162131184
+  dy_mm: -32.733988745054496
+  yaw_deg: -0.7742504694618302
+  fitness: 9.336071943240523
+  from_initial:
+    dx_mm: 6.2554118409223385
+    dy_mm: -32.66664310394567
+    yaw_deg: -0.6110981579150474
+  swing_mm: 37.958068583571816
+- kind: translation
+  direction_deg: 282.947
+  chromosome:
+  - 28d90e059671f5e3988ca9bde073c5
+  dx_mm: 6.9974291545178895
+  dy_mm: -30.438071560014585
+  yaw_deg: 1.6385573520765102
+  fitness: 7.257280845161491
+  from_initial:
+    dx_mm: 6.99643810108629
+    dy_mm: -31.206474250978943
+    yaw_deg: 1.4788035885227606
+  swing_mm: 54.2146618456726
+- kind: translation
+  direction_deg: 282.2
+  chromosome:
+  - a8a90ad94d6d059c296444b00ecf44
+  dx_mm: 6.209751201079829
+  dy_mm: -28.721345846743034
+  yaw_deg: 0.39333914224252764
+  fitness: 7.87801084234268
+  from_initial:
+    dx_mm: 5.6583883596617
+    dy_mm: -26.17220554409991
+    yaw_deg: 0.2797875491177844
+  swing_mm: 39.387366364993234
+- kind: translation
+  direction_deg: 283.237
+  chromosome:
+  - 7894c283dbabf09c7201d018d375b2
+  dx_mm: 6.31113718161267
+  dy_mm: -26.829399241151503
+  yaw_deg: 6.860302048756358
+  fitness: 6.028176545860748
+  from_initial:
+    dx_mm: 6.36586188141244
+    dy_mm: -27.078240388473024
+    yaw_deg: 7.125238736617768
+  swing_mm: 4.643910520690651
 - kind: translation
   direction_deg: 286.48
   chromosome:
@@ -9152,44 +10543,57 @@ repertoire:
     yaw_deg: 7.273062232117688
   swing_mm: 4.5141285844975965
 - kind: translation
-  direction_deg: 288.925
+  direction_deg: 286.306
   chromosome:
-  - d3252e1a08a9cc7d2cbb81147d329f
-  dx_mm: 6.96357402317809
-  dy_mm: -20.309649329991338
-  yaw_deg: 0.7597127237074881
-  fitness: 5.194641755624061
+  - 8985b164db9bf0bb9011e11ad463f2
+  dx_mm: 6.7634728834115
+  dy_mm: -23.120354493435052
+  yaw_deg: 4.844450869039568
+  fitness: 3.2789617311886357
   from_initial:
-    dx_mm: 7.328159824131587
-    dy_mm: -21.39069898431139
-    yaw_deg: 0.6337891555217586
-  swing_mm: 35.267188683264216
+    dx_mm: 6.740478177172438
+    dy_mm: -22.515721941037473
+    yaw_deg: 4.659583406810692
+  swing_mm: 2.7981191423514784
 - kind: translation
-  direction_deg: 292.156
+  direction_deg: 285.99
   chromosome:
-  - fd0eb50f567d7c3354884e3c89926a
-  dx_mm: 7.349183326245992
-  dy_mm: -18.048384966248104
-  yaw_deg: -4.1151207827338006
-  fitness: 12.048352437336375
+  - 8985b174db9cf0bb8011e11bd463f2
+  dx_mm: 6.046451183380465
+  dy_mm: -21.100248819545314
+  yaw_deg: 5.888925285712686
+  fitness: 3.1224998418784087
   from_initial:
-    dx_mm: 6.6722134871043615
-    dy_mm: -17.544058264045322
-    yaw_deg: -4.149018885579167
-  swing_mm: 11.856201666255917
+    dx_mm: 6.075374885473392
+    dy_mm: -20.750697018491245
+    yaw_deg: 5.9203527941312775
+  swing_mm: 2.6540242012239883
 - kind: translation
-  direction_deg: 293.981
+  direction_deg: 289.018
   chromosome:
-  - b4bae6fc99464aabcea0aa726ab9bd
-  dx_mm: 7.432764739827965
-  dy_mm: -16.70910788864378
-  yaw_deg: 0.25166772514014396
-  fitness: 3.408798564131954
+  - 8985b174db9cf0ba8011e11ad453f2
+  dx_mm: 6.674043021506103
+  dy_mm: -19.362949685671524
+  yaw_deg: 5.762688455852907
+  fitness: 4.174892994417578
   from_initial:
-    dx_mm: 7.25678004324843
-    dy_mm: -16.605040171425586
-    yaw_deg: -0.028949653004832262
-  swing_mm: 3.336576533007494
+    dx_mm: 6.765013527195033
+    dy_mm: -19.14961425934062
+    yaw_deg: 5.7967442306360395
+  swing_mm: 3.8059941690529553
+- kind: translation
+  direction_deg: 293.925
+  chromosome:
+  - ed1ec70f547e8c3453777a540aac0e
+  dx_mm: 7.139926287102736
+  dy_mm: -16.093274190941848
+  yaw_deg: -4.307821806376692
+  fitness: 1.9142108198342012
+  from_initial:
+    dx_mm: 6.634729167027614
+    dy_mm: -16.26842367399005
+    yaw_deg: -4.528888396039428
+  swing_mm: 3.4610342429296908
 - kind: translation
   direction_deg: 294.072
   chromosome:
@@ -9217,31 +10621,31 @@ repertoire:
     yaw_deg: 4.100140752213283
   swing_mm: 9.081879744618996
 - kind: translation
-  direction_deg: 300.17
+  direction_deg: 298.162
   chromosome:
-  - 89ec6741d4a3a29067d586230352b1
-  dx_mm: 6.24741714055184
-  dy_mm: -10.746917003023562
-  yaw_deg: -2.4573775736871397
-  fitness: 3.0551553291772446
+  - 86ac2b1c9d596b9e9f10af721dbaef
+  dx_mm: 6.274578929167923
+  dy_mm: -11.72048643196038
+  yaw_deg: 4.387913007610975
+  fitness: 2.5554230022175877
   from_initial:
-    dx_mm: 6.325748936665167
-    dy_mm: -11.716911695756288
-    yaw_deg: -2.434283422945841
-  swing_mm: 8.534136325501947
+    dx_mm: 6.012632630023197
+    dy_mm: -11.44707487403284
+    yaw_deg: 4.247274979554433
+  swing_mm: 7.498782334178936
 - kind: translation
-  direction_deg: 312.977
+  direction_deg: 308.5
   chromosome:
-  - f45f6e1a08a9dc780cbb81147d329f
-  dx_mm: 7.5383581578645185
-  dy_mm: -8.090540978355289
-  yaw_deg: -0.2747919352152761
-  fitness: 12.611095933986817
+  - ef708d947060f370c6795854e10d04
+  dx_mm: 7.077104676277382
+  dy_mm: -8.897039345594635
+  yaw_deg: -4.72384568686544
+  fitness: 3.7479463265094957
   from_initial:
-    dx_mm: 6.7945424426805126
-    dy_mm: -8.433655601631642
-    yaw_deg: -0.3681976600764901
-  swing_mm: 15.065458759815236
+    dx_mm: 6.76464952351141
+    dy_mm: -8.488782565659172
+    yaw_deg: -4.892768725947376
+  swing_mm: 11.443983042729897
 - kind: translation
   direction_deg: 314.771
   chromosome:
@@ -9256,70 +10660,70 @@ repertoire:
     yaw_deg: -2.0933209176568006
   swing_mm: 2.421447039043208
 - kind: translation
-  direction_deg: 318.153
+  direction_deg: 329.491
   chromosome:
-  - 27bca4f9559f6a829216b299a4c3d1
-  dx_mm: 6.52997452651779
-  dy_mm: -5.848021105403204
-  yaw_deg: -0.21412458481055124
-  fitness: 3.058400518342569
+  - 4b597ee94b76957d7d168a21c9625b
+  dx_mm: 7.708441749231931
+  dy_mm: -4.542174491235086
+  yaw_deg: 1.105873572472055
+  fitness: 2.859026835328443
   from_initial:
-    dx_mm: 6.514885527332848
-    dy_mm: -5.77563125912941
-    yaw_deg: -0.31366714073314617
-  swing_mm: 5.511738569036159
+    dx_mm: 7.710939863881061
+    dy_mm: -4.125736978584974
+    yaw_deg: 0.40136144024448356
+  swing_mm: 4.907360289712967
 - kind: translation
-  direction_deg: 343.312
+  direction_deg: 333.004
   chromosome:
-  - 83db9cf0a28403f129f46fb787a1e1
-  dx_mm: 7.631308194327794
-  dy_mm: -2.287698604070278
-  yaw_deg: 0.30608738535592495
-  fitness: 2.9116429178474337
+  - 27bca4f9559f6b829216b399a4c3d1
+  dx_mm: 7.536003389867141
+  dy_mm: -3.8390923815033307
+  yaw_deg: -0.5683912548889721
+  fitness: 2.149578559953599
   from_initial:
-    dx_mm: 8.569001065524601
-    dy_mm: -2.5744528630836867
-    yaw_deg: -0.030174198847244923
-  swing_mm: 8.854711410057401
+    dx_mm: 7.390279411007043
+    dy_mm: -3.8068875858231497
+    yaw_deg: -0.7639868704715509
+  swing_mm: 3.963217218722083
 - kind: translation
-  direction_deg: 349.737
+  direction_deg: 357.282
   chromosome:
-  - fea57725fb315d6cc7bf2b488819be
-  dx_mm: 6.691760512794507
-  dy_mm: -1.2115890891007626
-  yaw_deg: -2.1499152739206115
-  fitness: 9.512753928727719
+  - b66e7788b1e283cb8df09a9303e149
+  dx_mm: 7.395878094357883
+  dy_mm: -0.3510908024254299
+  yaw_deg: 1.530910194001753
+  fitness: 3.0443459818563534
   from_initial:
-    dx_mm: 6.751847931687081
-    dy_mm: -1.1981730722816522
-    yaw_deg: -2.141111283104848
-  swing_mm: 17.885160049123847
+    dx_mm: 8.376789685198007
+    dy_mm: -0.5945019993708153
+    yaw_deg: 1.8932547316419808
+  swing_mm: 4.031479127286905
 - kind: translation
-  direction_deg: 10.043
+  direction_deg: 7.401
   chromosome:
-  - d466b288858383dbacf0bb6241e017
-  dx_mm: 6.491018269946547
-  dy_mm: 1.1495375962590868
-  yaw_deg: 2.536969149761511
-  fitness: 2.6945589146613047
+  - f563f18875a374db9cf1bb8141e108
+  dx_mm: 7.145817727553872
+  dy_mm: 0.928268701444968
+  yaw_deg: 2.5120036119028577
+  fitness: 2.103897186210349
   from_initial:
-    dx_mm: 3.720132973260709
-    dy_mm: 2.9346028213899986
-    yaw_deg: 1.4011690797129646
-  swing_mm: 4.194958226645869
+    dx_mm: 7.436793578961801
+    dy_mm: 0.5780202201751309
+    yaw_deg: 2.51098716494426
+  swing_mm: 6.330412966899983
 - kind: translation
-  direction_deg: 17.755
+  direction_deg: 28.308
   chromosome:
-  - 099029f41ed60f55797c3256784e3d
-  dx_mm: 7.034648151426456
-  dy_mm: 2.252434926891225
-  yaw_deg: 0.498234073410102
-  fitness: 3.7115234978481535
+  - 099029f41ed60f55797c3256784e4d
+  dx_mm: 6.0757583705058185
+  dy_mm: 3.2726109848614007
+  yaw_deg: 0.15724993474609905
+  fitness: 2.53217599749612
   from_initial:
-    dx_mm: 6.261544883411396
-    dy_mm: 2.407802108131347
-    yaw_deg: 0.2293702475714319
-  swing_mm: 7.157015709927001
+    dx_mm: 6.188493627585477
+    dy_mm: 2.37787243506072
+    yaw_deg: 0.3391477118846975
+  swing_mm: 7.901139855916743
 - kind: translation
   direction_deg: 34.761
   chromosome:
@@ -9334,44 +10738,44 @@ repertoire:
     yaw_deg: -0.4468401726543678
   swing_mm: 4.481572325871031
 - kind: translation
-  direction_deg: 43.654
+  direction_deg: 44.308
   chromosome:
-  - a4c3d127bca4f9559f6b829216b299
-  dx_mm: 6.318555887847326
-  dy_mm: 6.028385412024408
-  yaw_deg: -0.7695831459950804
-  fitness: 2.1032062747642843
+  - 94c3d127bca4e9559f6a829216b29a
+  dx_mm: 7.822723309857277
+  dy_mm: 7.635889661151456
+  yaw_deg: -0.6237324338792685
+  fitness: 1.9113494851762962
   from_initial:
-    dx_mm: 6.282783744864448
-    dy_mm: 5.975633337400674
-    yaw_deg: -0.779683233168804
-  swing_mm: 3.528991156493952
+    dx_mm: 7.8583684144846
+    dy_mm: 7.212007546186431
+    yaw_deg: -0.6108046329456294
+  swing_mm: 2.0134753541682535
 - kind: translation
-  direction_deg: 54.495
+  direction_deg: 57.48
   chromosome:
-  - 795854e24d04ef708d947060f370c6
-  dx_mm: 6.185522586692282
-  dy_mm: 8.670245068621627
-  yaw_deg: -2.501349723529581
-  fitness: 2.8718750122768446
+  - 23f101f65e8787b0e184cb9df1ab75
+  dx_mm: 6.275171599058
+  dy_mm: 9.842575428841032
+  yaw_deg: 3.090585922363752
+  fitness: 2.4718105233667753
   from_initial:
-    dx_mm: 5.811469362918425
-    dy_mm: 8.029389718413247
-    yaw_deg: -2.406955598508875
-  swing_mm: 6.8263929150846305
+    dx_mm: 6.492869883460932
+    dy_mm: 10.236703370872066
+    yaw_deg: 3.005676725448182
+  swing_mm: 2.2058179971363994
 - kind: translation
-  direction_deg: 55.388
+  direction_deg: 57.793
   chromosome:
-  - 795854e24d04ef748d947060f370c6
-  dx_mm: 7.491167060870474
-  dy_mm: 10.854141709075712
-  yaw_deg: -3.3006760230837298
-  fitness: 3.2250558449378093
+  - 23e102f65e8787b0e184cb9cf1ab85
+  dx_mm: 7.39681236498777
+  dy_mm: 11.742840466803564
+  yaw_deg: 3.6333823425177787
+  fitness: 2.0760226442996927
   from_initial:
-    dx_mm: 6.91164874508417
-    dy_mm: 4.306731498721472
-    yaw_deg: -0.8291282472809497
-  swing_mm: 5.959112514656845
+    dx_mm: 7.615649928576951
+    dy_mm: 12.062038188964701
+    yaw_deg: 3.497835629092709
+  swing_mm: 1.85770612347227
 - kind: translation
   direction_deg: 65.61
   chromosome:
@@ -9386,18 +10790,18 @@ repertoire:
     yaw_deg: -4.508049729338818
   swing_mm: 8.114434447001406
 - kind: translation
-  direction_deg: 66.066
+  direction_deg: 63.838
   chromosome:
-  - 7504a9fdad4e2b79ca5d6f93be2b5c
-  dx_mm: 6.30341838006539
-  dy_mm: 14.20162423349845
-  yaw_deg: 2.3136368711993587
-  fitness: 3.2576087074098603
+  - 5a551a9644526f558eb55423137697
+  dx_mm: 7.284471127758165
+  dy_mm: 14.828809775210479
+  yaw_deg: -0.8083988776253406
+  fitness: 1.8456256539356857
   from_initial:
-    dx_mm: 5.893445614241548
-    dy_mm: 14.40128132797417
-    yaw_deg: 2.2242498334323075
-  swing_mm: 6.930002645011515
+    dx_mm: 6.916716850849264
+    dy_mm: 14.605192555411092
+    yaw_deg: -0.6723517746885393
+  swing_mm: 1.6354627246845423
 - kind: translation
   direction_deg: 65.7
   chromosome:
@@ -9412,45 +10816,44 @@ repertoire:
     yaw_deg: 0.3181639336690652
   swing_mm: 3.1957128134926243
 - kind: translation
-  direction_deg: 71.679
+  direction_deg: 68.121
   chromosome:
-  - 4b45189536416f556db54413036798
-  dx_mm: 6.301465391053934
-  dy_mm: 19.030649441395596
-  yaw_deg: -1.042873237735421
-  fitness: 5.31811774779912
+  - 4a551a9644526f558eb55423137697
+  dx_mm: 7.5516295192658145
+  dy_mm: 18.805336640216453
+  yaw_deg: -0.7465699444968047
+  fitness: 3.4055365961542075
   from_initial:
-    dx_mm: 6.239646447707747
-    dy_mm: 18.810587786280394
-    yaw_deg: -0.9675849238023323
-  swing_mm: 5.107620862358554
+    dx_mm: 7.299226846058052
+    dy_mm: 18.862181844884407
+    yaw_deg: -0.6098324372730402
+  swing_mm: 4.9211625816366515
 - kind: translation
-  direction_deg: 70.209
+  direction_deg: 71.531
   chromosome:
-  - fcad7e2c7bcb5d6fa7be2b5c6603a9
-  - fd8b68adc79ab7a2607a4274f0dfc7
-  dx_mm: 7.775911482693017
-  dy_mm: 21.60861236639741
-  yaw_deg: -1.0162540282161192
-  fitness: 64.9900331645537
+  - 90a9726bb9aeb5bad6fc89475aabce
+  dx_mm: 7.218037942396448
+  dy_mm: 21.611522311032942
+  yaw_deg: 1.8459542042470112
+  fitness: 6.2038588548263
   from_initial:
-    dx_mm: 9.015619177379934
-    dy_mm: 19.973707387434914
-    yaw_deg: -1.1891668764841021
-  swing_mm: 63.531773214030615
+    dx_mm: 7.192390629629014
+    dy_mm: 21.745856924077366
+    yaw_deg: 1.5624154810461466
+  swing_mm: 5.623398188011049
 - kind: translation
-  direction_deg: 74.427
+  direction_deg: 72.488
   chromosome:
-  - 90a9736bb92eb4bee6fc89475aabce
-  dx_mm: 6.4404089303401015
-  dy_mm: 23.10829611118529
-  yaw_deg: -0.2963427053275082
-  fitness: 11.77832981685561
+  - aa81048c329fa3452f1a0899dc792c
+  dx_mm: 7.373609110324917
+  dy_mm: 23.36898455652185
+  yaw_deg: -1.3379382963848652
+  fitness: 4.984493956423623
   from_initial:
-    dx_mm: 6.180989620051312
-    dy_mm: 22.909723823862336
-    yaw_deg: -0.5551579820529264
-  swing_mm: 11.61409264386754
+    dx_mm: 7.328111074907826
+    dy_mm: 24.06141580412738
+    yaw_deg: -1.345005221612978
+  swing_mm: 35.915388875752704
 - kind: translation
   direction_deg: 73.916
   chromosome:
@@ -9478,18 +10881,57 @@ repertoire:
     yaw_deg: -7.08203296776119
   swing_mm: 6.222323550782911
 - kind: translation
-  direction_deg: 75.106
+  direction_deg: 75.565
   chromosome:
-  - 5da11e93e1e230fc6b1394a3f5e2bf
-  dx_mm: 7.692809631583538
-  dy_mm: 28.92456621602627
-  yaw_deg: -0.5192753568622492
-  fitness: 4.743982721993518
+  - 5da11e93e1e230fc6b1394a3f5e3bf
+  dx_mm: 7.5710786076916055
+  dy_mm: 29.41213411723848
+  yaw_deg: -0.3819506815554244
+  fitness: 4.6823461353442095
   from_initial:
-    dx_mm: 7.749062596637754
-    dy_mm: 30.427617459651252
-    yaw_deg: -0.5025369608276556
-  swing_mm: 37.774702089638765
+    dx_mm: 7.83785660521575
+    dy_mm: 30.811946529781668
+    yaw_deg: -0.4757687996820876
+  swing_mm: 36.954447919755395
+- kind: translation
+  direction_deg: 79.18
+  chromosome:
+  - c1e2404bf98179253140b959e89d47
+  dx_mm: 6.036741010274319
+  dy_mm: 31.58450918325722
+  yaw_deg: -0.5934926173999526
+  fitness: 4.410073196774429
+  from_initial:
+    dx_mm: 5.953420667044349
+    dy_mm: 32.42505092401384
+    yaw_deg: -0.7432149416892333
+  swing_mm: 25.403166078341666
+- kind: translation
+  direction_deg: 79.662
+  chromosome:
+  - c1e2404bf98179253141b859e89d47
+  dx_mm: 6.058016030999475
+  dy_mm: 33.20892699543771
+  yaw_deg: -0.41824910338558186
+  fitness: 4.307584959779743
+  from_initial:
+    dx_mm: 5.991996590132206
+    dy_mm: 33.54320532896778
+    yaw_deg: -0.6639339247973272
+  swing_mm: 25.26490604299012
+- kind: translation
+  direction_deg: 79.636
+  chromosome:
+  - c1e3404bf98179353140b959f89d47
+  dx_mm: 6.441900408611106
+  dy_mm: 35.22497327341183
+  yaw_deg: -0.3095428389583026
+  fitness: 4.703185055947559
+  from_initial:
+    dx_mm: 6.811895337255023
+    dy_mm: 37.24281111534429
+    yaw_deg: -0.43489373864719494
+  swing_mm: 26.428623714126914
 - kind: translation
   direction_deg: 79.477
   chromosome:
@@ -9504,6 +10946,19 @@ repertoire:
     yaw_deg: -0.015708084956168992
   swing_mm: 30.12850488641353
 - kind: translation
+  direction_deg: 283.91
+  chromosome:
+  - 38d90e059670f6e3988bb9bde073b5
+  dx_mm: 9.224607480612082
+  dy_mm: -37.24650001728449
+  yaw_deg: 0.35236515451148653
+  fitness: 5.811306705596212
+  from_initial:
+    dx_mm: 9.46490612480999
+    dy_mm: -38.43100235540924
+    yaw_deg: 0.1461319263793763
+  swing_mm: 42.63813830261738
+- kind: translation
   direction_deg: 283.418
   chromosome:
   - 467eeb2387d3e5f7566cdad082cd60
@@ -9517,84 +10972,109 @@ repertoire:
     yaw_deg: 2.3934753068449472
   swing_mm: 39.96249496226409
 - kind: translation
-  direction_deg: 286.358
+  direction_deg: 286.277
   chromosome:
-  - 28d90e059670f6e3988ca9bde073c5
-  dx_mm: 9.475645326587454
-  dy_mm: -32.28325348873918
-  yaw_deg: 1.5408599877602662
-  fitness: 4.625143113584444
+  - 28d90e059760f6e3988ca9bde073c5
+  dx_mm: 9.633508945273443
+  dy_mm: -32.99367300514538
+  yaw_deg: 1.7201039107347846
+  fitness: 4.820935402954798
   from_initial:
-    dx_mm: 9.72403243711549
-    dy_mm: -33.49479840738434
-    yaw_deg: 1.348503528137913
-  swing_mm: 53.81359983804968
+    dx_mm: 9.695802676465522
+    dy_mm: -34.120184929231925
+    yaw_deg: 1.582256466019959
+  swing_mm: 52.94247985329795
 - kind: translation
-  direction_deg: 289.368
+  direction_deg: 286.949
   chromosome:
-  - 9325ef1a08a9dc782cbb81147d329f
-  dx_mm: 9.90903633113521
-  dy_mm: -28.188805715395876
-  yaw_deg: -0.6923672515611057
-  fitness: 3.3342981718347726
+  - 9345ef1908aaeb7a3cbb71147d329f
+  dx_mm: 9.208056786308843
+  dy_mm: -30.21518956573241
+  yaw_deg: 0.45087630103034343
+  fitness: 5.19517598736736
   from_initial:
-    dx_mm: 10.026157423941363
-    dy_mm: -28.53126926237028
-    yaw_deg: -0.7896159234622117
-  swing_mm: 44.74426716603752
+    dx_mm: 9.33132831176257
+    dy_mm: -30.817502667648125
+    yaw_deg: 0.34813796834502747
+  swing_mm: 41.15686035197188
 - kind: translation
-  direction_deg: 290.409
+  direction_deg: 289.08
   chromosome:
-  - 28d98a059670e6e39c8cbdbde073c5
-  dx_mm: 9.687474135654412
-  dy_mm: -26.035628897574327
-  yaw_deg: 2.765359943063931
-  fitness: 6.576408219517832
+  - 9325ff1a08a9dc783cbb81147c349f
+  dx_mm: 9.721422124847988
+  dy_mm: -28.105090648773338
+  yaw_deg: -0.5127483436384151
+  fitness: 3.056921842994794
   from_initial:
-    dx_mm: 9.601981428092282
-    dy_mm: -28.076064491781633
-    yaw_deg: 2.9927294905838795
-  swing_mm: 48.95866765156754
+    dx_mm: 9.790747552379077
+    dy_mm: -28.59463700426585
+    yaw_deg: -0.6381949248160195
+  swing_mm: 42.55674962207819
 - kind: translation
-  direction_deg: 289.117
+  direction_deg: 289.787
   chromosome:
-  - d7543d3a07befe54b06d3dfc4b0e5c
-  - 8802f6338b633313417264885038e4
-  dx_mm: 8.5161976810728
-  dy_mm: -24.569769958218735
-  yaw_deg: -4.868722799913519
-  fitness: 15.833517839098818
+  - a325ef1a08a9dc783cbb82147d349f
+  dx_mm: 9.95381405326712
+  dy_mm: -27.667301947212792
+  yaw_deg: -0.07319492719589683
+  fitness: 2.6034049732019033
   from_initial:
-    dx_mm: 8.478024425706666
-    dy_mm: -25.354351596334293
-    yaw_deg: -5.0447666274051715
-  swing_mm: 34.81454054579615
+    dx_mm: 10.221501541276028
+    dy_mm: -28.558468729580326
+    yaw_deg: -0.15137112724749993
+  swing_mm: 41.43875000958053
 - kind: translation
-  direction_deg: 292.061
+  direction_deg: 291.162
   chromosome:
-  - ff1fd70f448d7c2444877a3e2ea83f
-  dx_mm: 8.415137253060763
-  dy_mm: -20.764057337358615
-  yaw_deg: -6.039679754425654
-  fitness: 4.791756035401609
+  - 9325ef1a08a9dc783cbb81147d349f
+  dx_mm: 9.979358702907344
+  dy_mm: -25.779120303023042
+  yaw_deg: -1.0039406452286976
+  fitness: 3.084602564965451
   from_initial:
-    dx_mm: 8.37191544823086
-    dy_mm: -20.624255088170962
-    yaw_deg: -5.998129500055142
-  swing_mm: 4.302031591398867
+    dx_mm: 10.310767016946677
+    dy_mm: -26.167791531720034
+    yaw_deg: -1.0101206571389785
+  swing_mm: 46.24723902871487
 - kind: translation
-  direction_deg: 296.784
+  direction_deg: 291.725
   chromosome:
-  - b4bae7fc99674abbec90aa926ac9be
-  dx_mm: 9.414814788863199
-  dy_mm: -18.651088899407377
-  yaw_deg: 1.2514052469247878
-  fitness: 3.3824341734607435
+  - 8325ef1a08a9dc773cbb81147d349f
+  dx_mm: 8.959032978875943
+  dy_mm: -22.484399631844898
+  yaw_deg: -0.3867323104043344
+  fitness: 3.692888132222079
   from_initial:
-    dx_mm: 9.201962584330378
-    dy_mm: -18.515365012963265
-    yaw_deg: 0.8819916129393406
-  swing_mm: 3.1164371765592773
+    dx_mm: 9.162397928505358
+    dy_mm: -22.99762570661315
+    yaw_deg: -0.4466030773015609
+  swing_mm: 51.214710697810844
+- kind: translation
+  direction_deg: 296.365
+  chromosome:
+  - fe1fd70f438c7c2444877a3e0ea53d
+  dx_mm: 9.951218336833945
+  dy_mm: -20.077474859453027
+  yaw_deg: -6.068723610390327
+  fitness: 2.3878932984526466
+  from_initial:
+    dx_mm: 8.865880283408924
+    dy_mm: -19.34321802033743
+    yaw_deg: -6.3339477892978175
+  swing_mm: 3.481693595033337
+- kind: translation
+  direction_deg: 296.715
+  chromosome:
+  - b4bae6fc99674abbeb90a9826ac9af
+  dx_mm: 9.60680351672192
+  dy_mm: -19.088891580029355
+  yaw_deg: 1.2994087897459674
+  fitness: 3.1126119185301633
+  from_initial:
+    dx_mm: 9.253877765257762
+    dy_mm: -19.01940729848909
+    yaw_deg: 0.9211791860569118
+  swing_mm: 2.8271049042715464
 - kind: translation
   direction_deg: 301.373
   chromosome:
@@ -9609,31 +11089,31 @@ repertoire:
     yaw_deg: -0.10569292018771148
   swing_mm: 2.2373619625631407
 - kind: translation
-  direction_deg: 303.101
+  direction_deg: 301.394
   chromosome:
-  - b4aae5fc79684aabdb90aa7169bbad
-  dx_mm: 9.824296125063483
-  dy_mm: -15.06973478422342
-  yaw_deg: 0.31895397819423754
-  fitness: 2.0653746294607687
+  - fd0ed60f557b7c346a784e1d4b9078
+  dx_mm: 9.670025802767203
+  dy_mm: -15.845467682623093
+  yaw_deg: -3.7720254179820865
+  fitness: 1.4123109226619044
   from_initial:
-    dx_mm: 9.161773390203612
-    dy_mm: -14.43203042395192
-    yaw_deg: -0.07707513738852367
-  swing_mm: 2.2613394973080156
+    dx_mm: 10.158185589570934
+    dy_mm: -17.435118890657964
+    yaw_deg: -4.378539025264162
+  swing_mm: 2.5674632087609126
 - kind: translation
-  direction_deg: 306.274
+  direction_deg: 303.515
   chromosome:
-  - a4bac6fc89474aabce90aa636ab99e
-  dx_mm: 9.134667790291683
-  dy_mm: -12.447343760897297
-  yaw_deg: 0.8055067853368559
-  fitness: 3.278504784935542
+  - 86ac3b1c9d5d6b9e9f109b721dbbaf
+  dx_mm: 9.166249685662505
+  dy_mm: -13.841040709719351
+  yaw_deg: 4.24451527938742
+  fitness: 2.7192896769382044
   from_initial:
-    dx_mm: 8.3522504423661
-    dy_mm: -12.37137761024487
-    yaw_deg: 0.5024478915149925
-  swing_mm: 2.7751685437936393
+    dx_mm: 9.191825404632322
+    dy_mm: -12.268477778409755
+    yaw_deg: 3.721449937844565
+  swing_mm: 10.064747408170568
 - kind: translation
   direction_deg: 313.229
   chromosome:
@@ -9687,18 +11167,18 @@ repertoire:
     yaw_deg: 1.8480553670707172
   swing_mm: 4.248408648018978
 - kind: translation
-  direction_deg: 340.562
+  direction_deg: 341.344
   chromosome:
-  - 4b597ee94b76957d6d168a21c9625b
-  dx_mm: 8.467434767746884
-  dy_mm: -2.9882090014681832
-  yaw_deg: 0.4391961924016049
-  fitness: 4.488121134357782
+  - a4664c6f64d3b574310385c87c25b7
+  dx_mm: 9.675433579269345
+  dy_mm: -3.2667284178236793
+  yaw_deg: 1.4386661222965929
+  fitness: 2.694763762302175
   from_initial:
-    dx_mm: 8.156166543970496
-    dy_mm: -3.3883125710058977
-    yaw_deg: 0.3827537069167607
-  swing_mm: 5.064695603672336
+    dx_mm: 9.469913592279003
+    dy_mm: -2.764750726331788
+    yaw_deg: 1.4034709325302606
+  swing_mm: 2.098650358363947
 - kind: translation
   direction_deg: 348.159
   chromosome:
@@ -9739,31 +11219,31 @@ repertoire:
     yaw_deg: -0.8354254107253212
   swing_mm: 3.267612731274201
 - kind: translation
-  direction_deg: 27.17
+  direction_deg: 26.76
   chromosome:
-  - b4a68136ada4e965de6a829216b48d
-  dx_mm: 8.35356525748077
-  dy_mm: 4.287616330848101
-  yaw_deg: -0.13389566278778806
-  fitness: 3.1044704986100737
+  - 099069fc1cd60f57797c3257784f1d
+  dx_mm: 8.106921690728829
+  dy_mm: 4.088003243241246
+  yaw_deg: -0.7764275566467854
+  fitness: 1.4080064569276847
   from_initial:
-    dx_mm: 7.838695000873353
-    dy_mm: 4.665882521729799
-    yaw_deg: -0.13034204192742047
-  swing_mm: 4.767175508869355
+    dx_mm: 6.489370809452755
+    dy_mm: 3.214988993333493
+    yaw_deg: -0.7473845892519531
+  swing_mm: 3.309405472637838
 - kind: translation
-  direction_deg: 37.667
+  direction_deg: 37.361
   chromosome:
-  - d8425b5b587ee94d76957d6d168a21
-  dx_mm: 9.931755271209886
-  dy_mm: 7.667043226717741
-  yaw_deg: 1.1990411537339123
-  fitness: 3.1820085812995575
+  - d8425b5b587ee94d76957d6d168a20
+  dx_mm: 9.77641115575885
+  dy_mm: 7.4641567764880214
+  yaw_deg: 1.268838688643875
+  fitness: 2.5439575073849583
   from_initial:
-    dx_mm: 9.96401785849029
-    dy_mm: 7.913676560120918
-    yaw_deg: 0.9797915892847863
-  swing_mm: 2.9545998034474557
+    dx_mm: 9.812727296573213
+    dy_mm: 7.3124195040489415
+    yaw_deg: 1.3109846395915437
+  swing_mm: 2.6748256746507333
 - kind: translation
   direction_deg: 41.671
   chromosome:
@@ -9778,70 +11258,70 @@ repertoire:
     yaw_deg: -0.19821645750980313
   swing_mm: 1.635967338860325
 - kind: translation
-  direction_deg: 52.983
+  direction_deg: 50.164
   chromosome:
-  - 03f129f66e8587b1e283db9df0af85
-  dx_mm: 9.007867227655748
-  dy_mm: 11.946302802899412
-  yaw_deg: 3.4935708542847994
-  fitness: 3.3534864627428855
+  - 02f37af66e8787b1e283cb9ff0ab84
+  dx_mm: 9.577462476329895
+  dy_mm: 11.480594854611622
+  yaw_deg: 1.4202042851679633
+  fitness: 2.5824651473547435
   from_initial:
-    dx_mm: 8.728881800237465
-    dy_mm: 13.394918787109342
-    yaw_deg: 3.6964807093051086
-  swing_mm: 4.645807434104219
+    dx_mm: 6.748176382267716
+    dy_mm: 10.429650215704802
+    yaw_deg: 0.8875902397593506
+  swing_mm: 6.092160640392998
 - kind: translation
-  direction_deg: 55.481
+  direction_deg: 59.269
   chromosome:
-  - 5b45399546616f559cb554310376b9
-  dx_mm: 8.794938160405074
-  dy_mm: 12.78771563646627
-  yaw_deg: -0.582212469256271
-  fitness: 3.4394859068582395
+  - 23f102f65e8787b0e184cb9df1ab85
+  dx_mm: 8.066977001323211
+  dy_mm: 13.569613528211327
+  yaw_deg: 4.357621352314132
+  fitness: 3.0228420277547805
   from_initial:
-    dx_mm: 8.253024845096013
-    dy_mm: 12.646976041398544
-    yaw_deg: -0.47333206941400685
-  swing_mm: 2.788009215354865
+    dx_mm: 8.455158144016528
+    dy_mm: 14.024947862388945
+    yaw_deg: 4.192462138175591
+  swing_mm: 2.7206824812081183
 - kind: translation
-  direction_deg: 57.54
+  direction_deg: 57.741
   chromosome:
-  - 4b551a9644526f558eb55424038697
-  dx_mm: 9.328578680345295
-  dy_mm: 14.66573564909432
-  yaw_deg: -0.05121708013030017
-  fitness: 3.5037607278346106
+  - 13f102f65e8787b0e184cb9df1ab85
+  dx_mm: 9.375510264444406
+  dy_mm: 14.854223054294533
+  yaw_deg: 4.808565592226255
+  fitness: 3.0476010116797143
   from_initial:
-    dx_mm: 9.16180728961739
-    dy_mm: 14.432103271698281
-    yaw_deg: 0.07706391631317752
-  swing_mm: 2.7360439557924003
+    dx_mm: 9.95818835030818
+    dy_mm: 15.621474745519714
+    yaw_deg: 4.717157532444115
+  swing_mm: 2.790288218663524
 - kind: translation
-  direction_deg: 59.126
+  direction_deg: 61.943
   chromosome:
-  - 4b461a9644526f558eb55422038697
-  dx_mm: 9.789797199063958
-  dy_mm: 16.374528580069615
-  yaw_deg: 0.029992674395246166
-  fitness: 2.5150087671896393
+  - 4c351a9546406f55aeb554331275b8
+  dx_mm: 9.394951363235108
+  dy_mm: 17.627083886560335
+  yaw_deg: -0.6428429079586193
+  fitness: 2.307991758334855
   from_initial:
-    dx_mm: 9.582718955903902
-    dy_mm: 16.245356146926756
-    yaw_deg: 0.1056902043062543
-  swing_mm: 2.213172022989352
+    dx_mm: 9.029037494568467
+    dy_mm: 17.48386056121964
+    yaw_deg: -0.6218732166372133
+  swing_mm: 3.221095194810417
 - kind: translation
-  direction_deg: 63.889
+  direction_deg: 65.056
   chromosome:
-  - 4b45189536416f556db54413036698
-  dx_mm: 9.266412253057542
-  dy_mm: 18.906125537614805
-  yaw_deg: -1.0468317441745367
-  fitness: 2.9738137337615114
+  - 4b451a9546406f559eb554331276b8
+  dx_mm: 8.6173299540826
+  dy_mm: 18.527303747035823
+  yaw_deg: -0.6304872964934042
+  fitness: 1.711420259491511
   from_initial:
-    dx_mm: 9.115787545065157
-    dy_mm: 18.517514849967668
-    yaw_deg: -0.8935147474389713
-  swing_mm: 2.7800693973520736
+    dx_mm: 8.609035141411304
+    dy_mm: 18.346443846658957
+    yaw_deg: -0.5306447583338905
+  swing_mm: 4.328755735390086
 - kind: translation
   direction_deg: 65.074
   chromosome:
@@ -9856,122 +11336,213 @@ repertoire:
     yaw_deg: 4.9977346101270985
   swing_mm: 3.7305128079466687
 - kind: translation
-  direction_deg: 70.297
+  direction_deg: 66.765
   chromosome:
-  - 5da11e93e1e131fc4b1394a3f4e2bf
-  dx_mm: 8.584978281999646
-  dy_mm: 23.973502932760177
-  yaw_deg: -0.5105692115064475
-  fitness: 3.376448607130465
+  - 01e028d365c07a858173db9bf0bb82
+  dx_mm: 9.597489481561624
+  dy_mm: 22.355026668403603
+  yaw_deg: 6.195112236863674
+  fitness: 2.889374239382009
   from_initial:
-    dx_mm: 8.582643370362954
-    dy_mm: 24.79163094144176
-    yaw_deg: -0.5550688750871395
-  swing_mm: 40.68932480533479
+    dx_mm: 9.311090609628026
+    dy_mm: 22.169122182789977
+    yaw_deg: 6.282397205225266
+  swing_mm: 2.6207089044937324
 - kind: translation
-  direction_deg: 71.308
+  direction_deg: 70.859
   chromosome:
-  - 5da11e93e1e130fc6b1394a3f4e2bf
-  dx_mm: 8.639851964736202
-  dy_mm: 25.53695004034376
-  yaw_deg: -0.8551058436996595
-  fitness: 2.890959196625481
+  - aa71047c329ea3462e1a0899cc782c
+  dx_mm: 8.902845606533244
+  dy_mm: 25.65048926421388
+  yaw_deg: -0.5816167100414158
+  fitness: 3.8210961382740987
   from_initial:
-    dx_mm: 8.725502460036742
-    dy_mm: 26.488383305123925
-    yaw_deg: -0.9996997477904931
-  swing_mm: 39.34766624638084
+    dx_mm: 8.79957371913664
+    dy_mm: 26.013024023239108
+    yaw_deg: -0.646639446831396
+  swing_mm: 30.829426654538022
 - kind: translation
-  direction_deg: 73.638
+  direction_deg: 69.728
   chromosome:
-  - d726f11f8c3a735642091c67fa698f
-  dx_mm: 9.639350339862151
-  dy_mm: 32.83264969274285
-  yaw_deg: -1.3823158548389154
-  fitness: 4.317767279700235
+  - aa81047c329ea3462f1a0899cc782c
+  dx_mm: 9.622505355393184
+  dy_mm: 26.051848037110272
+  yaw_deg: -0.2528460972530525
+  fitness: 4.26932602019324
   from_initial:
-    dx_mm: 9.724032419555975
-    dy_mm: 33.49479835625002
-    yaw_deg: -1.348503516948964
-  swing_mm: 53.15147510914392
+    dx_mm: 9.592824575365135
+    dy_mm: 26.391298184945555
+    yaw_deg: -0.36422699733444913
+  swing_mm: 31.99386114138076
 - kind: translation
-  direction_deg: 76.664
+  direction_deg: 72.068
   chromosome:
-  - b981147d329f93252f1a08a9dc782c
-  dx_mm: 8.301538243647746
-  dy_mm: 35.01930139579594
-  yaw_deg: -2.2899565154078214
-  fitness: 6.318597600567891
+  - aa81047c329fa3462f1a0899dc782c
+  dx_mm: 9.285957188102184
+  dy_mm: 28.695784590103386
+  yaw_deg: -0.25826023370039525
+  fitness: 3.4334485372575867
   from_initial:
-    dx_mm: 8.098896264454737
-    dy_mm: 35.36327910786679
-    yaw_deg: -2.3934755457033865
-  swing_mm: 40.9149754458933
+    dx_mm: 9.099680819873152
+    dy_mm: 28.87240237586076
+    yaw_deg: -0.32744152883097394
+  swing_mm: 32.64058794561265
 - kind: translation
-  direction_deg: 285.482
+  direction_deg: 73.789
   chromosome:
-  - 735642091c67ea698dc727fb1f8c7a
-  dx_mm: 10.108272959064081
-  dy_mm: -36.49363521243339
-  yaw_deg: -1.586356246041844
-  fitness: 8.389247413077646
+  - ba81047c329fa4252f1918a9dc782c
+  dx_mm: 8.764902346546272
+  dy_mm: 30.146926723543466
+  yaw_deg: -0.45024451435597523
+  fitness: 2.4234405768442233
   from_initial:
-    dx_mm: 10.228141872744345
-    dy_mm: -36.897130366749714
-    yaw_deg: -1.6907154300742824
-  swing_mm: 48.355127824671655
+    dx_mm: 8.553928694084327
+    dy_mm: 30.514529486276643
+    yaw_deg: -0.5541026350144672
+  swing_mm: 38.23873256671546
 - kind: translation
-  direction_deg: 287.969
+  direction_deg: 74.317
   chromosome:
-  - 735642091c67fa698fc727fb1f8c3a
-  dx_mm: 11.416570716516706
-  dy_mm: -35.20225078331709
-  yaw_deg: -1.2610288386014425
-  fitness: 5.644196952694776
+  - ba81137c329fa3251f1928a9dc781c
+  dx_mm: 9.127895655911196
+  dy_mm: 32.51121440021374
+  yaw_deg: -1.5537003486568928
+  fitness: 3.1118376218333603
   from_initial:
-    dx_mm: 10.930036442779286
-    dy_mm: -35.16273379622282
-    yaw_deg: -1.3342271715360499
-  swing_mm: 48.76645694855433
+    dx_mm: 8.882888250487747
+    dy_mm: 32.747498587060655
+    yaw_deg: -1.6738828949148234
+  swing_mm: 39.82906010295623
 - kind: translation
-  direction_deg: 288.381
+  direction_deg: 75.949
   chromosome:
-  - 38d804059670f6e3988ca9bde073c5
-  dx_mm: 11.293583703967126
-  dy_mm: -33.98641490848402
-  yaw_deg: 1.490436849382814
-  fitness: 6.363805021772384
+  - c1e2404bf98179253030b959f89d47
+  dx_mm: 8.602904350849476
+  dy_mm: 34.3751836637107
+  yaw_deg: -0.1171653265393251
+  fitness: 5.6999560832836424
   from_initial:
-    dx_mm: 11.825550870692403
-    dy_mm: -34.87176323419201
-    yaw_deg: 1.3342272114055749
-  swing_mm: 49.83752610594227
+    dx_mm: 8.55699799456953
+    dy_mm: 34.91017706829333
+    yaw_deg: -0.27954161374634234
+  swing_mm: 29.033544078475774
 - kind: translation
-  direction_deg: 291.001
+  direction_deg: 77.064
   chromosome:
-  - 7306e2082877ea4a82c53f861f8ea0
-  dx_mm: 10.034355744716652
-  dy_mm: -26.13951249661408
-  yaw_deg: -1.1670838543262416
-  fitness: 10.741755002965183
+  - c1e3404cf98179353140b959f8ad47
+  dx_mm: 8.764177267819075
+  dy_mm: 38.15661124436227
+  yaw_deg: 0.4893635901578548
+  fitness: 6.190690605982933
   from_initial:
-    dx_mm: 10.981053744996633
-    dy_mm: -28.180375078634086
-    yaw_deg: -1.2158815301281114
-  swing_mm: 57.05444411100575
+    dx_mm: 8.309528173943518
+    dy_mm: 38.60899884429383
+    yaw_deg: 0.6058346390086963
+  swing_mm: 26.241695290821788
 - kind: translation
-  direction_deg: 295.831
+  direction_deg: 286.301
   chromosome:
-  - 89fc6742d4a3929067d376360362b2
-  dx_mm: 10.851577874561185
-  dy_mm: -22.416132742162063
-  yaw_deg: -0.10424744134885189
-  fitness: 5.906838987295007
+  - 38d90e059670f7e3988ca9bde073b5
+  dx_mm: 10.910751774413848
+  dy_mm: -37.30900213986124
+  yaw_deg: 1.0324781280067097
+  fitness: 5.522318339108201
   from_initial:
-    dx_mm: 10.874406196002417
-    dy_mm: -20.316856945108256
-    yaw_deg: -0.505289028805266
-  swing_mm: 6.5194697609813925
+    dx_mm: 10.758308565259414
+    dy_mm: -38.21902921200441
+    yaw_deg: 0.9299229417710954
+  swing_mm: 45.97574717773324
+- kind: translation
+  direction_deg: 287.609
+  chromosome:
+  - 28d90e059670f6e3988cb9bde073b5
+  dx_mm: 11.405324029287623
+  dy_mm: -35.934399017870575
+  yaw_deg: 2.2984829584019026
+  fitness: 4.578176945454689
+  from_initial:
+    dx_mm: 11.931760636916163
+    dy_mm: -37.03257580509405
+    yaw_deg: 2.108579079543841
+  swing_mm: 51.8366731919383
+- kind: translation
+  direction_deg: 287.501
+  chromosome:
+  - 28d90e059670f6e3988ca9bde073b5
+  dx_mm: 10.705920871376117
+  dy_mm: -33.95211698385907
+  yaw_deg: 1.601376249576878
+  fitness: 4.290144365912502
+  from_initial:
+    dx_mm: 10.656607895368081
+    dy_mm: -35.15417629192336
+    yaw_deg: 1.4975719214621532
+  swing_mm: 52.94749649032239
+- kind: translation
+  direction_deg: 289.55
+  chromosome:
+  - 9335ef1908aaeb793cbb71147d329f
+  dx_mm: 10.67533167158808
+  dy_mm: -30.063631795325
+  yaw_deg: -0.3951278022337119
+  fitness: 3.1649157214629895
+  from_initial:
+    dx_mm: 10.821015273067822
+    dy_mm: -30.446486718109536
+    yaw_deg: -0.4350832230917561
+  swing_mm: 41.4467772018657
+- kind: translation
+  direction_deg: 289.648
+  chromosome:
+  - 9336ef1908aaeb793cbb71147d329e
+  dx_mm: 10.578906505841712
+  dy_mm: -29.630503077482707
+  yaw_deg: -0.07435535869667342
+  fitness: 2.993344729875522
+  from_initial:
+    dx_mm: 10.69062432690559
+    dy_mm: -30.048684284267317
+    yaw_deg: -0.12398120336194936
+  swing_mm: 40.36754417358835
+- kind: translation
+  direction_deg: 290.424
+  chromosome:
+  - 9325ef1a08a9dc783cba81147d329f
+  dx_mm: 10.198686874070047
+  dy_mm: -27.38762381451544
+  yaw_deg: -1.1109179972868335
+  fitness: 3.3550638880544357
+  from_initial:
+    dx_mm: 10.365428064236443
+    dy_mm: -27.736739971016373
+    yaw_deg: -1.1848964292113846
+  swing_mm: 41.80792349018111
+- kind: translation
+  direction_deg: 295.366
+  chromosome:
+  - ed3ec60f44597c3256784e1d499869
+  dx_mm: 11.912315542717511
+  dy_mm: -25.125951957282624
+  yaw_deg: -5.962706237616899
+  fitness: 1.8628001851286404
+  from_initial:
+    dx_mm: 11.446017171595612
+    dy_mm: -24.621775129654726
+    yaw_deg: -6.102551373298934
+  swing_mm: 2.2803448997844984
+- kind: translation
+  direction_deg: 294.668
+  chromosome:
+  - fe1ee70f547e8c3453777a540aac0e
+  dx_mm: 10.935043735097867
+  dy_mm: -23.809795822431507
+  yaw_deg: -5.864091111314808
+  fitness: 2.0264678088991386
+  from_initial:
+    dx_mm: 10.226326892680483
+    dy_mm: -23.520161948755206
+    yaw_deg: -6.063532531113327
+  swing_mm: 1.635368193073114
 - kind: translation
   direction_deg: 296.525
   chromosome:
@@ -9986,31 +11557,31 @@ repertoire:
     yaw_deg: -6.406061300894249
   swing_mm: 3.06368370209911
 - kind: translation
-  direction_deg: 299.557
+  direction_deg: 299.805
   chromosome:
-  - b4bae7fc99674abbeb90aa816ac9bf
-  dx_mm: 10.486487855532701
-  dy_mm: -18.491549939768614
-  yaw_deg: 1.365936050433544
-  fitness: 3.0602312813193504
+  - b4bae7fc99664abbeb90aa826ac99f
+  dx_mm: 10.457030513166378
+  dy_mm: -18.25509036663007
+  yaw_deg: 1.012241988578202
+  fitness: 2.878081708794128
   from_initial:
-    dx_mm: 10.24084353767531
-    dy_mm: -18.350890502632936
-    yaw_deg: 0.9657240599901283
-  swing_mm: 2.7927532620667423
+    dx_mm: 9.911617000517452
+    dy_mm: -18.21721940608183
+    yaw_deg: 0.6429742109813538
+  swing_mm: 2.5226773906019946
 - kind: translation
-  direction_deg: 302.917
+  direction_deg: 302.26
   chromosome:
-  - b3bae5ed89474aabcc90aa516ab9bf
-  dx_mm: 11.009506426835397
-  dy_mm: -17.006858132906572
-  yaw_deg: 1.0922418144518597
-  fitness: 2.833548347178531
+  - b4bad7fc99674abbeb90aa826ac8af
+  dx_mm: 11.135025972451185
+  dy_mm: -17.64092903504714
+  yaw_deg: 0.9828196650822896
+  fitness: 2.8190333814927877
   from_initial:
-    dx_mm: 10.243045572255472
-    dy_mm: -17.05112138678348
-    yaw_deg: 0.7647486950535453
-  swing_mm: 3.058493852748633
+    dx_mm: 10.419543364406023
+    dy_mm: -17.345675731206487
+    yaw_deg: 0.6667763871184214
+  swing_mm: 2.5591899096636115
 - kind: translation
   direction_deg: 303.591
   chromosome:
@@ -10038,18 +11609,18 @@ repertoire:
     yaw_deg: -1.273313885650841
   swing_mm: 4.369127872851953
 - kind: translation
-  direction_deg: 314.661
+  direction_deg: 317.89
   chromosome:
-  - fe1fe70f448d66849c7c3d97297aad
-  dx_mm: 10.21349828409587
-  dy_mm: -10.335002681671323
-  yaw_deg: -4.539923912905078
-  fitness: 3.2888642323210626
+  - fd0eb50e568d7c3364784e3c099169
+  dx_mm: 11.674004404048414
+  dy_mm: -10.551806067979632
+  yaw_deg: -2.1238676859373165
+  fitness: 2.8016989016471836
   from_initial:
-    dx_mm: 10.015595209419171
-    dy_mm: -10.305076637153794
-    yaw_deg: -4.593898839435983
-  swing_mm: 8.68621329439384
+    dx_mm: 12.50298388680072
+    dy_mm: -11.130560051866567
+    yaw_deg: -2.2194863416497808
+  swing_mm: 3.168249641043537
 - kind: translation
   direction_deg: 317.168
   chromosome:
@@ -10077,18 +11648,18 @@ repertoire:
     yaw_deg: -0.13705545421414025
   swing_mm: 1.4541053343192012
 - kind: translation
-  direction_deg: 335.696
+  direction_deg: 336.638
   chromosome:
-  - 9546616f559cb554310376b95b45bd
-  dx_mm: 11.099107243637228
-  dy_mm: -5.0122596801715495
-  yaw_deg: -0.35509259963277917
-  fitness: 4.567121751551927
+  - f24d20ff808d966060f370c7695844
+  dx_mm: 10.182986400776645
+  dy_mm: -4.398506845095712
+  yaw_deg: -2.6839561676568557
+  fitness: 1.754866184797829
   from_initial:
-    dx_mm: 9.671187360474146
-    dy_mm: -5.047133397972118
-    yaw_deg: -0.458369466508484
-  swing_mm: 3.978174041383919
+    dx_mm: 9.653192678900277
+    dy_mm: -4.165344684958588
+    yaw_deg: -2.549066673474053
+  swing_mm: 9.18429967746455
 - kind: translation
   direction_deg: 343.328
   chromosome:
@@ -10142,18 +11713,18 @@ repertoire:
     yaw_deg: 2.4069530596100845
   swing_mm: 6.475080786446477
 - kind: translation
-  direction_deg: 27.351
+  direction_deg: 27.12
   chromosome:
-  - a4a79127bdace975ee6a82f206a289
-  dx_mm: 10.668209192093403
-  dy_mm: 5.518291233056816
-  yaw_deg: -0.08429111872498479
-  fitness: 3.9785991868429704
+  - a4a78127beabe975ee6a82f206a289
+  dx_mm: 11.038537204188085
+  dy_mm: 5.653533267284477
+  yaw_deg: -0.14112432870599825
+  fitness: 3.430876695550128
   from_initial:
-    dx_mm: 10.453907008493227
-    dy_mm: 6.017831961027918
-    yaw_deg: -0.17275822759933943
-  swing_mm: 3.6734516621915936
+    dx_mm: 11.07200988762312
+    dy_mm: 6.045677647378764
+    yaw_deg: -0.2094230105249912
+  swing_mm: 3.2619570870520547
 - kind: translation
   direction_deg: 31.085
   chromosome:
@@ -10207,18 +11778,18 @@ repertoire:
     yaw_deg: 2.294530512565073
   swing_mm: 2.1906373693290475
 - kind: translation
-  direction_deg: 55.907
+  direction_deg: 55.795
   chromosome:
-  - 4b551a9645526f558eb55424038697
-  dx_mm: 10.439417111966087
-  dy_mm: 15.423154926097517
-  yaw_deg: 0.5919258149398402
-  fitness: 3.047949533807857
+  - 4b55199645526f558eb55424038697
+  dx_mm: 10.679400375219362
+  dy_mm: 15.711380682234285
+  yaw_deg: 0.6198464924639107
+  fitness: 2.7191705631913106
   from_initial:
-    dx_mm: 10.209264341717946
-    dy_mm: 15.402097582800602
-    yaw_deg: 0.6611807136656671
-  swing_mm: 2.624338674439426
+    dx_mm: 10.174628709422072
+    dy_mm: 15.42482588927613
+    yaw_deg: 0.6991981003831237
+  swing_mm: 2.5914049732519877
 - kind: translation
   direction_deg: 58.049
   chromosome:
@@ -10233,57 +11804,57 @@ repertoire:
     yaw_deg: -0.7647581758058262
   swing_mm: 3.1002777952674805
 - kind: translation
-  direction_deg: 61.779
+  direction_deg: 61.791
   chromosome:
-  - 4b45189536406f557eb54414036698
-  dx_mm: 10.006801761175577
-  dy_mm: 18.645809891762347
-  yaw_deg: -1.1557933893865902
-  fitness: 3.2060912621497386
+  - 4b45189536506f557eb54414036698
+  dx_mm: 10.054394129130884
+  dy_mm: 18.744102900427485
+  yaw_deg: -0.9303185614812417
+  fitness: 3.0511425638502128
   from_initial:
-    dx_mm: 10.240603171319805
-    dy_mm: 18.353936050196697
-    yaw_deg: -0.9666021584839143
-  swing_mm: 2.654463417204736
+    dx_mm: 9.875075023201935
+    dy_mm: 18.493764292621183
+    yaw_deg: -0.8249796881347762
+  swing_mm: 2.722709818496265
 - kind: translation
-  direction_deg: 62.518
+  direction_deg: 59.87
   chromosome:
-  - 01e028f159c27885c183dbbbf0bc72
-  dx_mm: 10.585746133526792
-  dy_mm: 20.350597917438165
-  yaw_deg: 6.195840540282944
-  fitness: 3.214657638309486
+  - 01e018d365c17885c283dcabf0bc72
+  dx_mm: 11.980614481653909
+  dy_mm: 20.643057624551606
+  yaw_deg: 6.44610099686372
+  fitness: 2.514064054862965
   from_initial:
-    dx_mm: 8.90457100469414
-    dy_mm: 18.30618879416753
-    yaw_deg: 5.829234012592103
-  swing_mm: 4.233146351622092
+    dx_mm: 16.42990309134135
+    dy_mm: 25.864123655604406
+    yaw_deg: 7.950887137657066
+  swing_mm: 2.778278663421904
 - kind: translation
-  direction_deg: 62.628
+  direction_deg: 62.541
   chromosome:
-  - 01e028d365c07895c073db9bf0bb72
-  dx_mm: 11.567278941958755
-  dy_mm: 22.342575542593167
-  yaw_deg: 5.294640386064373
-  fitness: 2.982251496461544
+  - 11e028d365c17895c273dcacf0ab72
+  dx_mm: 11.696808022729867
+  dy_mm: 22.50829765435293
+  yaw_deg: 5.223455248785703
+  fitness: 2.2212655439755875
   from_initial:
-    dx_mm: 11.407195037767533
-    dy_mm: 22.195984109167103
-    yaw_deg: 5.350656877477204
-  swing_mm: 4.072078036483606
+    dx_mm: 11.659633172927796
+    dy_mm: 22.42902324385472
+    yaw_deg: 5.375403652252912
+  swing_mm: 3.782667315667581
 - kind: translation
-  direction_deg: 66.811
+  direction_deg: 64.41
   chromosome:
-  - 01e028d365c07a85c173db9bf0bb72
-  dx_mm: 10.417866883923342
-  dy_mm: 24.319828808263296
-  yaw_deg: 6.9520975697147565
-  fitness: 2.969163356791163
+  - 11e028d367c17895c273dcacf0ab72
+  dx_mm: 11.570143185775166
+  dy_mm: 24.160072352075993
+  yaw_deg: 5.481600251354416
+  fitness: 2.436245775035185
   from_initial:
-    dx_mm: 10.074500696082628
-    dy_mm: 23.984355837238866
-    yaw_deg: 6.942246389116088
-  swing_mm: 2.43532970040003
+    dx_mm: 11.147308143113827
+    dy_mm: 23.814774326810262
+    yaw_deg: 5.604337120559206
+  swing_mm: 3.580833724721261
 - kind: translation
   direction_deg: 67.459
   chromosome:
@@ -10311,44 +11882,44 @@ repertoire:
     yaw_deg: -2.5654283210972304
   swing_mm: 10.085013853152692
 - kind: translation
-  direction_deg: 70.704
+  direction_deg: 72.166
   chromosome:
-  - b981147e32bf93252f1a08a9dc782c
-  dx_mm: 10.578955680705564
-  dy_mm: 30.215361325378307
-  yaw_deg: -3.546234978804241
-  fitness: 11.122059716163733
+  - ba81047c329fa3352f1a0899dc782c
+  dx_mm: 10.231747018033776
+  dy_mm: 31.80282832266991
+  yaw_deg: -0.9352320698392661
+  fitness: 3.0895917462711595
   from_initial:
-    dx_mm: 10.117014728894544
-    dy_mm: 30.22754916177751
-    yaw_deg: -3.596900780143104
-  swing_mm: 44.059744126622235
+    dx_mm: 10.07972685525589
+    dy_mm: 32.129286190654575
+    yaw_deg: -1.0171954602837838
+  swing_mm: 38.83997281641738
 - kind: translation
-  direction_deg: 72.436
+  direction_deg: 72.308
   chromosome:
-  - b981047c329f93252f1a08a9dc782c
-  dx_mm: 10.331387430482785
-  dy_mm: 32.63992414852808
-  yaw_deg: -3.1326146782419633
-  fitness: 4.532175390374653
+  - ba81047c329fa3352f1a0899dc783c
+  dx_mm: 10.223672745948964
+  dy_mm: 32.05002987426327
+  yaw_deg: -1.004284172787854
+  fitness: 2.873667266466933
   from_initial:
-    dx_mm: 10.462061091953224
-    dy_mm: 32.89764636804906
-    yaw_deg: -3.451998312236173
-  swing_mm: 42.15835969334471
+    dx_mm: 10.086091155972431
+    dy_mm: 32.32770152212508
+    yaw_deg: -1.0744292529639454
+  swing_mm: 38.233469979916904
 - kind: translation
-  direction_deg: 71.97
+  direction_deg: 73.242
   chromosome:
-  - 8ca9bde073c538d804059670f6e398
-  dx_mm: 11.226632900582718
-  dy_mm: 34.49109403928608
-  yaw_deg: 1.4761631790813687
-  fitness: 5.602737567916409
+  - aa81047c329fa3252f1918a9dc882c
+  dx_mm: 10.329600695238854
+  dy_mm: 34.30322658193137
+  yaw_deg: -1.1548728689420091
+  fitness: 5.801522729708577
   from_initial:
-    dx_mm: 10.930036416090271
-    dy_mm: 35.162734110485154
-    yaw_deg: 1.3342272780108793
-  swing_mm: 48.86555031830146
+    dx_mm: 10.07349652039822
+    dy_mm: 34.39072089464024
+    yaw_deg: -1.2342268851500657
+  swing_mm: 36.39222043902844
 - kind: translation
   direction_deg: 73.071
   chromosome:
@@ -10389,96 +11960,135 @@ repertoire:
     yaw_deg: -0.34633332240657116
   swing_mm: 10.788116645495709
 - kind: translation
-  direction_deg: 291.882
+  direction_deg: 292.108
   chromosome:
-  - 93252e1a08a9dc782cbb81147d329f
-  dx_mm: 12.979276708123354
-  dy_mm: -32.31673348573294
-  yaw_deg: -2.0853050738607113
-  fitness: 5.056384631082233
+  - dccccd5b9caab7fb569318d9ae07f9
+  dx_mm: 13.088419855665045
+  dy_mm: -32.220625183613876
+  yaw_deg: 0.03118504124308892
+  fitness: 6.14468114839175
   from_initial:
-    dx_mm: 13.110180691501869
-    dy_mm: -32.931197049909414
-    yaw_deg: -2.1518650997026407
-  swing_mm: 47.83605564009422
+    dx_mm: 12.697799155875106
+    dy_mm: -31.768162253188923
+    yaw_deg: -0.149330710396892
+  swing_mm: 12.850482837122302
 - kind: translation
-  direction_deg: 298.064
+  direction_deg: 291.395
   chromosome:
-  - ed3ec60f44797c3256784e1d499869
-  dx_mm: 13.06308982537503
-  dy_mm: -24.502060502573332
-  yaw_deg: -5.920924138058542
-  fitness: 1.6228235858382904
+  - a3252f1a0899dc782cb981147d329f
+  dx_mm: 12.525570039917486
+  dy_mm: -31.970375317268736
+  yaw_deg: -2.2754318070623345
+  fitness: 6.078806541851135
   from_initial:
-    dx_mm: 12.944323829617625
-    dy_mm: -25.034452911162596
-    yaw_deg: -6.26725947401142
-  swing_mm: 2.079040140366709
+    dx_mm: 12.536984134970275
+    dy_mm: -32.394048421561536
+    yaw_deg: -2.385273398632005
+  swing_mm: 37.53804178114799
 - kind: translation
-  direction_deg: 300.402
+  direction_deg: 292.304
   chromosome:
-  - fe1fe70f448d7c3453777a3c2b9a4d
-  dx_mm: 13.467154701458025
-  dy_mm: -22.952665224144752
-  yaw_deg: -5.349165347663069
-  fitness: 7.432802637277275
+  - 9325ef1908aaeb793cbb71147d329f
+  dx_mm: 12.223516856606242
+  dy_mm: -29.797352865018603
+  yaw_deg: -0.8218401615307107
+  fitness: 6.255451249611646
   from_initial:
-    dx_mm: 10.090498501418047
-    dy_mm: -18.951862638837895
-    yaw_deg: -4.517654446392451
-  swing_mm: 5.899356910000388
+    dx_mm: 12.42338025581814
+    dy_mm: -30.150160130145203
+    yaw_deg: -0.8459635046375787
+  swing_mm: 43.48429799863187
 - kind: translation
-  direction_deg: 300.678
+  direction_deg: 295.193
   chromosome:
-  - ff1ef70f437e8c2562778a4c0a9c0e
-  dx_mm: 12.451053505802708
-  dy_mm: -20.988541765202662
-  yaw_deg: -5.223097804193268
-  fitness: 5.492310392873165
+  - ff1fd70f448d7c2434777a2e2ea83f
+  dx_mm: 12.414993548854646
+  dy_mm: -26.390987739110564
+  yaw_deg: -6.540434770068505
+  fitness: 9.39917400504185
   from_initial:
-    dx_mm: 11.912316133894658
-    dy_mm: -20.97389442129095
-    yaw_deg: -5.451305433623137
-  swing_mm: 6.636986570825405
+    dx_mm: 9.84628699818461
+    dy_mm: -23.441885030118563
+    yaw_deg: -5.887245537786134
+  swing_mm: 5.330822886479369
 - kind: translation
-  direction_deg: 306.797
+  direction_deg: 296.798
   chromosome:
-  - 89fe6743d4a3929067d176340362b2
-  dx_mm: 13.500811708037443
-  dy_mm: -18.04894216092822
-  yaw_deg: 2.82349671249757
-  fitness: 5.399125224007889
+  - ed3ec60f44797c3256784e1d499749
+  dx_mm: 12.717508054582446
+  dy_mm: -25.178776908444522
+  yaw_deg: -6.170273841082489
+  fitness: 1.54351410980962
   from_initial:
-    dx_mm: 13.176760947061737
-    dy_mm: -18.219808702042016
-    yaw_deg: 3.0774084470060292
-  swing_mm: 13.390061289194007
+    dx_mm: 12.117854275545126
+    dy_mm: -24.861874725486288
+    yaw_deg: -6.381332407520026
+  swing_mm: 2.582321112113497
 - kind: translation
-  direction_deg: 306.559
+  direction_deg: 299.257
   chromosome:
-  - ed1ec60f45797c3256784e1d499069
-  dx_mm: 12.693396534592608
-  dy_mm: -17.117525708786218
-  yaw_deg: -4.71303881947143
-  fitness: 2.8722715850274314
+  - ed3ec60f54797c3256784e0d499869
+  dx_mm: 13.231018386684156
+  dy_mm: -23.618956254773586
+  yaw_deg: -5.514049491597035
+  fitness: 2.122533022387914
   from_initial:
-    dx_mm: 12.641819011815226
-    dy_mm: -17.773190738595407
-    yaw_deg: -5.042041623036895
-  swing_mm: 3.1187847022708532
+    dx_mm: 12.688058639579715
+    dy_mm: -23.21785545317168
+    yaw_deg: -5.681558579378741
+  swing_mm: 2.5129173561117377
 - kind: translation
-  direction_deg: 313.02
+  direction_deg: 300.783
   chromosome:
-  - ec1ed60f547b7c2562784e1d09907a
-  dx_mm: 13.458855203685989
-  dy_mm: -14.422646948577743
-  yaw_deg: -2.4991806336560947
-  fitness: 1.815249863439971
+  - ee1ee70f447e7b2453777a4d0a9c0e
+  dx_mm: 12.772243752308254
+  dy_mm: -21.4401259368552
+  yaw_deg: -5.935140514019579
+  fitness: 2.428474155698213
   from_initial:
-    dx_mm: 13.075253468640135
-    dy_mm: -14.725174926161293
-    yaw_deg: -2.9633724295185697
-  swing_mm: 3.624024605862486
+    dx_mm: 12.101967567142806
+    dy_mm: -21.907586050928995
+    yaw_deg: -6.215040847424949
+  swing_mm: 2.473529359928278
+- kind: translation
+  direction_deg: 304.61
+  chromosome:
+  - fe1ed70f347e7b2563777a4d0a9c0e
+  dx_mm: 13.242778257092162
+  dy_mm: -19.18957343340348
+  yaw_deg: -5.103967445468156
+  fitness: 4.168255217378157
+  from_initial:
+    dx_mm: 12.469369527196747
+    dy_mm: -19.237148479677767
+    yaw_deg: -5.2466844652563935
+  swing_mm: 4.581688730773002
+- kind: translation
+  direction_deg: 308.457
+  chromosome:
+  - fd1ee50e548a7c342e694e1e09a178
+  dx_mm: 12.715384195268221
+  dy_mm: -16.009924825050305
+  yaw_deg: -3.8889736342832837
+  fitness: 2.4321881594852353
+  from_initial:
+    dx_mm: 14.468091241530887
+    dy_mm: -17.103601338864248
+    yaw_deg: -4.253062921809328
+  swing_mm: 2.3436857013962658
+- kind: translation
+  direction_deg: 312.996
+  chromosome:
+  - ec1ed50f547b7c2562784e1d09907a
+  dx_mm: 13.390391229075746
+  dy_mm: -14.361377048277667
+  yaw_deg: -2.2887527790674906
+  fitness: 1.7499153665346978
+  from_initial:
+    dx_mm: 12.94409053933115
+    dy_mm: -14.779762950177014
+    yaw_deg: -2.8519366104859682
+  swing_mm: 3.845634141954516
 - kind: translation
   direction_deg: 313.899
   chromosome:
@@ -10493,18 +12103,18 @@ repertoire:
     yaw_deg: -2.6549268535900903
   swing_mm: 2.7706958144340943
 - kind: translation
-  direction_deg: 320.06
+  direction_deg: 317.761
   chromosome:
-  - fd0e350f567d7c3364884e3c198268
-  dx_mm: 12.523355508881387
-  dy_mm: -10.485866355031128
-  yaw_deg: -1.4045622423133866
-  fitness: 4.861445350069962
+  - fd0eb50f568d7c336c784f38099168
+  dx_mm: 13.127273448342663
+  dy_mm: -11.919350093060036
+  yaw_deg: -1.7981514472546438
+  fitness: 2.6389828202731733
   from_initial:
-    dx_mm: 13.090083538207669
-    dy_mm: -10.50955989548908
-    yaw_deg: -1.6255723498582413
-  swing_mm: 5.540841832763441
+    dx_mm: 11.563554399797246
+    dy_mm: -11.500422645739377
+    yaw_deg: -1.3548833420650672
+  swing_mm: 2.7805929670995644
 - kind: translation
   direction_deg: 324.897
   chromosome:
@@ -10532,31 +12142,31 @@ repertoire:
     yaw_deg: 2.720707631675224
   swing_mm: 1.8895813927718101
 - kind: translation
-  direction_deg: 335.315
+  direction_deg: 339.827
   chromosome:
-  - f37e958975c3845bbbf0bb7301f028
-  dx_mm: 12.12370734942521
-  dy_mm: -5.572440732338011
-  yaw_deg: 2.38782023327066
-  fitness: 7.1390089731580195
+  - f24d20ff718d966060f370c7595844
+  dx_mm: 13.442136668392312
+  dy_mm: -4.938680612405769
+  yaw_deg: -2.5718120703519896
+  fitness: 2.289046521654308
   from_initial:
-    dx_mm: 11.71684180121095
-    dy_mm: -5.432757712128253
-    yaw_deg: 2.471344842455945
-  swing_mm: 14.21893526974666
+    dx_mm: 12.252786477667112
+    dy_mm: -4.918476481253621
+    yaw_deg: -2.470835636401097
+  swing_mm: 10.547710048374029
 - kind: translation
-  direction_deg: 346.08
+  direction_deg: 343.044
   chromosome:
-  - e24d20ff708d966060f370c6595844
-  dx_mm: 13.387038904999027
-  dy_mm: -3.3180346788365576
-  yaw_deg: -3.00702143468619
-  fitness: 3.655063650640768
+  - f24d20ff708e966060f370c7595844
+  dx_mm: 12.62968451139229
+  dy_mm: -3.8505963820565494
+  yaw_deg: -2.293651825893324
+  fitness: 2.9524273897581725
   from_initial:
-    dx_mm: 12.744092052583749
-    dy_mm: -3.559420873955589
-    yaw_deg: -2.8993811002463277
-  swing_mm: 8.045144801974816
+    dx_mm: 11.74590668813688
+    dy_mm: -4.023251664673123
+    yaw_deg: -2.1072882047209798
+  swing_mm: 11.552852619643701
 - kind: translation
   direction_deg: 353.122
   chromosome:
@@ -10584,18 +12194,18 @@ repertoire:
     yaw_deg: 4.652063273651897
   swing_mm: 6.712235662687243
 - kind: translation
-  direction_deg: 13.529
+  direction_deg: 11.895
   chromosome:
-  - 1db2dfa6a7fb0c8f39699f8f008f72
-  dx_mm: 13.06420252838712
-  dy_mm: 3.143349891321293
-  yaw_deg: 2.8786384504673337
-  fitness: 4.090556254694976
+  - 5b99f383de49ec7a374a8bce909b2c
+  dx_mm: 13.683303306083241
+  dy_mm: 2.882400312136715
+  yaw_deg: -0.7455475748176663
+  fitness: 2.725954192426293
   from_initial:
-    dx_mm: 11.20357946549666
-    dy_mm: 3.63588010093974
-    yaw_deg: 2.28607065124552
-  swing_mm: 8.993411587395741
+    dx_mm: 13.111921215508115
+    dy_mm: 3.0408466924965305
+    yaw_deg: -1.1339252083049935
+  swing_mm: 7.256992406862614
 - kind: translation
   direction_deg: 23.512
   chromosome:
@@ -10623,44 +12233,44 @@ repertoire:
     yaw_deg: -1.8635286843421304
   swing_mm: 4.087579428167711
 - kind: translation
-  direction_deg: 32.924
+  direction_deg: 36.31
   chromosome:
-  - d841675b588fed5c45957d7e157a23
-  dx_mm: 12.808510537719817
-  dy_mm: 8.293703816031364
-  yaw_deg: 0.166237864839687
-  fitness: 2.4983925272686833
+  - d841675b588fed5c45957d76157a22
+  dx_mm: 12.18561484160137
+  dy_mm: 8.954482053103618
+  yaw_deg: 0.051843145146209205
+  fitness: 1.748692867395297
   from_initial:
-    dx_mm: 15.076885830238849
-    dy_mm: 6.903886743863422
-    yaw_deg: 1.337402276902388
-  swing_mm: 2.3486644048058216
+    dx_mm: 12.364899455986055
+    dy_mm: 8.85731881589128
+    yaw_deg: -0.0727575361230445
+  swing_mm: 1.9049717561263242
 - kind: translation
-  direction_deg: 40.891
+  direction_deg: 41.144
   chromosome:
-  - 03e01cff753084d1cd957f3cf2aaac
-  dx_mm: 12.614704322855083
-  dy_mm: 10.923655328641113
-  yaw_deg: 2.7992502178056666
-  fitness: 4.952059607256556
+  - 03f229f47f9787b1e283da9cf0aa83
+  dx_mm: 13.306986109900446
+  dy_mm: 11.626313243492952
+  yaw_deg: 2.384484556076878
+  fitness: 2.970157223776571
   from_initial:
-    dx_mm: 12.724822240773156
-    dy_mm: 11.012332595346022
-    yaw_deg: 2.6315363410234496
-  swing_mm: 7.157831501959522
+    dx_mm: 13.33658572209276
+    dy_mm: 11.591737013213745
+    yaw_deg: 2.3475583043538437
+  swing_mm: 2.137620627144099
 - kind: translation
-  direction_deg: 44.65
+  direction_deg: 45.635
   chromosome:
-  - 03f129f56e8787b2e383db9df0ab75
-  dx_mm: 13.233794537870946
-  dy_mm: 13.072931516130097
-  yaw_deg: 2.4378525081233726
-  fitness: 1.7161591337712279
+  - 03f129f56e7787b2e383db9df0ab75
+  dx_mm: 13.310445392598005
+  dy_mm: 13.608905623580338
+  yaw_deg: 2.5698783447825466
+  fitness: 1.7028283653042846
   from_initial:
-    dx_mm: 13.136994849237743
-    dy_mm: 13.678042482821969
-    yaw_deg: 2.5665151354102695
-  swing_mm: 3.32012483772655
+    dx_mm: 13.200906511266785
+    dy_mm: 13.95067434343567
+    yaw_deg: 2.5225056054505206
+  swing_mm: 3.226439377665127
 - kind: translation
   direction_deg: 47.395
   chromosome:
@@ -10675,44 +12285,44 @@ repertoire:
     yaw_deg: 2.96337274160736
   swing_mm: 3.966656470847427
 - kind: translation
-  direction_deg: 52.642
+  direction_deg: 51.22
   chromosome:
-  - 080199fcad3f243b507d69a7be3a8d
-  dx_mm: 13.091198481925485
-  dy_mm: 17.148823502891446
-  yaw_deg: 6.7056694231646805
-  fitness: 5.194978340359077
+  - 03f139f67e8688b1f283db9ef0ae85
+  dx_mm: 13.661021993950147
+  dy_mm: 17.002922581500343
+  yaw_deg: 4.1523915844172565
+  fitness: 2.715249853491711
   from_initial:
-    dx_mm: 14.014948573899037
-    dy_mm: 18.255030447023138
-    yaw_deg: 5.415259601936108
-  swing_mm: 9.476301804891666
+    dx_mm: 13.429595380973524
+    dy_mm: 17.602381668134008
+    yaw_deg: 4.002997977469419
+  swing_mm: 4.167149589870689
 - kind: translation
-  direction_deg: 54.512
+  direction_deg: 56.818
   chromosome:
-  - 8603cbfcad4e3c89cb6d6f98be2b6c
-  dx_mm: 13.809954263447903
-  dy_mm: 19.369709966229372
-  yaw_deg: 0.26744429411513215
-  fitness: 6.586374317978347
+  - 01e018f563e28865a384db9cf0bb81
+  dx_mm: 13.020770523191818
+  dy_mm: 19.911512589970144
+  yaw_deg: 7.759067952411009
+  fitness: 3.634651919745438
   from_initial:
-    dx_mm: 13.005830217746283
-    dy_mm: 19.541281659214466
-    yaw_deg: 0.4572471957046853
-  swing_mm: 6.512419909793773
+    dx_mm: 12.42365152767916
+    dy_mm: 19.924501155506142
+    yaw_deg: 7.841257264984217
+  swing_mm: 5.944634095057471
 - kind: translation
-  direction_deg: 58.582
+  direction_deg: 59.214
   chromosome:
-  - 01e028e365c07885c173db9bf0bb72
-  dx_mm: 12.576170043911446
-  dy_mm: 20.58891326426581
-  yaw_deg: 4.6965924450701895
-  fitness: 3.92739872679892
+  - 01e118d365c17885c283dcabe0ab73
+  dx_mm: 12.110464234488791
+  dy_mm: 20.326530074931135
+  yaw_deg: 5.750831062363707
+  fitness: 3.494392088035088
   from_initial:
-    dx_mm: 11.764925657870087
-    dy_mm: 19.344212358442064
-    yaw_deg: 4.557965187268224
-  swing_mm: 4.656255117322957
+    dx_mm: 11.901476448883873
+    dy_mm: 19.976526026989724
+    yaw_deg: 5.6482898389079645
+  swing_mm: 9.78217021210053
 - kind: translation
   direction_deg: 62.094
   chromosome:
@@ -10740,18 +12350,18 @@ repertoire:
     yaw_deg: 5.594256446822166
   swing_mm: 3.6349907324121613
 - kind: translation
-  direction_deg: 68.473
+  direction_deg: 69.39
   chromosome:
-  - 231c70e0f3d4bff66258c76d9bd56e
-  dx_mm: 12.680834375835763
-  dy_mm: 32.148500337049
-  yaw_deg: 3.0214043168584466
-  fitness: 7.99783827731615
+  - 231c70e0f3d4bff64258c76d9bf56e
+  dx_mm: 12.478174845835165
+  dy_mm: 33.18053339561327
+  yaw_deg: 2.4559793530608616
+  fitness: 8.785707058719415
   from_initial:
-    dx_mm: 11.898058163902702
-    dy_mm: 32.60373128242052
-    yaw_deg: 2.5135656015356465
-  swing_mm: 25.295375665051225
+    dx_mm: 12.066076195854864
+    dy_mm: 33.23801612766681
+    yaw_deg: 2.1023673677972123
+  swing_mm: 20.05491455727073
 - kind: translation
   direction_deg: 70.308
   chromosome:
@@ -10792,18 +12402,19 @@ repertoire:
     yaw_deg: -1.2037138927308157
   swing_mm: 11.74925442445483
 - kind: translation
-  direction_deg: 290.885
+  direction_deg: 290.236
   chromosome:
-  - fe52415264905038e48802b633ab42
-  dx_mm: 14.68597132448015
-  dy_mm: -38.489758122898145
-  yaw_deg: -7.1744528504157765
-  fitness: 26.41411182208074
+  - 99c3fffa729b2ea1547464a2f008f0
+  - cf5f239049d72d7715a759a9c04ed2
+  dx_mm: 14.362442167394136
+  dy_mm: -38.96064390743793
+  yaw_deg: -4.242211229005822
+  fitness: 26.50298453145543
   from_initial:
-    dx_mm: 12.851603104618922
-    dy_mm: -37.93205243307823
-    yaw_deg: -7.4232935002927425
-  swing_mm: 25.396917644757476
+    dx_mm: 10.251135232291345
+    dy_mm: -33.50130322851014
+    yaw_deg: -2.303348235048715
+  swing_mm: 21.772916821225017
 - kind: translation
   direction_deg: 293.15
   chromosome:
@@ -10831,18 +12442,19 @@ repertoire:
     yaw_deg: -2.393475552505165
   swing_mm: 41.32462697836057
 - kind: translation
-  direction_deg: 296.14
+  direction_deg: 297.573
   chromosome:
-  - fe54b05274c05038c48802f633ab42
-  dx_mm: 14.44835603259974
-  dy_mm: -29.440956124284988
-  yaw_deg: -6.07156523768879
-  fitness: 29.67394235317663
+  - 2afe3f5b1d4caaa7152a09d6c25e82
+  - 32efbf5a1d469aa715a65fa9c04ed3
+  dx_mm: 14.720743901327698
+  dy_mm: -28.190225345849043
+  yaw_deg: 5.525687955709872
+  fitness: 5.674377329972293
   from_initial:
-    dx_mm: 14.764874508395486
-    dy_mm: -29.92450714754148
-    yaw_deg: -6.393202542714947
-  swing_mm: 28.26661385657836
+    dx_mm: 14.468958070112489
+    dy_mm: -28.770468340824223
+    yaw_deg: 5.1851714100040205
+  swing_mm: 4.902767550482366
 - kind: translation
   direction_deg: 300.316
   chromosome:
@@ -10857,18 +12469,19 @@ repertoire:
     yaw_deg: -7.774672116638423
   swing_mm: 4.911178297935457
 - kind: translation
-  direction_deg: 300.007
+  direction_deg: 300.68
   chromosome:
-  - fe1fe70f448d7c235c877b3d2c9abe
-  dx_mm: 14.496456151117483
-  dy_mm: -25.10104528900644
-  yaw_deg: -7.2928544208698725
-  fitness: 5.175118518737208
+  - 3af53f5a1d6daaa7952a19d6c35e82
+  - 33efbf5a1d578aa715a65faec14ed4
+  dx_mm: 14.722696158629189
+  dy_mm: -24.815600424678202
+  yaw_deg: 5.917783419770785
+  fitness: 4.977879823240633
   from_initial:
-    dx_mm: 13.79748320365163
-    dy_mm: -24.925457781008472
-    yaw_deg: -7.5205859013966
-  swing_mm: 4.857088287765003
+    dx_mm: 14.452790031851805
+    dy_mm: -25.022070803825446
+    yaw_deg: 6.050446380613272
+  swing_mm: 3.521975673872547
 - kind: translation
   direction_deg: 302.468
   chromosome:
@@ -10883,18 +12496,18 @@ repertoire:
     yaw_deg: -6.921345805679067
   swing_mm: 2.8594261915062207
 - kind: translation
-  direction_deg: 305.242
+  direction_deg: 304.17
   chromosome:
-  - fe1ee70f447e8b2463777a440a9c0e
-  dx_mm: 15.293862851475325
-  dy_mm: -21.647017475661585
-  yaw_deg: -4.675518636608874
-  fitness: 4.430037945123003
+  - fe1ee70f347e7b2463777a4d0a9c0e
+  dx_mm: 14.797561514502696
+  dy_mm: -21.798694436444357
+  yaw_deg: -6.186703458894293
+  fitness: 3.311764529983222
   from_initial:
-    dx_mm: 14.65856611874491
-    dy_mm: -21.731908699499744
-    yaw_deg: -5.020291304640888
-  swing_mm: 3.8989617701116224
+    dx_mm: 14.139357424244748
+    dy_mm: -21.938769123723667
+    yaw_deg: -6.352282490373375
+  swing_mm: 4.018199526493212
 - kind: translation
   direction_deg: 310.796
   chromosome:
@@ -10935,31 +12548,31 @@ repertoire:
     yaw_deg: -3.6636885724787183
   swing_mm: 2.7707199095446104
 - kind: translation
-  direction_deg: 316.462
+  direction_deg: 321.23
   chromosome:
-  - 4b5c8efe3d17956c7d086b26d84159
-  dx_mm: 14.102188022519616
-  dy_mm: -13.40042931551346
-  yaw_deg: 1.331464641299195
-  fitness: 3.551386042518156
+  - 5b588efe3d17956d6d086b26d84159
+  dx_mm: 15.954460840838177
+  dy_mm: -12.813851669598659
+  yaw_deg: 1.6124806885868246
+  fitness: 2.1661964646915717
   from_initial:
-    dx_mm: 13.821890723746295
-    dy_mm: -14.308283212878502
-    yaw_deg: 1.5652082188766459
-  swing_mm: 3.0463424511820194
+    dx_mm: 16.149096601849696
+    dy_mm: -12.283518262851757
+    yaw_deg: 1.2713016496334257
+  swing_mm: 1.9486581459453332
 - kind: translation
-  direction_deg: 324.538
+  direction_deg: 323.742
   chromosome:
-  - 5b588efe3d07956d7d086b26d84159
-  dx_mm: 14.353819996586136
-  dy_mm: -10.223937769966792
-  yaw_deg: 0.4558206516271144
-  fitness: 2.705171310070127
+  - 5b588efd3d17956d7d086b26d84159
+  dx_mm: 15.233282402593481
+  dy_mm: -11.17281830638785
+  yaw_deg: 1.110769746060445
+  fitness: 2.5221125349082043
   from_initial:
-    dx_mm: 14.372034570279931
-    dy_mm: -10.222860103435602
-    yaw_deg: 0.2317585190999004
-  swing_mm: 2.573341066750362
+    dx_mm: 15.039984066113036
+    dy_mm: -12.652150307654127
+    yaw_deg: 1.5786960353439081
+  swing_mm: 2.1919090887619928
 - kind: translation
   direction_deg: 326.454
   chromosome:
@@ -10987,18 +12600,18 @@ repertoire:
     yaw_deg: 2.017614761697806
   swing_mm: 2.202886105694533
 - kind: translation
-  direction_deg: 343.228
+  direction_deg: 344.331
   chromosome:
-  - 9546616f559cb554310376b95b4539
-  dx_mm: 15.361480832756072
-  dy_mm: -4.62958862463576
-  yaw_deg: -0.505222495515841
-  fitness: 3.142705205082068
+  - f5678887b1e083cb8df1a98412e129
+  dx_mm: 15.128586782526483
+  dy_mm: -4.243559952213294
+  yaw_deg: 3.339412176572461
+  fitness: 2.757151194650679
   from_initial:
-    dx_mm: 14.578313840648793
-    dy_mm: -3.940962524368546
-    yaw_deg: -0.47333205238334713
-  swing_mm: 2.8265354377419443
+    dx_mm: 14.828426560504152
+    dy_mm: -3.699071912096615
+    yaw_deg: 3.640125977901536
+  swing_mm: 3.2920917070759317
 - kind: translation
   direction_deg: 346.074
   chromosome:
@@ -11039,31 +12652,31 @@ repertoire:
     yaw_deg: 4.614045991083042
   swing_mm: 8.021503474775383
 - kind: translation
-  direction_deg: 9.827
+  direction_deg: 8.915
   chromosome:
-  - 1dbaef86ac2b1c8d5d6b9e9f109f72
-  dx_mm: 15.547024838108747
-  dy_mm: 2.692955496372953
-  yaw_deg: 5.069752255373222
-  fitness: 2.7197525870850465
+  - 1dbaef86ac2b1d9c5d6b9e9f109f72
+  dx_mm: 15.713034691071101
+  dy_mm: 2.4647353417258175
+  yaw_deg: 4.60349110123102
+  fitness: 2.0915463993528074
   from_initial:
-    dx_mm: 15.126787876444705
-    dy_mm: 2.406176266426283
-    yaw_deg: 4.921667095153323
-  swing_mm: 8.183435639305248
+    dx_mm: 14.597115165892937
+    dy_mm: 2.234640431595802
+    yaw_deg: 4.28982942060711
+  swing_mm: 7.519345080332207
 - kind: translation
-  direction_deg: 16.509
+  direction_deg: 17.472
   chromosome:
-  - 6ab99ea4bac6fc89464aabce90aa63
-  dx_mm: 15.462911950936443
-  dy_mm: 4.583097227545238
-  yaw_deg: 0.8628701370096636
-  fitness: 3.324095205560625
+  - 69bb2db4aae4fb79684aabdb90aa71
+  dx_mm: 15.97189894615316
+  dy_mm: 5.027361819601447
+  yaw_deg: -0.6247965923834355
+  fitness: 2.1853167108720633
   from_initial:
-    dx_mm: 14.578313862218721
-    dy_mm: 3.9409625078955886
-    yaw_deg: 0.4733320506434114
-  swing_mm: 2.925641876754024
+    dx_mm: 15.985187760024006
+    dy_mm: 4.600799592100063
+    yaw_deg: -0.7932242428326988
+  swing_mm: 4.143167692201638
 - kind: translation
   direction_deg: 24.989
   chromosome:
@@ -11104,18 +12717,18 @@ repertoire:
     yaw_deg: -0.8127251974917885
   swing_mm: 2.5187348975493653
 - kind: translation
-  direction_deg: 40.229
+  direction_deg: 42.124
   chromosome:
-  - 03e129f47f9787b1e283da9cf0aa84
-  dx_mm: 15.482851962233166
-  dy_mm: 13.097389392510525
-  yaw_deg: 2.8975688984903742
-  fitness: 3.9235161066210873
+  - 03e229f47f9787b1e183da9bf0aa93
+  dx_mm: 15.244537005275996
+  dy_mm: 13.786132129143505
+  yaw_deg: 2.9885497578479567
+  fitness: 2.485488926565602
   from_initial:
-    dx_mm: 15.608343824395254
-    dy_mm: 13.856486459588897
-    yaw_deg: 3.0506569263320253
-  swing_mm: 3.7604862104531627
+    dx_mm: 15.376583437989568
+    dy_mm: 14.243732639612894
+    yaw_deg: 3.0441323223547774
+  swing_mm: 2.38778987377184
 - kind: translation
   direction_deg: 45.485
   chromosome:
@@ -11130,44 +12743,44 @@ repertoire:
     yaw_deg: 3.3994674530606157
   swing_mm: 1.9806470668983178
 - kind: translation
-  direction_deg: 49.618
+  direction_deg: 45.319
   chromosome:
-  - 03e109f66f8587b1e283dabdf0ab84
-  dx_mm: 14.397499378797487
-  dy_mm: 16.92798689533213
-  yaw_deg: 4.611223271758179
-  fitness: 2.2527587379271687
+  - 03f129f66e8787b1e283db9df0ab85
+  dx_mm: 15.831654662445292
+  dy_mm: 16.00908585018286
+  yaw_deg: 3.249947946013453
+  fitness: 2.0319131745538948
   from_initial:
-    dx_mm: 14.207455477260938
-    dy_mm: 17.2962309616182
-    yaw_deg: 4.6129318481694
-  swing_mm: 3.533082961139381
+    dx_mm: 15.534925205681581
+    dy_mm: 15.972879339896256
+    yaw_deg: 3.0917564863144107
+  swing_mm: 2.2231790501194966
 - kind: translation
-  direction_deg: 50.435
+  direction_deg: 53.66
   chromosome:
-  - 01e038f45f849874c373dbbbf0bb73
-  dx_mm: 15.415030990113026
-  dy_mm: 18.65660046629144
-  yaw_deg: 4.887077921690891
-  fitness: 7.39546981612815
+  - 160792e5fafb5b886677bd059bb962
+  dx_mm: 14.071855967452976
+  dy_mm: 19.128497834794587
+  yaw_deg: 4.450247832025667
+  fitness: 2.231066838625459
   from_initial:
-    dx_mm: 14.634200890251167
-    dy_mm: 18.549793152660055
-    yaw_deg: 5.100540712553131
-  swing_mm: 6.637663763878975
+    dx_mm: 14.206666542516462
+    dy_mm: 18.852726707689822
+    yaw_deg: 4.091255816774818
+  swing_mm: 11.969481658881392
 - kind: translation
-  direction_deg: 55.066
+  direction_deg: 53.146
   chromosome:
-  - 160792e5f9eb5b885667cd058bf762
-  dx_mm: 14.653050146480307
-  dy_mm: 20.977920802618318
-  yaw_deg: 4.148388106205274
-  fitness: 5.3345717069164005
+  - 01e028f463f18865a384db9bf0bb80
+  dx_mm: 15.215316511384902
+  dy_mm: 20.298912135157813
+  yaw_deg: 7.23856827007768
+  fitness: 4.1257758565977
   from_initial:
-    dx_mm: 14.352575336537509
-    dy_mm: 21.56709552202362
-    yaw_deg: 3.8588011032231226
-  swing_mm: 5.525863455509278
+    dx_mm: 14.851135392778525
+    dy_mm: 20.097698255258116
+    yaw_deg: 7.251875959635648
+  swing_mm: 5.554232766241523
 - kind: translation
   direction_deg: 57.009
   chromosome:
@@ -11182,31 +12795,31 @@ repertoire:
     yaw_deg: 7.548704273910731
   swing_mm: 3.357759827778299
 - kind: translation
-  direction_deg: 57.316
+  direction_deg: 58.439
   chromosome:
-  - 01e018d365c17885c283dcabf0bb72
-  dx_mm: 15.97775015112426
-  dy_mm: 24.90279882963517
-  yaw_deg: 7.462689771368467
-  fitness: 4.569548684748775
+  - 01e018d365c17885c183dc9bf0ab73
+  dx_mm: 15.7763245648967
+  dy_mm: 25.682946283268237
+  yaw_deg: 7.23714843634813
+  fitness: 3.4169547545022776
   from_initial:
-    dx_mm: 13.897922661700632
-    dy_mm: 22.15997074036853
-    yaw_deg: 6.92134579922768
-  swing_mm: 2.911183859496964
+    dx_mm: 14.62396284505843
+    dy_mm: 24.12795844387176
+    yaw_deg: 7.095747858864705
+  swing_mm: 3.113104954363193
 - kind: translation
-  direction_deg: 60.098
+  direction_deg: 59.774
   chromosome:
-  - 01e018d466f2888dc373dbacf0bb72
-  dx_mm: 15.207122773088606
-  dy_mm: 26.443564299232065
-  yaw_deg: 7.74577974545231
-  fitness: 5.917203089504725
+  - 01e018d375c17885c283dcabf0ab73
+  dx_mm: 15.307850028655162
+  dy_mm: 26.27384734520544
+  yaw_deg: 7.660359372708453
+  fitness: 3.4392506402226015
   from_initial:
-    dx_mm: 13.543397058919075
-    dy_mm: 24.716624214060115
-    yaw_deg: 7.380186616708815
-  swing_mm: 3.7475497854922772
+    dx_mm: 14.918898254473197
+    dy_mm: 26.012808354187374
+    yaw_deg: 7.784260100413065
+  swing_mm: 3.307437991350273
 - kind: translation
   direction_deg: 65.62
   chromosome:
@@ -11264,19 +12877,18 @@ repertoire:
     yaw_deg: -1.5293115228607874
   swing_mm: 15.21407294043028
 - kind: translation
-  direction_deg: 293.239
+  direction_deg: 293.277
   chromosome:
-  - ba7ff5471ab08aa31b393bd6c30deb
-  - 3a25d5571f808aa31fa77bd6c30dcf
-  dx_mm: 16.78897124211446
-  dy_mm: -39.09724040639868
-  yaw_deg: 0.5274545251154642
-  fitness: 10.185951163790415
+  - ddcccd5b9ca2b7fb16931851ae07f9
+  dx_mm: 16.936634216386693
+  dy_mm: -39.37014799573326
+  yaw_deg: -0.7217988617013562
+  fitness: 5.6210703706684475
   from_initial:
-    dx_mm: 17.41117655587575
-    dy_mm: -38.0255751816901
-    yaw_deg: 0.709834174395757
-  swing_mm: 6.347670115309107
+    dx_mm: 14.555354425303596
+    dy_mm: -34.954262485234544
+    yaw_deg: -0.7315450411523821
+  swing_mm: 9.412052252617555
 - kind: translation
   direction_deg: 295.124
   chromosome:
@@ -11304,58 +12916,86 @@ repertoire:
     yaw_deg: -7.451656952996784
   swing_mm: 5.858476587576068
 - kind: translation
-  direction_deg: 300.391
+  direction_deg: 298.278
   chromosome:
-  - 3af63f5a1d4caaa7152a19c6e35682
-  - 32efbf581d578aa715a71fa9c14ec4
-  dx_mm: 16.99821705912332
-  dy_mm: -28.983576463079046
-  yaw_deg: 8.437505891568945
-  fitness: 8.503502312538355
+  - 2afe3f5b1d4caaa7152a09d6c25e82
+  - 32efbf5a1d468aa715a65fa9c04ed3
+  dx_mm: 17.17847701956113
+  dy_mm: -31.933763611507395
+  yaw_deg: 6.850936581423891
+  fitness: 4.5031333402538225
   from_initial:
-    dx_mm: 17.24134694454692
-    dy_mm: -29.180898140368097
-    yaw_deg: 8.51849203945259
-  swing_mm: 6.943363890924912
+    dx_mm: 16.96163730581449
+    dy_mm: -32.30573694420639
+    yaw_deg: 6.5712382079433445
+  swing_mm: 3.4254308847232036
 - kind: translation
-  direction_deg: 302.863
+  direction_deg: 301.918
   chromosome:
-  - fe9f570f538d7c2444877a29c14ec4
-  dx_mm: 16.39822493967625
-  dy_mm: -25.38404046604225
-  yaw_deg: -6.729002154532789
-  fitness: 7.23368186083937
+  - 3af63f5a1d6caaa7952a19d6c35e82
+  - 33efbf5a1d568aa715a75fbec14ed4
+  dx_mm: 17.55969852459925
+  dy_mm: -28.19162755886838
+  yaw_deg: 6.376525241409159
+  fitness: 4.624146199602206
   from_initial:
-    dx_mm: 16.266640547890397
-    dy_mm: -25.160383277019143
-    yaw_deg: -6.9220598600138095
-  swing_mm: 6.875684134816259
+    dx_mm: 17.572056987295262
+    dy_mm: -28.689231074210664
+    yaw_deg: 6.527558244057009
+  swing_mm: 3.2524353935902246
 - kind: translation
-  direction_deg: 305.972
+  direction_deg: 302.552
   chromosome:
-  - fe1ee70f447e7b2463777a4d0a9c0e
-  dx_mm: 16.37406564398491
-  dy_mm: -22.56029064242487
-  yaw_deg: -5.9159646326671815
-  fitness: 3.2651932062517823
+  - 3af63f5a1d6caaa7952a19d6c35d82
+  - 33efbf5a1d578aa715a75faec14ed4
+  dx_mm: 17.52369160245278
+  dy_mm: -27.45177138564519
+  yaw_deg: 6.204485799877195
+  fitness: 4.5230543208132445
   from_initial:
-    dx_mm: 15.683075151549174
-    dy_mm: -23.208689694831527
-    yaw_deg: -6.211873028983973
-  swing_mm: 2.991801287138298
+    dx_mm: 18.162898557051268
+    dy_mm: -28.274666859938893
+    yaw_deg: 6.548165908100899
+  swing_mm: 3.391153846335925
 - kind: translation
-  direction_deg: 310.439
+  direction_deg: 304.232
   chromosome:
-  - fe1ee60f547b7c3462784e1d099178
-  dx_mm: 17.71246076263703
-  dy_mm: -20.78366550710399
-  yaw_deg: -5.067087614866482
-  fitness: 2.855536637084465
+  - fe1fe70f448d7c235487793d2c9a3e
+  dx_mm: 16.408492866073928
+  dy_mm: -24.115659352606592
+  yaw_deg: -6.3781573091556005
+  fitness: 2.9970891504034833
   from_initial:
-    dx_mm: 17.296472372618176
-    dy_mm: -20.784035604523453
-    yaw_deg: -5.2132385943213935
-  swing_mm: 2.702798038905424
+    dx_mm: 15.590481846950116
+    dy_mm: -23.08388078874092
+    yaw_deg: -6.519079931678473
+  swing_mm: 3.2140911164907093
+- kind: translation
+  direction_deg: 307.372
+  chromosome:
+  - fe1ee70f458c7c2454776a2c0b9a3e
+  dx_mm: 16.876029398145036
+  dy_mm: -22.095100907554006
+  yaw_deg: -5.697258204303854
+  fitness: 3.0569881764030638
+  from_initial:
+    dx_mm: 15.83035217170002
+    dy_mm: -21.97415180237098
+    yaw_deg: -5.9298796765927175
+  swing_mm: 3.046813013205236
+- kind: translation
+  direction_deg: 306.998
+  chromosome:
+  - fd0ee50f54727c3426694e1e09a178
+  dx_mm: 16.1261037054143
+  dy_mm: -21.40138063215883
+  yaw_deg: -5.0981433052152
+  fitness: 2.2104851648896413
+  from_initial:
+    dx_mm: 16.36254175467512
+    dy_mm: -21.972325450261934
+    yaw_deg: -5.130577136601309
+  swing_mm: 2.0482840337604356
 - kind: translation
   direction_deg: 311.902
   chromosome:
@@ -11370,18 +13010,18 @@ repertoire:
     yaw_deg: -4.32667164834613
   swing_mm: 1.866034417357364
 - kind: translation
-  direction_deg: 316.399
+  direction_deg: 312.977
   chromosome:
-  - fc0ee50f547a7b3462784e1e09a178
-  dx_mm: 17.742319210021655
-  dy_mm: -16.89624954887327
-  yaw_deg: -3.321961859098427
-  fitness: 1.8476649937637097
+  - fc0ed60f546a7c2462784e1d099179
+  dx_mm: 16.333037316655584
+  dy_mm: -17.52912391893794
+  yaw_deg: -3.583565220883368
+  fitness: 1.8426125531907869
   from_initial:
-    dx_mm: 17.77122676027695
-    dy_mm: -17.403867718887785
-    yaw_deg: -3.713165997251495
-  swing_mm: 1.610683244705484
+    dx_mm: 16.10846655752398
+    dy_mm: -17.77617265498906
+    yaw_deg: -3.7958668658568806
+  swing_mm: 2.6421836974392923
 - kind: translation
   direction_deg: 315.078
   chromosome:
@@ -11409,18 +13049,18 @@ repertoire:
     yaw_deg: 4.962985270647298
   swing_mm: 8.070205915909282
 - kind: translation
-  direction_deg: 326.494
+  direction_deg: 326.724
   chromosome:
-  - fe1ee60f547b7c346279ce1d099178
-  dx_mm: 16.802709347131398
-  dy_mm: -11.12420836581615
-  yaw_deg: -1.2752540080657218
-  fitness: 4.1163483633475355
+  - fc1abc0f567d7c3364884e3c099268
+  dx_mm: 17.980887235834007
+  dy_mm: -11.80026355258411
+  yaw_deg: -1.976430956515344
+  fitness: 2.666370000449349
   from_initial:
-    dx_mm: 16.19504368413484
-    dy_mm: -11.033077619405345
-    yaw_deg: -1.6857379943718505
-  swing_mm: 19.572515101603397
+    dx_mm: 16.02040664151446
+    dy_mm: -12.087034573367024
+    yaw_deg: -2.0524428437823157
+  swing_mm: 5.756412396265786
 - kind: translation
   direction_deg: 332.046
   chromosome:
@@ -11435,148 +13075,148 @@ repertoire:
     yaw_deg: 2.704036067215913
   swing_mm: 1.9076322461468562
 - kind: translation
-  direction_deg: 336.626
+  direction_deg: 338.133
   chromosome:
-  - b7c323c5dfbf9d6a16a818f5ea113a
-  dx_mm: 16.006519241790983
-  dy_mm: -6.917856477660059
-  yaw_deg: -0.23739316294635138
-  fitness: 4.782450163276845
+  - f4678887b1e083cb8df0a98412e129
+  dx_mm: 17.220387695716475
+  dy_mm: -6.9110554021306925
+  yaw_deg: 3.174055114900982
+  fitness: 3.2889884856254072
   from_initial:
-    dx_mm: 14.922936319141723
-    dy_mm: -6.193975066736829
-    yaw_deg: -0.35885674372124193
-  swing_mm: 9.936516895838224
+    dx_mm: 17.43467206993059
+    dy_mm: -6.018217323095142
+    yaw_deg: 3.785089063733066
+  swing_mm: 3.2081413657650453
 - kind: translation
-  direction_deg: 345.452
+  direction_deg: 346.647
   chromosome:
-  - fcad3f2c7bcb5d6fa7be2b5c6603a9
-  dx_mm: 16.452283501766978
-  dy_mm: -4.26945618627155
-  yaw_deg: 1.854575175715278
-  fitness: 3.926380782431167
+  - e24d00ff708d966050e370c6595844
+  dx_mm: 17.24640441163401
+  dy_mm: -4.093730816707958
+  yaw_deg: -4.267875952518665
+  fitness: 2.350139342698435
   from_initial:
-    dx_mm: 14.919198367681197
-    dy_mm: -4.483310859272848
-    yaw_deg: 2.0112094720849987
-  swing_mm: 7.545695614882414
+    dx_mm: 16.331198418773372
+    dy_mm: -4.143890319875629
+    yaw_deg: -4.250942956489922
+  swing_mm: 7.603624067428165
 - kind: translation
-  direction_deg: 349.891
+  direction_deg: 347.765
   chromosome:
-  - fc9d3f2c79cb5d6fa7be2b5c6603a9
-  dx_mm: 16.266899768944267
-  dy_mm: -2.9001798094742646
-  yaw_deg: 1.3473175979774152
-  fitness: 4.605588608269879
+  - e24d00ff708d966040e370c6595844
+  dx_mm: 17.055229623306467
+  dy_mm: -3.6982300819578313
+  yaw_deg: -4.345757406891034
+  fitness: 1.828624511787786
   from_initial:
-    dx_mm: 13.818850887425972
-    dy_mm: -3.1328907341200076
-    yaw_deg: 1.3437611992540024
-  swing_mm: 8.941786964997762
+    dx_mm: 16.016818060345262
+    dy_mm: -3.765478311653708
+    yaw_deg: -4.279523310728001
+  swing_mm: 7.17894937633331
 - kind: translation
-  direction_deg: 356.559
+  direction_deg: 354.541
   chromosome:
-  - fcad4f2c79c85e6f9cbe2b5c7603a9
-  dx_mm: 17.94532007562661
-  dy_mm: -1.0791508625797324
-  yaw_deg: 1.4255002920449793
-  fitness: 5.095293073385009
+  - fcad3f2c7bbb5e6fa7be2b5c6603b8
+  dx_mm: 16.81015495055034
+  dy_mm: -1.606525822925108
+  yaw_deg: 2.5312314331526093
+  fitness: 3.3962274714547376
   from_initial:
-    dx_mm: 16.039937364081972
-    dy_mm: -1.3858236362186038
-    yaw_deg: 1.22163239740768
-  swing_mm: 10.542186016440002
+    dx_mm: 16.543320286662663
+    dy_mm: -1.3494220004431579
+    yaw_deg: 2.7229298131557425
+  swing_mm: 7.776649454319534
 - kind: translation
-  direction_deg: 4.476
+  direction_deg: 2.29
   chromosome:
-  - 0352b189fc5641d4a3a19067d38637
-  dx_mm: 17.008146653475215
-  dy_mm: 1.3314212998488864
-  yaw_deg: -1.0137774276737974
-  fitness: 5.32267239464932
+  - 1dcaeb86bc2b1d8d5d6b9e9e119f81
+  dx_mm: 17.21912834643303
+  dy_mm: 0.6886212014311985
+  yaw_deg: 5.344818531290452
+  fitness: 2.179812492985753
   from_initial:
-    dx_mm: 16.297884435097174
-    dy_mm: 1.403112683554081
-    yaw_deg: -1.121383116766457
-  swing_mm: 10.281669823321385
+    dx_mm: 16.78205838982626
+    dy_mm: 1.0236988323649414
+    yaw_deg: 5.208354995265732
+  swing_mm: 7.945975172348265
 - kind: translation
-  direction_deg: 13.367
+  direction_deg: 7.717
   chromosome:
-  - 03629189fc5641d5a3a29057d38535
-  dx_mm: 16.590907725907876
-  dy_mm: 3.942466039101766
-  yaw_deg: -1.7313898508496934
-  fitness: 2.803542808878041
+  - 1dbaeb86ac2b1d8d4d6b9e8f119f71
+  dx_mm: 16.032681980097994
+  dy_mm: 2.172477824221664
+  yaw_deg: 3.989378897528093
+  fitness: 2.5322598527834117
   from_initial:
-    dx_mm: 16.671785800601004
-    dy_mm: 3.7719500616377815
-    yaw_deg: -1.9397009685134332
-  swing_mm: 7.701851683839318
+    dx_mm: 15.87070015564588
+    dy_mm: 2.1403856201241913
+    yaw_deg: 3.95311170657034
+  swing_mm: 9.996545721500514
 - kind: translation
-  direction_deg: 15.219
+  direction_deg: 16.268
   chromosome:
-  - 69bbadb4aae5fc79684aabdb90aa71
-  dx_mm: 17.439177052424593
-  dy_mm: 4.744387008962045
-  yaw_deg: 0.3386882836941738
-  fitness: 2.6712121336570647
+  - 69bb8db4aae6fc79684aabdb90aa71
+  dx_mm: 17.87824572651459
+  dy_mm: 5.217045610293134
+  yaw_deg: -0.02077021406298426
+  fitness: 2.178039422082588
   from_initial:
-    dx_mm: 16.55680611364584
-    dy_mm: 4.253620494884485
-    yaw_deg: -0.07707813682034319
-  swing_mm: 2.4846881854123524
+    dx_mm: 17.28082174526147
+    dy_mm: 4.497228727664491
+    yaw_deg: -0.3857436786781552
+  swing_mm: 2.8859554785031967
 - kind: translation
-  direction_deg: 20.686
+  direction_deg: 22.463
   chromosome:
-  - 68bb2db4aae4fc79684aabdb90aa71
-  dx_mm: 17.019140649284562
-  dy_mm: 6.42629302899952
-  yaw_deg: -0.6277230273553527
-  fitness: 4.439582362470162
+  - 09903afc1ed60e547b7c2562774d1d
+  dx_mm: 16.945467191960297
+  dy_mm: 7.006224767099379
+  yaw_deg: -3.5402778011996485
+  fitness: 1.6750004952241735
   from_initial:
-    dx_mm: 15.290407536937474
-    dy_mm: 5.827233309767184
-    yaw_deg: -1.1331075625751033
-  swing_mm: 4.727995414960258
+    dx_mm: 16.514711417446804
+    dy_mm: 6.390679526970598
+    yaw_deg: -3.7697411336377273
+  swing_mm: 4.540613291247824
 - kind: translation
-  direction_deg: 27.179
+  direction_deg: 28.952
   chromosome:
-  - 0a9178fc0ed60f548a7c2462784d1c
-  dx_mm: 17.016343137532115
-  dy_mm: 8.737157698769215
-  yaw_deg: -2.019519480348469
-  fitness: 1.6415459541468427
+  - 0a9178fc0ed60f548a7c2462784d0c
+  dx_mm: 16.451199904446177
+  dy_mm: 9.101060237461773
+  yaw_deg: -2.0117463073254234
+  fitness: 1.4316234115852149
   from_initial:
-    dx_mm: 17.06814622769423
-    dy_mm: 8.267277074732386
-    yaw_deg: -2.566515151900696
-  swing_mm: 3.2979081681593154
+    dx_mm: 16.6861490720557
+    dy_mm: 9.089447687047299
+    yaw_deg: -2.518004084682728
+  swing_mm: 4.593009374992995
 - kind: translation
-  direction_deg: 32.388
+  direction_deg: 33.021
   chromosome:
-  - 58bb2db4aac4fc79684aabdb80aa71
-  dx_mm: 16.26181886778197
-  dy_mm: 10.31518604422482
-  yaw_deg: -0.4852173507392543
-  fitness: 3.093588138646702
+  - 58bb2db4aac4fc7a684aabdb80aa71
+  dx_mm: 16.733162709053616
+  dy_mm: 10.875450684494446
+  yaw_deg: -0.38033876280407497
+  fitness: 2.9909867622439137
   from_initial:
-    dx_mm: 15.265350322176785
-    dy_mm: 9.509830792712997
-    yaw_deg: -0.8924489170048431
-  swing_mm: 10.89505275823587
+    dx_mm: 15.75887841798694
+    dy_mm: 10.06031770515502
+    yaw_deg: -0.801614117171708
+  swing_mm: 10.167472602794836
 - kind: translation
-  direction_deg: 36.323
+  direction_deg: 35.385
   chromosome:
-  - 4542af76ab96cc0ac32465902505f2
-  dx_mm: 16.910946427743326
-  dy_mm: 12.43276006197454
-  yaw_deg: -2.982599294786776
-  fitness: 42.195280114524074
+  - 02f24af66d9777b1c393cc9bf0a982
+  dx_mm: 17.175416108731337
+  dy_mm: 12.199387764288861
+  yaw_deg: 1.0765676523269936
+  fitness: 1.8821467673026933
   from_initial:
-    dx_mm: 16.4447529501011
-    dy_mm: 12.756577508184428
-    yaw_deg: -3.41206023958
-  swing_mm: 64.39873896237282
+    dx_mm: 15.032642022255688
+    dy_mm: 11.418307033882853
+    yaw_deg: 0.6144019090083417
+  swing_mm: 8.037753119089404
 - kind: translation
   direction_deg: 43.785
   chromosome:
@@ -11630,47 +13270,44 @@ repertoire:
     yaw_deg: 5.213238593195347
   swing_mm: 2.7629013825505107
 - kind: translation
-  direction_deg: 52.753
+  direction_deg: 53.344
   chromosome:
-  - 080199fcad3f2c3bd07d6da7be2b8d
-  dx_mm: 17.8387608684085
-  dy_mm: 23.461406579557746
-  yaw_deg: 7.964565694023087
-  fitness: 3.770610011473264
+  - 170792e5fafb5b886677cd059bb962
+  dx_mm: 17.52556190998666
+  dy_mm: 23.550406598510207
+  yaw_deg: 5.313296800166224
+  fitness: 3.1251636292490472
   from_initial:
-    dx_mm: 17.688548185067013
-    dy_mm: 23.201982515318015
-    yaw_deg: 7.894943010697157
-  swing_mm: 10.018369548453467
+    dx_mm: 17.53361294310132
+    dy_mm: 23.245228831828523
+    yaw_deg: 4.966024777962484
+  swing_mm: 10.20105153167318
 - kind: translation
-  direction_deg: 55.73
+  direction_deg: 54.105
   chromosome:
-  - 01e018f465f28885c383dbacf0ba72
-  dx_mm: 16.703604052081637
-  dy_mm: 24.514348514783084
-  yaw_deg: 5.815923723200602
-  fitness: 3.299635955578732
+  - 160792e5e9fb4b886667cd058bb862
+  dx_mm: 17.46621546570787
+  dy_mm: 24.133488414229483
+  yaw_deg: 4.425653768322797
+  fitness: 3.0866902902704028
   from_initial:
-    dx_mm: 16.44714463866046
-    dy_mm: 24.484740367602484
-    yaw_deg: 5.888424367518751
-  swing_mm: 2.6458203858150933
+    dx_mm: 16.98996812556418
+    dy_mm: 24.31001873225152
+    yaw_deg: 4.217982124807452
+  swing_mm: 8.01439775289518
 - kind: translation
-  direction_deg: 57.586
+  direction_deg: 58.102
   chromosome:
-  - 28a3d2b4d1b3b3c24001ab4fc57861
-  - 28a3d2aed1a38d9b6fccedbec57841
-  - 78ff49afc73b899b6fccedbecc6841
-  - 37fd498fc71b8d9b6fccedbecc54bd
-  dx_mm: 16.620401051577137
-  dy_mm: 26.17527222013894
-  yaw_deg: 5.432980572914945
-  fitness: 20.64897367295631
+  - 01e008d365c17885c283dcabf0ab71
+  dx_mm: 16.70282489250226
+  dy_mm: 26.83639053138432
+  yaw_deg: 7.549934707142006
+  fitness: 3.133145876816335
   from_initial:
-    dx_mm: 17.886400377235372
-    dy_mm: 26.66084963536723
-    yaw_deg: 4.620965045435869
-  swing_mm: 42.87035564523815
+    dx_mm: 15.460439662982228
+    dy_mm: 25.419783583616343
+    yaw_deg: 7.380610490384646
+  swing_mm: 3.4147077384609053
 - kind: translation
   direction_deg: 59.394
   chromosome:
@@ -11739,113 +13376,126 @@ repertoire:
     yaw_deg: 0.3692675140096009
   swing_mm: 10.464125814124552
 - kind: translation
-  direction_deg: 299.497
+  direction_deg: 296.956
   chromosome:
-  - 748eae89dbbb94616ca1337d61e415
-  - d2538cc60cbb86771c31333367e205
-  dx_mm: 19.367074875391403
-  dy_mm: -34.23499430583304
-  yaw_deg: 2.7981205038779944
-  fitness: 16.44615444723457
+  - dfcccd5b9ca2b7fb16931c51ae07f9
+  dx_mm: 18.287218634512797
+  dy_mm: -35.958287324912135
+  yaw_deg: -0.6064516562509863
+  fitness: 4.636236554705981
   from_initial:
-    dx_mm: 15.223250885297622
-    dy_mm: -29.39194997564871
-    yaw_deg: 2.2219359835654795
-  swing_mm: 13.85844770975439
+    dx_mm: 18.84623917403161
+    dy_mm: -37.97930814640008
+    yaw_deg: -1.1186695455788265
+  swing_mm: 6.915625659755675
 - kind: translation
-  direction_deg: 301.809
+  direction_deg: 300.376
+  chromosome:
+  - 2afe3f5b1d4caaa7152a09d6c25e82
+  - 32efbf5a1d468aa815a75fa9c04ed3
+  dx_mm: 19.671873718417352
+  dy_mm: -33.56210243045129
+  yaw_deg: 7.473284502068658
+  fitness: 4.428729997475788
+  from_initial:
+    dx_mm: 19.38886496586633
+    dy_mm: -33.61267375132364
+    yaw_deg: 7.1540012647328375
+  swing_mm: 4.141395741316185
+- kind: translation
+  direction_deg: 303.369
+  chromosome:
+  - 3afe3f5a2d4daaa7162a19d5c25e82
+  - 32efbf5a1d568ba715a74fa9c05ed2
+  dx_mm: 19.760282801704612
+  dy_mm: -30.003666230783885
+  yaw_deg: 7.182501717515137
+  fitness: 2.6108320084117196
+  from_initial:
+    dx_mm: 19.914737516956194
+    dy_mm: -30.80680923270528
+    yaw_deg: 6.929597132630208
+  swing_mm: 3.1468024454856343
+- kind: translation
+  direction_deg: 303.056
   chromosome:
   - 3af63f5a1d6caaa7952a19d6c35e82
-  - 32efbf5a1d578aa715a75fadc14ec4
-  dx_mm: 18.6301374714074
-  dy_mm: -30.036303031226776
-  yaw_deg: 6.3350070518621475
-  fitness: 4.813615826859303
+  - 33efbf5a1d578aa715a75faec14ed4
+  dx_mm: 18.4269590164983
+  dy_mm: -28.314880020059242
+  yaw_deg: 6.485301171996669
+  fitness: 4.293140440737687
   from_initial:
-    dx_mm: 18.654150297202015
-    dy_mm: -31.03463341810234
-    yaw_deg: 6.502908784614409
-  swing_mm: 3.4684602935808355
+    dx_mm: 18.459569930044793
+    dy_mm: -28.762122845935423
+    yaw_deg: 6.638412133377186
+  swing_mm: 3.2317320142942094
 - kind: translation
-  direction_deg: 303.366
+  direction_deg: 303.614
   chromosome:
-  - 3af63f5a1d4caaa7952a19d6c35e82
-  - 32efbf5a1d578aa715a75fadc14ec4
-  dx_mm: 19.39716476595877
-  dy_mm: -29.455708234029792
-  yaw_deg: 5.4586103623917435
-  fitness: 6.37995904735169
+  - 3af63f5a1d6daaa7952a19d6c35e82
+  - 33efbf5a1d578aa715a75faec14ed4
+  dx_mm: 18.595604460542845
+  dy_mm: -27.97365011590496
+  yaw_deg: 6.372568573707257
+  fitness: 4.430370067285439
   from_initial:
-    dx_mm: 16.943648912488825
-    dy_mm: -24.94177092595016
-    yaw_deg: 3.4344440562846215
-  swing_mm: 4.511541452312766
+    dx_mm: 18.841206402130574
+    dy_mm: -28.669837893807795
+    yaw_deg: 6.651897056286183
+  swing_mm: 3.231602194237296
 - kind: translation
-  direction_deg: 303.969
+  direction_deg: 306.067
   chromosome:
-  - 3af63f5a1d4caaa7152a19d6e35682
-  - 32efbf5a1d578aa715a75fa9c14ec4
-  dx_mm: 18.372751091206418
-  dy_mm: -27.270962165235524
-  yaw_deg: 5.965230105846784
-  fitness: 7.712071805970286
+  - fe1fe70f458d7c2454776a3c0b9a3e
+  dx_mm: 18.033433668306795
+  dy_mm: -24.759593422049033
+  yaw_deg: -6.292104697389938
+  fitness: 2.8849806497550583
   from_initial:
-    dx_mm: 18.370020057138532
-    dy_mm: -27.791710829912173
-    yaw_deg: 6.099969837377716
-  swing_mm: 6.208409520806458
+    dx_mm: 14.792991189258217
+    dy_mm: -23.78431755119957
+    yaw_deg: -6.0914248301766705
+  swing_mm: 2.7291636311755445
 - kind: translation
-  direction_deg: 305.598
+  direction_deg: 309.961
   chromosome:
-  - fe1fe70f458d7c2453777a3c0b9a3d
-  dx_mm: 18.03865167660823
-  dy_mm: -25.1976517230923
-  yaw_deg: -5.927963932585141
-  fitness: 4.895711323527497
+  - fe1ee70f447e7a2463877a4d0a9c0e
+  dx_mm: 19.55526791627598
+  dy_mm: -23.337150394249363
+  yaw_deg: -7.396507962419244
+  fitness: 2.6006049717440978
   from_initial:
-    dx_mm: 18.503763277047234
-    dy_mm: -26.329306687581486
-    yaw_deg: -6.456763733930808
-  swing_mm: 2.983404777249435
+    dx_mm: 18.270519832283153
+    dy_mm: -23.0785691370267
+    yaw_deg: -7.657974504278192
+  swing_mm: 6.038550657180553
 - kind: translation
-  direction_deg: 308.883
+  direction_deg: 311.99
   chromosome:
-  - f7fc6641d4a3a29058c3842f0352c0
-  dx_mm: 18.59550465923136
-  dy_mm: -23.059944048447633
-  yaw_deg: -2.6333945424052994
-  fitness: 5.0943957421791985
+  - fe1ee60f547b7c3463784e2d099278
+  dx_mm: 18.729594703454076
+  dy_mm: -20.808937306967
+  yaw_deg: -5.218948892436606
+  fitness: 3.424660411989765
   from_initial:
-    dx_mm: 17.99267470612284
-    dy_mm: -22.912796808819603
-    yaw_deg: -2.7919832342325326
-  swing_mm: 12.556268979821649
+    dx_mm: 18.449415567758752
+    dy_mm: -20.84635148442091
+    yaw_deg: -5.35763567835369
+  swing_mm: 3.2986264067308313
 - kind: translation
-  direction_deg: 312.176
+  direction_deg: 314.642
   chromosome:
-  - fe1ee60f547b7c3462784e1d099278
-  dx_mm: 19.07446830033485
-  dy_mm: -21.054254721305554
-  yaw_deg: -5.023114890376607
-  fitness: 3.717369718173154
+  - fd1ed60f557b7c346a784e1d0b9078
+  dx_mm: 18.400098682469753
+  dy_mm: -18.631771760652995
+  yaw_deg: -3.5622456842152332
+  fitness: 2.221834309902616
   from_initial:
-    dx_mm: 18.574994779782397
-    dy_mm: -20.862834646593054
-    yaw_deg: -5.17963233473553
-  swing_mm: 3.572315700221476
-- kind: translation
-  direction_deg: 313.68
-  chromosome:
-  - fd1ed60f557b7c3462784e1d0b9078
-  dx_mm: 18.301650419360016
-  dy_mm: -19.164979677084546
-  yaw_deg: -3.874530797664934
-  fitness: 2.7114610063079096
-  from_initial:
-    dx_mm: 18.257388000639963
-    dy_mm: -19.820479682374845
-    yaw_deg: -4.343130083626085
-  swing_mm: 2.3082580301568982
+    dx_mm: 18.2098432017796
+    dy_mm: -19.363492295622816
+    yaw_deg: -4.162815440787692
+  swing_mm: 2.047920151833218
 - kind: translation
   direction_deg: 318.539
   chromosome:
@@ -11860,70 +13510,70 @@ repertoire:
     yaw_deg: -3.289164861060985
   swing_mm: 2.60050683347818
 - kind: translation
-  direction_deg: 320.644
+  direction_deg: 319.547
   chromosome:
-  - fd1ed60f557b7c3422784e9d0b9078
-  dx_mm: 19.244782773492055
-  dy_mm: -15.78286972374645
-  yaw_deg: -5.578296816408212
-  fitness: 3.864768461428205
+  - fd0eb50f568e7c3364884e3c099268
+  dx_mm: 18.26562457363281
+  dy_mm: -15.574372884909026
+  yaw_deg: -2.7024624704813154
+  fitness: 3.122371006339917
   from_initial:
-    dx_mm: 18.91491997848006
-    dy_mm: -16.06946311390412
-    yaw_deg: -6.033373621857104
-  swing_mm: 3.970021040010799
+    dx_mm: 18.34570521940571
+    dy_mm: -15.94618202114362
+    yaw_deg: -2.8135988770946376
+  swing_mm: 5.548427151070668
 - kind: translation
-  direction_deg: 326.069
+  direction_deg: 325.732
   chromosome:
-  - fd1abd0f567d7c3364884e3c099268
-  dx_mm: 19.905216455745055
-  dy_mm: -13.391616766143988
-  yaw_deg: -2.810134663901628
-  fitness: 4.311294175284452
+  - fd1abd0f567d7c3374884e3b099268
+  dx_mm: 19.59352341058323
+  dy_mm: -13.349681717884572
+  yaw_deg: -2.66843278524943
+  fitness: 3.7998681573039166
   from_initial:
-    dx_mm: 20.375539435381274
-    dy_mm: -13.789028968195536
-    yaw_deg: -2.9038266034270555
-  swing_mm: 5.756430511057009
+    dx_mm: 19.846917314182345
+    dy_mm: -13.811195001645988
+    yaw_deg: -2.735750413377339
+  swing_mm: 5.4952211261966815
 - kind: translation
-  direction_deg: 331.717
+  direction_deg: 330.763
   chromosome:
-  - f66f9687b1e283cda9f0aa8603e129
-  dx_mm: 19.403547253992006
-  dy_mm: -10.440130052452629
-  yaw_deg: 3.513721113106187
-  fitness: 2.1667728299646165
+  - f66f9687b0e283cda9f0aa8603e129
+  dx_mm: 19.631595324338974
+  dy_mm: -10.988590086383088
+  yaw_deg: 3.8113198983732395
+  fitness: 2.1367834412924003
   from_initial:
-    dx_mm: 19.55404499705552
-    dy_mm: -10.086258008476621
-    yaw_deg: 3.6594388948745142
-  swing_mm: 2.795816363631711
+    dx_mm: 19.50481880749445
+    dy_mm: -10.912593106711881
+    yaw_deg: 3.6863800746607334
+  swing_mm: 2.796514211875113
 - kind: translation
-  direction_deg: 333.484
+  direction_deg: 332.64
   chromosome:
-  - f66f8288b1e283cd8cf0aa9303e11a
-  dx_mm: 19.206097601279595
-  dy_mm: -9.582320549376103
-  yaw_deg: 3.9284769416375593
-  fitness: 2.180823443946935
+  - f66f8388b1e283cd8cf0aa9303e11a
+  dx_mm: 18.67980522709421
+  dy_mm: -9.66613140531426
+  yaw_deg: 3.711479874151387
+  fitness: 1.4750879742867151
   from_initial:
-    dx_mm: 19.43123728307906
-    dy_mm: -9.29205148605747
-    yaw_deg: 3.952626681738353
-  swing_mm: 2.8263865487009485
+    dx_mm: 19.410861441146597
+    dy_mm: -9.45504112994121
+    yaw_deg: 3.8998484107666176
+  swing_mm: 2.3272457263145725
 - kind: translation
-  direction_deg: 340.26
+  direction_deg: 341.775
   chromosome:
-  - 0fc43e9b8d6bd154b601be7592c444
-  dx_mm: 19.79086997536762
-  dy_mm: -7.101711726679683
-  yaw_deg: 1.3587178002835447
-  fitness: 6.2602219756327955
+  - f4678787b1e083cb8df0aa8412e129
+  dx_mm: 19.46438207143292
+  dy_mm: -6.409157796206377
+  yaw_deg: 4.016363326868677
+  fitness: 3.2814739521976524
   from_initial:
-    dx_mm: 19.960881523015136
-    dy_mm: -6.874386135806728
-    yaw_deg: 1.2807812540591328
-  swing_mm: 13.301150426536461
+    dx_mm: 19.04331085304851
+    dy_mm: -6.2315198804973875
+    yaw_deg: 4.281326406719588
+  swing_mm: 3.064672873438211
 - kind: translation
   direction_deg: 346.619
   chromosome:
@@ -12042,111 +13692,135 @@ repertoire:
     yaw_deg: -3.663709523301737
   swing_mm: 2.454010089094845
 - kind: translation
-  direction_deg: 32.11
+  direction_deg: 36.276
   chromosome:
-  - 0b9168fc1ed60f557b7c2463784e1e
-  dx_mm: 19.21064479915637
-  dy_mm: 12.05533961839599
-  yaw_deg: -2.6358840371750576
-  fitness: 4.090407380704477
+  - 02f14af66da776b1c393cc9bf1a982
+  dx_mm: 19.03173882187631
+  dy_mm: 13.967808948132033
+  yaw_deg: 2.380667823960141
+  fitness: 2.686338018709907
   from_initial:
-    dx_mm: 20.1211546204083
-    dy_mm: 11.833109977085835
-    yaw_deg: -3.45939785880012
-  swing_mm: 3.6951394101635566
+    dx_mm: 18.78189568590652
+    dy_mm: 14.168609985153232
+    yaw_deg: 2.29436179979295
+  swing_mm: 8.7821215487285
 - kind: translation
-  direction_deg: 38.748
+  direction_deg: 39.021
   chromosome:
-  - 01e119f66e8787b1e2c3cb9df0aaaf
-  dx_mm: 18.794523885010797
-  dy_mm: 15.082948376443326
-  yaw_deg: 4.600000374461886
-  fitness: 9.711438976596114
+  - 02f14af66da777b1c383cc9bf0a982
+  dx_mm: 19.43576786318625
+  dy_mm: 15.750686615632958
+  yaw_deg: 3.696201226719734
+  fitness: 4.888575478133345
   from_initial:
-    dx_mm: 18.02715878240834
-    dy_mm: 15.516168479171036
-    yaw_deg: 4.565327526255117
-  swing_mm: 10.48433128569978
+    dx_mm: 20.179721308080047
+    dy_mm: 16.485830105868317
+    yaw_deg: 3.6941824873229567
+  swing_mm: 5.745718124389652
 - kind: translation
-  direction_deg: 41.952
+  direction_deg: 43.055
   chromosome:
-  - 02e129f66f8785b1e193cb9df0aa84
-  dx_mm: 18.613067311300263
-  dy_mm: 16.731346095782726
-  yaw_deg: 3.6907106069865088
-  fitness: 3.075029770889561
+  - 260812e6e9fb5b878277be058ba276
+  dx_mm: 18.867602472600687
+  dy_mm: 17.628419760362714
+  yaw_deg: 2.395947227051688
+  fitness: 2.200810477316564
   from_initial:
-    dx_mm: 18.178747428569654
-    dy_mm: 16.722931294014344
-    yaw_deg: 3.799963275428231
-  swing_mm: 6.657532510654399
+    dx_mm: 18.32229046128242
+    dy_mm: 16.914884142626807
+    yaw_deg: 2.13415561201572
+  swing_mm: 8.91028409681811
 - kind: translation
-  direction_deg: 46.289
+  direction_deg: 46.253
   chromosome:
-  - 02e129f46f8787b1e283cb9df0aa84
-  dx_mm: 18.268086716118624
-  dy_mm: 19.10941794011407
-  yaw_deg: 4.200095337386935
-  fitness: 2.7825452671274764
+  - 01e229f66e8687b1e283cb9df0ab84
+  dx_mm: 18.80320123382356
+  dy_mm: 19.644172870364635
+  yaw_deg: 4.566639929295635
+  fitness: 2.0442291674770523
   from_initial:
-    dx_mm: 18.257385184503025
-    dy_mm: 19.82047985373485
-    yaw_deg: 4.343123025568994
-  swing_mm: 2.322970567738967
+    dx_mm: 18.208467036040496
+    dy_mm: 19.59821703262299
+    yaw_deg: 4.535954924290894
+  swing_mm: 1.8705320440065607
 - kind: translation
-  direction_deg: 51.721
+  direction_deg: 48.057
   chromosome:
-  - 080399fcad3f3c7bd05d6fa7be2b5c
-  dx_mm: 18.685436511026968
-  dy_mm: 23.678045163889923
-  yaw_deg: 3.058136069758133
-  fitness: 4.377603795537934
+  - 01e129f66e8787b1e283cb9df0ab84
+  dx_mm: 18.098199179718506
+  dy_mm: 20.140121164148503
+  yaw_deg: 4.993300601406516
+  fitness: 3.024448370151134
   from_initial:
-    dx_mm: 17.99269755638412
-    dy_mm: 22.91282430869596
-    yaw_deg: 2.791986618264049
-  swing_mm: 12.981640176331046
+    dx_mm: 18.12441683083318
+    dy_mm: 20.46896367270655
+    yaw_deg: 4.92831265937008
+  swing_mm: 2.5315852855240144
 - kind: translation
-  direction_deg: 53.822
+  direction_deg: 51.76
   chromosome:
-  - 080199fcad3f2c3bd07d6fa7be2b8c
-  dx_mm: 18.08677386863312
-  dy_mm: 24.732695459417286
-  yaw_deg: 6.438274078354738
-  fitness: 4.614169460250977
+  - 160792e5f9fc5b886677cd059bb962
+  dx_mm: 18.370084442342744
+  dy_mm: 23.31094215278266
+  yaw_deg: 4.926930174135729
+  fitness: 3.2204353223547764
   from_initial:
-    dx_mm: 17.82472603063182
-    dy_mm: 24.373442896128548
-    yaw_deg: 6.449098897014743
-  swing_mm: 10.840710329842674
+    dx_mm: 18.345032049656904
+    dy_mm: 23.184784248515715
+    yaw_deg: 4.641092562060672
+  swing_mm: 9.665194920314251
 - kind: translation
-  direction_deg: 55.317
+  direction_deg: 54.579
   chromosome:
-  - c509c03ca17fd5e62d5558eaa5f3b3
-  - cd10403eb13b58a0d67558eaa5e2a8
-  dx_mm: 19.165611733847733
-  dy_mm: 27.695889856638033
-  yaw_deg: -6.171094528678752
-  fitness: 6.940167758588637
+  - 160792e5f9fb4b886667cd058bb862
+  dx_mm: 18.050957418336644
+  dy_mm: 25.380168869885466
+  yaw_deg: 3.938134098228834
+  fitness: 3.1442747061567733
   from_initial:
-    dx_mm: 18.885105423161296
-    dy_mm: 27.96717442218811
-    yaw_deg: -6.335839578595139
-  swing_mm: 5.127928307293861
+    dx_mm: 17.671249402770638
+    dy_mm: 25.596005896553923
+    yaw_deg: 3.657483578903593
+  swing_mm: 8.150600980794886
 - kind: translation
-  direction_deg: 56.158
+  direction_deg: 55.592
   chromosome:
-  - c51c8a2c81a4d6356b504cd1cea04e
-  - c598c83ce150597768745dc0b8e47f
-  dx_mm: 19.544573765111796
-  dy_mm: 29.149589864410146
-  yaw_deg: -5.5702409503768555
-  fitness: 10.078369055086949
+  - 160792e5e9fb4b896667cd058bb862
+  dx_mm: 18.05571678261714
+  dy_mm: 26.36220793233953
+  yaw_deg: 4.11649246732622
+  fitness: 2.754521310767758
   from_initial:
-    dx_mm: 20.788973023690364
-    dy_mm: 30.342413633025846
-    yaw_deg: -5.847893560008567
-  swing_mm: 29.37895689234486
+    dx_mm: 17.707454134101962
+    dy_mm: 26.521384247948692
+    yaw_deg: 3.833998857224635
+  swing_mm: 7.024403055314924
+- kind: translation
+  direction_deg: 56.162
+  chromosome:
+  - 08039afead2e3c7bd05d6fa7be1cb6
+  dx_mm: 19.9550552617764
+  dy_mm: 29.765623350852287
+  yaw_deg: 3.956353439099669
+  fitness: 3.2392526178127987
+  from_initial:
+    dx_mm: 19.186150131084613
+    dy_mm: 29.627386518345332
+    yaw_deg: 3.8206260445787628
+  swing_mm: 10.173228045883677
+- kind: translation
+  direction_deg: 56.518
+  chromosome:
+  - 08039afead2f3c7bd05d6fa7be1cb6
+  dx_mm: 19.84518897920919
+  dy_mm: 30.003763000873338
+  yaw_deg: 3.8562917435837227
+  fitness: 3.4648746652437996
+  from_initial:
+    dx_mm: 18.984396983361457
+    dy_mm: 29.550129720744113
+    yaw_deg: 3.719063789516641
+  swing_mm: 9.41992451630086
 - kind: translation
   direction_deg: 61.672
   chromosome:
@@ -12191,33 +13865,47 @@ repertoire:
     yaw_deg: 3.589956191809166
   swing_mm: 11.939706599808869
 - kind: translation
-  direction_deg: 305.294
+  direction_deg: 302.109
   chromosome:
-  - 3af63f5a1d4caaa7152a19d6c35e82
-  - 32efbf5a1d578aa715a75fa9c14ec4
-  dx_mm: 21.92816480897185
-  dy_mm: -30.977259775333025
-  yaw_deg: 6.692619404631733
-  fitness: 5.7424763719572995
+  - 2afe3f5a1d4caaa7152a09d6c25e82
+  - 32efbf5a1d468aa715a75fa9c04ed3
+  dx_mm: 20.310791094744555
+  dy_mm: -32.36667903085035
+  yaw_deg: 7.631499313804371
+  fitness: 4.733675441920554
   from_initial:
-    dx_mm: 22.73585090699038
-    dy_mm: -31.097680829785887
-    yaw_deg: 6.6972894543006225
-  swing_mm: 4.531694043085406
+    dx_mm: 20.277323538008133
+    dy_mm: -32.69850415205255
+    yaw_deg: 7.391585157953995
+  swing_mm: 4.203195156675447
 - kind: translation
-  direction_deg: 305.752
+  direction_deg: 305.119
   chromosome:
-  - 3afe3f5a1d4caaa7152a19d6c25e82
-  - 32efbf5a1d568aa715a75fa9c04ed3
-  dx_mm: 21.576868261312832
-  dy_mm: -29.96964130565943
-  yaw_deg: 7.643651694160829
-  fitness: 4.699475037975524
+  - 3afe3f5a1d4caaa7152a09d7c15e82
+  - 32efbf5a1d468aa715a75fa9c04ed3
+  dx_mm: 21.982411509023713
+  dy_mm: -31.255962893983128
+  yaw_deg: 7.809921238228108
+  fitness: 3.068325788487507
   from_initial:
-    dx_mm: 21.737198554143834
-    dy_mm: -30.082108872359555
-    yaw_deg: 7.360662731593392
-  swing_mm: 4.174494510982162
+    dx_mm: 21.972285026166478
+    dy_mm: -31.39242749860334
+    yaw_deg: 7.601609597931582
+  swing_mm: 3.987102571119213
+- kind: translation
+  direction_deg: 305.562
+  chromosome:
+  - 39fe3f5b1d4caaa7152a19d6c25e82
+  - 32efcf5a1d568aa715a75fa9c04ed3
+  dx_mm: 20.982865085738837
+  dy_mm: -29.349327865510304
+  yaw_deg: 8.319771293186815
+  fitness: 3.9500083995976816
+  from_initial:
+    dx_mm: 21.14501459724669
+    dy_mm: -29.731462597811113
+    yaw_deg: 8.105014563720886
+  swing_mm: 3.9557003473842425
 - kind: translation
   direction_deg: 308.326
   chromosome:
@@ -12232,18 +13920,18 @@ repertoire:
     yaw_deg: -4.307568821816107
   swing_mm: 5.896263780641101
 - kind: translation
-  direction_deg: 312.079
+  direction_deg: 309.448
   chromosome:
-  - fc1ee70f452b7930017a394f09140a
-  dx_mm: 21.841282175939725
-  dy_mm: -24.18998136747809
-  yaw_deg: -4.955683578985787
-  fitness: 5.785169100574501
+  - fe1fe70f458d7c2354876a2c0b9a3e
+  dx_mm: 21.06815470405033
+  dy_mm: -25.60531229995827
+  yaw_deg: -6.507951678341865
+  fitness: 3.5910996987802055
   from_initial:
-    dx_mm: 21.881187077754163
-    dy_mm: -23.873718901108514
-    yaw_deg: -5.00293741272272
-  swing_mm: 10.111137600478907
+    dx_mm: 20.34485630851642
+    dy_mm: -25.647386104881985
+    yaw_deg: -6.776270302126737
+  swing_mm: 3.3753640026214273
 - kind: translation
   direction_deg: 310.73
   chromosome:
@@ -12259,45 +13947,70 @@ repertoire:
     yaw_deg: 6.878224920796378
   swing_mm: 6.069720931537127
 - kind: translation
-  direction_deg: 320.94
+  direction_deg: 316.26
   chromosome:
-  - fd0eb50f567d7c3364884e3c099268
-  dx_mm: 20.507794768008257
-  dy_mm: -16.642545730477924
-  yaw_deg: -3.3255644496544816
-  fitness: 3.458645644275853
+  - fe2fe20e55737a20c16b2e310082ff
+  dx_mm: 21.966319931296553
+  dy_mm: -21.020682080791467
+  yaw_deg: -5.096504641544263
+  fitness: 3.2750392813169955
   from_initial:
-    dx_mm: 20.440468819704133
-    dy_mm: -16.924267650993674
-    yaw_deg: -3.464731311939803
-  swing_mm: 5.662180739684442
+    dx_mm: 22.414262190939663
+    dy_mm: -21.617867513671417
+    yaw_deg: -5.069775317658862
+  swing_mm: 5.041014324490608
 - kind: translation
-  direction_deg: 323.242
+  direction_deg: 318.259
   chromosome:
-  - 0dfa9d2aa701b33d822596a871280c
-  - 297aade0a601b13da267949c7c3d97
-  dx_mm: 21.345750107948
-  dy_mm: -15.944169298436876
-  yaw_deg: 0.07576390963508797
-  fitness: 10.816382119769985
+  - fc2fe20e55636b60c17b2e320082ff
+  dx_mm: 21.997604025761497
+  dy_mm: -19.627278337945846
+  yaw_deg: -4.76372496167447
+  fitness: 2.9963485283234372
   from_initial:
-    dx_mm: 21.35090975896955
-    dy_mm: -15.6612651907298
-    yaw_deg: -0.08737643360334595
-  swing_mm: 20.146683799143513
+    dx_mm: 22.023496980178145
+    dy_mm: -19.812182477360306
+    yaw_deg: -4.669190555223566
+  swing_mm: 4.9602294457492935
 - kind: translation
-  direction_deg: 329.35
+  direction_deg: 319.034
   chromosome:
-  - f46e9887b1c483cc9cf0aa8303e13a
-  dx_mm: 21.2469938703315
-  dy_mm: -12.590301059543663
-  yaw_deg: 3.3042691541385647
-  fitness: 3.328493740349328
+  - fd0eb50f567d7c3364984f3c099279
+  dx_mm: 20.049492704380096
+  dy_mm: -17.408041671325368
+  yaw_deg: -4.345691517632429
+  fitness: 3.2129756436092682
   from_initial:
-    dx_mm: 21.375220063958825
-    dy_mm: -12.548332677659793
-    yaw_deg: 3.289164910085575
-  swing_mm: 3.1711322363474577
+    dx_mm: 19.947552395847577
+    dy_mm: -18.38841968180106
+    yaw_deg: -4.708724642121689
+  swing_mm: 7.162949112055197
+- kind: translation
+  direction_deg: 326.089
+  chromosome:
+  - fd0eb50f567d6c3364984f3c099279
+  dx_mm: 21.44994822300316
+  dy_mm: -14.419578418389047
+  yaw_deg: -1.6104734640913176
+  fitness: 3.0068250911489813
+  from_initial:
+    dx_mm: 21.628974271923628
+    dy_mm: -15.611908886158828
+    yaw_deg: -2.054834646695461
+  swing_mm: 9.134183703871136
+- kind: translation
+  direction_deg: 330.164
+  chromosome:
+  - f55e8787b1e184cb9df0ab8503f21a
+  dx_mm: 21.50378606326552
+  dy_mm: -12.333229033928655
+  yaw_deg: 3.235226501595373
+  fitness: 2.1527553479004125
+  from_initial:
+    dx_mm: 21.45260293357242
+    dy_mm: -11.701856801883508
+    yaw_deg: 3.462262800800862
+  swing_mm: 2.784953062728833
 - kind: translation
   direction_deg: 332.085
   chromosome:
@@ -12312,57 +14025,57 @@ repertoire:
     yaw_deg: 3.7131659689432213
   swing_mm: 1.749867830277962
 - kind: translation
-  direction_deg: 338.482
+  direction_deg: 335.241
   chromosome:
-  - f56f8787b1e283c99df0aa8402e129
-  dx_mm: 21.24016321323449
-  dy_mm: -8.374515374930319
-  yaw_deg: 3.930879133489549
-  fitness: 3.6784317156905177
+  - f46f8787b1e283ca9df0aa8403e129
+  dx_mm: 20.571587347109983
+  dy_mm: -9.487603442011785
+  yaw_deg: 3.1832052570423466
+  fitness: 2.5174229802891097
   from_initial:
-    dx_mm: 21.115166618590788
-    dy_mm: -8.34136342019994
-    yaw_deg: 3.8214227120099706
-  swing_mm: 3.845552922302966
+    dx_mm: 20.87544176615619
+    dy_mm: -9.819381179407612
+    yaw_deg: 3.367990291382502
+  swing_mm: 2.790364129137476
 - kind: translation
-  direction_deg: 343.521
+  direction_deg: 341.692
   chromosome:
-  - f563f18875b374db9cf1bb8101e108
-  dx_mm: 21.227342761049442
-  dy_mm: -6.279460823062829
-  yaw_deg: 5.601645461363013
-  fitness: 4.088215555577196
+  - f45f779883d382dcbbe0bb8201e038
+  dx_mm: 21.64003973094109
+  dy_mm: -7.160142422263733
+  yaw_deg: 4.743574008566856
+  fitness: 2.907927765425599
   from_initial:
-    dx_mm: 21.145118675785938
-    dy_mm: -6.72757834656533
-    yaw_deg: 5.63685315308494
-  swing_mm: 6.1523060869269495
+    dx_mm: 21.120842204553515
+    dy_mm: -6.829841289525386
+    yaw_deg: 4.853595286287929
+  swing_mm: 13.834885294628187
 - kind: translation
-  direction_deg: 348.079
+  direction_deg: 344.999
   chromosome:
-  - fc9d4c2c89c96d6f98be2b5c750397
-  dx_mm: 21.546154770479028
-  dy_mm: -4.548577399029387
-  yaw_deg: 1.014470214650505
-  fitness: 3.669001830764497
+  - f45f769882c382dcabf0bb8301e138
+  dx_mm: 21.55629957782594
+  dy_mm: -5.776264739973142
+  yaw_deg: 5.798123311198312
+  fitness: 2.0430480077541304
   from_initial:
-    dx_mm: 20.602161425452945
-    dy_mm: -5.144787272984267
-    yaw_deg: 0.7025307971617455
-  swing_mm: 7.698888432688907
+    dx_mm: 21.351114344090547
+    dy_mm: -5.529820707687632
+    yaw_deg: 5.9052746509720455
+  swing_mm: 6.223217811007728
 - kind: translation
-  direction_deg: 351.653
+  direction_deg: 352.017
   chromosome:
-  - 9536416f556db544130366984b4518
-  dx_mm: 21.1795348502121
-  dy_mm: -3.1073607302634385
-  yaw_deg: -0.9701230610822065
-  fitness: 2.90962382633224
+  - f45f769982c382dcbbf0bb8311e038
+  dx_mm: 21.222478027197376
+  dy_mm: -2.976079868719856
+  yaw_deg: 6.127480935329052
+  fitness: 2.1547394751202824
   from_initial:
-    dx_mm: 20.42873781828246
-    dy_mm: -2.950533659268315
-    yaw_deg: -0.8927855782347939
-  swing_mm: 2.649159246223271
+    dx_mm: 21.044513955803435
+    dy_mm: -2.7104345698050496
+    yaw_deg: 6.215548812934159
+  swing_mm: 4.656939247754641
 - kind: translation
   direction_deg: 359.755
   chromosome:
@@ -12390,18 +14103,18 @@ repertoire:
     yaw_deg: 4.581197953601225
   swing_mm: 8.766052794714502
 - kind: translation
-  direction_deg: 9.352
+  direction_deg: 8.891
   chromosome:
-  - 6ac9beb4bae7fc99674abbec90aa92
-  dx_mm: 20.89677095971509
-  dy_mm: 3.4413879505960683
-  yaw_deg: 1.2041483825321158
-  fitness: 3.1254488538264917
+  - 6ac9beb4bae6fc99574abbec90aa92
+  dx_mm: 20.854776698185958
+  dy_mm: 3.2624823989365073
+  yaw_deg: 1.2815300560712157
+  fitness: 3.060061365746991
   from_initial:
-    dx_mm: 20.4529568938648
-    dy_mm: 3.0297653323241174
-    yaw_deg: 0.8821638293876047
-  swing_mm: 2.824203155246666
+    dx_mm: 20.583252005472367
+    dy_mm: 2.5877186946040136
+    yaw_deg: 0.9572280158108657
+  swing_mm: 2.648897821606775
 - kind: translation
   direction_deg: 11.067
   chromosome:
@@ -12416,18 +14129,18 @@ repertoire:
     yaw_deg: -0.19342685156530706
   swing_mm: 4.934966117650216
 - kind: translation
-  direction_deg: 18.48
+  direction_deg: 15.434
   chromosome:
-  - 6ac9beb4bae7fc99674abbec80aa92
-  dx_mm: 20.88408150858394
-  dy_mm: 6.9796356491442255
-  yaw_deg: 1.5270434676200848
-  fitness: 4.886780626429323
+  - 1c9a3efe1ff50e448c7b3454877a3e
+  dx_mm: 21.804910221799542
+  dy_mm: 6.020164967632253
+  yaw_deg: -5.456969421279487
+  fitness: 3.122901855051169
   from_initial:
-    dx_mm: 20.251102357257597
-    dy_mm: 6.676756518435667
-    yaw_deg: 1.221270548466853
-  swing_mm: 4.491790856848802
+    dx_mm: 20.926299531206485
+    dy_mm: 5.516648018587013
+    yaw_deg: -5.627427767670419
+  swing_mm: 3.1856052517865905
 - kind: translation
   direction_deg: 25.076
   chromosome:
@@ -12455,96 +14168,148 @@ repertoire:
     yaw_deg: -3.674520748218435
   swing_mm: 1.5709546032856472
 - kind: translation
-  direction_deg: 30.336
+  direction_deg: 28.782
   chromosome:
-  - 0b9167fc1ec50f557c7c3363784e3b
-  dx_mm: 21.569025054562836
-  dy_mm: 12.622239459004422
-  yaw_deg: -2.9425569497653985
-  fitness: 2.799471383490795
+  - 19170bf9f86d764bac981fb7a57fa9
+  dx_mm: 21.9069722277257
+  dy_mm: 12.034583478261307
+  yaw_deg: -1.6489499918315975
+  fitness: 2.178723859122656
   from_initial:
-    dx_mm: 21.375219883338843
-    dy_mm: 12.548332709944614
-    yaw_deg: -3.289164869037778
-  swing_mm: 2.614370824593293
+    dx_mm: 21.706418923763962
+    dy_mm: 12.034097276861832
+    yaw_deg: -1.7061227778826942
+  swing_mm: 5.302298677792121
 - kind: translation
-  direction_deg: 34.004
+  direction_deg: 34.295
   chromosome:
-  - 0b9a1dfe2fe70f448d7c2453377a4c
-  dx_mm: 21.15324280991429
-  dy_mm: 14.27038093317466
-  yaw_deg: -3.8170216034168423
-  fitness: 4.62505053957512
+  - 02f14af66da776b1b393cc9bf1a982
+  dx_mm: 21.922666673042976
+  dy_mm: 14.951784212863693
+  yaw_deg: 1.985452010010761
+  fitness: 2.821278251741852
   from_initial:
-    dx_mm: 21.037078200031935
-    dy_mm: 13.47527675025325
-    yaw_deg: -4.032886721673696
-  swing_mm: 12.771047924758019
+    dx_mm: 21.77404672923874
+    dy_mm: 15.091465543442398
+    yaw_deg: 1.9253350441208523
+  swing_mm: 8.441751387864604
 - kind: translation
-  direction_deg: 39.268
+  direction_deg: 40.626
   chromosome:
-  - 02f14af66d9777b1c383cc9bf0a982
-  dx_mm: 20.00159408823245
-  dy_mm: 16.352380912731505
-  yaw_deg: 3.4866534417116064
-  fitness: 3.6458880402549907
+  - 02f14af66d9777b1c383cc9bf0a992
+  dx_mm: 20.886480898906306
+  dy_mm: 17.918121204893424
+  yaw_deg: 3.901778663672098
+  fitness: 3.4033041324340347
   from_initial:
-    dx_mm: 20.44048331203633
-    dy_mm: 16.924271587727578
-    yaw_deg: 3.4647209147207203
-  swing_mm: 5.603844466556436
+    dx_mm: 21.57131864501201
+    dy_mm: 19.477457102034816
+    yaw_deg: 3.96627442371175
+  swing_mm: 5.517917189991243
 - kind: translation
-  direction_deg: 40.077
+  direction_deg: 41.874
   chromosome:
-  - 191703f9f86d764bbc981fb8a67fa9
-  dx_mm: 21.9115268200064
-  dy_mm: 18.435984646705595
-  yaw_deg: -1.2988949929812386
-  fitness: 9.354012299786232
+  - 260712e6e9fb5b878677bd058ba762
+  dx_mm: 21.81578279607634
+  dy_mm: 19.555995588120247
+  yaw_deg: 2.378969801791354
+  fitness: 3.90166479601619
   from_initial:
-    dx_mm: 19.7203700500175
-    dy_mm: 19.61013258062615
-    yaw_deg: -1.1860149414453272
-  swing_mm: 8.969836057530497
+    dx_mm: 21.93832772593502
+    dy_mm: 19.960793994427565
+    yaw_deg: 2.2249428480403153
+  swing_mm: 10.006223399400538
 - kind: translation
-  direction_deg: 50.389
+  direction_deg: 44.262
   chromosome:
-  - 160792e5f9bb5b885667cd058bb762
-  dx_mm: 21.509262337888266
-  dy_mm: 25.99021365411467
-  yaw_deg: 4.812139450900439
-  fitness: 3.590134516268991
+  - 160712e5f9fb5b877676cd058ba761
+  dx_mm: 21.745440420682748
+  dy_mm: 21.192508289037686
+  yaw_deg: 2.441779856971171
+  fitness: 3.922179759307358
   from_initial:
-    dx_mm: 21.200381824327344
-    dy_mm: 26.249196795659554
-    yaw_deg: 4.6028940866458115
-  swing_mm: 5.235679608134234
+    dx_mm: 21.05791007777026
+    dy_mm: 19.39779377431998
+    yaw_deg: 2.1751075285402326
+  swing_mm: 13.604652756574959
 - kind: translation
-  direction_deg: 51.619
+  direction_deg: 47.16
   chromosome:
-  - 160792e5f9fc5b885667cd058bb762
-  dx_mm: 21.849354160804605
-  dy_mm: 27.586245627287784
-  yaw_deg: 4.327954962810198
-  fitness: 3.2812191430590283
+  - 160882e5f9fb5b785677cd058bb762
+  dx_mm: 21.81474824145616
+  dy_mm: 23.52481731199355
+  yaw_deg: 3.8262387467114527
+  fitness: 2.4005932965113677
   from_initial:
-    dx_mm: 21.53991120765773
-    dy_mm: 27.532030428042113
-    yaw_deg: 4.099556864118475
-  swing_mm: 5.629554646757958
+    dx_mm: 21.83492487529278
+    dy_mm: 23.546796008575058
+    yaw_deg: 3.641762587012706
+  swing_mm: 9.086019508700147
 - kind: translation
-  direction_deg: 53.382
+  direction_deg: 49.496
   chromosome:
-  - 080399fead3f3c7bd05d6fa7be1eb6
-  dx_mm: 21.26331563376643
-  dy_mm: 28.61280899962106
-  yaw_deg: 3.754111432667374
-  fitness: 5.929952711112721
+  - 260792e5f9fb5b885677cd058bc762
+  dx_mm: 20.987747349349
+  dy_mm: 24.569881456583346
+  yaw_deg: 4.350669607537056
+  fitness: 2.3546685443614077
   from_initial:
-    dx_mm: 21.401915240466597
-    dy_mm: 28.839380488162746
-    yaw_deg: 3.654472154122816
-  swing_mm: 7.125578061883604
+    dx_mm: 20.691479687988004
+    dy_mm: 24.291287983796202
+    yaw_deg: 4.083698607482352
+  swing_mm: 7.665196795340561
+- kind: translation
+  direction_deg: 51.589
+  chromosome:
+  - 160792e6f9fb5b885e67cd058bb752
+  dx_mm: 21.8615060758532
+  dy_mm: 27.571121715087806
+  yaw_deg: 4.2611131496398045
+  fitness: 2.6072637556058607
+  from_initial:
+    dx_mm: 21.705962889861134
+    dy_mm: 27.725985253979665
+    yaw_deg: 4.055515003580435
+  swing_mm: 5.784919324677225
+- kind: translation
+  direction_deg: 53.224
+  chromosome:
+  - 160791e5f9fb5b984667cd058bb762
+  dx_mm: 21.295320339156863
+  dy_mm: 28.491361959441676
+  yaw_deg: 4.1807277533439375
+  fitness: 3.080632476237472
+  from_initial:
+    dx_mm: 21.23611796336019
+    dy_mm: 28.199037436305588
+    yaw_deg: 3.952591200325964
+  swing_mm: 4.801850531456222
+- kind: translation
+  direction_deg: 55.307
+  chromosome:
+  - 0803aafead2f3c7bd05d6fa7be1cb5
+  dx_mm: 21.42784811184546
+  dy_mm: 30.95364428446097
+  yaw_deg: 4.239698696925471
+  fitness: 2.7245092144018113
+  from_initial:
+    dx_mm: 21.083056177078177
+    dy_mm: 31.228142173405494
+    yaw_deg: 4.111646370970467
+  swing_mm: 8.968364949293411
+- kind: translation
+  direction_deg: 57.707
+  chromosome:
+  - 08039afead2e3b7bd05d6fa7ae1cb6
+  dx_mm: 20.444071513745776
+  dy_mm: 32.34825791249507
+  yaw_deg: 3.7893603735611032
+  fitness: 4.477661087299456
+  from_initial:
+    dx_mm: 20.275163274400846
+    dy_mm: 32.97813322406724
+    yaw_deg: 3.7024379542086647
+  swing_mm: 8.147546904245411
 - kind: translation
   direction_deg: 61.51
   chromosome:
@@ -12589,127 +14354,154 @@ repertoire:
     yaw_deg: 3.411384307631311
   swing_mm: 12.453200452836267
 - kind: translation
-  direction_deg: 305.433
+  direction_deg: 303.641
   chromosome:
-  - 3a7e3f453f9e8aa31f3a1b96c34e88
-  - 3a7f3b051f9c8a837f97d6b6c34e82
-  - 3a3559461b8f8ae237a7d2f7c30fdc
-  dx_mm: 23.684391869833387
-  dy_mm: -33.28680346854641
-  yaw_deg: 4.143822171092513
-  fitness: 8.322118421950748
+  - 2afe3f5a1d4caaa7152a08d6c25e82
+  - 32ffbf5a1d468aa715a75fa9c04ed3
+  dx_mm: 23.387424781083496
+  dy_mm: -35.14640983148459
+  yaw_deg: 7.481829553111538
+  fitness: 4.36010029018157
   from_initial:
-    dx_mm: 23.40450409644591
-    dy_mm: -33.83260533703907
-    yaw_deg: 4.025492311203421
-  swing_mm: 14.73085982145863
+    dx_mm: 23.52345576754525
+    dy_mm: -35.49100215279488
+    yaw_deg: 7.43595200913847
+  swing_mm: 5.266842768556839
 - kind: translation
-  direction_deg: 305.878
+  direction_deg: 305.192
   chromosome:
-  - 3af6375a1d4caaa7152a19d6c35e92
-  - 32efbf5a1d578aa715a75fa9c14ec4
-  dx_mm: 22.201197180197816
-  dy_mm: -30.694596272291363
-  yaw_deg: 6.97790695483307
-  fitness: 5.678079572374727
+  - 3afe3f5a1d4caaa7152a09d6c25e82
+  - 32efbf5a1d468aa715a75fa9c04ed3
+  dx_mm: 22.64158472011958
+  dy_mm: -32.10616850389259
+  yaw_deg: 8.362007474207983
+  fitness: 3.556161481024693
   from_initial:
-    dx_mm: 23.07222120897683
-    dy_mm: -30.64964630599962
-    yaw_deg: 6.981753053264599
-  swing_mm: 5.21757229191936
+    dx_mm: 22.525247544152762
+    dy_mm: -32.080015144556306
+    yaw_deg: 8.052345587182911
+  swing_mm: 4.2022802962805565
 - kind: translation
-  direction_deg: 308.228
+  direction_deg: 305.084
   chromosome:
-  - 3af63f5a1d4caaa7152a19d6c35e82
-  - 32efbf5a1d578aa715a75fa9c04ed4
-  dx_mm: 22.883910044377007
-  dy_mm: -29.050543853910668
-  yaw_deg: 7.104409957576252
-  fitness: 7.554635181998613
+  - 3afe3f5a1d4caaa7152a09d6c15e82
+  - 32efbf5a1d468aa715a75fa9c04ed3
+  dx_mm: 22.018405891252822
+  dy_mm: -31.347593102149958
+  yaw_deg: 7.831003061586831
+  fitness: 3.010318870794561
   from_initial:
-    dx_mm: 23.343977307218154
-    dy_mm: -29.01971441882667
-    yaw_deg: 7.07235709129612
-  swing_mm: 6.305245484669575
+    dx_mm: 21.975495753745587
+    dy_mm: -31.47337548559364
+    yaw_deg: 7.639726269310332
+  swing_mm: 4.0080209511682
 - kind: translation
-  direction_deg: 313.18
+  direction_deg: 306.588
   chromosome:
-  - fc1ee70f452b7930117a394f091409
-  dx_mm: 22.626964819036054
-  dy_mm: -24.112057237190484
-  yaw_deg: -5.1501243177841065
-  fitness: 6.41936004430676
+  - 3afe3f5a2d4daaa7162a19d5c25e82
+  - 32efbf5a1d568aa715a74fa9c05ed2
+  dx_mm: 22.139934047690822
+  dy_mm: -29.824252975688438
+  yaw_deg: 7.8412760375542625
+  fitness: 3.600889144972998
   from_initial:
-    dx_mm: 22.76129961036295
-    dy_mm: -23.726625604032165
-    yaw_deg: -5.111207066286692
-  swing_mm: 10.049842251023984
+    dx_mm: 22.32013602927862
+    dy_mm: -30.17078752537078
+    yaw_deg: 7.463089734606819
+  swing_mm: 2.8626048211776047
 - kind: translation
-  direction_deg: 316.06
+  direction_deg: 311.205
   chromosome:
-  - 99c3bffa709b2ea16464f4a2f068f4
-  - cf5f239049d72d57aca6ecbf378821
-  dx_mm: 23.16573265250505
-  dy_mm: -22.323933212640846
-  yaw_deg: -1.912291248299447
-  fitness: 22.209598513656527
+  - 3afe3f5a2d4daab7162a19d5c25e82
+  - 32efbf5a1d568aa715a74fa9c06ed2
+  dx_mm: 22.866255216530718
+  dy_mm: -26.114993616313086
+  yaw_deg: 6.464586121751104
+  fitness: 5.043005536073594
   from_initial:
-    dx_mm: 23.66030910673261
-    dy_mm: -23.241036960725825
-    yaw_deg: -2.3323489680892995
-  swing_mm: 20.935060607791495
+    dx_mm: 22.55812603026519
+    dy_mm: -25.297530195264983
+    yaw_deg: 5.713496127135124
+  swing_mm: 3.927923639086525
 - kind: translation
-  direction_deg: 318.286
+  direction_deg: 311.367
   chromosome:
-  - fc1ee70f452b7920017a394f09140b
-  dx_mm: 23.102915922200097
-  dy_mm: -20.594322542275712
-  yaw_deg: -5.7326270267669095
-  fitness: 9.13649897027661
+  - 3afe3f5a1d4caaa7052b19d6c25e81
+  - 32efbf5a1d5689a715a75fa9c04ed3
+  dx_mm: 22.034968360314963
+  dy_mm: -25.023058813449076
+  yaw_deg: 6.696478054471987
+  fitness: 5.6214666219563
   from_initial:
-    dx_mm: 23.17638699469927
-    dy_mm: -20.727157668406566
-    yaw_deg: -5.626219035792111
-  swing_mm: 11.871021264074404
+    dx_mm: 22.07361687010082
+    dy_mm: -25.027660321440617
+    yaw_deg: 6.473666719256596
+  swing_mm: 4.265698123079971
 - kind: translation
-  direction_deg: 319.171
+  direction_deg: 313.449
   chromosome:
-  - 9fe315f7d8a98ebb41a1401e7a8840
-  dx_mm: 22.306152043101324
-  dy_mm: -19.27357412547273
-  yaw_deg: 2.4130978749652554
-  fitness: 34.34834977769507
+  - fd2ee30e54637a30d27b2e320082ff
+  dx_mm: 22.094850065636617
+  dy_mm: -23.32452050347829
+  yaw_deg: -5.353688251279112
+  fitness: 2.1695273368074774
   from_initial:
-    dx_mm: 22.007651482859284
-    dy_mm: -18.402994094632653
-    yaw_deg: 2.1474407084095026
-  swing_mm: 42.456278639330506
+    dx_mm: 21.873153695334175
+    dy_mm: -23.239232466598786
+    yaw_deg: -5.334780144425513
+  swing_mm: 6.308792143879632
 - kind: translation
-  direction_deg: 323.749
+  direction_deg: 316.562
   chromosome:
-  - ec1ee50f556b5c22837a2f9b12927f
-  dx_mm: 23.566788499404545
-  dy_mm: -17.280713325691874
-  yaw_deg: -1.1277749769111036
-  fitness: 5.088432370227906
+  - fd2fe20e55637a20c16c2e310082ff
+  dx_mm: 22.53195809594071
+  dy_mm: -21.33592467206266
+  yaw_deg: -5.589881125630535
+  fitness: 3.860209286804188
   from_initial:
-    dx_mm: 23.18729806688028
-    dy_mm: -17.037639770111028
-    yaw_deg: -1.079810812298785
-  swing_mm: 6.851242900847001
+    dx_mm: 22.426829069769916
+    dy_mm: -21.547676994547974
+    yaw_deg: -5.521323503287816
+  swing_mm: 6.185628099001995
 - kind: translation
-  direction_deg: 325.701
+  direction_deg: 322.496
   chromosome:
-  - fc1ed60f5579783256784e1d09909c
-  dx_mm: 22.110284203045545
-  dy_mm: -15.081776370900485
-  yaw_deg: -2.4962736216125703
-  fitness: 7.043662274229668
+  - fc0ff30d54535b20c17b2d321092ff
+  dx_mm: 23.7944170642226
+  dy_mm: -18.260490472283596
+  yaw_deg: -3.9767989879619283
+  fitness: 2.513736120659118
   from_initial:
-    dx_mm: 21.53181477833251
-    dy_mm: -15.607648550685944
-    yaw_deg: -2.599270535831137
-  swing_mm: 9.74740373140022
+    dx_mm: 24.014421583496766
+    dy_mm: -17.85134914175174
+    yaw_deg: -3.7717866972233214
+  swing_mm: 7.497911058175415
+- kind: translation
+  direction_deg: 324.756
+  chromosome:
+  - fb1fd30d55535b20c17b2d321192ff
+  dx_mm: 23.392841337909346
+  dy_mm: -16.528734384937938
+  yaw_deg: -3.911277463607315
+  fitness: 3.127492237598084
+  from_initial:
+    dx_mm: 22.52521997897685
+    dy_mm: -15.798293968795022
+    yaw_deg: -3.949153807445209
+  swing_mm: 7.5483605248955
+- kind: translation
+  direction_deg: 326.613
+  chromosome:
+  - f65ea78591e194db9cf0ab8503f21a
+  dx_mm: 23.209964149077955
+  dy_mm: -15.29678128489563
+  yaw_deg: 3.4762315284334893
+  fitness: 2.90264560345266
+  from_initial:
+    dx_mm: 23.546145051376538
+    dy_mm: -15.487071647837299
+    yaw_deg: 3.498471704098539
+  swing_mm: 10.170304787104682
 - kind: translation
   direction_deg: 329.885
   chromosome:
@@ -12724,83 +14516,83 @@ repertoire:
     yaw_deg: 3.0975964813419576
   swing_mm: 1.7535573822605703
 - kind: translation
-  direction_deg: 336.043
+  direction_deg: 335.969
   chromosome:
-  - f56f8787b1e283cb9df0aa8402e129
-  dx_mm: 23.45823373329295
-  dy_mm: -10.423377493372357
-  yaw_deg: 3.8583215859400974
-  fitness: 1.777414642903822
+  - f56f8787b1e383cb9df0aa8402e129
+  dx_mm: 23.45088233702583
+  dy_mm: -10.456008994059692
+  yaw_deg: 3.7562512180271246
+  fitness: 1.7630268336827564
   from_initial:
-    dx_mm: 24.074816763136504
-    dy_mm: -10.043083605944155
-    yaw_deg: 4.320457617207019
-  swing_mm: 2.1607296762940407
+    dx_mm: 24.03985568345503
+    dy_mm: -9.958711505426965
+    yaw_deg: 4.279104876242382
+  swing_mm: 2.160503514326832
 - kind: translation
-  direction_deg: 338.697
+  direction_deg: 340.004
   chromosome:
-  - f45f769882c383dcbbf0bb8301e038
-  dx_mm: 23.690408029753677
-  dy_mm: -9.238008793600168
-  yaw_deg: 6.764062230226189
-  fitness: 6.450645980543038
+  - e465d28885c383db9bf0a97200e018
+  dx_mm: 22.592327412296346
+  dy_mm: -8.221305021756038
+  yaw_deg: 4.065511593135771
+  fitness: 4.130262488031898
   from_initial:
-    dx_mm: 23.89284498615529
-    dy_mm: -8.651690784237967
-    yaw_deg: 7.092242724186271
-  swing_mm: 6.759402538296691
+    dx_mm: 24.235178524809783
+    dy_mm: -8.678560503896822
+    yaw_deg: 4.400205702014055
+  swing_mm: 3.766986528118484
 - kind: translation
-  direction_deg: 344.914
+  direction_deg: 344.571
   chromosome:
-  - f45f769882c382dcbbf0bb8301e038
-  dx_mm: 23.829810265596855
-  dy_mm: -6.4234815743547315
-  yaw_deg: 6.538400017131603
-  fitness: 3.0873896799849483
+  - f45f76a882c382dbbbf0bb8301e038
+  dx_mm: 23.971014756067987
+  dy_mm: -6.615864943763691
+  yaw_deg: 5.899676647176932
+  fitness: 2.8637360139877055
   from_initial:
-    dx_mm: 23.406737928423563
-    dy_mm: -6.139601139608815
-    yaw_deg: 6.5433653859133285
-  swing_mm: 5.589502687982829
+    dx_mm: 23.90884751600549
+    dy_mm: -6.374585625542829
+    yaw_deg: 6.053534058362791
+  swing_mm: 4.1368846233453525
 - kind: translation
-  direction_deg: 347.156
+  direction_deg: 346.148
   chromosome:
-  - d465b28885c383dbacf0bb7201e017
-  dx_mm: 23.850581591875297
-  dy_mm: -5.438063837017648
-  yaw_deg: 5.2422701842740995
-  fitness: 3.6298260954146198
+  - f45f769882c382dcabf0bb8301e038
+  dx_mm: 23.205373922909175
+  dy_mm: -5.7219726722604545
+  yaw_deg: 6.210858246736651
+  fitness: 2.860013312562064
   from_initial:
-    dx_mm: 29.283656023210476
-    dy_mm: -6.812132840448444
-    yaw_deg: 6.5356654385095325
-  swing_mm: 3.1191036788017215
+    dx_mm: 22.74497488966863
+    dy_mm: -5.458811809168183
+    yaw_deg: 6.206529379072963
+  swing_mm: 6.02319489845646
 - kind: translation
-  direction_deg: 354.689
+  direction_deg: 352.789
   chromosome:
-  - d157c0788dc183dbabf0bb7201d020
-  dx_mm: 22.886984584149694
-  dy_mm: -2.127427797050859
-  yaw_deg: 6.034356752149657
-  fitness: 4.462306062141316
+  - d763d17776b485db8ef1bb7101e108
+  dx_mm: 23.459620106956915
+  dy_mm: -2.968308446620517
+  yaw_deg: 8.103269581653397
+  fitness: 1.824409298019531
   from_initial:
-    dx_mm: 21.648344192040017
-    dy_mm: -1.7022566367741696
-    yaw_deg: 5.710747164786147
-  swing_mm: 3.889875748904706
+    dx_mm: 23.620213911548696
+    dy_mm: -3.1682796291284134
+    yaw_deg: 8.21341273948011
+  swing_mm: 7.809156933982871
 - kind: translation
-  direction_deg: 356.014
+  direction_deg: 358.152
   chromosome:
-  - d157c07885c183dbbbf0bb7200e028
-  dx_mm: 22.592996090469295
-  dy_mm: -1.5744543347774311
-  yaw_deg: 6.190855508719123
-  fitness: 5.006500055108984
+  - d167c0788dc183db9bf0bb7201d021
+  dx_mm: 23.990861146774662
+  dy_mm: -0.7742062370782172
+  yaw_deg: 6.244241266363774
+  fitness: 2.9952335169071684
   from_initial:
-    dx_mm: 22.20189376132594
-    dy_mm: -1.5889103304585055
-    yaw_deg: 5.998128423633861
-  swing_mm: 4.295550461035133
+    dx_mm: 23.382360081362872
+    dy_mm: -0.6840775545927957
+    yaw_deg: 6.094789681170212
+  swing_mm: 2.7784548508038305
 - kind: translation
   direction_deg: 4.563
   chromosome:
@@ -12828,44 +14620,44 @@ repertoire:
     yaw_deg: 7.773682589080844
   swing_mm: 6.701108006603881
 - kind: translation
-  direction_deg: 10.859
+  direction_deg: 11.594
   chromosome:
-  - 2c9a3efe1fe51f448d7b2454877a3e
-  dx_mm: 22.702894979302947
-  dy_mm: 4.354918458762267
-  yaw_deg: -6.075185373817385
-  fitness: 3.7621088269513066
+  - 2c9a3eee1fe60f449d7b2454877a3e
+  dx_mm: 23.485548398470307
+  dy_mm: 4.81830296345421
+  yaw_deg: -6.157852130539679
+  fitness: 2.9700137464874055
   from_initial:
-    dx_mm: 22.650907941907263
-    dy_mm: 4.157021611773782
-    yaw_deg: -6.4542918517814885
-  swing_mm: 11.09134784847248
+    dx_mm: 27.323233887824905
+    dy_mm: 6.172899992991344
+    yaw_deg: -7.270747397023381
+  swing_mm: 3.0087448163723582
 - kind: translation
-  direction_deg: 17.133
+  direction_deg: 16.254
   chromosome:
-  - 0a9c0efe1ef70f447e8b2463778a4c
-  dx_mm: 23.800131444924478
-  dy_mm: 7.336892737107091
-  yaw_deg: -4.879154706431935
-  fitness: 4.617121185960929
+  - 1c9a3efe1ff50e448d7b3555876a3e
+  dx_mm: 23.6659097739779
+  dy_mm: 6.899744434156069
+  yaw_deg: -4.595004626699371
+  fitness: 2.919731014369071
   from_initial:
-    dx_mm: 23.554369524301162
-    dy_mm: 6.550323707187495
-    yaw_deg: -5.394990680068331
-  swing_mm: 5.721960929172158
+    dx_mm: 22.41957437263253
+    dy_mm: 6.164475830741943
+    yaw_deg: -4.7390576885944435
+  swing_mm: 3.082574031303361
 - kind: translation
-  direction_deg: 19.738
+  direction_deg: 19.507
   chromosome:
-  - 0352c0d9fc5641d4a2a29058d38634
-  dx_mm: 23.01737603343539
-  dy_mm: 8.25879099092045
-  yaw_deg: -1.5442729879083945
-  fitness: 3.7131106670667555
+  - 0352c0d9fc5641d4a2a29059d38634
+  dx_mm: 23.187670160515587
+  dy_mm: 8.214532919380515
+  yaw_deg: -1.5534961646806393
+  fitness: 3.5288912361904066
   from_initial:
-    dx_mm: 23.600448633352496
-    dy_mm: 8.137348261827682
-    yaw_deg: -2.091814069741793
-  swing_mm: 8.52850246583886
+    dx_mm: 23.51232031488909
+    dy_mm: 8.24843870812537
+    yaw_deg: -2.088928875823093
+  swing_mm: 8.38479475140667
 - kind: translation
   direction_deg: 28.038
   chromosome:
@@ -12893,85 +14685,109 @@ repertoire:
     yaw_deg: -3.0975964415729313
   swing_mm: 1.5246594817680497
 - kind: translation
-  direction_deg: 34.399
+  direction_deg: 33.601
   chromosome:
-  - 881399fea5772dfb315d6cc7bf2b4c
-  dx_mm: 23.09299153206505
-  dy_mm: 15.811403001948541
-  yaw_deg: -0.9221493716652802
-  fitness: 5.5904239581766
+  - 02f14af66da776b1b393cc9bf0a982
+  dx_mm: 23.07069832329752
+  dy_mm: 15.328929309704133
+  yaw_deg: 1.5345193950825315
+  fitness: 3.1116235393475025
   from_initial:
-    dx_mm: 22.812257775829703
-    dy_mm: 15.452668444497192
-    yaw_deg: -0.9768305854389951
-  swing_mm: 7.956632115766797
+    dx_mm: 23.08264563706505
+    dy_mm: 15.651260022864845
+    yaw_deg: 1.5817365800798284
+  swing_mm: 8.2981836994621
 - kind: translation
-  direction_deg: 40.179
+  direction_deg: 38.518
   chromosome:
-  - c509c03ca17fd5e62d5558eaa5f3b3
-  - cd11403cb13b58a0d67158eaa5e2a8
-  dx_mm: 22.427593478181162
-  dy_mm: 18.93899552594572
-  yaw_deg: -4.217216695374201
-  fitness: 16.282343351962105
+  - 160712e5e9fb5b877677bd058b9762
+  dx_mm: 22.010201841746387
+  dy_mm: 17.518753399774717
+  yaw_deg: 2.1251724341128706
+  fitness: 2.814217561377196
   from_initial:
-    dx_mm: 20.198319311821244
-    dy_mm: 16.979464602174467
-    yaw_deg: -3.4830077763002
-  swing_mm: 19.43688898550539
+    dx_mm: 21.911072275608763
+    dy_mm: 18.708328859719902
+    yaw_deg: 2.0900606503325
+  swing_mm: 7.417618014456918
 - kind: translation
-  direction_deg: 41.806
+  direction_deg: 40.687
   chromosome:
-  - 160712e5f9fb5b877677cd058bb762
-  dx_mm: 22.45197497917404
-  dy_mm: 20.078692637990713
-  yaw_deg: 2.1485550014766828
-  fitness: 4.392694863426086
+  - 160712e4f9fb5b877677bd158ba762
+  dx_mm: 22.597903733265312
+  dy_mm: 19.4285947413019
+  yaw_deg: 2.8161938361887016
+  fitness: 3.681540037232192
   from_initial:
-    dx_mm: 22.00263567331761
-    dy_mm: 20.373882929673243
-    yaw_deg: 2.0711183072105372
-  swing_mm: 15.306197035469623
+    dx_mm: 21.810341642943353
+    dy_mm: 19.165808408688
+    yaw_deg: 2.8169462224439026
+  swing_mm: 8.706589809044294
 - kind: translation
-  direction_deg: 45.683
+  direction_deg: 42.194
   chromosome:
-  - 170712e5e9fb5b877677cd058bb762
-  dx_mm: 22.364981024677803
-  dy_mm: 22.90484712154248
-  yaw_deg: 4.592321774872389
-  fitness: 4.586712088317882
+  - 02f14af66da767b1c383cc9bf0aa82
+  dx_mm: 23.150042136632194
+  dy_mm: 20.98690978922619
+  yaw_deg: 4.799981943386182
+  fitness: 2.4131808453586836
   from_initial:
-    dx_mm: 22.249326371693247
-    dy_mm: 23.20070806777572
-    yaw_deg: 4.485271520628945
-  swing_mm: 8.121599567210467
+    dx_mm: 23.10815945194294
+    dy_mm: 21.71581444604562
+    yaw_deg: 4.945868792611348
+  swing_mm: 6.547649132282403
 - kind: translation
-  direction_deg: 51.107
+  direction_deg: 45.756
   chromosome:
-  - 160792e5f9fb5b885667cd058bb762
-  dx_mm: 22.057979822411127
-  dy_mm: 27.34379918671455
-  yaw_deg: 4.314199068149798
-  fitness: 3.395344925976025
+  - 260812e6e9fb5b878677be058ba666
+  dx_mm: 22.28884187266054
+  dy_mm: 22.88510417761745
+  yaw_deg: 2.9990531977823096
+  fitness: 2.44577534826694
   from_initial:
-    dx_mm: 21.87987011196658
-    dy_mm: 27.47169863638025
-    yaw_deg: 4.125746651965666
-  swing_mm: 5.469655990699664
+    dx_mm: 21.851504443367922
+    dy_mm: 22.92423481229066
+    yaw_deg: 2.7875714062649153
+  swing_mm: 4.6120349209484965
 - kind: translation
-  direction_deg: 53.187
+  direction_deg: 48.99
   chromosome:
-  - c509d03ca17dd5f6295558eaa5e2b3
-  - cd10403eb13b58a05675586aa5e2a8
-  dx_mm: 22.156120355568
-  dy_mm: 29.602538355733703
-  yaw_deg: -5.361853655091583
-  fitness: 9.551548879757608
+  - 160882e5f9fb5b885677cd058bb762
+  dx_mm: 22.129783902051468
+  dy_mm: 25.448410932008965
+  yaw_deg: 3.4623066341753717
+  fitness: 3.1357974293772566
   from_initial:
-    dx_mm: 22.38440250511223
-    dy_mm: 29.744132541442966
-    yaw_deg: -5.567798702177909
-  swing_mm: 7.838364938307341
+    dx_mm: 21.92474468188895
+    dy_mm: 25.282151194796114
+    yaw_deg: 3.1923454586227016
+  swing_mm: 7.878692029701442
+- kind: translation
+  direction_deg: 51.051
+  chromosome:
+  - 160792e5f9fb5b885767cd058bb662
+  dx_mm: 22.344542351100074
+  dy_mm: 27.64333558081608
+  yaw_deg: 4.218965852696005
+  fitness: 2.9824391667430663
+  from_initial:
+    dx_mm: 22.263371186514902
+    dy_mm: 27.985768626328795
+    yaw_deg: 3.9876790222212897
+  swing_mm: 5.122701345677418
+- kind: translation
+  direction_deg: 51.724
+  chromosome:
+  - 08039afeae2f2c7be05d7fa7ce1cb6
+  dx_mm: 22.718846009866038
+  dy_mm: 28.79182381237625
+  yaw_deg: 3.8677594756427727
+  fitness: 3.446424299834902
+  from_initial:
+    dx_mm: 23.328148284694443
+    dy_mm: 28.746351706440308
+    yaw_deg: 3.5291752701011574
+  swing_mm: 9.86086794218423
 - kind: translation
   direction_deg: 54.478
   chromosome:
@@ -13042,20 +14858,19 @@ repertoire:
     yaw_deg: -5.794965306365969
   swing_mm: 52.79000588606909
 - kind: translation
-  direction_deg: 306.798
+  direction_deg: 305.825
   chromosome:
-  - 2ce3fcd4b5e8444ef8a8916fc51efe
-  - 3cc3fc6031c86447fc8e916ec55efe
-  - 7d9aa0582eb2d06efead816ec51c86
-  dx_mm: 25.858988721743877
-  dy_mm: -34.568834310101565
-  yaw_deg: -14.649193155036036
-  fitness: 20.593228315433137
+  - 99c3bffa729b2ea1547464a2f008f0
+  - cf5f239049d72d56aca6ecbf378821
+  dx_mm: 25.49151502190254
+  dy_mm: -35.31181044347814
+  yaw_deg: 0.6071057408284619
+  fitness: 12.753053116809602
   from_initial:
-    dx_mm: 23.068607562791748
-    dy_mm: -35.544146223311174
-    yaw_deg: -14.570759073350597
-  swing_mm: 24.094718802919758
+    dx_mm: 25.258783645018546
+    dy_mm: -36.62806167897673
+    yaw_deg: 0.639876125623509
+  swing_mm: 13.21264563129016
 - kind: translation
   direction_deg: 309.066
   chromosome:
@@ -13071,97 +14886,123 @@ repertoire:
     yaw_deg: -0.7350366808932701
   swing_mm: 9.585844173155852
 - kind: translation
-  direction_deg: 311.129
+  direction_deg: 310.028
   chromosome:
-  - 03cc440662b8de5a66e328d024a53d
-  dx_mm: 24.893426899139037
-  dy_mm: -28.506915055103683
-  yaw_deg: 3.3922165256859085
-  fitness: 60.336312619163174
+  - 39fe3f5a2d4daaa7152a19d6c25e82
+  - 32efbf4a1d568aa715a74fa9c05ed3
+  dx_mm: 24.647280197462145
+  dy_mm: -29.344161414356513
+  yaw_deg: 7.97357518385823
+  fitness: 5.600447411470797
   from_initial:
-    dx_mm: 26.27416279461594
-    dy_mm: -30.97293122212749
-    yaw_deg: 3.8544694269161353
-  swing_mm: 85.13815848296127
+    dx_mm: 24.607485691821896
+    dy_mm: -29.4316423120858
+    yaw_deg: 7.701576250207046
+  swing_mm: 4.409346376497756
 - kind: translation
-  direction_deg: 314.818
+  direction_deg: 314.488
   chromosome:
-  - 3a7f3b555aa08aaa162b2a96c32d5a
-  - 3a762f471f988aa01fa75a96c30dcf
-  dx_mm: 25.44468306131413
-  dy_mm: -25.606958033192193
-  yaw_deg: 4.484849471301424
-  fitness: 6.867821073302714
+  - fd2ee41e54637a30c07b2e320082ff
+  dx_mm: 25.70908950228744
+  dy_mm: -26.173162652191962
+  yaw_deg: -3.839162572965911
+  fitness: 3.678641210162494
   from_initial:
-    dx_mm: 26.008268092083814
-    dy_mm: -26.98628543462565
-    yaw_deg: 4.308617488269021
-  swing_mm: 11.885962564456841
+    dx_mm: 25.185291882826725
+    dy_mm: -26.309160475112193
+    yaw_deg: -3.78902126889538
+  swing_mm: 8.800121031688393
 - kind: translation
-  direction_deg: 321.127
+  direction_deg: 315.909
   chromosome:
-  - fc1ec70f452b7932017a394b09141a
-  dx_mm: 25.39882800753758
-  dy_mm: -20.474474237105767
-  yaw_deg: -5.55964258633858
-  fitness: 6.401245430871649
+  - fd2fe30e55637a20d17b2e320082ff
+  dx_mm: 25.348358960288618
+  dy_mm: -24.556502659550212
+  yaw_deg: -4.548800783991114
+  fitness: 3.040663670198484
   from_initial:
-    dx_mm: 25.884894660476174
-    dy_mm: -21.643426683668473
-    yaw_deg: -5.659975783392418
-  swing_mm: 10.2366833295416
+    dx_mm: 25.00244418952313
+    dy_mm: -24.61540928578737
+    yaw_deg: -4.490551963180841
+  swing_mm: 6.778046102241174
 - kind: translation
-  direction_deg: 323.288
+  direction_deg: 316.516
   chromosome:
-  - ec1ee50f556b5c21837a2f9b12927f
-  dx_mm: 24.522569052488414
-  dy_mm: -18.286223547521956
-  yaw_deg: -1.2255944191247754
-  fitness: 5.631001626113854
+  - fd2ed30e54637a20d17b2e320082ff
+  dx_mm: 24.418869435569327
+  dy_mm: -23.159433270398527
+  yaw_deg: -4.837952444931065
+  fitness: 3.304383864203254
   from_initial:
-    dx_mm: 24.256990167485984
-    dy_mm: -18.088448704322154
-    yaw_deg: -1.3245715621447567
-  swing_mm: 6.945932080612617
+    dx_mm: 24.07342623856028
+    dy_mm: -22.863101853830994
+    yaw_deg: -4.794175614158251
+  swing_mm: 7.445587590768716
 - kind: translation
-  direction_deg: 323.618
+  direction_deg: 318.811
   chromosome:
-  - 77fc6641d2b3a29278d204c6014ac8
-  dx_mm: 24.248098951809766
-  dy_mm: -17.86565000335859
-  yaw_deg: -0.1531852429791084
-  fitness: 5.848452468902258
+  - fd0eb50f567d7c3364a84e3c099278
+  dx_mm: 24.863854717064555
+  dy_mm: -21.758550927269297
+  yaw_deg: -2.6575252184537765
+  fitness: 3.833206301599735
   from_initial:
-    dx_mm: 23.84479527108783
-    dy_mm: -17.579524495334653
-    yaw_deg: -0.21242531844109666
-  swing_mm: 9.5048338298121
+    dx_mm: 24.70396224775909
+    dy_mm: -21.758326842933275
+    yaw_deg: -2.6639289528701346
+  swing_mm: 7.495409048082086
 - kind: translation
-  direction_deg: 327.211
+  direction_deg: 322.38
   chromosome:
-  - fe1e958874c384dbbbf0bb7301e028
-  dx_mm: 24.611767326144502
-  dy_mm: -15.854306926122305
-  yaw_deg: 7.179248028622471
-  fitness: 7.1198481257346105
+  - fc0fe30d54535b20c17b2d321092ff
+  dx_mm: 24.276712123468727
+  dy_mm: -18.709397725591362
+  yaw_deg: -3.7751141183773678
+  fitness: 2.904642486407736
   from_initial:
-    dx_mm: 23.86034125803094
-    dy_mm: -15.61982567358423
-    yaw_deg: 7.320917956133908
-  swing_mm: 7.632457587914759
+    dx_mm: 24.3592637661494
+    dy_mm: -18.259848999621283
+    yaw_deg: -3.7735073077635013
+  swing_mm: 7.3477884471759625
 - kind: translation
-  direction_deg: 333.185
+  direction_deg: 326.351
   chromosome:
-  - f46e8787b1e283cb9df0aa8402e129
-  dx_mm: 24.081711761396317
-  dy_mm: -12.172689395012915
-  yaw_deg: 3.782835604583553
-  fitness: 2.821866584889091
+  - ec2fe20e65636a20c17b3e321072fe
+  dx_mm: 24.796971037072588
+  dy_mm: -16.505355882062226
+  yaw_deg: -1.273475941146093
+  fitness: 2.9597498496130954
   from_initial:
-    dx_mm: 24.666095804647888
-    dy_mm: -12.042123129463334
-    yaw_deg: 4.221107462568334
-  swing_mm: 2.6613823276403887
+    dx_mm: 24.379487733832192
+    dy_mm: -16.13175813949508
+    yaw_deg: -1.7636597977842894
+  swing_mm: 5.926878597260511
+- kind: translation
+  direction_deg: 330.097
+  chromosome:
+  - f46e9887b1c483cc9cf0ab9303e13a
+  dx_mm: 25.01603122342285
+  dy_mm: -14.386874767997414
+  yaw_deg: 4.068500581068703
+  fitness: 2.635655489677034
+  from_initial:
+    dx_mm: 13.910937835537208
+    dy_mm: -7.452298800562831
+    yaw_deg: 2.3672943895549605
+  swing_mm: 2.7132945439646012
+- kind: translation
+  direction_deg: 330.858
+  chromosome:
+  - f46eb787b1c383cc9cf0ab9704e13a
+  dx_mm: 24.250158641563402
+  dy_mm: -13.520587027894344
+  yaw_deg: 3.854569415016742
+  fitness: 2.6135318051483987
+  from_initial:
+    dx_mm: 25.103610026346097
+    dy_mm: -13.581536462534364
+    yaw_deg: 3.924225582489643
+  swing_mm: 3.5007198420634684
 - kind: translation
   direction_deg: 334.797
   chromosome:
@@ -13176,122 +15017,135 @@ repertoire:
     yaw_deg: 4.343118798984479
   swing_mm: 2.092965242983952
 - kind: translation
-  direction_deg: 341.743
+  direction_deg: 340.309
   chromosome:
-  - e465b28885c383dbadf0bb7201e017
-  dx_mm: 24.780695536983213
-  dy_mm: -8.174957087915041
-  yaw_deg: 5.119709058869901
-  fitness: 4.133786160535683
+  - f45f76a883c382dcbbf0bb8201f038
+  dx_mm: 25.049071029410783
+  dy_mm: -8.964458576972202
+  yaw_deg: 4.411754527153896
+  fitness: 2.8957636692974305
   from_initial:
-    dx_mm: 29.936048329898295
-    dy_mm: -9.074072546703466
-    yaw_deg: 6.349248990706017
-  swing_mm: 3.6232543130669397
+    dx_mm: 25.732148947261305
+    dy_mm: -8.449848692584638
+    yaw_deg: 4.741418897398785
+  swing_mm: 2.543564479625814
 - kind: translation
-  direction_deg: 342.817
+  direction_deg: 344.221
   chromosome:
-  - f563e18885b784db9cf1bb8101e118
-  dx_mm: 24.001228800498552
-  dy_mm: -7.422030897322541
-  yaw_deg: 5.909593402000747
-  fitness: 3.7392667489073688
+  - f45f76a882c382dbbbf0bb8301e039
+  dx_mm: 24.34815084044957
+  dy_mm: -6.880190995044377
+  yaw_deg: 5.862252774225309
+  fitness: 2.5351371711370723
   from_initial:
-    dx_mm: 24.33385791015442
-    dy_mm: -6.58087444201637
-    yaw_deg: 6.108290587831667
-  swing_mm: 3.4288009771571923
+    dx_mm: 24.31068164744741
+    dy_mm: -6.3523004886104415
+    yaw_deg: 5.963024443633847
+  swing_mm: 3.707222602538136
 - kind: translation
-  direction_deg: 346.136
+  direction_deg: 348.213
   chromosome:
-  - f563f18885b384db9cf0bb8111e118
-  dx_mm: 24.14767944380178
-  dy_mm: -5.960051798453267
-  yaw_deg: 5.48964642341941
-  fitness: 2.920100048726738
+  - f45f759884c382dcbbf0bb9211e039
+  dx_mm: 25.604175786484692
+  dy_mm: -5.3431241929410795
+  yaw_deg: 5.421877246857067
+  fitness: 2.097759679746175
   from_initial:
-    dx_mm: 24.05395420846572
-    dy_mm: -5.341474707580994
-    yaw_deg: 5.695138616365234
-  swing_mm: 2.494097964329928
+    dx_mm: 25.285259012161436
+    dy_mm: -4.901042029469871
+    yaw_deg: 5.410907408914769
+  swing_mm: 3.5985478825036474
 - kind: translation
-  direction_deg: 353.564
+  direction_deg: 353.683
   chromosome:
-  - d157c07885c183dbbbf0bb7201d028
-  dx_mm: 25.150881844675844
-  dy_mm: -2.836936502072344
-  yaw_deg: 6.7234932230277344
-  fitness: 7.915223749573938
+  - d763d18776b485db8ef1bb8101e108
+  dx_mm: 25.452128385460945
+  dy_mm: -2.8176076647315424
+  yaw_deg: 8.676988704303838
+  fitness: 3.59793770914136
   from_initial:
-    dx_mm: 28.282663289180746
-    dy_mm: -3.89906865529729
-    yaw_deg: 7.6227233693837455
-  swing_mm: 4.39021306052385
+    dx_mm: 25.206677630947855
+    dy_mm: -2.5937288750064593
+    yaw_deg: 8.76314556532474
+  swing_mm: 7.4736392741540305
 - kind: translation
-  direction_deg: 0.82
+  direction_deg: 357.871
   chromosome:
-  - d763e19875b375db9ef1bb8101e108
-  dx_mm: 24.835644550155365
-  dy_mm: 0.3554394259964414
-  yaw_deg: 7.190602620623239
-  fitness: 3.9872825805658327
+  - d167c0788dc083db9bf0bb7201d120
+  dx_mm: 24.060184641287144
+  dy_mm: -0.8943900709605384
+  yaw_deg: 6.148637987213814
+  fitness: 3.053852418190224
   from_initial:
-    dx_mm: 25.048034676005365
-    dy_mm: 0.3453930781036767
-    yaw_deg: 7.189937760385451
-  swing_mm: 3.9859157142459796
+    dx_mm: 24.749197987256323
+    dy_mm: -0.956123111726799
+    yaw_deg: 6.307028882757298
+  swing_mm: 3.139953940710335
 - kind: translation
-  direction_deg: 7.349
+  direction_deg: 3.97
   chromosome:
-  - 0361a19bfc5641e4a3a29067d38644
-  dx_mm: 25.427278782277696
-  dy_mm: 3.2793956925420966
-  yaw_deg: -0.5009587844598937
-  fitness: 4.1722168561935415
+  - d763e18776b375cb9ef1ba8001e108
+  dx_mm: 25.0557392086935
+  dy_mm: 1.7387073066326406
+  yaw_deg: 7.789827627699833
+  fitness: 2.574656581478229
   from_initial:
-    dx_mm: 26.254478074729196
-    dy_mm: 3.0817493475743554
-    yaw_deg: -0.41393329888162655
-  swing_mm: 7.168716297869422
+    dx_mm: 24.407207111566812
+    dy_mm: 1.9239097734797364
+    yaw_deg: 7.59268953125454
+  swing_mm: 6.893253715353949
 - kind: translation
-  direction_deg: 10.101
+  direction_deg: 7.217
   chromosome:
-  - 0361a18bfc5641e4a3a29167d38644
-  dx_mm: 25.544619896977856
-  dy_mm: 4.550666969600558
-  yaw_deg: -0.7878094581622881
-  fitness: 4.083110658900828
+  - d763d18776b475db8ef1bb8111e108
+  dx_mm: 25.74524825685934
+  dy_mm: 3.260151769564194
+  yaw_deg: 7.473955937249411
+  fitness: 3.625597092958687
   from_initial:
-    dx_mm: 24.795745207313395
-    dy_mm: 4.233299521142272
-    yaw_deg: -0.9322929484048101
-  swing_mm: 6.593955554181178
+    dx_mm: 25.420037013300004
+    dy_mm: 3.160686713661365
+    yaw_deg: 7.375049575403168
+  swing_mm: 8.016225414632057
 - kind: translation
-  direction_deg: 13.709
+  direction_deg: 10.622
   chromosome:
-  - 0a9c0eff1ef70f457e8c2563778a4c
-  dx_mm: 25.50191311945728
-  dy_mm: 6.220936199694599
-  yaw_deg: -5.2249897432611405
-  fitness: 5.123630375013999
+  - d763f18776b474da9ef1cb8100e108
+  dx_mm: 25.800803843791783
+  dy_mm: 4.838959442887811
+  yaw_deg: 7.9495625978027835
+  fitness: 3.515950026612177
   from_initial:
-    dx_mm: 26.026773994891542
-    dy_mm: 5.673666044181873
-    yaw_deg: -5.746998495681076
-  swing_mm: 5.170785932987386
+    dx_mm: 25.87983512653828
+    dy_mm: 4.949187078097173
+    yaw_deg: 7.982678644504483
+  swing_mm: 9.2564946719574
 - kind: translation
-  direction_deg: 21.482
+  direction_deg: 16.715
   chromosome:
-  - 09917afc3ed60f547b7c2562774e1d
-  dx_mm: 24.140782942267958
-  dy_mm: 9.500709835454312
-  yaw_deg: -4.328118139965742
-  fitness: 1.9415847520015257
+  - 1c9a3efe1ff50f348c7b2454877a3e
+  dx_mm: 24.839733348351327
+  dy_mm: 7.459526226427187
+  yaw_deg: -6.767067323770414
+  fitness: 2.725646239970439
   from_initial:
-    dx_mm: 24.128596694059688
-    dy_mm: 8.676703698519413
-    yaw_deg: -4.703752400162066
-  swing_mm: 1.7164374238462576
+    dx_mm: 23.972530909845613
+    dy_mm: 6.932925778505043
+    yaw_deg: -6.937044313298763
+  swing_mm: 3.4173538099973175
+- kind: translation
+  direction_deg: 21.852
+  chromosome:
+  - 09917afc3ed50f547b7c2562774e1d
+  dx_mm: 24.604775523622024
+  dy_mm: 9.867317871834167
+  yaw_deg: -4.2993669367418725
+  fitness: 1.681732970278273
+  from_initial:
+    dx_mm: 24.7155236571112
+    dy_mm: 8.96205546321814
+    yaw_deg: -4.6658240532968644
+  swing_mm: 1.5062154799993461
 - kind: translation
   direction_deg: 25.363
   chromosome:
@@ -13306,87 +15160,122 @@ repertoire:
     yaw_deg: -4.343125812987025
   swing_mm: 2.1655685078959634
 - kind: translation
-  direction_deg: 25.805
+  direction_deg: 27.719
   chromosome:
-  - 140792e5f9fc5b885677cd058bb763
-  - 20b37bbe180ab36cf8087784a9569e
-  dx_mm: 25.47613555165092
-  dy_mm: 12.318213857236087
-  yaw_deg: 6.156770775874556
-  fitness: 8.23981801699545
+  - 19170bf9f86d763bad981fb8a66fa9
+  dx_mm: 24.658898736089636
+  dy_mm: 12.956910988277178
+  yaw_deg: -1.1616035594353993
+  fitness: 2.6759084302602356
   from_initial:
-    dx_mm: 25.930946832085144
-    dy_mm: 11.73554989604512
-    yaw_deg: 5.640731478148115
-  swing_mm: 28.937017473961856
+    dx_mm: 24.41839945465589
+    dy_mm: 13.256383807421283
+    yaw_deg: -1.143079968913357
+  swing_mm: 7.863666554797429
 - kind: translation
-  direction_deg: 34.871
+  direction_deg: 31.717
   chromosome:
-  - 19170bf9f86d764bac981fb8a67fa9
-  dx_mm: 24.340886172210226
-  dy_mm: 16.96196938636853
-  yaw_deg: -0.19518521894862723
-  fitness: 3.3003166456179303
+  - 19170bf9f86d764bac982fb8a67fa9
+  dx_mm: 25.181858360282476
+  dy_mm: 15.562882926313392
+  yaw_deg: -0.4557388481152461
+  fitness: 2.3676592997989983
   from_initial:
-    dx_mm: 24.443635982957247
-    dy_mm: 16.6450707290822
-    yaw_deg: -0.25988599228179954
-  swing_mm: 5.41566880966186
+    dx_mm: 25.1574354923335
+    dy_mm: 15.584258178219724
+    yaw_deg: -0.6120594897473022
+  swing_mm: 7.13345219543946
 - kind: translation
-  direction_deg: 37.906
+  direction_deg: 34.888
   chromosome:
-  - f4630e3fe1dec4ff8f5e052bb37834
-  - e9153329f86d67478e7c242a9c23bb
-  - c915b12df86f764b169aa99d9c23bb
-  dx_mm: 25.287264700548086
-  dy_mm: 19.6896502418251
-  yaw_deg: -2.519367004204969
-  fitness: 26.179602638637988
+  - 19170bf9f86d764bad981fb8a67ea9
+  dx_mm: 24.76859289042849
+  dy_mm: 17.271152190980324
+  yaw_deg: 0.1785238386435113
+  fitness: 2.7814017289986297
   from_initial:
-    dx_mm: 36.03717770018262
-    dy_mm: 32.52341709296178
-    yaw_deg: -9.472181096860512
-  swing_mm: 14.145520866622496
+    dx_mm: 24.75355425600548
+    dy_mm: 17.350302056189694
+    yaw_deg: 0.11662618097341261
+  swing_mm: 7.196647693045515
 - kind: translation
-  direction_deg: 43.46
+  direction_deg: 37.848
   chromosome:
-  - 060712e5f9fb5b877667cd058bb762
-  dx_mm: 25.52243900635731
-  dy_mm: 24.186084094999572
-  yaw_deg: 3.2708821208779044
-  fitness: 6.582096030899507
+  - 260712e5f9fb5b878678bd058ba763
+  dx_mm: 25.478229529177916
+  dy_mm: 19.79713634122578
+  yaw_deg: 1.396026920682605
+  fitness: 2.5522430855199785
   from_initial:
-    dx_mm: 24.64254363134948
-    dy_mm: 23.66418204545701
-    yaw_deg: 3.051282368559688
-  swing_mm: 10.187374052681006
+    dx_mm: 25.313107926859775
+    dy_mm: 19.821758539530624
+    yaw_deg: 1.485400619512176
+  swing_mm: 7.9285558375126515
 - kind: translation
-  direction_deg: 48.177
+  direction_deg: 39.13
   chromosome:
-  - 060792e5f9fb5b885667cd058bb762
-  dx_mm: 25.02086200269762
-  dy_mm: 27.961705508257815
-  yaw_deg: 4.593558230501835
-  fitness: 5.413887719686629
+  - 260712e5f9fb5b878678be058ba763
+  dx_mm: 25.497327539030376
+  dy_mm: 20.743182572829255
+  yaw_deg: 1.107691791137341
+  fitness: 2.650610175087564
   from_initial:
-    dx_mm: 25.03426239708199
-    dy_mm: 27.958619874686402
-    yaw_deg: 4.476762289303907
-  swing_mm: 6.838233328273486
+    dx_mm: 25.22176544144066
+    dy_mm: 20.671505290654633
+    yaw_deg: 1.271089093782857
+  swing_mm: 7.36390091201664
 - kind: translation
-  direction_deg: 47.724
+  direction_deg: 43.19
   chromosome:
-  - f205628ee7f7da69574cc27dd558fe
-  - d6855283c268d96b634ec25d1f59fe
-  dx_mm: 25.695625902319392
-  dy_mm: 28.26310278933633
-  yaw_deg: -6.063985436042039
-  fitness: 16.200324088065738
+  - 170712e5f9fb5b877677bd058ba762
+  dx_mm: 24.46014766938736
+  dy_mm: 22.961682072013147
+  yaw_deg: 3.101892236888795
+  fitness: 2.3492508466323816
   from_initial:
-    dx_mm: 26.826741495629474
-    dy_mm: 28.531883849307558
-    yaw_deg: -6.386212128536039
-  swing_mm: 18.024721425523634
+    dx_mm: 22.801521180742782
+    dy_mm: 22.59805392023237
+    yaw_deg: 2.8224444182563895
+  swing_mm: 9.557777009924195
+- kind: translation
+  direction_deg: 45.661
+  chromosome:
+  - 172712e5f9fb5b877677de058bc752
+  dx_mm: 24.147711775977
+  dy_mm: 24.71163783005905
+  yaw_deg: 3.1701500644519918
+  fitness: 3.801370695464701
+  from_initial:
+    dx_mm: 23.70937646990792
+    dy_mm: 24.26625338035291
+    yaw_deg: 2.885096845957756
+  swing_mm: 10.943688850844723
+- kind: translation
+  direction_deg: 47.683
+  chromosome:
+  - 160792e5f9fb5b885677cd058bb762
+  dx_mm: 24.404990189481715
+  dy_mm: 26.80480675654657
+  yaw_deg: 4.072240604790341
+  fitness: 3.4569005887330806
+  from_initial:
+    dx_mm: 24.204409634165334
+    dy_mm: 26.835544502537825
+    yaw_deg: 3.853159150046112
+  swing_mm: 6.359724070845642
+- kind: translation
+  direction_deg: 49.142
+  chromosome:
+  - 08039afeae2f3c7be05d6fa7ce1cb6
+  dx_mm: 24.577108319993215
+  dy_mm: 28.41512778589872
+  yaw_deg: 3.7334595440430034
+  fitness: 4.805872181094862
+  from_initial:
+    dx_mm: 23.728155501681695
+    dy_mm: 28.778111578822998
+    yaw_deg: 3.53765633089987
+  swing_mm: 6.859366690119944
 - kind: translation
   direction_deg: 52.759
   chromosome:
@@ -13402,19 +15291,18 @@ repertoire:
     yaw_deg: 1.1069887396847655
   swing_mm: 31.832320742563404
 - kind: translation
-  direction_deg: 55.746
+  direction_deg: 54.67
   chromosome:
-  - 6638400fd70f9b8b5dd15eab058d64
-  - 30a0dcc877de591340d2a8536fb628
-  dx_mm: 24.04743907076579
-  dy_mm: 35.31367355112927
-  yaw_deg: -4.528564638164081
-  fitness: 12.845907210363748
+  - 0807aafead2f3c7bd05d6fa7be1cb5
+  dx_mm: 25.28248960277363
+  dy_mm: 35.667795723800765
+  yaw_deg: 6.889813728539657
+  fitness: 8.416102160779
   from_initial:
-    dx_mm: 24.490778749433826
-    dy_mm: 35.372749082906545
-    yaw_deg: -4.378641272068588
-  swing_mm: 15.643429334428843
+    dx_mm: 24.804112977159278
+    dy_mm: 35.94457802415649
+    yaw_deg: 6.776212372328283
+  swing_mm: 9.123309501601742
 - kind: translation
   direction_deg: 56.977
   chromosome:
@@ -13484,101 +15372,110 @@ repertoire:
     yaw_deg: -1.4783460704902955
   swing_mm: 9.093338116470395
 - kind: translation
-  direction_deg: 313.465
+  direction_deg: 312.232
   chromosome:
-  - 434ec02a1c6aef693ceb12554c1c58
-  dx_mm: 27.683423166538944
-  dy_mm: -29.208176104446604
-  yaw_deg: 2.3526274296540217
-  fitness: 30.72317193721588
+  - fd0ee50fdbb994616ca1337d61e415
+  - d2528cce0cbb86716835133367e205
+  dx_mm: 26.040360586976295
+  dy_mm: -28.68664947059971
+  yaw_deg: -2.2359064950178063
+  fitness: 19.213903069631
   from_initial:
-    dx_mm: 27.781447124928203
-    dy_mm: -31.326548312014495
-    yaw_deg: 1.9950182488356663
-  swing_mm: 54.139557438732865
+    dx_mm: 25.072057462177348
+    dy_mm: -30.128456814085823
+    yaw_deg: -2.6948600850606765
+  swing_mm: 19.59223246838719
 - kind: translation
-  direction_deg: 313.843
+  direction_deg: 315.556
   chromosome:
-  - 3a7f3b555aa08aaa162b2a96c30d5a
-  - 3a763b471f988aa01fa75b96c30dcf
-  dx_mm: 26.730140312878497
-  dy_mm: -27.832146026851813
-  yaw_deg: 4.138619729377921
-  fitness: 6.416347485733442
+  - fe2fe20e55637a20d17b2e310082ff
+  dx_mm: 26.660946564943593
+  dy_mm: -26.148039031179355
+  yaw_deg: -4.908127593234221
+  fitness: 2.7086799881237633
   from_initial:
-    dx_mm: 27.273009608891865
-    dy_mm: -29.23544454942648
-    yaw_deg: 3.9069193364453194
-  swing_mm: 9.187470818828986
+    dx_mm: 26.493301324058333
+    dy_mm: -26.618019308537857
+    yaw_deg: -4.809165623993364
+  swing_mm: 6.7503075034538655
 - kind: translation
-  direction_deg: 318.552
+  direction_deg: 318.862
   chromosome:
-  - 0dfa9d2aa704b33d8225962871280c
-  - 297aade0a601b13d2626949c7c3d97
-  dx_mm: 27.939172677059794
-  dy_mm: -24.673686153365388
-  yaw_deg: 3.131417521444247
-  fitness: 16.779160772284307
+  - fd0eb50f567d7c3364a84e3c098278
+  dx_mm: 27.7230182762683
+  dy_mm: -24.217055966917837
+  yaw_deg: -1.7251054255117697
+  fitness: 2.2483337357416313
   from_initial:
-    dx_mm: 27.634567733601404
-    dy_mm: -24.73842337220802
-    yaw_deg: 2.9001061625554314
-  swing_mm: 17.39178230806644
+    dx_mm: 28.0487910766228
+    dy_mm: -24.353776124765567
+    yaw_deg: -2.153003548025108
+  swing_mm: 7.23124642392949
 - kind: translation
-  direction_deg: 318.271
+  direction_deg: 317.668
   chromosome:
-  - 45a6ed4bff8f7c042a938a8d7b4f03
-  - 23f86d764b169a11b19c23bbc91701
-  dx_mm: 26.754304414908503
-  dy_mm: -23.86150962032431
-  yaw_deg: -8.127702894613464
-  fitness: 20.104931485871802
+  - fd2fe20e55637a20c17b2e310082ff
+  dx_mm: 26.34015301305136
+  dy_mm: -23.99486579606772
+  yaw_deg: -4.413465290031226
+  fitness: 3.76929085540965
   from_initial:
-    dx_mm: 27.647003141184904
-    dy_mm: -24.817259148776994
-    yaw_deg: -8.357115420247123
-  swing_mm: 19.422820792369237
+    dx_mm: 25.381488886934868
+    dy_mm: -23.817150827155352
+    yaw_deg: -4.5350606263569855
+  swing_mm: 7.033746731808508
 - kind: translation
-  direction_deg: 322.148
+  direction_deg: 324.298
   chromosome:
-  - ed1ec60f45797c1258c3842f035340
-  dx_mm: 27.995296242873998
-  dy_mm: -21.756100000186706
-  yaw_deg: -2.949672525363068
-  fitness: 3.7638677142490398
+  - fc0ff30d55535b20c17b2d321091ef
+  dx_mm: 27.98961262855087
+  dy_mm: -20.113957168085406
+  yaw_deg: -2.8495124604007347
+  fitness: 3.425266494019039
   from_initial:
-    dx_mm: 28.148284829608187
-    dy_mm: -21.29849093528507
-    yaw_deg: -3.055377110816686
-  swing_mm: 8.58483236766237
+    dx_mm: 27.74953509236693
+    dy_mm: -20.054941824772403
+    yaw_deg: -2.9402471709131692
+  swing_mm: 6.142515440662246
 - kind: translation
-  direction_deg: 323.631
+  direction_deg: 323.904
   chromosome:
-  - 0b9cf14c87cba1fad43b0070c01e21
-  - 16eacc63dc4483dbd598b871d60792
-  - 36ea4e63dc4465566289b4e9d20790
-  dx_mm: 26.143814648887535
-  dy_mm: -19.252838385321887
-  yaw_deg: 3.027790793716382
-  fitness: 27.930183729647034
+  - fc0ff30d55535b20c17b2d321092ef
+  dx_mm: 26.256721917078835
+  dy_mm: -19.143683186809938
+  yaw_deg: -3.222819190496489
+  fitness: 3.292028710685197
   from_initial:
-    dx_mm: 36.39744026156402
-    dy_mm: -32.49450536292118
-    yaw_deg: 9.568337689795191
-  swing_mm: 14.692922174825489
+    dx_mm: 25.685698248694674
+    dy_mm: -19.324736704653205
+    yaw_deg: -3.4498095784041873
+  swing_mm: 6.138374689851628
 - kind: translation
-  direction_deg: 327.88
+  direction_deg: 327.017
   chromosome:
-  - f56f9a86c2e7e214ebf0ab8012b119
-  dx_mm: 26.11766876238032
-  dy_mm: -16.39618903687635
-  yaw_deg: 2.9515733781187494
-  fitness: 6.305477686634246
+  - ec2fe20e65636a20c17b3e320072ff
+  dx_mm: 27.211004218295862
+  dy_mm: -17.65958719413004
+  yaw_deg: -0.9126702323515877
+  fitness: 3.8681746362372538
   from_initial:
-    dx_mm: 26.12068316215487
-    dy_mm: -16.53877185839459
-    yaw_deg: 3.0061166503147465
-  swing_mm: 10.939235159162411
+    dx_mm: 27.36003364274518
+    dy_mm: -18.041655385158265
+    yaw_deg: -1.0904615333070362
+  swing_mm: 6.209926496688821
+- kind: translation
+  direction_deg: 330.617
+  chromosome:
+  - f46eb787b1c383cc9cf0ab9703e13a
+  dx_mm: 26.865697453892153
+  dy_mm: -15.127440591730213
+  yaw_deg: 4.47520088863514
+  fitness: 2.8625156796940967
+  from_initial:
+    dx_mm: 27.243258055870857
+    dy_mm: -15.06470742040624
+    yaw_deg: 4.5612190209897685
+  swing_mm: 3.098423739712361
 - kind: translation
   direction_deg: 336.037
   chromosome:
@@ -13593,231 +15490,265 @@ repertoire:
     yaw_deg: 6.969730563303549
   swing_mm: 5.944064604262907
 - kind: translation
-  direction_deg: 336.241
+  direction_deg: 339.035
   chromosome:
-  - f35e958875c384dbbbf0bb7301e028
-  dx_mm: 26.988256101265193
-  dy_mm: -11.880323752704147
-  yaw_deg: 6.659431583638943
-  fitness: 6.620905768349392
+  - e465c28885c383db9cf0ba7201e019
+  dx_mm: 27.123665795273467
+  dy_mm: -10.392959629364519
+  yaw_deg: 5.166257353912252
+  fitness: 3.9939985481609024
   from_initial:
-    dx_mm: 26.563584170278585
-    dy_mm: -10.8843380160944
-    yaw_deg: 6.972644663653177
-  swing_mm: 5.996159744190839
+    dx_mm: 29.994012905534227
+    dy_mm: -10.701838700156632
+    yaw_deg: 5.885903222116224
+  swing_mm: 3.4898345377195183
 - kind: translation
-  direction_deg: 341.936
+  direction_deg: 340.86
   chromosome:
-  - f563f18885b384db9cf0bb8101e118
-  dx_mm: 26.93594752130574
-  dy_mm: -8.785521343940882
-  yaw_deg: 5.9748920585580905
-  fitness: 3.7273864764864277
+  - f45f769883d382dcbbf0bb8201e138
+  dx_mm: 26.42442373073319
+  dy_mm: -9.170698811389151
+  yaw_deg: 5.591162308323339
+  fitness: 2.721200891108041
   from_initial:
-    dx_mm: 26.898766221445417
-    dy_mm: -8.15736222160752
-    yaw_deg: 6.170626781826499
-  swing_mm: 3.2836941688031662
+    dx_mm: 26.271057849965533
+    dy_mm: -8.658101086472382
+    yaw_deg: 5.757349516160247
+  swing_mm: 3.5451434213583073
 - kind: translation
-  direction_deg: 346.718
+  direction_deg: 345.39
   chromosome:
-  - d365c17885c184dbabf0bb7201e018
-  dx_mm: 27.421606629807826
-  dy_mm: -6.4731411480648315
-  yaw_deg: 7.441428433920828
-  fitness: 3.41193253716795
+  - f45f7698a3b382dcbaf0bb8201e038
+  dx_mm: 27.813448863265748
+  dy_mm: -7.249880272439375
+  yaw_deg: 5.861999297553031
+  fitness: 2.9038004430691924
   from_initial:
-    dx_mm: 26.38173133893577
-    dy_mm: -6.40463644282251
-    yaw_deg: 7.408955129071371
-  swing_mm: 3.2580059680845315
+    dx_mm: 27.629186455806963
+    dy_mm: -6.530072659819724
+    yaw_deg: 6.061001597055039
+  swing_mm: 2.82216413489952
 - kind: translation
-  direction_deg: 350.879
+  direction_deg: 350.319
   chromosome:
-  - d165c17885c184dbabf0bb7200f018
-  dx_mm: 27.04697293413874
-  dy_mm: -4.342583847799568
-  yaw_deg: 7.094720263241278
-  fitness: 8.512894959713108
+  - d643f18776b485db9ff1bc8100e108
+  dx_mm: 26.583898824766315
+  dy_mm: -4.535163404027279
+  yaw_deg: 7.68238694390853
+  fitness: 3.989722946500797
   from_initial:
-    dx_mm: 28.882485983470726
-    dy_mm: -4.85818012942307
-    yaw_deg: 7.504300797240029
-  swing_mm: 6.064112701715384
+    dx_mm: 26.42225391287254
+    dy_mm: -4.197199920391731
+    yaw_deg: 7.583874472765319
+  swing_mm: 6.3774524734319
 - kind: translation
-  direction_deg: 351.419
+  direction_deg: 351.976
   chromosome:
-  - d165c17885c184dbabf0bb7201e018
-  dx_mm: 26.19493029426784
-  dy_mm: -3.9525152559776098
-  yaw_deg: 6.899198854993979
-  fitness: 8.882299908351147
+  - d653e18776b485db9ff1bc8100e108
+  dx_mm: 26.769839863996904
+  dy_mm: -3.773484025104887
+  yaw_deg: 8.143217476165917
+  fitness: 3.26039508842478
   from_initial:
-    dx_mm: 28.33390615481505
-    dy_mm: -4.429687674848057
-    yaw_deg: 7.348368954072482
-  swing_mm: 6.225239623964291
+    dx_mm: 26.371376493435637
+    dy_mm: -3.4502198321896675
+    yaw_deg: 7.992188116573155
+  swing_mm: 6.88330350189343
 - kind: translation
-  direction_deg: 4.523
+  direction_deg: 358.673
   chromosome:
-  - ae07f9dccccd5b98a2b7fb16931c51
-  dx_mm: 26.141219554783923
-  dy_mm: 2.0681084969827284
-  yaw_deg: 0.9821867414736907
-  fitness: 9.526627699588188
+  - d663e19776b474eb9ef1cb8000e108
+  dx_mm: 27.569770248553965
+  dy_mm: -0.6385302206998993
+  yaw_deg: 7.546220854401784
+  fitness: 3.676320522276101
   from_initial:
-    dx_mm: 26.68626337121505
-    dy_mm: 1.92416669488219
-    yaw_deg: 0.8495444093965556
-  swing_mm: 13.863003214177914
+    dx_mm: 27.527617047082046
+    dy_mm: -0.549915130210648
+    yaw_deg: 7.460356596861567
+  swing_mm: 7.657073053989977
 - kind: translation
-  direction_deg: 8.813
+  direction_deg: 2.158
   chromosome:
-  - 1dbaff86ac2b5c9d5d6b9e9f109f32
-  dx_mm: 27.677945974605457
-  dy_mm: 4.291114536929387
-  yaw_deg: 6.3956163845684655
-  fitness: 11.06220460737224
+  - d663e18776b474db9ef1cb8000e108
+  dx_mm: 27.248861613478642
+  dy_mm: 1.0268371640461325
+  yaw_deg: 7.8549592108006605
+  fitness: 3.0167727494407663
   from_initial:
-    dx_mm: 26.94920138454844
-    dy_mm: 4.129472279267898
-    yaw_deg: 6.2431768514568216
-  swing_mm: 10.618546330277368
+    dx_mm: 26.984125133476443
+    dy_mm: 1.073111538774944
+    yaw_deg: 7.8691606692243425
+  swing_mm: 8.535553948230946
 - kind: translation
-  direction_deg: 13.594
+  direction_deg: 5.813
   chromosome:
-  - 2c9a3efe1fe70f448d7b2454877a3e
-  dx_mm: 27.476380782193196
-  dy_mm: 6.644227554340384
-  yaw_deg: -7.166319485888289
-  fitness: 3.1956026319844644
+  - d763e18776c474db9ff1bb8110e108
+  dx_mm: 27.044398178056646
+  dy_mm: 2.753317615570066
+  yaw_deg: 7.493754295435119
+  fitness: 2.8895202739806516
   from_initial:
-    dx_mm: 26.381731243353254
-    dy_mm: 6.404636372992897
-    yaw_deg: -7.408955101280842
-  swing_mm: 3.1190707413908996
+    dx_mm: 26.095595337355025
+    dy_mm: 2.7011452940564786
+    yaw_deg: 7.332520657576425
+  swing_mm: 8.647527799497977
 - kind: translation
-  direction_deg: 19.789
+  direction_deg: 9.715
   chromosome:
-  - 0a9c0efe2ee70f457e7b2463777a4c
-  dx_mm: 27.2618846596184
-  dy_mm: 9.809114057831518
-  yaw_deg: -5.37175809944085
-  fitness: 3.386199726536696
+  - 0a9c0efe2ee70f457e7c3463777a4c
+  dx_mm: 27.46815717054408
+  dy_mm: 4.702597036392816
+  yaw_deg: -5.740952130075518
+  fitness: 2.5791847230684137
   from_initial:
-    dx_mm: 26.84571406523213
-    dy_mm: 9.083632685480628
-    yaw_deg: -5.867223137031728
-  swing_mm: 3.0383856765564015
+    dx_mm: 26.355216513847715
+    dy_mm: 3.9412278768525266
+    yaw_deg: -5.998575721196873
+  swing_mm: 2.207868044100733
 - kind: translation
-  direction_deg: 23.483
+  direction_deg: 12.633
   chromosome:
-  - 0ca16afe1fd70f448c7b2444778a3c
-  dx_mm: 27.183875881467767
-  dy_mm: 11.810384488944006
-  yaw_deg: -6.360613796910206
-  fitness: 6.842455099570552
+  - 0b9a1dfe2fd70f448d7c2553777a4c
+  dx_mm: 26.907866270331066
+  dy_mm: 6.030717950884123
+  yaw_deg: -5.038316102066215
+  fitness: 2.5859525509029426
   from_initial:
-    dx_mm: 26.563405329876993
-    dy_mm: 10.884528630136224
-    yaw_deg: -6.9725736667468174
-  swing_mm: 6.125767259482498
+    dx_mm: 25.93462019122939
+    dy_mm: 5.139733348930789
+    yaw_deg: -5.3360164453467265
+  swing_mm: 2.571352448345714
 - kind: translation
-  direction_deg: 25.108
+  direction_deg: 17.989
   chromosome:
-  - c31d593a6737674a008bb7021b2ac4
-  - c31eaf3a6737471b808aa23fc75896
-  dx_mm: 27.831474033819248
-  dy_mm: 13.041889498325746
-  yaw_deg: 7.516420998198563
-  fitness: 8.058852508876745
+  - 0352c0d9fc5641d4a2a29059d28634
+  dx_mm: 26.00112743303691
+  dy_mm: 8.442563449129572
+  yaw_deg: -1.2426557174932584
+  fitness: 3.160014918738563
   from_initial:
-    dx_mm: 28.939932907882188
-    dy_mm: 13.11959911129983
-    yaw_deg: 7.536243663824206
-  swing_mm: 20.57942465723642
+    dx_mm: 25.27186454294868
+    dy_mm: 8.387814104312763
+    yaw_deg: -1.5349443288121787
+  swing_mm: 8.810895037565048
 - kind: translation
-  direction_deg: 28.187
+  direction_deg: 20.299
   chromosome:
-  - c34e823b4f3b460f968aa7152a1bd6
-  - c34e801a6f3a421f8f8ab25db75ff9
-  - c3abcb3a6c2f461e9f109f721dbaef
-  dx_mm: 27.57687370667559
-  dy_mm: 14.77823116589624
-  yaw_deg: 8.719565014606875
-  fitness: 43.34155222969984
+  - 0a9d0efd2ed70f456e7b2463777a4c
+  dx_mm: 27.274670043035627
+  dy_mm: 10.088759604837989
+  yaw_deg: -5.228856839034927
+  fitness: 2.6702814317271857
   from_initial:
-    dx_mm: 27.79815007327854
-    dy_mm: 14.61192515675152
-    yaw_deg: 8.625706836814642
-  swing_mm: 40.320006490415295
+    dx_mm: 27.14621690421278
+    dy_mm: 9.02877626621165
+    yaw_deg: -5.681850051416526
+  swing_mm: 2.418079783317643
 - kind: translation
-  direction_deg: 32.401
+  direction_deg: 27.434
   chromosome:
-  - 1a0602e9f86f74489d9831fa8477a9
-  dx_mm: 27.064497543935232
-  dy_mm: 17.176403275587717
-  yaw_deg: -4.1325304199326665
-  fitness: 8.15429163272913
+  - 0352c0f7ec5541d4a3a39059d3842e
+  dx_mm: 26.428474827173208
+  dy_mm: 13.719319463077849
+  yaw_deg: -3.7634163590700234
+  fitness: 3.269274995135961
   from_initial:
-    dx_mm: 26.64511100635261
-    dy_mm: 16.731790208101923
-    yaw_deg: -4.362658181461092
-  swing_mm: 7.949886725494745
+    dx_mm: 25.89853295366449
+    dy_mm: 13.718884801527677
+    yaw_deg: -3.765056599017168
+  swing_mm: 7.757362765668092
 - kind: translation
-  direction_deg: 36.463
+  direction_deg: 28.691
   chromosome:
-  - 03e11aed6d8085d064a3de7cf0aa94
-  dx_mm: 27.945702975356774
-  dy_mm: 20.65067182576563
-  yaw_deg: 2.0003201903874808
-  fitness: 5.933519100516584
+  - 1a1601e9f86d74489d9832fba483b9
+  dx_mm: 27.48365999340634
+  dy_mm: 15.040998075332443
+  yaw_deg: -4.530072363285581
+  fitness: 8.080481491332916
   from_initial:
-    dx_mm: 27.87545558418257
-    dy_mm: 20.880186895985286
-    yaw_deg: 2.0856203379162452
-  swing_mm: 6.89192891498335
+    dx_mm: 27.363877699731603
+    dy_mm: 14.841497611021635
+    yaw_deg: -4.686861131827908
+  swing_mm: 9.028644518697988
 - kind: translation
-  direction_deg: 39.68
+  direction_deg: 32.661
   chromosome:
-  - c580c43df2a5d4d5697555e9aaa55f
-  - c589c43cf21058a469755fe0b8e067
-  dx_mm: 27.17031446110958
-  dy_mm: 22.54140539350228
-  yaw_deg: -4.346098158956204
-  fitness: 10.541006017386886
+  - 18170bf9f86d764bad985eb8b67fa9
+  dx_mm: 26.087690083532614
+  dy_mm: 16.722839268186124
+  yaw_deg: 0.42592315562957195
+  fitness: 2.7397166080584583
   from_initial:
-    dx_mm: 28.09793630462152
-    dy_mm: 23.718632071460107
-    yaw_deg: -4.3890448368829125
-  swing_mm: 13.975196420314715
+    dx_mm: 26.29678159225258
+    dy_mm: 16.290711780026765
+    yaw_deg: 0.534693535675762
+  swing_mm: 9.890246315150229
 - kind: translation
-  direction_deg: 42.559
+  direction_deg: 34.018
   chromosome:
-  - ba591284b0fc6c757283fbd5b40070
-  - dc079236e8fe63dc4465ee4e89b4e9
-  dx_mm: 27.65626487108579
-  dy_mm: 25.39473819489776
-  yaw_deg: 8.801252196663885
-  fitness: 20.97848091659678
+  - 0082ffec1fe30d55536a00c47b2e32
+  dx_mm: 27.957857890602085
+  dy_mm: 18.870871881927922
+  yaw_deg: -3.9119593304906477
+  fitness: 4.640671764710637
   from_initial:
-    dx_mm: 27.64674120901149
-    dy_mm: 24.817515378809833
-    yaw_deg: 8.357056220646824
-  swing_mm: 19.422818080546914
+    dx_mm: 29.197542827670656
+    dy_mm: 19.99446085497328
+    yaw_deg: -3.542374204882176
+  swing_mm: 9.3532641126965
 - kind: translation
-  direction_deg: 44.326
+  direction_deg: 37.268
   chromosome:
-  - 170712e5f9fb5b877677cd058bb762
-  dx_mm: 26.63749904907924
-  dy_mm: 26.017764858510624
-  yaw_deg: 3.848276112502862
-  fitness: 3.533798320352209
+  - 260712e5f9fb5b877687cd068bb762
+  dx_mm: 26.543196569318276
+  dy_mm: 20.19682986663852
+  yaw_deg: 1.3264106469490415
+  fitness: 3.3030229200519075
   from_initial:
-    dx_mm: 25.49911333133385
-    dy_mm: 24.978013378607574
-    yaw_deg: 3.6466336644877053
-  swing_mm: 8.025987303559951
+    dx_mm: 26.586585994887855
+    dy_mm: 20.928001685182434
+    yaw_deg: 1.3251559218782243
+  swing_mm: 11.164624126000321
+- kind: translation
+  direction_deg: 40.323
+  chromosome:
+  - 160712e5f9fb5b877686cd058ba761
+  dx_mm: 26.422023062344994
+  dy_mm: 22.42542889892234
+  yaw_deg: 1.687932048006664
+  fitness: 2.2211839756340885
+  from_initial:
+    dx_mm: 26.248861995860118
+    dy_mm: 22.46927856049445
+    yaw_deg: 1.6192552972327887
+  swing_mm: 11.561904679837783
+- kind: translation
+  direction_deg: 42.97
+  chromosome:
+  - 171712e5f9fb5b877677cd158bc762
+  dx_mm: 26.167591122688854
+  dy_mm: 24.375812571025158
+  yaw_deg: 4.122649163726868
+  fitness: 4.950732250425544
+  from_initial:
+    dx_mm: 23.85574796692544
+    dy_mm: 23.177453292348705
+    yaw_deg: 4.120166499969898
+  swing_mm: 11.702273286005745
+- kind: translation
+  direction_deg: 45.576
+  chromosome:
+  - 170712e5f9fb5b877677cd157bc762
+  dx_mm: 26.460074273870156
+  dy_mm: 26.99763828265601
+  yaw_deg: 3.8480918107030493
+  fitness: 3.1828891981038616
+  from_initial:
+    dx_mm: 26.740120170099672
+    dy_mm: 27.119792385030497
+    yaw_deg: 3.6569861905073218
+  swing_mm: 4.91417064802307
 - kind: translation
   direction_deg: 47.023
   chromosome:
@@ -13933,6 +15864,19 @@ repertoire:
     yaw_deg: 6.476641760555333
   swing_mm: 18.53461707610435
 - kind: translation
+  direction_deg: 316.851
+  chromosome:
+  - fe2fe20e55637a20c17b2e310082ff
+  dx_mm: 28.065706382131303
+  dy_mm: -26.308903700646965
+  yaw_deg: -4.389059895961466
+  fitness: 2.502246623206474
+  from_initial:
+    dx_mm: 27.706693617447378
+    dy_mm: -26.802355438533503
+    yaw_deg: -4.593053504793844
+  swing_mm: 6.959287298538108
+- kind: translation
   direction_deg: 319.023
   chromosome:
   - 0dfa9d2aa700b33d822596a871280c
@@ -13947,109 +15891,122 @@ repertoire:
     yaw_deg: 4.710492519303079
   swing_mm: 17.977832911815664
 - kind: translation
-  direction_deg: 322.513
+  direction_deg: 322.145
   chromosome:
-  - fc1fd30d55536a20c17b2e320082ff
-  dx_mm: 29.17606870364352
-  dy_mm: -22.376784672922987
-  yaw_deg: -3.512175862758735
-  fitness: 3.915545112797392
+  - fc2fe30d55636a20c17b2e320082ff
+  dx_mm: 29.119941253990874
+  dy_mm: -22.632348559234096
+  yaw_deg: -3.5713364094469155
+  fitness: 3.3748565536059787
   from_initial:
-    dx_mm: 28.670976747050666
-    dy_mm: -22.53005304770254
-    yaw_deg: -3.594266470576015
-  swing_mm: 7.535494108037323
+    dx_mm: 28.66539299943159
+    dy_mm: -22.331467556798483
+    yaw_deg: -3.5331855191557033
+  swing_mm: 7.273229296313111
 - kind: translation
-  direction_deg: 323.221
+  direction_deg: 324.103
   chromosome:
-  - fc1ee50f556b5c21837a2f9b12927f
-  dx_mm: 28.22829414640549
-  dy_mm: -21.10117214879025
-  yaw_deg: -1.9921753650218728
-  fitness: 5.4915944517283
+  - ec2fe20e55636a20c17b3e320072ff
+  dx_mm: 28.631837021767044
+  dy_mm: -20.724042682916192
+  yaw_deg: -2.4971289467343776
+  fitness: 3.579336365845123
   from_initial:
-    dx_mm: 27.8754577766607
-    dy_mm: -20.88017854055939
-    yaw_deg: -2.0856192345784974
-  swing_mm: 6.945974246281675
+    dx_mm: 27.94411472504312
+    dy_mm: -21.27476314144568
+    yaw_deg: -2.815418460105359
+  swing_mm: 6.270070748904834
 - kind: translation
-  direction_deg: 329.474
+  direction_deg: 324.611
   chromosome:
-  - f56f9a86c0f7e214ebf0ab8012b119
-  dx_mm: 28.266398354833314
-  dy_mm: -16.667640941693243
-  yaw_deg: 3.229162850667145
-  fitness: 5.164912115636738
+  - fc0ff30d55535b20c27b2d321091ef
+  dx_mm: 28.120361984494075
+  dy_mm: -19.975895052634964
+  yaw_deg: -2.6619244125591024
+  fitness: 3.571698047325005
   from_initial:
-    dx_mm: 28.57519186521652
-    dy_mm: -16.633896384321766
-    yaw_deg: 3.3051159124445215
-  swing_mm: 8.485543692778094
+    dx_mm: 27.55653781731797
+    dy_mm: -19.971041116439274
+    yaw_deg: -2.8619837228807596
+  swing_mm: 6.1322372101910485
 - kind: translation
-  direction_deg: 333.07
+  direction_deg: 330.427
   chromosome:
-  - fc9ee51f556b5c21837a2f9b10927f
-  dx_mm: 29.37816252263102
-  dy_mm: -14.923721333227547
-  yaw_deg: 1.9991921652568456
-  fitness: 4.316621928984446
+  - fc1fd30d55535a20c17b2d320092ff
+  dx_mm: 28.889011066809655
+  dy_mm: -16.393316333250468
+  yaw_deg: -1.2492336000516455
+  fitness: 3.796278389952827
   from_initial:
-    dx_mm: 30.248715477988576
-    dy_mm: -15.096508394803996
-    yaw_deg: 1.7176699716520032
-  swing_mm: 16.523904783078134
+    dx_mm: 28.747239388745694
+    dy_mm: -16.30745314644
+    yaw_deg: -1.2812226537408484
+  swing_mm: 7.3401619804498965
 - kind: translation
-  direction_deg: 336.318
+  direction_deg: 330.752
   chromosome:
-  - f6ebf585c6b086cffef0bad403e118
-  dx_mm: 29.96439369087302
-  dy_mm: -13.14222370076384
-  yaw_deg: 5.005239429165372
-  fitness: 5.882607864795838
+  - ec1fe30d55435a20c17b2d320091ff
+  dx_mm: 28.169339784308544
+  dy_mm: -15.774141667942576
+  yaw_deg: -0.15401468154790182
+  fitness: 4.116718623861723
   from_initial:
-    dx_mm: 29.300908416028562
-    dy_mm: -13.349449460785436
-    yaw_deg: 5.05962757432591
-  swing_mm: 10.219278307557186
+    dx_mm: 27.66405104242552
+    dy_mm: -15.166104655595198
+    yaw_deg: -0.49378906853210197
+  swing_mm: 7.457939674204232
 - kind: translation
-  direction_deg: 338.052
+  direction_deg: 336.983
   chromosome:
-  - f6ebe585c6b086cffef0bad403e11a
-  dx_mm: 28.30319999692734
-  dy_mm: -11.405277132123064
-  yaw_deg: 5.767399936208913
-  fitness: 5.915691094982675
+  - e5f9fc5b884677cd058ab762170792
+  dx_mm: 29.95005573176669
+  dy_mm: -12.723422916970307
+  yaw_deg: 2.5297273144630443
+  fitness: 4.971049978148098
   from_initial:
-    dx_mm: 28.434873886472516
-    dy_mm: -11.643206474306153
-    yaw_deg: 5.66108296351458
-  swing_mm: 10.225709343500439
+    dx_mm: 29.895230989757476
+    dy_mm: -13.1251304029462
+    yaw_deg: 2.3076755282505927
+  swing_mm: 6.824294287665115
 - kind: translation
-  direction_deg: 344.393
+  direction_deg: 339.525
   chromosome:
-  - b3e3a714edaa1196c3d5e397dcb13f
-  dx_mm: 29.996212799172746
-  dy_mm: -8.378977184989594
-  yaw_deg: -0.9747623203656495
-  fitness: 29.12898022112206
+  - e465c28885c383db9cf0ba7201e018
+  dx_mm: 29.297065635797036
+  dy_mm: -10.939293992908777
+  yaw_deg: 5.667217553413981
+  fitness: 4.143136510632149
   from_initial:
-    dx_mm: 28.40577250171646
-    dy_mm: -8.751999032235227
-    yaw_deg: -0.8462507433342081
-  swing_mm: 58.99432393720727
+    dx_mm: 25.257290629340382
+    dy_mm: -8.609713927451391
+    yaw_deg: 4.970680749544059
+  swing_mm: 3.5454265849840745
 - kind: translation
-  direction_deg: 346.749
+  direction_deg: 344.295
   chromosome:
-  - d465b28885c383cbacf0bb7201e018
-  dx_mm: 29.8375544497193
-  dy_mm: -7.026355020998544
-  yaw_deg: 6.085417450260987
-  fitness: 3.367349448789417
+  - f55f769883c382dcbbf0bb9201e039
+  dx_mm: 29.299451592119024
+  dy_mm: -8.23831068489474
+  yaw_deg: 6.948177205543953
+  fitness: 2.7478281175606916
   from_initial:
-    dx_mm: 21.142427629710372
-    dy_mm: -3.7401867363011925
-    yaw_deg: 4.517654345643476
-  swing_mm: 2.6923760136714723
+    dx_mm: 28.908531778959677
+    dy_mm: -7.605925442960959
+    yaw_deg: 6.9704068930825045
+  swing_mm: 2.985102661311107
+- kind: translation
+  direction_deg: 346.784
+  chromosome:
+  - f465e28885b383dbacf0bb7201d118
+  dx_mm: 28.001192954791712
+  dy_mm: -6.575779234683111
+  yaw_deg: 6.0506650070804735
+  fitness: 2.9243154534350406
+  from_initial:
+    dx_mm: 27.245778150359587
+    dy_mm: -5.695787815314796
+    yaw_deg: 6.156516297366209
+  swing_mm: 2.5934974754023017
 - kind: translation
   direction_deg: 349.864
   chromosome:
@@ -14064,6 +16021,20 @@ repertoire:
     yaw_deg: -0.6579615728232479
   swing_mm: 35.56286458784917
 - kind: translation
+  direction_deg: 355.021
+  chromosome:
+  - 48f4f28b3df5da384cbd80d387a5bc
+  - 9462596f44cfb5560a1276f84b253e
+  dx_mm: 29.654153607326194
+  dy_mm: -2.583473451192324
+  yaw_deg: -1.8575335434631703
+  fitness: 58.8593802787709
+  from_initial:
+    dx_mm: 26.21907764455774
+    dy_mm: -15.068730773461244
+    yaw_deg: 1.7149456190904018
+  swing_mm: 46.92338702555511
+- kind: translation
   direction_deg: 359.211
   chromosome:
   - e24510ff708d946140e52062795595
@@ -14077,96 +16048,109 @@ repertoire:
     yaw_deg: -6.760286031359557
   swing_mm: 5.84225500358135
 - kind: translation
-  direction_deg: 1.542
+  direction_deg: 3.79
   chromosome:
-  - 1dbaef86aa6a1adf9d6b9ebf008f72
-  dx_mm: 29.58263248301629
-  dy_mm: 0.796253236435372
-  yaw_deg: 7.132340329222766
-  fitness: 6.4022021956263035
+  - d763e18776b475db9ff1bb8100e108
+  dx_mm: 29.99543681116593
+  dy_mm: 1.9870512687791106
+  yaw_deg: 8.940026983234763
+  fitness: 3.641877433600211
   from_initial:
-    dx_mm: 28.47239111518889
-    dy_mm: 0.3523850260453074
-    yaw_deg: 6.749715352194295
-  swing_mm: 5.6745176881967945
+    dx_mm: 29.408982490935074
+    dy_mm: 2.148505454085714
+    yaw_deg: 8.804685384486305
+  swing_mm: 8.154637897922573
 - kind: translation
-  direction_deg: 6.409
+  direction_deg: 7.645
   chromosome:
-  - 2c9a3efe1fe70f458d7b241487452b
-  dx_mm: 29.882107819373747
-  dy_mm: 3.3563505109983565
-  yaw_deg: -7.401558164700798
-  fitness: 7.431377909858301
+  - d762e18776c474db9ff1bc8200e108
+  dx_mm: 29.731719680447497
+  dy_mm: 3.990687584323947
+  yaw_deg: 8.286726796399117
+  fitness: 2.993910727743229
   from_initial:
-    dx_mm: 29.482015575087697
-    dy_mm: 3.0956234332602404
-    yaw_deg: -7.569616966417456
-  swing_mm: 7.328753057513374
+    dx_mm: 29.561412248521346
+    dy_mm: 3.8468764720451505
+    yaw_deg: 8.29461496262945
+  swing_mm: 8.422762628822262
 - kind: translation
-  direction_deg: 11.55
+  direction_deg: 11.63
   chromosome:
-  - 5be7e579253542ca52ed1cc7d1e160
-  dx_mm: 28.571461294540285
-  dy_mm: 5.838682268460492
-  yaw_deg: 0.7169282629622381
-  fitness: 4.629013728674728
+  - 2c8a3efe1fe70f448d7b2454877a3e
+  dx_mm: 28.998763153761416
+  dy_mm: 5.968608686739918
+  yaw_deg: -7.722059928712969
+  fitness: 1.9198638763299507
   from_initial:
-    dx_mm: 28.880923876427538
-    dy_mm: 5.382801520397365
-    yaw_deg: 0.6576239553105102
-  swing_mm: 35.56308668421921
+    dx_mm: 27.84417044820451
+    dy_mm: 5.746338040071697
+    yaw_deg: -8.006701080512082
+  swing_mm: 2.5839438494580107
 - kind: translation
-  direction_deg: 14.474
+  direction_deg: 11.867
   chromosome:
-  - 0a9c0efe2ee70f457e7c2463777a4c
-  dx_mm: 29.24282705415428
-  dy_mm: 7.5484940950096
-  yaw_deg: -5.785707418462641
-  fitness: 3.222748609477346
+  - 2c993efe1fd70f448d7b2454877a3e
+  dx_mm: 28.581264763735504
+  dy_mm: 6.005619555885772
+  yaw_deg: -7.436676313507838
+  fitness: 2.6760952049554256
   from_initial:
-    dx_mm: 29.058981949601577
-    dy_mm: 6.5794498963249275
-    yaw_deg: -6.4013875163403
-  swing_mm: 2.8371267796531683
+    dx_mm: 27.53449824028751
+    dy_mm: 5.792188798008038
+    yaw_deg: -7.813421767088957
+  swing_mm: 2.926660762626154
 - kind: translation
-  direction_deg: 17.594
+  direction_deg: 15.747
   chromosome:
-  - 0b9a3dfe1fe70f458d7c2453777a3c
-  dx_mm: 29.863423655446958
-  dy_mm: 9.469622230238066
-  yaw_deg: -5.748566511112793
-  fitness: 4.602852415796198
+  - 1c9a1dfe3ee70f448d7c2453877a4c
+  dx_mm: 29.15812054799131
+  dy_mm: 8.221623577378967
+  yaw_deg: -7.335726774809936
+  fitness: 2.877133824769012
   from_initial:
-    dx_mm: 30.75863595029731
-    dy_mm: 9.461921323779332
-    yaw_deg: -6.456763703610586
-  swing_mm: 2.9836200519717773
+    dx_mm: 24.24993606770406
+    dy_mm: 6.0356390443199315
+    yaw_deg: -6.679762509460481
+  swing_mm: 3.4568400441410807
 - kind: translation
-  direction_deg: 20.106
+  direction_deg: 20.814
   chromosome:
-  - 0352c0f7fc6641d4a3a29058c3842f
-  dx_mm: 28.207318382660382
-  dy_mm: 10.325732181127254
-  yaw_deg: -2.794350517142301
-  fitness: 4.835453902255059
+  - 1a0623e9f86d75489d9832fba477a1
+  dx_mm: 28.165105356994196
+  dy_mm: 10.706641713074493
+  yaw_deg: -3.3075498680987288
+  fitness: 2.7616104417438465
   from_initial:
-    dx_mm: 27.35144774868172
-    dy_mm: 10.031632706555172
-    yaw_deg: -2.791990731084873
-  swing_mm: 12.58049147859082
+    dx_mm: 28.25903157786779
+    dy_mm: 10.527376970523154
+    yaw_deg: -3.3389358292306097
+  swing_mm: 7.015442040411335
 - kind: translation
-  direction_deg: 25.874
+  direction_deg: 23.582
   chromosome:
-  - 09140afc1ee70f452b7930017a394f
-  dx_mm: 29.23012872885046
-  dy_mm: 14.1767027751361
-  yaw_deg: -4.690105030730682
-  fitness: 7.396154083019066
+  - 0352c0e7ec5442d4a3a39059d3842e
+  dx_mm: 29.48685614248557
+  dy_mm: 12.871649893659198
+  yaw_deg: -2.3448648201264093
+  fitness: 3.7134870642407423
   from_initial:
-    dx_mm: 29.443693220941036
-    dy_mm: 13.422043673111837
-    yaw_deg: -5.011057080940864
-  swing_mm: 9.824843373015431
+    dx_mm: 28.81718040735744
+    dy_mm: 12.87071398974551
+    yaw_deg: -2.310286834219504
+  swing_mm: 6.939340556395599
+- kind: translation
+  direction_deg: 26.959
+  chromosome:
+  - 0352c0f7ed5542d3b3a39059d3942e
+  dx_mm: 29.370867551233935
+  dy_mm: 14.939043155176424
+  yaw_deg: -2.5503276997892286
+  fitness: 2.8746882182010753
+  from_initial:
+    dx_mm: 28.288599405546957
+    dy_mm: 14.43612495037393
+    yaw_deg: -2.8343492850501977
+  swing_mm: 8.667895610175712
 - kind: translation
   direction_deg: 30.59
   chromosome:
@@ -14181,32 +16165,70 @@ repertoire:
     yaw_deg: -3.30512196331508
   swing_mm: 9.029681414778747
 - kind: translation
-  direction_deg: 38.578
+  direction_deg: 33.905
   chromosome:
-  - 03e01cff7d0084d1bd95ff3bf2aaac
-  dx_mm: 28.536670859956992
-  dy_mm: 22.762660042156032
-  yaw_deg: 4.890918746560143
-  fitness: 4.563621758221672
+  - 0082fefc1fe30d55536a00c37b3d32
+  dx_mm: 29.161942977139994
+  dy_mm: 19.599900516969573
+  yaw_deg: -4.601622065561503
+  fitness: 3.849776981091084
   from_initial:
-    dx_mm: 28.255433089620894
-    dy_mm: 22.629787412000695
-    yaw_deg: 4.855718559545442
-  swing_mm: 9.202375343487871
+    dx_mm: 29.020315421894903
+    dy_mm: 19.471596679304593
+    yaw_deg: -4.682350725988361
+  swing_mm: 10.91673617129436
 - kind: translation
-  direction_deg: 41.706
+  direction_deg: 35.449
   chromosome:
-  - 93f7b4b632e1b107d8fd593ce23b32
-  - 06739ba302454693a626060a260635
-  dx_mm: 28.112870971051656
-  dy_mm: 25.053008944424022
-  yaw_deg: -12.247453505840923
-  fitness: 29.899115685286983
+  - 0082fffc1fe30e55536a00c37b2e32
+  dx_mm: 29.279908807093815
+  dy_mm: 20.845491670410304
+  yaw_deg: -3.8042212646928517
+  fitness: 4.414836947403467
   from_initial:
-    dx_mm: 32.01058831715404
-    dy_mm: 24.377089866267777
-    yaw_deg: -11.5192097362207
-  swing_mm: 33.70448991255121
+    dx_mm: 28.95917341220347
+    dy_mm: 20.867958651718702
+    yaw_deg: -3.8645515032422626
+  swing_mm: 10.008647871448469
+- kind: translation
+  direction_deg: 38.419
+  chromosome:
+  - 260712e5f9fb5b877687cd068bb752
+  dx_mm: 29.017680830786304
+  dy_mm: 23.015088611856374
+  yaw_deg: 1.9933161862680606
+  fitness: 3.1606985606566775
+  from_initial:
+    dx_mm: 26.622492979955684
+    dy_mm: 20.448617676665563
+    yaw_deg: 1.2997354820512241
+  swing_mm: 9.278938677959768
+- kind: translation
+  direction_deg: 39.101
+  chromosome:
+  - 160712e5f9eb5b877687bd068bb752
+  dx_mm: 29.773201095769032
+  dy_mm: 24.196860374144865
+  yaw_deg: 2.7339116210979895
+  fitness: 2.959795134220304
+  from_initial:
+    dx_mm: 30.62717620619376
+    dy_mm: 27.69818338550421
+    yaw_deg: 2.3734875809482556
+  swing_mm: 8.850873690321642
+- kind: translation
+  direction_deg: 43.4
+  chromosome:
+  - 172712e5f9fb5b877687dd058bc762
+  dx_mm: 29.4064582046176
+  dy_mm: 27.808545963788035
+  yaw_deg: 2.918927257933089
+  fitness: 3.2286141042000653
+  from_initial:
+    dx_mm: 29.30843186447407
+    dy_mm: 27.797741000569406
+    yaw_deg: 2.704989198832424
+  swing_mm: 9.18118646949133
 - kind: translation
   direction_deg: 44.0
   chromosome:
@@ -14295,45 +16317,83 @@ repertoire:
     yaw_deg: 11.52000226182235
   swing_mm: 33.70568821991701
 - kind: translation
-  direction_deg: 319.906
+  direction_deg: 320.236
   chromosome:
-  - 0dfa9d2aa701b33d822596a771280c
-  - 297aade0a601b13da226949c7c3d9f
-  dx_mm: 31.4881545703397
-  dy_mm: -26.51002020434135
-  yaw_deg: 7.712973961280303
-  fitness: 18.989925315981154
+  - ec2fe20e55636a20c17b3e320073ff
+  dx_mm: 31.60414108876304
+  dy_mm: -26.29799276656358
+  yaw_deg: -2.001303009667465
+  fitness: 4.2359745654857335
   from_initial:
-    dx_mm: 31.10885220357866
-    dy_mm: -26.224729676161605
-    yaw_deg: 7.4330144999068555
-  swing_mm: 19.06605865940276
+    dx_mm: 31.12573806797476
+    dy_mm: -21.672977575628487
+    yaw_deg: -2.3295780552225938
+  swing_mm: 6.33205865775565
 - kind: translation
-  direction_deg: 321.139
+  direction_deg: 320.168
   chromosome:
-  - ed1ec60f45797c3258c3842f035240
-  dx_mm: 31.626971866640496
-  dy_mm: -25.484074557571255
-  yaw_deg: -3.1463012486312807
-  fitness: 4.0711961408883965
+  - fe2fe30d55636a20c17b2e320082ff
+  dx_mm: 31.152654809030288
+  dy_mm: -25.98444744112128
+  yaw_deg: -4.217419998367774
+  fitness: 2.1987168152868537
   from_initial:
-    dx_mm: 31.554918300130595
-    dy_mm: -25.60260117298285
-    yaw_deg: -3.244181533537317
-  swing_mm: 4.722273109273753
+    dx_mm: 30.434831587481096
+    dy_mm: -26.050059246856915
+    yaw_deg: -4.443523980695959
+  swing_mm: 6.757109276071108
 - kind: translation
-  direction_deg: 325.294
+  direction_deg: 323.536
   chromosome:
-  - fc1fd20d55536a20817b2f320082ff
-  dx_mm: 30.627649510212898
-  dy_mm: -21.212255535924903
-  yaw_deg: -2.4813769026467387
-  fitness: 5.053905008602852
+  - fc2fe30e55626a20c17b2e320082ff
+  dx_mm: 31.393406667266667
+  dy_mm: -23.199649170150614
+  yaw_deg: -3.063299580752948
+  fitness: 3.534905131138784
   from_initial:
-    dx_mm: 26.8830206967961
-    dy_mm: -19.814488296295348
-    yaw_deg: -3.353467637853738
-  swing_mm: 8.561937874575056
+    dx_mm: 31.32602066726158
+    dy_mm: -23.634572297556236
+    yaw_deg: -3.373345347345539
+  swing_mm: 7.168514476599439
+- kind: translation
+  direction_deg: 324.788
+  chromosome:
+  - ec2fe20e55636a20c17b2e320082ff
+  dx_mm: 30.389305861503466
+  dy_mm: -21.446513706791492
+  yaw_deg: -2.3438405902195525
+  fitness: 4.5525974843625665
+  from_initial:
+    dx_mm: 29.83482634617351
+    dy_mm: -21.823495629395303
+    yaw_deg: -2.494639241938227
+  swing_mm: 7.248196358359107
+- kind: translation
+  direction_deg: 329.28
+  chromosome:
+  - fc1fd30d55435a20b17b2d320091ff
+  dx_mm: 30.54614213311698
+  dy_mm: -18.151704069665456
+  yaw_deg: -1.29555606316041
+  fitness: 4.587603075553637
+  from_initial:
+    dx_mm: 31.13243549316078
+    dy_mm: -18.23058277914492
+    yaw_deg: -1.0417726497636108
+  swing_mm: 8.006491988798938
+- kind: translation
+  direction_deg: 329.658
+  chromosome:
+  - fc1fd30d55435a20c17b2d320091ff
+  dx_mm: 30.50163342409751
+  dy_mm: -17.853861917008054
+  yaw_deg: -1.0400498891851346
+  fitness: 4.190627414890521
+  from_initial:
+    dx_mm: 31.353225979407444
+    dy_mm: -18.128794666418795
+    yaw_deg: -0.719043046450128
+  swing_mm: 7.724841877590762
 - kind: translation
   direction_deg: 334.65
   chromosome:
@@ -14348,31 +16408,44 @@ repertoire:
     yaw_deg: 3.5357847094942607
   swing_mm: 11.511589827137193
 - kind: translation
-  direction_deg: 341.784
+  direction_deg: 338.309
   chromosome:
-  - f465c28885c383dbacf0ba7201e018
-  dx_mm: 30.909599441088062
-  dy_mm: -10.171843570689735
-  yaw_deg: 6.283539222208167
-  fitness: 3.5027202030322773
+  - e5f9fc5b885677cd059bb762160792
+  dx_mm: 31.35266570510462
+  dy_mm: -12.47099632545877
+  yaw_deg: 4.753860474068718
+  fitness: 2.511181187756133
   from_initial:
-    dx_mm: 30.758635786007655
-    dy_mm: -9.461921259877782
-    yaw_deg: 6.4567637073861555
-  swing_mm: 2.9546792658191565
+    dx_mm: 32.1088455035693
+    dy_mm: -13.358564586278131
+    yaw_deg: 4.476183072302012
+  swing_mm: 8.306768917398927
 - kind: translation
-  direction_deg: 342.46
+  direction_deg: 339.179
   chromosome:
-  - e5f9fc5b885667ed058bb762160792
-  dx_mm: 30.249338248224177
-  dy_mm: -9.560906496968993
-  yaw_deg: 3.1998404327098786
-  fitness: 4.152322860745154
+  - e5f8ec5b884667cd058ab761170792
+  dx_mm: 30.539003682731803
+  dy_mm: -11.613321668921689
+  yaw_deg: 3.2080127083532037
+  fitness: 2.6432907837181823
   from_initial:
-    dx_mm: 30.075460816108485
-    dy_mm: -9.705209662959334
-    yaw_deg: 3.0889193280028135
-  swing_mm: 10.65869020233208
+    dx_mm: 30.56529030238492
+    dy_mm: -11.666687113130422
+    yaw_deg: 3.064713457433148
+  swing_mm: 5.127926318239599
+- kind: translation
+  direction_deg: 342.873
+  chromosome:
+  - f5f9fc5a885667cd058bb876160792
+  dx_mm: 30.84439003901568
+  dy_mm: -9.50513540433857
+  yaw_deg: 3.6731890014213513
+  fitness: 3.6285017223368694
+  from_initial:
+    dx_mm: 30.871185957763075
+    dy_mm: -9.54418128068242
+    yaw_deg: 3.604243359623708
+  swing_mm: 9.76889652732059
 - kind: translation
   direction_deg: 351.819
   chromosome:
@@ -14400,85 +16473,135 @@ repertoire:
     yaw_deg: 5.237789410592861
   swing_mm: 5.139856009553876
 - kind: translation
-  direction_deg: 0.423
+  direction_deg: 357.82
   chromosome:
-  - c11d493a6737674a008bb3021b2ac4
-  - c31eaf3a6737471867d176340362b2
-  dx_mm: 31.48299238186932
-  dy_mm: 0.23240562059117714
-  yaw_deg: 4.039893453422829
-  fitness: 15.760338997881412
+  - 1dbaef86ac2b82dcbbf0bb8201e038
+  dx_mm: 30.660272991438152
+  dy_mm: -1.1672121024990298
+  yaw_deg: 6.1332095788242835
+  fitness: 7.237632659027609
   from_initial:
-    dx_mm: 32.34587328029983
-    dy_mm: 0.7469306755350917
-    yaw_deg: 4.157836141714422
-  swing_mm: 13.476956432550134
+    dx_mm: 31.57484003638127
+    dy_mm: -1.2547027844496037
+    yaw_deg: 6.199850058446139
+  swing_mm: 6.922129079352919
 - kind: translation
-  direction_deg: 13.534
+  direction_deg: 3.146
   chromosome:
-  - 2b9a4dfe1fe70f448d7c3453777a3c
-  dx_mm: 30.700091712605865
-  dy_mm: 7.389811964783482
-  yaw_deg: -6.012562657636062
-  fitness: 2.9831715640135
+  - d763e18777b475db9ff1bb8100e108
+  dx_mm: 30.20047069828923
+  dy_mm: 1.6601813683415576
+  yaw_deg: 8.253177531102711
+  fitness: 3.1948650899085287
   from_initial:
-    dx_mm: 21.142427648902363
-    dy_mm: 3.740186651954931
-    yaw_deg: -4.517654372210131
-  swing_mm: 2.6857469614781118
+    dx_mm: 30.511034598471557
+    dy_mm: 1.5648971537651717
+    yaw_deg: 8.32444598042827
+  swing_mm: 7.74588997698552
 - kind: translation
-  direction_deg: 16.486
+  direction_deg: 4.1
   chromosome:
-  - 1b9a1dfe2fe70f448d7c2453777a4c
-  dx_mm: 31.132391581633133
-  dy_mm: 9.213769444582987
-  yaw_deg: -6.274677851636184
-  fitness: 4.3919667780027645
+  - d763e18776b475db8ef1cb8100e108
+  dx_mm: 30.13582280891613
+  dy_mm: 2.1603758029040017
+  yaw_deg: 8.90173930567057
+  fitness: 4.51248698931039
   from_initial:
-    dx_mm: 30.05661840926918
-    dy_mm: 8.173255859574065
-    yaw_deg: -6.496400386534598
-  swing_mm: 4.016302511030005
+    dx_mm: 30.234134691644446
+    dy_mm: 2.167117960842629
+    yaw_deg: 8.90730627736097
+  swing_mm: 9.259985612912175
 - kind: translation
-  direction_deg: 19.04
+  direction_deg: 7.803
   chromosome:
-  - 0b9a1dff2fe70f448d7c2453773a4c
-  dx_mm: 30.822774178202337
-  dy_mm: 10.637313787113333
-  yaw_deg: -7.3740455097426025
-  fitness: 4.738922639813854
+  - d763e18776b465db9ff1bb8100e109
+  dx_mm: 31.042817028236534
+  dy_mm: 4.254228293474522
+  yaw_deg: 7.784999768891585
+  fitness: 5.096074892425607
   from_initial:
-    dx_mm: 30.673807807459625
-    dy_mm: 9.304417329274825
-    yaw_deg: -7.7270021270791345
-  swing_mm: 4.472399577551442
+    dx_mm: 30.924364421305086
+    dy_mm: 4.187582875968046
+    yaw_deg: 7.73069814348006
+  swing_mm: 9.44957917847225
 - kind: translation
-  direction_deg: 22.937
+  direction_deg: 11.582
   chromosome:
-  - 1a070be9f86d74489d9831faa477a9
-  dx_mm: 30.036357839630345
-  dy_mm: 12.710938645541392
-  yaw_deg: -4.3143051477497245
-  fitness: 5.480480992926139
+  - 0b9a2dfe2fe70f447d7c2454777a4c
+  dx_mm: 30.996341087802538
+  dy_mm: 6.35243152899243
+  yaw_deg: -6.332719745483611
+  fitness: 2.633908897311469
   from_initial:
-    dx_mm: 29.853203020481896
-    dy_mm: 12.64143724705491
-    yaw_deg: -4.426679629458487
-  swing_mm: 6.070943256422868
+    dx_mm: 29.982498384291638
+    dy_mm: 5.596597835747375
+    yaw_deg: -6.647405013207796
+  swing_mm: 2.40364115148427
 - kind: translation
-  direction_deg: 26.517
+  direction_deg: 17.45
   chromosome:
-  - d822c0541f06302b9b7f093fdfb3f5
-  - 338efa859e8670586714876c298dab
-  dx_mm: 31.377976016432573
-  dy_mm: 15.65607457470134
-  yaw_deg: 6.07870543670299
-  fitness: 26.37020172454055
+  - 1c9a3efe1ff50f448c7b3454877a3e
+  dx_mm: 31.027699047446557
+  dy_mm: 9.75328704352938
+  yaw_deg: -7.290390137350052
+  fitness: 3.072516958149347
   from_initial:
-    dx_mm: 30.63393327199056
-    dy_mm: 16.90079166796717
-    yaw_deg: 6.099831265937436
-  swing_mm: 58.28648224737346
+    dx_mm: 30.159579924692313
+    dy_mm: 9.429174031165386
+    yaw_deg: -7.491639863603451
+  swing_mm: 3.016881439404346
+- kind: translation
+  direction_deg: 20.236
+  chromosome:
+  - 1a0623e9f76d74489d9832faa477a1
+  dx_mm: 31.048618408498598
+  dy_mm: 11.445846725427055
+  yaw_deg: -4.065983403408458
+  fitness: 2.815945726973319
+  from_initial:
+    dx_mm: 30.966442908869954
+    dy_mm: 11.407541787093574
+    yaw_deg: -4.043815741007754
+  swing_mm: 6.238988976028548
+- kind: translation
+  direction_deg: 24.133
+  chromosome:
+  - 0352c0f7ec5542d4a3a39059d3842e
+  dx_mm: 30.558601094695547
+  dy_mm: 13.690891117116458
+  yaw_deg: -2.746461658837684
+  fitness: 3.237615381421769
+  from_initial:
+    dx_mm: 30.12499890340297
+    dy_mm: 13.304706105347408
+    yaw_deg: -2.6922142466956567
+  swing_mm: 7.007050934421689
+- kind: translation
+  direction_deg: 26.851
+  chromosome:
+  - 0351c0f8fb6641d4a3a39058c3843f
+  dx_mm: 31.569687633324882
+  dy_mm: 15.982598847871763
+  yaw_deg: -2.8274014724246865
+  fitness: 3.1489750331027286
+  from_initial:
+    dx_mm: 30.604836116425005
+    dy_mm: 16.064065926966336
+    yaw_deg: -2.8188185484708943
+  swing_mm: 6.417271342736362
+- kind: translation
+  direction_deg: 28.259
+  chromosome:
+  - 0352c0f7ec5541d4a3a39058c3842e
+  dx_mm: 30.470814753041367
+  dy_mm: 16.37860902122837
+  yaw_deg: -2.7083417375471193
+  fitness: 3.234901442455333
+  from_initial:
+    dx_mm: 29.931911122503838
+    dy_mm: 16.37720990695328
+    yaw_deg: -2.6742957227255943
+  swing_mm: 8.65077080237593
 - kind: translation
   direction_deg: 32.706
   chromosome:
@@ -14493,46 +16616,70 @@ repertoire:
     yaw_deg: -4.236133720440946
   swing_mm: 9.462456026816659
 - kind: translation
-  direction_deg: 35.017
+  direction_deg: 33.345
   chromosome:
-  - dca13fbbe3a314f4a91196c3d5e23f
-  dx_mm: 31.691564295217162
-  dy_mm: 22.205026232310175
-  yaw_deg: -2.7856201492064336
-  fitness: 60.11484748182715
+  - 0182fefc1fe40d55536a10c37b2e32
+  dx_mm: 30.85649681425039
+  dy_mm: 20.303947098935105
+  yaw_deg: -4.4728880656477354
+  fitness: 3.556176103823097
   from_initial:
-    dx_mm: 31.792672920660493
-    dy_mm: 23.588700211759562
-    yaw_deg: -3.2108056975821264
-  swing_mm: 68.11057452211293
+    dx_mm: 32.65355780723892
+    dy_mm: 22.238547182141723
+    yaw_deg: -4.038191619411874
+  swing_mm: 8.312147150190961
 - kind: translation
-  direction_deg: 40.663
+  direction_deg: 38.119
   chromosome:
-  - 47c11b5a03dc2e48b2908261bef794
-  - a1510f173684436d262437e38698d9
-  dx_mm: 30.536153954691244
-  dy_mm: 26.23126232296218
-  yaw_deg: -2.341527671912754
-  fitness: 11.773623553953335
+  - 03d01cff7d0084d1bd95ff3bf2a9ac
+  dx_mm: 30.158187444962756
+  dy_mm: 23.662773725752146
+  yaw_deg: 4.549070106346466
+  fitness: 5.09984108727651
   from_initial:
-    dx_mm: 29.56396845675937
-    dy_mm: 24.52308945512898
-    yaw_deg: -2.218490797721696
-  swing_mm: 14.078968648488377
+    dx_mm: 29.779190851715676
+    dy_mm: 23.814253422264482
+    yaw_deg: 4.575972092373116
+  swing_mm: 8.931617809283635
 - kind: translation
-  direction_deg: 42.595
+  direction_deg: 40.101
   chromosome:
-  - ba593284b0fc6c557283fbd5b40070
-  - cc079236e8fe63dc4465ee4e89b4e9
-  dx_mm: 31.19907977321747
-  dy_mm: 28.68367166092881
-  yaw_deg: 9.56674243778227
-  fitness: 21.577335930323493
+  - 161712e5f9fb5b877687cd068bb762
+  dx_mm: 30.654736395801876
+  dy_mm: 25.81483737755981
+  yaw_deg: 2.6008907050944203
+  fitness: 2.9239732189896586
   from_initial:
-    dx_mm: 31.42895901029339
-    dy_mm: 30.30515096876523
-    yaw_deg: 9.103224587747098
-  swing_mm: 20.386193734287286
+    dx_mm: 30.51176045186515
+    dy_mm: 25.77829167898625
+    yaw_deg: 2.4777479118259658
+  swing_mm: 9.2297145137332
+- kind: translation
+  direction_deg: 41.058
+  chromosome:
+  - 172712e5f9fb5b877e87cd058bc762
+  dx_mm: 30.4934894123155
+  dy_mm: 26.56202420590064
+  yaw_deg: 3.0631351945898047
+  fitness: 3.1774787413168335
+  from_initial:
+    dx_mm: 29.74147029331007
+    dy_mm: 26.018375364436146
+    yaw_deg: 2.7344218661720334
+  swing_mm: 8.106918726560915
+- kind: translation
+  direction_deg: 42.225
+  chromosome:
+  - 08039afead2f3c7bd05dcd058bb662
+  dx_mm: 31.5568600211755
+  dy_mm: 28.639032484094535
+  yaw_deg: 0.8676599883070837
+  fitness: 7.5355591401867414
+  from_initial:
+    dx_mm: 30.124455408002806
+    dy_mm: 28.082197204677197
+    yaw_deg: 0.36372168371725944
+  swing_mm: 13.134000465570352
 - kind: translation
   direction_deg: 310.366
   chromosome:
@@ -14593,20 +16740,18 @@ repertoire:
     yaw_deg: 7.872866567041658
   swing_mm: 55.31574871194074
 - kind: translation
-  direction_deg: 316.194
+  direction_deg: 317.781
   chromosome:
-  - 3a87befe50b04c3fbe4b2e5cd75c2d
-  - 3a87be3250b04d3fbe4b2e7cd75c2d
-  - 33ab4233124132f4905038f48802b7
-  dx_mm: 33.107122336289436
-  dy_mm: -31.755634185402222
-  yaw_deg: -18.72983859478809
-  fitness: 25.35367592415789
+  - fe2fe30e55637a20d18b2e321082ff
+  dx_mm: 33.26286204426734
+  dy_mm: -30.180718044564692
+  yaw_deg: -4.018056687791278
+  fitness: 2.890982821961142
   from_initial:
-    dx_mm: 34.36490637876775
-    dy_mm: -32.81668449958555
-    yaw_deg: -18.46144347888823
-  swing_mm: 22.32354459052715
+    dx_mm: 34.928695123979765
+    dy_mm: -33.025241472028725
+    yaw_deg: -3.970360535467908
+  swing_mm: 7.710861688720105
 - kind: translation
   direction_deg: 318.99
   chromosome:
@@ -14622,73 +16767,109 @@ repertoire:
     yaw_deg: -4.697473000512047
   swing_mm: 14.230344309867393
 - kind: translation
-  direction_deg: 325.233
+  direction_deg: 322.469
   chromosome:
-  - 2cfd87ee3e71c7389a2481f51ee43b
-  dx_mm: 33.03097691673473
-  dy_mm: -22.928876975424423
-  yaw_deg: 0.5478246076361208
-  fitness: 22.986942064175036
+  - fd2fe30e55626a20c17b2e330082ff
+  dx_mm: 32.06420189758649
+  dy_mm: -24.631437437844383
+  yaw_deg: -3.5993945392225175
+  fitness: 2.988872165108974
   from_initial:
-    dx_mm: 32.09294356024
-    dy_mm: -23.537729163333786
-    yaw_deg: 0.16735448531948266
-  swing_mm: 24.064164183462687
+    dx_mm: 32.100028522352375
+    dy_mm: -25.34189622238764
+    yaw_deg: -3.885265157443324
+  swing_mm: 6.626396506091099
 - kind: translation
-  direction_deg: 332.806
+  direction_deg: 323.915
   chromosome:
-  - 3ce2b6e4d53b744cfd98b5ffc598c8
-  - 3ce15038a769755dc0b8e47fc598c8
-  dx_mm: 33.30770788159955
-  dy_mm: -17.11350985695023
-  yaw_deg: -9.51478195427159
-  fitness: 9.261489577715071
+  - fc2fe20e55636a20c17b2e320082fe
+  dx_mm: 32.15097923241667
+  dy_mm: -23.432139628680964
+  yaw_deg: -3.0135888304034015
+  fitness: 3.8401447062163654
   from_initial:
-    dx_mm: 33.99101513091436
-    dy_mm: -17.63170433484853
-    yaw_deg: -9.735876154004956
-  swing_mm: 14.289887735307767
+    dx_mm: 31.731985502925138
+    dy_mm: -23.84420383082111
+    yaw_deg: -3.1448616614856624
+  swing_mm: 7.248574747589267
 - kind: translation
-  direction_deg: 336.003
+  direction_deg: 327.099
   chromosome:
-  - 0b9cf14c87cba1fad43b0070c01e21
-  - 16eacc73dc4483dbd598b873d60792
-  - 36ea4e43dc4465566289f6e9d20790
-  dx_mm: 33.05997625482567
-  dy_mm: -14.71738480027172
-  yaw_deg: 8.003618827422827
-  fitness: 49.60434802253845
+  - fc1fd31d55535a20c17b2e320082ff
+  dx_mm: 32.66700805783119
+  dy_mm: -21.134134444304095
+  yaw_deg: -2.492977121632447
+  fitness: 5.8408451943990185
   from_initial:
-    dx_mm: 20.393622696520723
-    dy_mm: -3.6268794762951764
-    yaw_deg: 2.1873851945285967
-  swing_mm: 35.49124799654831
+    dx_mm: 31.53792252791246
+    dy_mm: -20.94671857469312
+    yaw_deg: -2.610889730738183
+  swing_mm: 8.220776903229709
 - kind: translation
-  direction_deg: 340.205
+  direction_deg: 332.108
   chromosome:
-  - e5f9fc5b885667cd058bb762160792
-  dx_mm: 33.150119289562056
-  dy_mm: -11.931402629858479
-  yaw_deg: 4.3960985039294025
-  fitness: 3.579962086135234
+  - e5f9fc5b886687cc058bb762160792
+  dx_mm: 32.56966065693249
+  dy_mm: -17.239174404229292
+  yaw_deg: 2.913593222889527
+  fitness: 4.738630386009363
   from_initial:
-    dx_mm: 32.84071570044039
-    dy_mm: -11.97780767019446
-    yaw_deg: 4.099556867822461
-  swing_mm: 5.7629028674965435
+    dx_mm: 32.54245079293724
+    dy_mm: -17.356692340213375
+    yaw_deg: 2.772026779981806
+  swing_mm: 6.46848054930429
 - kind: translation
-  direction_deg: 343.723
+  direction_deg: 336.192
   chromosome:
-  - f465e28885b383dbacf0bb7201d018
-  dx_mm: 32.379206106839526
-  dy_mm: -9.454325057918112
-  yaw_deg: 6.847288931168613
-  fitness: 4.763049524568474
+  - e5f9fc5b985677cc058bb762160792
+  dx_mm: 32.65682668108157
+  dy_mm: -14.409088342513803
+  yaw_deg: 3.6624101252062577
+  fitness: 2.938776599131962
   from_initial:
-    dx_mm: 31.633455649044357
-    dy_mm: -8.588150133951563
-    yaw_deg: 6.874691799320511
-  swing_mm: 4.351444111642886
+    dx_mm: 32.404839193660145
+    dy_mm: -14.76581151030807
+    yaw_deg: 3.373238288123974
+  swing_mm: 5.377401971065653
+- kind: translation
+  direction_deg: 338.708
+  chromosome:
+  - f5f9fc5b885667cd058bc566161792
+  dx_mm: 32.7493304432589
+  dy_mm: -12.763484901463556
+  yaw_deg: 4.219116175703543
+  fitness: 2.6669689504177954
+  from_initial:
+    dx_mm: 32.350828345586805
+    dy_mm: -13.02913953920618
+    yaw_deg: 4.003052355112562
+  swing_mm: 8.880589663281135
+- kind: translation
+  direction_deg: 341.353
+  chromosome:
+  - f5f9fc5b885667cd058bb766160892
+  dx_mm: 32.592707042752785
+  dy_mm: -10.998459291691525
+  yaw_deg: 3.9164931822493476
+  fitness: 2.7763291916346806
+  from_initial:
+    dx_mm: 32.245664184091495
+    dy_mm: -11.01567737605197
+    yaw_deg: 3.7923870979984966
+  swing_mm: 8.171911312294386
+- kind: translation
+  direction_deg: 343.131
+  chromosome:
+  - f5f9fc5b885667cd058bb866160792
+  dx_mm: 32.765184050672545
+  dy_mm: -9.935244040845504
+  yaw_deg: 4.1071849252546615
+  fitness: 3.173543252247894
+  from_initial:
+    dx_mm: 32.45766115913843
+    dy_mm: -10.06449553576046
+    yaw_deg: 3.9399444914899915
+  swing_mm: 8.198366561324496
 - kind: translation
   direction_deg: 347.105
   chromosome:
@@ -14704,59 +16885,71 @@ repertoire:
     yaw_deg: 2.125001031673484
   swing_mm: 30.84141301712702
 - kind: translation
-  direction_deg: 7.31
+  direction_deg: 6.308
   chromosome:
-  - b70b0d785a43427f2ca5c7b274c20a
-  - 6b99a6b4dac1ed81074aa9f590bb30
-  dx_mm: 33.53913123498867
-  dy_mm: 4.302665195974272
-  yaw_deg: 2.43383899959697
-  fitness: 10.390122630844049
+  - a4a59127bda4e975988ca9bde073c5
+  - 643dad903085309758586a0f82cd72
+  dx_mm: 32.90217467248863
+  dy_mm: 3.6368619634492054
+  yaw_deg: -1.3550583155108689
+  fitness: 39.247840452577584
   from_initial:
-    dx_mm: 32.47614060184956
-    dy_mm: 4.761029192828477
-    yaw_deg: 2.6053757034273737
-  swing_mm: 14.818382459090941
+    dx_mm: 32.6192828774987
+    dy_mm: 3.1842698198129686
+    yaw_deg: -1.292932592453828
+  swing_mm: 38.14631982393699
 - kind: translation
-  direction_deg: 12.996
+  direction_deg: 9.575
   chromosome:
-  - 4b2e5cd7542d3a07befe54b06d3dfc
-  - 5038e48802f6338b63331341726488
-  dx_mm: 33.78703090644271
-  dy_mm: 7.797569372507007
-  yaw_deg: -2.654259532191353
-  fitness: 15.637036041802608
+  - 2d993efe1ff70f448d7b2454887a3e
+  dx_mm: 32.97631152049491
+  dy_mm: 5.562724147554365
+  yaw_deg: -7.950120139245072
+  fitness: 5.564632310845514
   from_initial:
-    dx_mm: 37.38544166572485
-    dy_mm: 9.240922207973385
-    yaw_deg: -2.124483395634328
-  swing_mm: 30.84147282788694
+    dx_mm: 32.739536849018194
+    dy_mm: 5.598223478870865
+    yaw_deg: -8.030037035107696
+  swing_mm: 5.47522695001922
 - kind: translation
-  direction_deg: 16.737
+  direction_deg: 13.56
   chromosome:
-  - 0b9a1dfe2fe70f448d7c2453777a4c
-  dx_mm: 32.63110960273727
-  dy_mm: 9.812533246944392
-  yaw_deg: -6.568547148565255
-  fitness: 4.418546663531388
+  - 2c9a3efe1ff70f448d7b2454887a3e
+  dx_mm: 32.18412764388231
+  dy_mm: 7.762429437005185
+  yaw_deg: -7.371380812641307
+  fitness: 4.7387865746619715
   from_initial:
-    dx_mm: 31.63345563050107
-    dy_mm: 8.588149839859906
-    yaw_deg: -6.8746918177098895
-  swing_mm: 4.0831314846400595
+    dx_mm: 32.16174670780213
+    dy_mm: 7.584361925180336
+    yaw_deg: -7.49411415850556
+  swing_mm: 5.616259716074254
 - kind: translation
-  direction_deg: 17.63
+  direction_deg: 15.074
   chromosome:
-  - 0b9a1dff1fe70f448d7c2453777a4c
-  dx_mm: 33.702666047353
-  dy_mm: 10.71085997462787
-  yaw_deg: -6.6489165497092735
-  fitness: 5.00535609188259
+  - 0b9a2dfe2fe70f448d7c2454777a4c
+  dx_mm: 33.10927883455734
+  dy_mm: 8.917544512908496
+  yaw_deg: -6.690128205346318
+  fitness: 3.1127307287711363
   from_initial:
-    dx_mm: 33.14380196446362
-    dy_mm: 9.628962428942925
-    yaw_deg: -7.013747409443226
-  swing_mm: 4.591867180411515
+    dx_mm: 32.04468916550847
+    dy_mm: 7.686285143020611
+    yaw_deg: -6.9926857406572935
+  swing_mm: 2.8236860267380455
+- kind: translation
+  direction_deg: 19.084
+  chromosome:
+  - 1a0623e9f86d74489e9832faa477a0
+  dx_mm: 32.51598965753725
+  dy_mm: 11.249478319267656
+  yaw_deg: -4.227915493040437
+  fitness: 3.1337551452344807
+  from_initial:
+    dx_mm: 32.49302924754299
+    dy_mm: 11.216834402990747
+    yaw_deg: -4.237363529037785
+  swing_mm: 6.703738079978759
 - kind: translation
   direction_deg: 20.379
   chromosome:
@@ -14771,59 +16964,70 @@ repertoire:
     yaw_deg: -4.242095067951948
   swing_mm: 5.660414048261672
 - kind: translation
-  direction_deg: 25.1
+  direction_deg: 23.537
   chromosome:
-  - 1a0601e9f86d74489d9832fba473b9
-  dx_mm: 32.70291195823437
-  dy_mm: 15.319028524553591
-  yaw_deg: -4.082335492542283
-  fitness: 4.434913140896898
+  - 1a0601e9f86d74479f9832fba473b9
+  dx_mm: 32.69329806249266
+  dy_mm: 14.240371680724994
+  yaw_deg: -4.328185811565772
+  fitness: 4.345654047061318
   from_initial:
-    dx_mm: 32.47001883199405
-    dy_mm: 14.920338198549953
-    yaw_deg: -4.143252552024998
-  swing_mm: 7.084337851285902
+    dx_mm: 32.748673906402146
+    dy_mm: 13.8309139740073
+    yaw_deg: -4.3086346196589185
+  swing_mm: 7.339336633561767
 - kind: translation
-  direction_deg: 28.091
+  direction_deg: 27.927
   chromosome:
-  - c31d493a6737674a008bb3021b2ac4
-  - c31eaf3a6737471b808aa23fc75896
-  dx_mm: 33.02747383343505
-  dy_mm: 17.62865969359173
-  yaw_deg: 9.745474273495562
-  fitness: 9.463618762002955
+  - 0352c0f7fc6641d4a3a39158c3842f
+  dx_mm: 32.16602477882355
+  dy_mm: 17.050719130264596
+  yaw_deg: -2.9702163581154806
+  fitness: 4.206366950723904
   from_initial:
-    dx_mm: 33.99093557186109
-    dy_mm: 17.631629717068154
-    yaw_deg: 9.735850227157746
-  swing_mm: 14.289940159026951
+    dx_mm: 31.757073413151605
+    dy_mm: 16.693411988844957
+    yaw_deg: -3.0134425931388975
+  swing_mm: 6.748167014890781
 - kind: translation
-  direction_deg: 31.305
+  direction_deg: 30.316
   chromosome:
-  - 2aa2d395d1b5b3c13201af5ec67841
-  - 77fd3dafc7388d0d6eccedbfcc569e
-  dx_mm: 33.88642410319751
-  dy_mm: 20.607031413051537
-  yaw_deg: -0.7149073181587653
-  fitness: 16.424342965163305
+  - 0351c0f8fb6641c4a3a39058b3843f
+  dx_mm: 33.811942524128575
+  dy_mm: 19.771067069402378
+  yaw_deg: -2.465748862831599
+  fitness: 5.248488286525612
   from_initial:
-    dx_mm: 33.523752267880674
-    dy_mm: 20.133503259101555
-    yaw_deg: -0.3148284602692222
-  swing_mm: 14.640433737340436
+    dx_mm: 33.385133198168866
+    dy_mm: 19.985430444430545
+    yaw_deg: -2.5961536346645526
+  swing_mm: 6.570595222812831
 - kind: translation
-  direction_deg: 35.87
+  direction_deg: 33.676
   chromosome:
-  - d30278e11bc4db7e0a38c76511c18e
-  dx_mm: 32.48324205547208
-  dy_mm: 23.487952767679396
-  yaw_deg: -0.21135507797071945
-  fitness: 23.38976961907775
+  - 0182fefc1fe40d55536a00c37b2e32
+  dx_mm: 32.74669085285482
+  dy_mm: 21.819246980226694
+  yaw_deg: -4.515333025270077
+  fitness: 4.028138874927649
   from_initial:
-    dx_mm: 32.092993395532716
-    dy_mm: 23.536518611330447
-    yaw_deg: -0.16701512427882184
-  swing_mm: 24.279378966880557
+    dx_mm: 32.25797761275742
+    dy_mm: 21.47417420949615
+    yaw_deg: -4.437824159303939
+  swing_mm: 9.684892441087802
+- kind: translation
+  direction_deg: 34.049
+  chromosome:
+  - 0182fefc1fe40d55636a00c37b2e32
+  dx_mm: 33.528243105053704
+  dy_mm: 22.656458894433328
+  yaw_deg: -3.8651272740440485
+  fitness: 4.0698292513997405
+  from_initial:
+    dx_mm: 32.581084831122716
+    dy_mm: 21.43682200592377
+    yaw_deg: -3.955105536195575
+  swing_mm: 10.037877943993434
 - kind: translation
   direction_deg: 39.638
   chromosome:
@@ -14954,19 +17158,19 @@ repertoire:
     yaw_deg: 0.5643258451946013
   swing_mm: 13.230941008541913
 - kind: translation
-  direction_deg: 319.784
+  direction_deg: 317.865
   chromosome:
-  - 49fd69642ed2a67febf8973fb4acbc
-  - da0ef5fb7d52653bd36a5e30939026
-  dx_mm: 35.63199116950633
-  dy_mm: -30.12856173031186
-  yaw_deg: -1.2094938155051884
-  fitness: 24.742119473906826
+  - 3b65f55f1f828aa21d275b96c30dca
+  - 3a773f461f838aa21f974ad6c30dcf
+  dx_mm: 34.56516936033623
+  dy_mm: -31.270924888417127
+  yaw_deg: 0.7925589911562252
+  fitness: 15.670082478047942
   from_initial:
-    dx_mm: 33.849805351318665
-    dy_mm: -29.112513749027908
-    yaw_deg: -1.1772921481484668
-  swing_mm: 41.72501509202173
+    dx_mm: 34.550174037434715
+    dy_mm: -32.10265892530487
+    yaw_deg: 0.6113603299627457
+  swing_mm: 13.720606642988804
 - kind: translation
   direction_deg: 320.451
   chromosome:
@@ -14983,33 +17187,123 @@ repertoire:
     yaw_deg: -11.693482804309212
   swing_mm: 23.525395791393116
 - kind: translation
-  direction_deg: 328.924
+  direction_deg: 323.765
   chromosome:
-  - d55d2c3987befe50a14c3ecd6a2e4a
-  - 8802c233a96133124072f2915038c7
-  dx_mm: 34.13662089285312
-  dy_mm: -20.573076800585305
-  yaw_deg: 1.098398395130578
-  fitness: 16.09061954060296
+  - fc1fd30d55536a10c17b2e320083ff
+  dx_mm: 35.150191767300484
+  dy_mm: -25.759407715440872
+  yaw_deg: -3.3131103789533483
+  fitness: 5.810260560207562
   from_initial:
-    dx_mm: 33.52422911823429
-    dy_mm: -20.132863472718324
-    yaw_deg: 0.3135048073623077
-  swing_mm: 14.4705309518469
+    dx_mm: 34.10096176774793
+    dy_mm: -25.822788342308893
+    yaw_deg: -3.4682510440212146
+  swing_mm: 8.539144541171169
 - kind: translation
-  direction_deg: 338.267
+  direction_deg: 326.69
   chromosome:
-  - b4d1a393c64103ab47c5784128bbd2
-  - afc79b8d9b7fcce5bccc50bd77bd89
-  dx_mm: 34.544753427385295
-  dy_mm: -13.770085624792035
-  yaw_deg: -0.07984314618183572
-  fitness: 29.306766570311893
+  - fc1fd31d55435a20c17a2d320091ff
+  dx_mm: 35.49827471458389
+  dy_mm: -23.326469173189004
+  yaw_deg: -2.4492101563210653
+  fitness: 6.035137069413853
   from_initial:
-    dx_mm: 38.73454563549704
-    dy_mm: -16.86125682168681
-    yaw_deg: -0.9358460720672481
-  swing_mm: 29.756023888300085
+    dx_mm: 34.69046393098824
+    dy_mm: -21.895912659515485
+    yaw_deg: -2.13172385730525
+  swing_mm: 6.578189081330865
+- kind: translation
+  direction_deg: 328.584
+  chromosome:
+  - fc1fd31d55535a20c17b2d320092ef
+  dx_mm: 35.599850975886184
+  dy_mm: -21.744090952426617
+  yaw_deg: -1.700597888411785
+  fitness: 5.88965060239795
+  from_initial:
+    dx_mm: 34.65202516707681
+    dy_mm: -21.629307060989742
+    yaw_deg: -2.341690304711688
+  swing_mm: 7.493585654933239
+- kind: translation
+  direction_deg: 331.777
+  chromosome:
+  - f5f9fc5b875687dc058bb762160792
+  dx_mm: 35.11708772569985
+  dy_mm: -18.84799412585867
+  yaw_deg: 2.370816453514311
+  fitness: 6.256019951611563
+  from_initial:
+    dx_mm: 35.02952921227987
+    dy_mm: -18.95420087570259
+    yaw_deg: 2.3049149053786646
+  swing_mm: 7.6868100938326265
+- kind: translation
+  direction_deg: 334.758
+  chromosome:
+  - e5f9fc5b885678cd059cb562160792
+  dx_mm: 34.742739010411285
+  dy_mm: -16.380064601322832
+  yaw_deg: 4.649074442972071
+  fitness: 3.080890176492459
+  from_initial:
+    dx_mm: 34.57458924577124
+    dy_mm: -16.67562088967319
+    yaw_deg: 4.358840668344607
+  swing_mm: 9.017172488247688
+- kind: translation
+  direction_deg: 335.836
+  chromosome:
+  - e5f9fc4b885677cc058bb7f2160812
+  dx_mm: 35.274949166308154
+  dy_mm: -15.826619761193879
+  yaw_deg: 3.4294895571890742
+  fitness: 4.162352919099794
+  from_initial:
+    dx_mm: 35.006069612682374
+    dy_mm: -16.212587581155212
+    yaw_deg: 3.250276245384697
+  swing_mm: 5.945132275942816
+- kind: translation
+  direction_deg: 339.788
+  chromosome:
+  - f5f9fc5b885667cd058bb666160792
+  dx_mm: 35.30554098380255
+  dy_mm: -12.998195889503165
+  yaw_deg: 4.291065827785779
+  fitness: 2.868353576292078
+  from_initial:
+    dx_mm: 35.25424888404854
+    dy_mm: -13.15073986577029
+    yaw_deg: 4.121945658139715
+  swing_mm: 6.4948820599918005
+- kind: translation
+  direction_deg: 341.904
+  chromosome:
+  - e5f9fc5b895667cd048bb762160792
+  dx_mm: 34.36921990615181
+  dy_mm: -11.23077277126477
+  yaw_deg: 4.453488837403308
+  fitness: 2.988140811748987
+  from_initial:
+    dx_mm: 34.16091367100024
+    dy_mm: -11.28113274466993
+    yaw_deg: 4.265293984658079
+  swing_mm: 5.154186358030786
+- kind: translation
+  direction_deg: 346.354
+  chromosome:
+  - 1ecf5c99bc37d35e8f078d0d6412b4
+  - 4ecf589bab67c14e0d06890c653c15
+  dx_mm: 34.39792273233558
+  dy_mm: -8.351082214642924
+  yaw_deg: -1.980540064025864
+  fitness: 37.020879810171564
+  from_initial:
+    dx_mm: 34.071862603542264
+    dy_mm: -8.159558395133105
+    yaw_deg: -2.040378098906067
+  swing_mm: 43.13772442397735
 - kind: translation
   direction_deg: 352.93
   chromosome:
@@ -15024,6 +17318,20 @@ repertoire:
     yaw_deg: 0.7452970003978185
   swing_mm: 57.86002461294576
 - kind: translation
+  direction_deg: 353.632
+  chromosome:
+  - 3ce2b6e4d53b744cfd98b5ffc598c8
+  - 3ce15038e769755dc0c9e43fc598c8
+  dx_mm: 34.74674897409675
+  dy_mm: -3.877700796578087
+  yaw_deg: -8.75301709510775
+  fitness: 11.104133315020434
+  from_initial:
+    dx_mm: 35.38540301209602
+    dy_mm: -4.405851846436333
+    yaw_deg: -8.997660912308621
+  swing_mm: 14.288765045738801
+- kind: translation
   direction_deg: 358.069
   chromosome:
   - e073c528d90e059670f6e3988ca9bd
@@ -15037,18 +17345,31 @@ repertoire:
     yaw_deg: 1.3485034615106173
   swing_mm: 53.15147502552095
 - kind: translation
-  direction_deg: 2.489
+  direction_deg: 0.415
   chromosome:
-  - 1f8c3a735642091c67fa698fd726f1
-  dx_mm: 34.611097526996424
-  dy_mm: 1.5045741996625792
-  yaw_deg: -1.2557666774911085
-  fitness: 5.059552925177709
+  - ae07f9dccccd5b9ca2b7fb27931c61
+  dx_mm: 34.34176708037543
+  dy_mm: 0.24856478781127694
+  yaw_deg: -0.1577281278455166
+  fitness: 3.845627601048851
   from_initial:
-    dx_mm: 34.86033790015377
-    dy_mm: 1.1023572977026581
-    yaw_deg: -1.3485034667899993
-  swing_mm: 53.15147501335864
+    dx_mm: 32.75502187222506
+    dy_mm: 1.9183346273920943
+    yaw_deg: -0.06529121561659676
+  swing_mm: 11.925477864824206
+- kind: translation
+  direction_deg: 3.726
+  chromosome:
+  - ae07f9dccccd6b9ca2b7fb16932c51
+  dx_mm: 35.71495344336449
+  dy_mm: 2.3255838284890835
+  yaw_deg: 0.17388739203822445
+  fitness: 7.819371283404242
+  from_initial:
+    dx_mm: 35.57871846345166
+    dy_mm: 1.805412873251407
+    yaw_deg: 0.054535572864659196
+  swing_mm: 10.59781198069741
 - kind: translation
   direction_deg: 6.939
   chromosome:
@@ -15063,18 +17384,70 @@ repertoire:
     yaw_deg: -0.7452969855350052
   swing_mm: 57.22771532576509
 - kind: translation
-  direction_deg: 25.818
+  direction_deg: 14.515
   chromosome:
-  - e32278e11bc4db7e0a38c76511c18e
-  dx_mm: 34.041557406041406
-  dy_mm: 16.469511904065637
-  yaw_deg: -1.345821626136653
-  fitness: 19.09615245860463
+  - 2c9a3efe1ff70f448d7a2444887a3e
+  dx_mm: 34.057533201299286
+  dy_mm: 8.817697058900515
+  yaw_deg: -7.630271719286874
+  fitness: 9.594567760624187
   from_initial:
-    dx_mm: 33.8035103674207
-    dy_mm: 17.11443805211692
-    yaw_deg: -1.4876138194332627
-  swing_mm: 21.05086339471632
+    dx_mm: 35.69905878409731
+    dy_mm: 9.206998404683251
+    yaw_deg: -7.97197772660514
+  swing_mm: 9.437306841199353
+- kind: translation
+  direction_deg: 17.876
+  chromosome:
+  - 190623e9f86d74489d9832faa477a1
+  dx_mm: 34.15819650385056
+  dy_mm: 11.016847128293179
+  yaw_deg: -4.483289609720149
+  fitness: 2.7132774982827104
+  from_initial:
+    dx_mm: 33.944926544993216
+    dy_mm: 10.76364350408402
+    yaw_deg: -4.533648344741317
+  swing_mm: 5.979566075745288
+- kind: translation
+  direction_deg: 19.056
+  chromosome:
+  - 0a0623e9f86d74489d9832faa477a1
+  dx_mm: 35.97486873875634
+  dy_mm: 12.426451827475054
+  yaw_deg: -4.064363952772823
+  fitness: 2.9769940966684274
+  from_initial:
+    dx_mm: 35.800393965436506
+    dy_mm: 12.353815304999113
+    yaw_deg: -4.135542690297532
+  swing_mm: 6.659464716212695
+- kind: translation
+  direction_deg: 24.942
+  chromosome:
+  - 1a0601e9f86d73489d9822fba473b9
+  dx_mm: 35.42300601596061
+  dy_mm: 16.47439828364158
+  yaw_deg: -3.936489555744899
+  fitness: 6.579270274559583
+  from_initial:
+    dx_mm: 34.8058355044905
+    dy_mm: 15.39501668794195
+    yaw_deg: -3.6691351471380855
+  swing_mm: 8.329794937144285
+- kind: translation
+  direction_deg: 28.201
+  chromosome:
+  - 0351c0f8fb6641d4a2a39058b3843f
+  dx_mm: 34.20450201631519
+  dy_mm: 18.34116387899165
+  yaw_deg: -2.2590126516016262
+  fitness: 4.5425824898295275
+  from_initial:
+    dx_mm: 33.29121922779179
+    dy_mm: 17.85008558503252
+    yaw_deg: -2.5796591230759653
+  swing_mm: 7.671515327905987
 - kind: translation
   direction_deg: 31.556
   chromosome:
@@ -15089,6 +17462,32 @@ repertoire:
     dy_mm: 20.647594012684586
     yaw_deg: -0.41835268837025064
   swing_mm: 14.642679722563951
+- kind: translation
+  direction_deg: 31.65
+  chromosome:
+  - 0182fefc2fe40d55536a00c37b2e32
+  dx_mm: 35.76912745135719
+  dy_mm: 22.048267347943785
+  yaw_deg: -5.021598018366033
+  fitness: 3.9603993831999564
+  from_initial:
+    dx_mm: 35.268336675921624
+    dy_mm: 21.708740768879327
+    yaw_deg: -5.085811163525543
+  swing_mm: 9.546523316414474
+- kind: translation
+  direction_deg: 34.918
+  chromosome:
+  - 0182fefc1fe51d55636a10c37b2e32
+  dx_mm: 35.62725863452397
+  dy_mm: 24.870685683731715
+  yaw_deg: -3.7653032141873055
+  fitness: 4.898036078650641
+  from_initial:
+    dx_mm: 33.2166199196694
+    dy_mm: 22.766995037998647
+    yaw_deg: -3.678625214364093
+  swing_mm: 7.894219496103541
 - kind: translation
   direction_deg: 37.325
   chromosome:
@@ -15205,6 +17604,19 @@ repertoire:
     yaw_deg: 10.084974138568914
   swing_mm: 65.4139082234426
 - kind: translation
+  direction_deg: 324.577
+  chromosome:
+  - fc1fd30d55526a10c17c2e320082ff
+  dx_mm: 36.84625849910212
+  dy_mm: -26.207071878347364
+  yaw_deg: -2.588699617589028
+  fitness: 5.460333154054677
+  from_initial:
+    dx_mm: 36.55276577219302
+    dy_mm: -25.76116503035952
+    yaw_deg: -2.5764052241176394
+  swing_mm: 8.664131242128459
+- kind: translation
   direction_deg: 324.773
   chromosome:
   - d41f06302b9b4f09af7fb3f4d822c0
@@ -15249,19 +17661,18 @@ repertoire:
     yaw_deg: -8.951448087259061
   swing_mm: 19.48643433901255
 - kind: translation
-  direction_deg: 332.395
+  direction_deg: 332.326
   chromosome:
-  - 1ecf7899b837d14e8f078d0d6412b4
-  - 0ecf589bab67c14e0d06890c653c15
-  dx_mm: 36.89459040430601
-  dy_mm: -19.29185767890003
-  yaw_deg: 1.59411144942406
-  fitness: 7.430040783545108
+  - e5f9fc5b885678cd059cb552060792
+  dx_mm: 37.34531042328706
+  dy_mm: -19.585013523834295
+  yaw_deg: 5.0891639609789845
+  fitness: 4.20606281457681
   from_initial:
-    dx_mm: 37.11444497598412
-    dy_mm: -19.33021550935146
-    yaw_deg: 1.3841281192294264
-  swing_mm: 27.045315896969424
+    dx_mm: 37.16421267823776
+    dy_mm: -19.73554176041672
+    yaw_deg: 4.932354867927023
+  swing_mm: 8.505006958241369
 - kind: translation
   direction_deg: 337.229
   chromosome:
@@ -15277,20 +17688,18 @@ repertoire:
     yaw_deg: 4.193470850735534
   swing_mm: 38.67532526668366
 - kind: translation
-  direction_deg: 339.003
+  direction_deg: 340.8
   chromosome:
-  - 8b9cf34c87cba3fad43b0060c08e21
-  - 16eace63dc4483fad489bc71d60792
-  - 16eace63dc44655662899ce9d60792
-  dx_mm: 36.45172434206856
-  dy_mm: -13.99039840221539
-  yaw_deg: 0.8883486718369639
-  fitness: 25.418391880714818
+  - f5f9fc5b885667cd058bb766160792
+  dx_mm: 37.1013879016152
+  dy_mm: -12.92027850442341
+  yaw_deg: 4.304258373839275
+  fitness: 3.3232704070964063
   from_initial:
-    dx_mm: 40.337266157576295
-    dy_mm: -19.71012298395433
-    yaw_deg: 2.3760334072181677
-  swing_mm: 20.990034682168556
+    dx_mm: 44.056656156940406
+    dy_mm: -18.280825275631976
+    yaw_deg: 4.765802402534892
+  swing_mm: 7.198444085098462
 - kind: translation
   direction_deg: 347.887
   chromosome:
@@ -15331,18 +17740,18 @@ repertoire:
     yaw_deg: 0.042327666178707674
   swing_mm: 9.939288666787462
 - kind: translation
-  direction_deg: 0.409
+  direction_deg: 1.778
   chromosome:
-  - e073c538d804059670f6e3988ca9bd
-  dx_mm: 37.46993879228461
-  dy_mm: 0.2675843337411439
-  yaw_deg: 1.3534413521897077
-  fitness: 6.554607954407038
+  - ae07f9dccccd5b9ca2b7fb27931c51
+  dx_mm: 36.37190756504928
+  dy_mm: 1.129186350493999
+  yaw_deg: -0.3576163809849332
+  fitness: 3.2623500161666676
   from_initial:
-    dx_mm: 36.81931455525061
-    dy_mm: 0.470800630906109
-    yaw_deg: 1.3342271738316542
-  swing_mm: 48.766457262483414
+    dx_mm: 33.74601690517786
+    dy_mm: 1.8205089442883824
+    yaw_deg: -0.18471076428339608
+  swing_mm: 10.834460378718667
 - kind: translation
   direction_deg: 5.241
   chromosome:
@@ -15413,6 +17822,19 @@ repertoire:
     yaw_deg: -1.3841281288053804
   swing_mm: 27.772490663340058
 - kind: translation
+  direction_deg: 30.068
+  chromosome:
+  - 0352c0f6fc6641d4a7a39158b3842f
+  dx_mm: 36.27174544144118
+  dy_mm: 20.998792306280507
+  yaw_deg: -3.4504300487516115
+  fitness: 5.159161353393344
+  from_initial:
+    dx_mm: 35.92931526555664
+    dy_mm: 21.057655616355483
+    yaw_deg: -3.644470522163933
+  swing_mm: 6.088594031689256
+- kind: translation
   direction_deg: 35.368
   chromosome:
   - 2be0f927dd3f804c0bb0f650cfd464
@@ -15442,6 +17864,19 @@ repertoire:
     dy_mm: 37.80104797351444
     yaw_deg: 2.8041824673104987
   swing_mm: 24.167809718649455
+- kind: translation
+  direction_deg: 319.137
+  chromosome:
+  - fe2fe30e55637a20d18b2e321082bf
+  dx_mm: 39.28017390126789
+  dy_mm: -33.98071293257992
+  yaw_deg: -3.0173769876202075
+  fitness: 3.713252379262676
+  from_initial:
+    dx_mm: 38.388533349079204
+    dy_mm: -34.528437556667875
+    yaw_deg: -3.091335812882953
+  swing_mm: 8.066223286322144
 - kind: translation
   direction_deg: 328.944
   chromosome:
@@ -15696,16 +18131,16 @@ repertoire:
 - kind: rotation
   rotation: cw
   chromosome:
-  - 9377dc8b65c29c9f6b55b8209bd6af
-  dx_mm: 0.9581449583339915
-  dy_mm: 2.622391487709061
-  yaw_deg: -0.5268246349654051
-  fitness: 8.475273256655369
+  - 0f408d7c26b50f557e783364774e2c
+  dx_mm: -1.2926312304784664
+  dy_mm: -0.6128779992121105
+  yaw_deg: -0.07553146803518893
+  fitness: 7.8567047735714866
   from_initial:
-    dx_mm: 0.26037967751367685
-    dy_mm: 2.753485629437531
-    yaw_deg: -0.5281658017921487
-  swing_mm: 4.828359768453147
+    dx_mm: -1.829430298751252
+    dy_mm: -0.9525130939468648
+    yaw_deg: 0.0035308204173102905
+  swing_mm: 5.8680937015439385
 - kind: rotation
   rotation: ccw
   chromosome:
