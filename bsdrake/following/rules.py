@@ -572,8 +572,10 @@ MAP_LOOKAHEAD_M = 0.020
 # keeps the centre on it).
 MAP_CROSS_TRACK_WEIGHT = 1.0
 # ... and charges a cell's in-step swing beyond MAP_SWING_FREE_MM this much:
-# the centre strays from the path within the step by about that much.
-MAP_SWING_WEIGHT = 0.25
+# the centre strays from the path within the step by about that much (0.5
+# since the map of 12,000 simulations: at 0.25 one path of 28 strayed 9.5 mm
+# inside a step, 4.0 at 0.5; the trial rule keeps the 0.25 it was measured with).
+MAP_SWING_WEIGHT = 0.5
 MAP_SWING_FREE_MM = 5.0
 # What the map rule expects of a cell: its map move plus a Gaussian process
 # over the errors of the moves measured so far (Cully et al.'s Intelligent
@@ -672,11 +674,12 @@ def choose_map(
     swings_mm: np.ndarray | None = None,
     optimism_mm: np.ndarray | None = None,
     lookahead_m: float = MAP_LOOKAHEAD_M,
+    swing_weight: float = MAP_SWING_WEIGHT,
 ) -> Decision:
     """The map rule: the step whose expected end lands nearest the point
     `lookahead_m` (MAP_LOOKAHEAD_M) ahead on the path (any direction, any length the map
     holds), charged MAP_CROSS_TRACK_WEIGHT x its distance from the path and
-    MAP_SWING_WEIGHT x its swing beyond MAP_SWING_FREE_MM (`swings_mm`,
+    `swing_weight` x its swing beyond MAP_SWING_FREE_MM (`swings_mm`,
     where the map measured them), less `optimism_mm` (the trial rule's
     upper-confidence bonus, per cell); it must advance along the path. At the end, with `end_heading_deg`, the
     turn that leaves the smallest heading error, while one improves it by
@@ -698,7 +701,7 @@ def choose_map(
     ends = _ends(moves, xy, heading_rad)
     target = path.point_at(min(s_now + lookahead_m, path.length))
     swing = np.zeros(len(moves)) if swings_mm is None else np.nan_to_num(np.asarray(swings_mm, dtype=float))
-    cell_cost = MAP_SWING_WEIGHT * np.maximum(0.0, swing - MAP_SWING_FREE_MM) / 1000.0
+    cell_cost = swing_weight * np.maximum(0.0, swing - MAP_SWING_FREE_MM) / 1000.0
     if optimism_mm is not None:
         cell_cost = cell_cost - np.asarray(optimism_mm, dtype=float) / 1000.0
     best, best_cost = None, math.inf
@@ -729,6 +732,8 @@ TRIAL_SHARED_STD_MM = 3.0
 # ... and while exploring, each cell's cost is lowered by this many of its
 # GP standard deviations (the upper confidence bound) ...
 TRIAL_KAPPA = 1.0
+# The map rule's swing charge as the trial rule was measured with it.
+TRIAL_SWING_WEIGHT = 0.25
 # ... and, exploring with the intact map (before a damage is named), the
 # rule aims this far ahead [m], half the map rule's: on a damaged robot the
 # intact map's moves err in proportion to their length (measured
@@ -803,7 +808,7 @@ def choose_trial(
     lookahead = TRIAL_EXPLORING_LOOKAHEAD_M if exploring and cautious else MAP_LOOKAHEAD_M
     decision = choose_map(
         expected, turns, xy, heading_rad, path, s_now, steps_taken,
-        swings_mm=swings_mm, optimism_mm=optimism, lookahead_m=lookahead,
+        swings_mm=swings_mm, optimism_mm=optimism, lookahead_m=lookahead, swing_weight=TRIAL_SWING_WEIGHT,
     )  # fmt: skip
     if decision.reason != "no_primitive_advances":
         return decision
