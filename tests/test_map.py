@@ -83,11 +83,10 @@ def test_improvement_moves_only_elites_not_yet_good_by_one_or_two_neighbours():
     counted steps with F above 3 mm up to map.improve_max_fitness_mm, and an
     improved candidate is one of them with one or two module levels moved by
     one; at probability 0 the candidates are those of plain MAP-Elites."""
-    from bsdrake.core.scenario import load_scenario as scenario_with
     from bsdrake.mapping import variation
     from bsdrake.robot.encoding import chromosome_from_hex
 
-    scenario = scenario_with(overrides={"map": {"improve_probability": 1.0}})
+    scenario = load_scenario(overrides={"map": {"improve_probability": 1.0}})
     archive = MoveArchive(scenario.map)
     for digits, move, fitness in (
         ("1", (20.1, 0.1, 0.0), 2.0),  # good already
@@ -107,7 +106,7 @@ def test_improvement_moves_only_elites_not_yet_good_by_one_or_two_neighbours():
         (state,) = chromosome_from_hex(candidate, s.module_count, s.fitness.n_min, s.fitness.n_max, 16)
         moved = [level - 7 for level in state if level != 7]
         assert 1 <= len(moved) <= 2 and all(abs(d) == 1 for d in moved), candidate
-    plain = scenario_with()
+    plain = load_scenario()
     assert variation.candidates(np.random.default_rng(3), elites, qualities, 6, plain, set(), improvable) == (
         variation.candidates(np.random.default_rng(3), elites, qualities, 6, plain, set())
     )

@@ -379,6 +379,10 @@ class MapConfig:
     improve_from: int = 0
     seed: int = 1
 
+    def improves_at(self, simulations: int) -> bool:
+        """Whether a round that starts at `simulations` improves."""
+        return self.improve_probability > 0 and simulations >= self.improve_from
+
 
 def _default_plant_config() -> MultibodyPlantConfig:
     return MultibodyPlantConfig(

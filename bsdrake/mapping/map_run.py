@@ -126,7 +126,7 @@ class MapRun:
         if not changed:
             return False
         old, new, done = self.scenario.map, scenario.map, self.simulations
-        started = old.improve_probability > 0 and old.improve_from < done
+        started = done > 0 and old.improves_at(done - 1)  # a round already made could have improved
         if started or new.improve_from < done:
             raise UserError(
                 f"--resume {given}: map.improve_from = {new.improve_from}: the map holds {done} simulations"
@@ -180,9 +180,10 @@ class MapRun:
             ]
             return [d for d in draws if tuple(d) not in measured], "search"
         m = self.scenario.map
-        improving = m.improve_probability > 0 and self.simulations >= m.improve_from
         improvable = (
-            [e["chromosome"] for e in self.archive.improvable(m.improve_max_fitness_mm)] if improving else []
+            [e["chromosome"] for e in self.archive.improvable(m.improve_max_fitness_mm)]
+            if m.improves_at(self.simulations)
+            else []
         )
         return variation.candidates(
             rng, elites, qualities, min(batch, left), self.scenario, measured, improvable

@@ -122,8 +122,8 @@ def write_map_outputs(run: MapRun, command: str, commit: str) -> list[Path]:
     ]
     write_text_atomic(out / "cells.csv", csv_text(rows, CELL_COLUMNS))
     maps = [f for f in run.seeded_from if is_map_folder(Path(f))]
-    improving = config.improve_probability > 0 and config.improve_from < run.simulations
-    improve_from = config.improve_from if improving else None
+    improved = run.simulations > 0 and config.improves_at(run.simulations - 1)
+    improve_from = config.improve_from if improved else None
     write_text_atomic(out / "map.md", map_markdown(stats, nearest, len(run.seeds), maps, improve_from))
     written = [out / "map.yaml", out / "cells.csv", out / "map.md"]
     cells = [(m["move"][0], m["move"][1], m["fitness"]) for m in steps]

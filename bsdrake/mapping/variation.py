@@ -49,13 +49,20 @@ def neighbour(rng: np.random.Generator, bits: np.ndarray, modules: int, levels: 
     return chromosome_to_bits(chromosome)
 
 
+def bits_of(hex_states: Sequence[str], scenario: Scenario) -> np.ndarray:
+    """An elite's chromosome (hex robot states) as the GA's bits."""
+    s = scenario
+    return chromosome_to_bits(
+        chromosome_from_hex(
+            list(hex_states), s.module_count, s.fitness.n_min, s.fitness.n_max, s.states.levels
+        )
+    )
+
+
 def improved(rng: np.random.Generator, hex_states: Sequence[str], scenario: Scenario) -> list[str]:
     """An elite moved by one or two nearest neighbours (the local search's step)."""
-    s = scenario
-    modules, levels = s.module_count, s.states.levels
-    bits = chromosome_to_bits(
-        chromosome_from_hex(list(hex_states), modules, s.fitness.n_min, s.fitness.n_max, levels)
-    )
+    modules, levels = scenario.module_count, scenario.states.levels
+    bits = bits_of(hex_states, scenario)
     for _ in range(int(rng.integers(1, 3))):
         bits = neighbour(rng, bits, modules, levels)
     return chromosome_to_hex(chromosome_from_bits(bits, modules))
@@ -68,14 +75,10 @@ def child(
     s, m = scenario, scenario.map
     modules, levels, n_min, n_max = s.module_count, s.states.levels, s.fitness.n_min, s.fitness.n_max
     state_bits = modules * BITS_PER_MODULE
-
-    def bits_of(hex_states: Sequence[str]) -> np.ndarray:
-        return chromosome_to_bits(chromosome_from_hex(list(hex_states), modules, n_min, n_max, levels))
-
     drawn = rng.integers(0, len(elites), size=m.parent_tournament)
-    bits = bits_of(elites[int(min(drawn, key=lambda k: (qualities[k], k)))])
+    bits = bits_of(elites[int(min(drawn, key=lambda k: (qualities[k], k)))], scenario)
     if rng.random() < m.crossover_probability:
-        other = bits_of(elites[int(rng.integers(0, len(elites)))])
+        other = bits_of(elites[int(rng.integers(0, len(elites)))], scenario)
         bits, _, _ = one_point_crossover(rng, bits, other, state_bits, n_min, n_max)
     elif rng.random() < m.neighbour_probability:
         bits = neighbour(rng, bits, modules, levels)
