@@ -8,7 +8,7 @@
 - paper_run_hours: the projected wall time of the paper-scale run (8
   directions x 55 x 400) from the measured evals_per_s and a cache hit rate:
   the rate measured in a finished paper-profile direction under
-  studies/results/table2-paper when there is one, else this run's.
+  studies/results/table2-paper-c30 when there is one, else this run's.
 - campaign_speedup: 4 short runs (4 directions) one after another on 2
   workers, over the same 4 runs as one campaign on 2 workers (results
   checked identical); also the campaign on a Dask LocalCluster of 2.
@@ -44,7 +44,8 @@ from bsdrake.search.campaign import flat_layout, goals_of, prepare_runs, run_all
 from bsdrake.search.executors import SerialBackend, make_backend
 from bsdrake.search.runs import EvolutionRun
 
-PAPER_RESULTS = Path(__file__).resolve().parent / "results" / "table2-paper"
+# The paper profile's committed Table 2 (C = 30 since the trials; its logs are read compressed).
+PAPER_RESULTS = Path(__file__).resolve().parent / "results" / "table2-paper-c30"
 PAPER_PROFILE = Path(__file__).resolve().parent / "profiles" / "paper.yaml"
 
 
@@ -214,10 +215,9 @@ def campaign_benchmark(scenario, tmp: Path) -> dict:
 
 
 def _records(run_dir: Path):
-    from bsdrake.evaluation.record import EvaluationRecord
+    from bsdrake.evaluation.record import LOG_FILE, read_log
 
-    with open(run_dir / "evaluations.jsonl") as f:
-        return [EvaluationRecord.from_json(json.loads(line)["record"]) for line in f]
+    return [record for _, record in read_log(run_dir / LOG_FILE)]
 
 
 def projection(wall_per_simulated_s: float) -> dict | None:

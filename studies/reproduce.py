@@ -24,6 +24,10 @@ changed. The exit code is 1 if any changed.
 Folders made at an older commit on purpose (they name it in their
 README) are skipped: see SKIPPED.
 
+--runs evolves run folders again and compares their files and evaluation
+log; a log that is not committed is checked against its digest in a
+logs.sha256 above the run (the campaign folder's).
+
 --rewrite writes the runs that changed in place (atomically), after a
 deliberate change of a default: the folder's tables must then be written
 again by its own command with --resume, which reads the runs.
@@ -33,6 +37,7 @@ from __future__ import annotations
 
 import argparse
 import csv
+import hashlib
 import json
 import os
 import random
@@ -41,6 +46,7 @@ from pathlib import Path
 
 from bsdrake.cli.main import report_errors
 from bsdrake.core.atomic import csv_text, write_json_atomic
+from bsdrake.core.digests import read_sha256sums
 from bsdrake.core.errors import Interrupted, UserError
 from bsdrake.core.json_files import read_json_object
 from bsdrake.core.scenario import load_scenario, scenario_to_dict
@@ -135,13 +141,30 @@ def agrees(new, old) -> bool:
 
 
 RUN_FILES = ("run.json", "config.yaml", "checkpoint.json", "history.csv", "best.json")
+# The digests of evaluation logs that are not committed (sha256sum's format,
+# paths relative to the file), in a folder above their runs.
+LOG_DIGESTS = "logs.sha256"
+
+
+def committed_log_digest(run_dir: Path) -> str | None:
+    """The sha256 of a run's evaluation log as it was, from the nearest
+    LOG_DIGESTS above it (None if none names it)."""
+    from bsdrake.evaluation.record import LOG_FILE
+
+    run_dir = run_dir.resolve()
+    for folder in (run_dir, *run_dir.parents):
+        name = (run_dir / LOG_FILE).relative_to(folder).as_posix()
+        digest = read_sha256sums(folder / LOG_DIGESTS).get(name)
+        if digest is not None or folder.name == "results":
+            return digest
+    return None
 
 
 def reproduce_runs(run_dirs: list[Path], workers: int) -> int:
     """Evolve each run folder again and compare its files; 1 if any differs."""
     import tempfile
 
-    from bsdrake.evaluation.record import LOG_FILE, log_file
+    from bsdrake.evaluation.record import LOG_FILE, has_log, log_file
     from bsdrake.search.runs import EvolutionRun
 
     def log_bytes(folder: Path) -> bytes:
@@ -150,10 +173,20 @@ def reproduce_runs(run_dirs: list[Path], workers: int) -> int:
         path = log_file(folder / LOG_FILE)
         return gzip.decompress(path.read_bytes()) if path.suffix == ".gz" else path.read_bytes()
 
+    def log_matches(again: Path, run_dir: Path, digest: str | None) -> bool:
+        """The log made again against the committed one, or else against its digest."""
+        if digest is None:
+            return log_bytes(again) == log_bytes(run_dir)
+        return hashlib.sha256(log_bytes(again)).hexdigest() == digest
+
     changed = 0
     for run_dir in run_dirs:
         stored = EvolutionRun.open(run_dir)  # one line if it is not a run folder
         info = read_json_object(run_dir / "run.json")
+        committed = has_log(run_dir)
+        digest = None if committed else committed_log_digest(run_dir)
+        if not committed and digest is None:
+            raise UserError(f"{run_dir}: no evaluation log, and no {LOG_DIGESTS} above it names one")
         with tempfile.TemporaryDirectory() as tmp:
             again = EvolutionRun.create(
                 Path(tmp) / "run", stored.scenario, stored.goal, stored.seed, stored.starts or None,
@@ -174,7 +207,7 @@ def reproduce_runs(run_dirs: list[Path], workers: int) -> int:
                 stored.scenario
             ):
                 differ.append("config.yaml")
-            if log_bytes(again.dir) != log_bytes(run_dir):
+            if not log_matches(again.dir, run_dir, digest):
                 differ.append(LOG_FILE)
         changed += bool(differ)
         verdict = f"differs: {', '.join(differ)}" if differ else f"identical ({len(RUN_FILES) + 1} files)"

@@ -23,6 +23,7 @@ from collections.abc import Callable, Sequence
 from pathlib import Path
 
 from bsdrake.core.atomic import json_text, write_csv_atomic, write_json_atomic, write_text_atomic
+from bsdrake.core.digests import read_sha256sums
 from bsdrake.core.errors import Interrupted, UserError
 from bsdrake.core.json_files import read_json_object
 from bsdrake.following.follower import check_end_heading, follow_task
@@ -78,15 +79,11 @@ def read_digests(out: Path) -> dict[str, str]:
     """Run name -> digest from OUT/runs.sha256 ({} when there is none); a
     malformed line is a one-line error naming the file and the line."""
     file = Path(out) / DIGESTS_FILE
-    if not file.exists():
-        return {}
-    digests = {}
-    for number, line in enumerate(file.read_text().splitlines(), start=1):
-        digest, _, name = line.partition("  ")
-        if len(digest) != 64 or set(digest) - set("0123456789abcdef") or not name.endswith(".json"):
-            raise UserError(f"{file}: line {number} is not '<sha256>  <run>.json': {line!r}")
-        digests[name.removesuffix(".json")] = digest
-    return digests
+    digests = read_sha256sums(file)
+    for name in digests:
+        if not name.endswith(".json"):
+            raise UserError(f"{file}: {name!r} is not a run (<run>.json)")
+    return {name.removesuffix(".json"): digest for name, digest in digests.items()}
 
 
 def write_digests(out: Path) -> Path:
