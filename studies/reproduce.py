@@ -59,7 +59,7 @@ HERE = Path(__file__).resolve().parent
 ROOT = HERE.parent
 RESULTS = HERE / "results"
 # Made at the commits their READMEs name, as records of trials: not today's code.
-SKIPPED = ("robustness/tuning", "robustness/long_steps", "robustness/holdout6-corridor")
+SKIPPED = ("robustness/tuning", "robustness/long_steps")
 
 
 def folders_under(folder: Path) -> list[Path]:

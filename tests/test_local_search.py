@@ -147,7 +147,7 @@ def test_a_map_start_is_the_translation_landing_nearest_the_target():
 
 
 def test_from_an_unknown_map_is_one_line_with_nothing_written(profile, tmp_path):
-    maps = ROOT / "studies" / "results" / "robustness" / "base_maps" / "damage_maps.yaml"
+    maps = ROOT / "studies" / "results" / "robustness" / "damage_maps.yaml"
     out = tmp_path / "t"
     result = run_bsdrake(
         "table2", "--config", profile, "--directions", "90", "--from-map", maps, "leg9_limp", "--out", out

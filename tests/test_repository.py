@@ -17,9 +17,9 @@ import pytest
 ROOT = Path(__file__).resolve().parents[1]
 MB = 1_000_000
 BUDGET_BYTES, BUDGET_FILES, FILE_LIMIT_BYTES = 150 * MB, 2_000, 10 * MB
-# The stage in force (stage 3 of 4): at most this much until the next stage
-# lowers it; the last stage sets it to the budget.
-STAGE_BYTES, STAGE_FILES = 330 * MB, 2_280
+# The stage in force (stage 3 of 4; the files are within the budget already): at
+# most this much until the next stage lowers it; the last sets it to the budget.
+STAGE_BYTES, STAGE_FILES = 285 * MB, BUDGET_FILES
 assert STAGE_BYTES >= BUDGET_BYTES and STAGE_FILES >= BUDGET_FILES
 
 
