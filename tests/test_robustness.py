@@ -250,7 +250,8 @@ def test_a_library_chosen_again_takes_per_direction_the_furthest_repeated_move()
     assert [(p.chromosome[0][0], p.dy_mm) for p in rest] == [("b", 3.0)]
 
 
-DIAGNOSIS_LIBRARY = ROOT / "studies" / "results" / "robustness" / "diagnosis" / "primitives.yaml"
+# The best controller's library: its damage maps name every limp leg and pair.
+DIAGNOSIS_LIBRARY = ROOT / "studies" / "results" / "robustness" / "primitives.yaml"
 
 
 def diagnosed_walk(faults: list, maps: bool = True) -> dict:
