@@ -1,8 +1,9 @@
 """The robustness study: paths of the suite followed across many worlds
-(studies/worlds/study.yaml) by four controllers: the nominal library with
+(studies/worlds/study.yaml) by five controllers: the nominal library with
 the paper's rule, the nominal library with the adaptive rule, the robust
 library with the recovery rule, and the map of moves with its maps of
-damaged robots under the trial-and-error rule.
+damaged robots under the trial-and-error rule and under the safe rule
+(trial and error that, after a miss, prefers the moves it has measured).
 
 Usage: python studies/robustness.py [--nominal LIB] [--robust LIB] [--trial LIB]
            [--worlds FILE] [--paths FILE ...] [--out DIR] [--workers N] [--resume]
@@ -42,7 +43,7 @@ from bsdrake.cli.options import (
     scenario_of,
 )
 from bsdrake.core.atomic import write_csv_atomic, write_text_atomic
-from bsdrake.following.paths import load_path
+from bsdrake.following.paths import TRIAL_RULES, load_path
 from bsdrake.library.primitives import load_library
 from bsdrake.output.plots import robustness_grid
 from bsdrake.robustness.adaptation import adaptation
@@ -70,6 +71,7 @@ def controllers(nominal: Path, robust: Path, trial: Path) -> list[tuple[str, Pat
         ("nominal+adaptive", nominal, "adaptive"),
         ("robust+recovery", robust, "recovery"),
         ("map+trial", trial, "trial"),
+        ("map+safe", trial, "safe"),
     ]
 
 
@@ -244,11 +246,11 @@ def main(argv: list[str] | None = None) -> int:
     rows = [r for r in beside if r["rule"] not in {name for name, _, _ in chosen}] + rows
     write_csv_atomic(args.out / "robustness.csv", rows, COLUMNS)
     limp = limp_leg_worlds(worlds, scenario)
-    trial = args.trial if "map+trial" in {r["rule"] for r in rows} else None
+    trial = args.trial if {"map+trial", "map+safe"} & {r["rule"] for r in rows} else None
     text = study_markdown(rows, args.nominal, args.robust, scenario_files(args), limp, intact_rows, trial)
     adapted = {}
     for name, _, rule in chosen:
-        if rule == "trial":
+        if rule in TRIAL_RULES:
             adapted |= adaptations(args.out, name, rule, worlds, args.paths)
     for taken, file in taken_from:
         text += f"\nBeside: {', '.join(taken)} from `{os.path.relpath(file)}` (the same worlds and paths).\n"

@@ -265,7 +265,7 @@ def test_adaptive_recovers_when_stuck_instead_of_stopping():
 
 def test_bad_selection_and_heading_in_a_path_file(tmp_path):
     for text, fragment in (
-        ("selection: greedy\n", "'greedy': must be paper, adaptive, heading, recovery, map or trial"),
+        ("selection: greedy\n", "'greedy': must be paper, adaptive, heading, recovery, map, trial or safe"),
         ("end_heading_deg: north\n", "end_heading_deg = 'north': expected a finite number"),
     ):
         f = tmp_path / "p.yaml"

@@ -81,6 +81,36 @@ def test_while_exploring_the_rule_tries_the_cell_least_known():
     assert exploit.reason == explore.reason == "advance"
 
 
+def test_after_a_miss_the_safe_rule_replays_a_move_it_has_measured():
+    """Pure logic (made-up cells): on a line at 30 deg, a cell at 30 deg that
+    the map says lands on the path, and a cell at 40 deg played once, which
+    landed 3 mm short of its map move. Not exploring, both rules take the
+    30 deg cell (expected on the path). Exploring, the trial rule's bonus
+    keeps the unknown 30 deg cell, while the safe rule's charge of a first
+    play's spread (16 mm) takes the 40 deg cell, whose move it has measured."""
+    moves = ring([30.0, 40.0])
+    turns = np.zeros(2, dtype=bool)
+    line = path_from_data({"path": {"type": "line", "length": 0.2, "heading_deg": 30}}, "<test>")
+    played = [
+        (
+            1,
+            (
+                moves[1, 0] - 3.0 * math.cos(math.radians(40)),
+                moves[1, 1] - 3.0 * math.sin(math.radians(40)),
+                0.0,
+            ),
+        )
+    ]
+    args = (np.zeros(2), 0.0, line, 0.0, 1)
+    for safe in (False, True):
+        assert choose_trial(moves, turns, played, False, *args, safe=safe).index == 0
+    assert choose_trial(moves, turns, played, True, *args).index == 0
+    chosen = choose_trial(moves, turns, played, True, *args, safe=True)
+    assert chosen.index == 1 and chosen.reason == "advance"
+    # Its expected move is the one measured, not the map's.
+    assert math.hypot(chosen.move[0] - played[0][1][0], chosen.move[1] - played[0][1][1]) < 0.1
+
+
 def made_up_cell(direction: float, chromosome: str, move) -> Primitive:
     return Primitive(direction, (chromosome,), *move, from_initial=tuple(move), swing_mm=3.0)
 

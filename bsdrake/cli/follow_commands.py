@@ -7,7 +7,7 @@ import json
 from pathlib import Path
 
 from bsdrake.cli.options import add_output_options, add_scenario_options, scenario_of
-from bsdrake.following.paths import RULES
+from bsdrake.following.paths import RULES, TRIAL_RULES
 
 
 def follow_path(
@@ -67,7 +67,7 @@ def cmd_follow(args) -> int:
         path = dataclasses.replace(path, selection=args.selection)
     library, repertoire, maps = load_primitives(args.library, scenario)
     check_end_heading(path, library, args.path, args.library)
-    move_maps = library_move_maps(args.library, scenario) if path.selection == "trial" else []
+    move_maps = library_move_maps(args.library, scenario) if path.selection in TRIAL_RULES else []
     result, written = follow_path(
         scenario, path, library, Path(args.out), args.replay, repertoire, maps, move_maps
     )

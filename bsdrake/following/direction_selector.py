@@ -22,7 +22,7 @@ from pydrake.systems.framework import Context, EventStatus, LeafSystem, State
 from bsdrake.core.planar import move_error, move_in_frame, yaw_of_quaternion
 from bsdrake.core.scenario import SensingConfig
 from bsdrake.following import diagnosis, pose_filter
-from bsdrake.following.paths import REPERTOIRE_RULES, PathSpec
+from bsdrake.following.paths import REPERTOIRE_RULES, TRIAL_RULES, PathSpec
 from bsdrake.following.rules import (
     GOOD_ADVANCE_M,
     MAP_GOOD_ADVANCE_M,
@@ -104,7 +104,7 @@ class DirectionSelector(LeafSystem):
         if path.selection != "recovery":
             damage_maps = ()
         # The trial rule's maps: the intact one (the library and its repertoire), then each damaged one.
-        move_maps = list(move_maps) if path.selection == "trial" else []
+        move_maps = list(move_maps) if path.selection in TRIAL_RULES else []
         self._map_sets = [np.arange(len(library))]
         for m in move_maps:
             self._map_sets.append(np.arange(len(library), len(library) + len(m.cells)))
@@ -218,7 +218,7 @@ class DirectionSelector(LeafSystem):
             row["damage_map"] = self._maps[in_use - 1].name if in_use else None
             row["from_library"] = row["index"] < 0 or row["index"] in self._candidates[in_use].library
             rows.append(row)
-        if self._path.selection == "trial":  # each step's move against what the rule expected of it
+        if self._path.selection in TRIAL_RULES:  # each step's move against what the rule expected of it
             errors = context.get_discrete_state(self._trial).value()[3 : self._trial_errors_at].reshape(-1, 3)
             for k, row in enumerate(rows):
                 mm, deg, t = errors[k]
@@ -350,6 +350,7 @@ class DirectionSelector(LeafSystem):
             noise_std_mm=math.hypot(MAP_MOVE_NOISE_MM, math.sqrt(2.0) * noise),
             swings_mm=self._map_swings[cells],
             cautious=in_use == 0,
+            safe=self._path.selection == "safe",
         )
         if decision.index is not None:
             decision = dataclasses.replace(decision, index=int(cells[decision.index]))
@@ -441,7 +442,7 @@ class DirectionSelector(LeafSystem):
                 steps,
                 swings_mm=self._map_swings,
             )
-        elif self._path.selection == "trial":
+        elif self._path.selection in TRIAL_RULES:
             decision, in_use = self._trial_decision(
                 context, state, log, steps, previous, xy, heading, xy_seen, s_now
             )

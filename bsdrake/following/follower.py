@@ -20,7 +20,7 @@ from bsdrake.core import portable_math
 from bsdrake.core.scenario import Scenario
 from bsdrake.evaluation.evaluator import Evaluator, Trajectory
 from bsdrake.following.direction_selector import DirectionSelector
-from bsdrake.following.paths import REPERTOIRE_RULES, PathSpec
+from bsdrake.following.paths import REPERTOIRE_RULES, TRIAL_RULES, PathSpec
 from bsdrake.library.damage_maps import DamageMap, DamageMaps, library_damage_maps
 from bsdrake.library.move_maps import MoveMap, library_move_maps
 from bsdrake.library.primitives import Primitive
@@ -85,7 +85,7 @@ class PathFollower:
         self.path, self.library = path, list(library)
         # What the selector chooses among: the library, the repertoire, and the trial rule's maps.
         self.candidates = self.library + (list(repertoire) if path.selection in REPERTOIRE_RULES else [])
-        if path.selection == "trial":
+        if path.selection in TRIAL_RULES:
             self.candidates += [p for m in move_maps for p in m.cells]
         self.evaluator = Evaluator(
             scenario,
@@ -226,7 +226,7 @@ def follow_task(
     if selection:
         path = dataclasses.replace(path, selection=selection)
     library, repertoire, maps = load_primitives(library_file, s)
-    move_maps = library_move_maps(library_file, s) if path.selection == "trial" else []
+    move_maps = library_move_maps(library_file, s) if path.selection in TRIAL_RULES else []
     follower = PathFollower(s, path, library, repertoire=repertoire, damage_maps=maps, move_maps=move_maps)
     result, trajectory, log = follower.run()
     return {"result": result.to_json(), "xy": trajectory.xy.tolist(), "decisions": log}

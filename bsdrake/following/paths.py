@@ -31,11 +31,13 @@ from bsdrake.core.errors import MISSING, ConfigError
 from bsdrake.core.typed_yaml import read_yaml_mapping
 
 # The selection rules a path file may name (bsdrake.following.rules implements each).
-RULES = ("paper", "adaptive", "heading", "recovery", "map", "trial")
+RULES = ("paper", "adaptive", "heading", "recovery", "map", "trial", "safe")
 # The rules that control the heading, and so can end a path at its end_heading_deg.
-TURNING_RULES = ("heading", "map", "trial")
+TURNING_RULES = ("heading", "map", "trial", "safe")
 # The rules that choose among the library's repertoire too.
-REPERTOIRE_RULES = ("recovery", "map", "trial")
+REPERTOIRE_RULES = ("recovery", "map", "trial", "safe")
+# The rules of trial and error on the map of moves and the maps of damaged robots.
+TRIAL_RULES = ("trial", "safe")
 ARC_SAMPLES_PER_RADIAN = 40
 # The stretch of path searched around the robot's progress [m]: more than
 # two 2 cm steps ahead, one behind.

@@ -61,6 +61,13 @@ more than the tolerance, the choice is optimistic (`choose_map`'s
 `optimism_mm`: TRIAL_KAPPA GP standard deviations off each cell's cost),
 and a new diagnosis may change the map; once a move is back within the
 tolerance it stops exploring (`trial_exploring`).
+
+`safe` (needs what `trial` needs): the trial rule, but risk-averse. Its GP
+is the one measured across the damages (a first play on a damaged robot
+misses by about 16 mm, independently of the cells beside it), and while
+exploring it charges each cell SAFE_KAPPA of its standard deviations
+instead of the bonus: after a miss it replays the moves it has measured
+on this robot rather than try one whose landing it cannot predict.
 """
 
 from __future__ import annotations
@@ -746,6 +753,24 @@ def trial_gp(noise_std_mm: float) -> MoveGP:
     return MoveGP(TRIAL_LENGTH_SCALE_MM, TRIAL_ERROR_STD_MM, noise_std_mm, TRIAL_SHARED_STD_MM)
 
 
+# The safe rule: trial and error that, after a move missed, prefers the
+# moves it has measured to the ones it has not. Its GP is the one measured
+# across the damages (trial/gp.md, "all together": a cell's first play on a
+# damaged robot misses its map move by 16 mm or so, nearly independently of
+# the cells beside it, 3 mm of length scale, 1 mm shared) ...
+SAFE_LENGTH_SCALE_MM = 3.0
+SAFE_ERROR_STD_MM = 16.0
+SAFE_SHARED_STD_MM = 1.0
+# ... and while exploring each cell's cost is raised by this many of its
+# GP standard deviations (a lower confidence bound: within a 15 mm corridor
+# a first play that may miss by 16 mm is the risk, not the chance).
+SAFE_KAPPA = 1.0
+
+
+def safe_gp(noise_std_mm: float) -> MoveGP:
+    return MoveGP(SAFE_LENGTH_SCALE_MM, SAFE_ERROR_STD_MM, noise_std_mm, SAFE_SHARED_STD_MM)
+
+
 def trial_exploring(last_error: tuple[float, float] | None, tolerances: tuple[float, float]) -> bool:
     """Whether the trial rule explores: the last move (its (mm, deg) error
     against what was expected of it; None before one is measured) missed
@@ -795,16 +820,21 @@ def choose_trial(
     noise_std_mm: float = MAP_MOVE_NOISE_MM,
     swings_mm: np.ndarray | None = None,
     cautious: bool = False,
+    safe: bool = False,
 ) -> Decision:
     """The trial rule's choice among the cells of the map in use: `prior`
     their map moves (n, 3), `observed` the (cell, measured move) pairs
     since that map came into use; the map rule's choice with the trial
     GP's expected moves and, while `exploring`, its upper-confidence bonus;
     `cautious` (exploring with the intact map, no damage named yet), a
-    shorter aim besides (TRIAL_EXPLORING_LOOKAHEAD_M). Where no step
-    advances, the one that lands nearest the point aimed at ("recover")."""
-    expected, std = trial_gp(noise_std_mm).posterior(prior, observed)
-    optimism = TRIAL_KAPPA * std if exploring else None
+    shorter aim besides (TRIAL_EXPLORING_LOOKAHEAD_M). `safe` (the safe
+    rule): the safe GP, and while exploring a charge of SAFE_KAPPA standard
+    deviations instead of the bonus. Where no step advances, the one that
+    lands nearest the point aimed at ("recover")."""
+    gp = safe_gp(noise_std_mm) if safe else trial_gp(noise_std_mm)
+    expected, std = gp.posterior(prior, observed)
+    kappa = -SAFE_KAPPA if safe else TRIAL_KAPPA
+    optimism = kappa * std if exploring else None
     lookahead = TRIAL_EXPLORING_LOOKAHEAD_M if exploring and cautious else MAP_LOOKAHEAD_M
     decision = choose_map(
         expected, turns, xy, heading_rad, path, s_now, steps_taken,

@@ -206,7 +206,7 @@ def run_all(
     """Follow every path in every world under every rule; one row per run."""
     import dataclasses
 
-    from bsdrake.following.paths import load_path
+    from bsdrake.following.paths import TRIAL_RULES, load_path
     from bsdrake.library.primitives import load_library
 
     out = Path(out)
@@ -215,7 +215,8 @@ def run_all(
     for spec, p in zip(specs, paths, strict=True):
         for rule in rules:
             check_end_heading(dataclasses.replace(spec, selection=rule), entries, p, library)
-    if "trial" in rules and worlds:  # the maps of damaged robots: a bad one is named before any simulation
+    # The maps of damaged robots: a bad one is named before any simulation.
+    if set(TRIAL_RULES) & set(rules) and worlds:
         from bsdrake.core.scenario import scenario_from_dict
         from bsdrake.library.move_maps import library_move_maps
 
