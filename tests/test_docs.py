@@ -210,6 +210,7 @@ def test_the_library_that_does_not_lunge_is_what_the_readme_says():
 
 
 RULES_OF_HOLDOUT9 = ("nominal+paper", "robust+recovery", "map+trial")
+RULES_OF_HOLDOUT10 = ("nominal+paper", "robust+recovery", "map+safe")
 
 
 def test_the_robustness_figures_are_the_committed_studies():
@@ -232,20 +233,26 @@ def test_the_robustness_figures_are_the_committed_studies():
         ok_of("study-bumpers", "nominal+paper"),
     )
     held_paper, held_best, held_trial = (ok_of("holdout9", rule) for rule in RULES_OF_HOLDOUT9)
-    study_trial = ok_of("study-trial", "map+trial")
+    new_paper, new_best, new_safe = (ok_of("holdout10", rule) for rule in RULES_OF_HOLDOUT10)
+    study_trial, study_safe = ok_of("study-trial", "map+trial"), ok_of("study-safe", "map+safe")
     readme = (ROOT / "README.md").read_text()
     assert readme_table_row(readme, "nominal library, the paper's rule") == [
         f"{study_paper[0]} of {study_paper[1]}",
         f"{paper_ok} of {runs}",
         f"{held_paper[0]} of {held_paper[1]}",
+        f"{new_paper[0]} of {new_paper[1]}",
     ]
     (row,) = [line for line in readme.splitlines() if line.startswith("| recovery rule, [best library]")]
     assert row.endswith(
         f"| {study_best[0]} of {study_best[1]} | {best_ok} of {runs} ({100 * best_ok / runs:.0f}%) "
-        f"| {held_best[0]} of {held_best[1]} |"
+        f"| {held_best[0]} of {held_best[1]} | {new_best[0]} of {new_best[1]} |"
     )
     (row,) = [line for line in readme.splitlines() if line.startswith("| trial rule, [map of moves]")]
-    assert row.endswith(f"| {study_trial[0]} of {study_trial[1]} | - | {held_trial[0]} of {held_trial[1]} |")
+    assert row.endswith(
+        f"| {study_trial[0]} of {study_trial[1]} | - | {held_trial[0]} of {held_trial[1]} | - |"
+    )
+    (row,) = [line for line in readme.splitlines() if line.startswith("| safe rule,")]
+    assert row.endswith(f"| {study_safe[0]} of {study_safe[1]} | - | - | {new_safe[0]} of {new_safe[1]} |")
     page = (ROOT / "docs" / "results.md").read_text()
     for h, (k, n), (j, _) in zip(files, best, paper, strict=True):
         (line,) = [line for line in page.splitlines() if line.startswith(f"| [`{h}.yaml`]")]
@@ -253,6 +260,10 @@ def test_the_robustness_figures_are_the_committed_studies():
         assert (
             cells[0] == str(n) and cells[1] == str(k) and re.sub(r"\[(\d+)\].*", r"\1", cells[2]) == str(j)
         ), h
+    # The safe rule's table: the study's four controllers, then holdout10's three.
+    (line,) = [line for line in page.splitlines() if line.startswith("| **all** |") and line.count("|") == 9]
+    counts = [study_paper, study_best, study_trial, study_safe, new_paper, new_best, new_safe]
+    assert [c.strip().strip("*") for c in line.split("|")[2:-1]] == [f"{k} of {n}" for k, n in counts]
     totals = f"| **all seven** | **{runs}** | **{best_ok} ({100 * best_ok / runs:.0f}%)** |"
     assert totals in page and f"**{paper_ok} ({100 * paper_ok / runs:.0f}%)**" in page
     assert (
