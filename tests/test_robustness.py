@@ -394,26 +394,64 @@ def test_a_step_is_a_first_play_a_new_pair_or_a_known_pair():
     assert strided == pytest.approx(20.0 * 2.9 / 3.0 - 9.0)
 
 
-def test_the_first_plays_study_classes_every_failed_run_that_left_the_corridor(capsys):
-    """On a committed held-out folder: every run that is not ok and has a
-    step end beyond 15 mm is classed once, and the table says how many."""
-    import csv
-
+def test_the_first_plays_study_classes_every_failed_run_that_left_the_corridor(capsys, tmp_path):
+    """Pure logic on made-up runs (no simulation): a folder of two runs of the
+    best controller's library on the 200 mm line, one that keeps to it and
+    one whose first play of the 45 deg primitive lands 20 mm off, then goes
+    on; the failed run is classed once, at that first play. A committed
+    folder, whose runs are not committed, is one line naming reproduce.py."""
     study = _study("first_plays")
-    folder = ROOT / "studies" / "results" / "robustness" / "holdout4"
-    assert study.main(["--folders", str(folder)]) == 0
+    library = ROOT / "studies" / "results" / "robustness" / "primitives.yaml"
+    entries = load_library(library)
+    east = next(i for i, p in enumerate(entries) if p.direction_deg == 0.0 and not p.rotation)
+    diagonal = next(i for i, p in enumerate(entries) if p.direction_deg == 45.0)
+    folder = tmp_path / "made_up" / "robust+recovery"
+    (folder / "runs").mkdir(parents=True)
+    worlds = [
+        {"name": "nominal", "scenario": {}},
+        {"name": "friction_0.4", "scenario": {"robot": {"friction": 0.4}}},
+    ]
+    manifest = {
+        "library": str(library.relative_to(ROOT)),
+        "paths": ["studies/paths/line_200mm.yaml"],
+        "rules": ["recovery"],
+        "worlds": worlds,
+    }
+    (folder / "robustness.json").write_text(json.dumps(manifest))
+
+    def decision(x_mm, y_mm, index, reason="advance"):
+        return {"x_m": x_mm / 1000, "y_m": y_mm / 1000, "heading_rad": 0.0, "index": index,
+                "reason": reason, "damage_map": None, "progress_m": x_mm / 1000}  # fmt: skip
+
+    good = [decision(20.0 * k, 0.0, east) for k in range(10)] + [decision(200.0, 0.0, None, "reached")]
+    strayed = [decision(0.0, 0.0, east), decision(20.0, 0.0, diagonal), decision(34.0, 20.0, east)]
+    strayed += [decision(34.0 + 20.0 * k, 20.0 - 2.0 * k, east) for k in range(1, 9)]
+    strayed += [decision(200.0, 2.0, None, "reached")]
+    for world, decisions, step_end in (("nominal", good, 0.0), ("friction_0.4", strayed, 20.0)):
+        result = {"reached": True, "max_step_end_cross_track_mm": step_end}
+        run = {"result": result, "decisions": decisions, "xy": []}
+        (folder / "runs" / f"{world}__line_200mm__recovery.json").write_text(json.dumps(run))
+    assert study.main(["--folders", str(folder.parent)]) == 0
     text = capsys.readouterr().out
-    rows = [r for r in csv.DictReader((folder / "robustness.csv").open()) if r["rule"] == "robust+recovery"]
-    failed = [r for r in rows if r["ok"] != "True"]
-    beyond = [r for r in failed if float(r["max_step_end_cross_track_mm"]) > 15.0]
-    assert f"{len(rows)} runs, {len(failed)} not ok" in text
+    assert "2 runs, 1 not ok" in text
     table = [
         line
         for line in text.splitlines()
         if line.startswith(("| first play |", "| new pair |", "| known pair |"))
     ]
-    counted = sum(int(cell) for line in table[:3] for cell in line.strip("|").split("|")[1:])
-    assert counted == len(beyond) > 0
+    counts = {
+        line.split("|")[1].strip(): sum(int(c) for c in line.strip("|").split("|")[1:]) for line in table[:3]
+    }
+    assert counts == {"first play": 1, "new pair": 0, "known pair": 0}
+    # What git holds of a held-out folder: its manifest and its runs' digests.
+    committed = tmp_path / "holdout4"
+    (committed / "robust+recovery").mkdir(parents=True)
+    for name in ("robustness.json", "runs.sha256"):
+        shutil.copy(
+            ROOT / "studies/results/robustness/holdout4/robust+recovery" / name, committed / "robust+recovery"
+        )
+    with pytest.raises(UserError, match="not committed; make them with .*reproduce.py --folders"):
+        study.main(["--folders", str(committed)])
     with pytest.raises(UserError, match="not a robustness study's folder"):
         study.main(["--folders", str(ROOT / "studies")])
 

@@ -2,8 +2,9 @@
 
 Usage: python studies/experiments/first_plays.py [--folders DIR ...] [--kernel-deg D] [--out FILE]
 
-Reads committed robustness runs (no simulation): each folder's
-robust+recovery runs, their decisions (the true pose at every decision
+Reads robustness runs (no simulation; runs are not committed: make a
+folder's again with `python studies/reproduce.py --folders DIR --sample 0
+--write`): each folder's robust+recovery runs, their decisions (the true pose at every decision
 point) and the library they name.  Every step is classed by what the rule
 knew of it when it chose it:
 
@@ -216,6 +217,11 @@ def runs_of(folder: Path) -> list[tuple[dict, list[Step], bool, Priors]]:
     steps, whether its world measures poses with noise, and its library's priors."""
     out, cache = [], {}
     for file, (path_file, library, _, scenario) in stored_runs(folder / CONTROLLER, ROOT):
+        if not file.exists():
+            raise UserError(
+                f"{folder / CONTROLLER}: its runs are not committed; make them with "
+                f"`python studies/reproduce.py --folders {folder} --sample 0 --write`"
+            )
         if library not in cache:
             cache[library] = Priors(Path(library))
         run = read_json_object(file)
