@@ -160,33 +160,56 @@ def committed_log_digest(run_dir: Path) -> str | None:
     return None
 
 
+def _log_bytes(folder: Path) -> bytes:
+    import gzip
+
+    from bsdrake.evaluation.record import LOG_FILE, log_file
+
+    path = log_file(folder / LOG_FILE)
+    return gzip.decompress(path.read_bytes()) if path.suffix == ".gz" else path.read_bytes()
+
+
+def expected_log_digest(run_dir: Path) -> str | None:
+    """None when the run's log is committed (compared byte for byte), else
+    its digest from LOG_DIGESTS; neither is a one-line error."""
+    from bsdrake.evaluation.record import has_log
+
+    if has_log(run_dir):
+        return None
+    digest = committed_log_digest(run_dir)
+    if digest is None:
+        raise UserError(f"{run_dir}: no evaluation log, and no {LOG_DIGESTS} above it names one")
+    return digest
+
+
+def differing_files(again: Path, run_dir: Path, digest: str | None, scenario) -> list[str]:
+    """The files of a run made again (`again`) that differ from the stored run's:
+    its log against the committed one, or against `digest` when it is not committed."""
+    from bsdrake.evaluation.record import LOG_FILE
+
+    differ = [
+        n for n in RUN_FILES if n != "config.yaml" and (again / n).read_bytes() != (run_dir / n).read_bytes()
+    ]
+    # The same scenario (a config.yaml written before a section was added reads it as its defaults).
+    if scenario_to_dict(load_scenario(again / "config.yaml")) != scenario_to_dict(scenario):
+        differ.append("config.yaml")
+    made = _log_bytes(again)
+    if (made != _log_bytes(run_dir)) if digest is None else (hashlib.sha256(made).hexdigest() != digest):
+        differ.append(LOG_FILE)
+    return differ
+
+
 def reproduce_runs(run_dirs: list[Path], workers: int) -> int:
     """Evolve each run folder again and compare its files; 1 if any differs."""
     import tempfile
 
-    from bsdrake.evaluation.record import LOG_FILE, has_log, log_file
     from bsdrake.search.runs import EvolutionRun
-
-    def log_bytes(folder: Path) -> bytes:
-        import gzip
-
-        path = log_file(folder / LOG_FILE)
-        return gzip.decompress(path.read_bytes()) if path.suffix == ".gz" else path.read_bytes()
-
-    def log_matches(again: Path, run_dir: Path, digest: str | None) -> bool:
-        """The log made again against the committed one, or else against its digest."""
-        if digest is None:
-            return log_bytes(again) == log_bytes(run_dir)
-        return hashlib.sha256(log_bytes(again)).hexdigest() == digest
 
     changed = 0
     for run_dir in run_dirs:
         stored = EvolutionRun.open(run_dir)  # one line if it is not a run folder
         info = read_json_object(run_dir / "run.json")
-        committed = has_log(run_dir)
-        digest = None if committed else committed_log_digest(run_dir)
-        if not committed and digest is None:
-            raise UserError(f"{run_dir}: no evaluation log, and no {LOG_DIGESTS} above it names one")
+        digest = expected_log_digest(run_dir)
         with tempfile.TemporaryDirectory() as tmp:
             again = EvolutionRun.create(
                 Path(tmp) / "run", stored.scenario, stored.goal, stored.seed, stored.starts or None,
@@ -197,18 +220,7 @@ def reproduce_runs(run_dirs: list[Path], workers: int) -> int:
                 again.evolve(backend, progress=lambda line: None)
             finally:
                 backend.close()
-            differ = [
-                n
-                for n in RUN_FILES
-                if n != "config.yaml" and (again.dir / n).read_bytes() != (run_dir / n).read_bytes()
-            ]
-            # The same scenario (a config.yaml written before a section was added reads it as its defaults).
-            if scenario_to_dict(load_scenario(again.dir / "config.yaml")) != scenario_to_dict(
-                stored.scenario
-            ):
-                differ.append("config.yaml")
-            if not log_matches(again.dir, run_dir, digest):
-                differ.append(LOG_FILE)
+            differ = differing_files(again.dir, run_dir, digest, stored.scenario)
         changed += bool(differ)
         verdict = f"differs: {', '.join(differ)}" if differ else f"identical ({len(RUN_FILES) + 1} files)"
         print(f"{shown(run_dir.resolve())}: {verdict}", flush=True)

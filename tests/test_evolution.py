@@ -412,26 +412,33 @@ def test_cancelling_a_queue_stops_its_running_tasks_at_once(scenario, tmp_path):
 
 def test_reproduce_checks_a_log_that_is_not_committed_against_its_digest(reference_dir, tmp_path):
     """studies/reproduce.py --runs: a run whose log is dropped from the tree
-    is checked against the digest its campaign folder keeps (logs.sha256)."""
+    is checked against the digest its campaign folder keeps (logs.sha256).
+    The reference run stands for the run made again (no second evolution):
+    a copy without its log and with the right digest agrees with it, one
+    with a wrong digest differs in the log alone, one with neither is one line."""
     import hashlib
+    import importlib.util
 
+    spec = importlib.util.spec_from_file_location(
+        "reproduce_study", Path(__file__).resolve().parents[1] / "studies" / "reproduce.py"
+    )
+    reproduce = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(reproduce)
+    scenario = EvolutionRun.open(reference_dir).scenario
     campaign = tmp_path / "results" / "campaign"
     runs = [copy_run(reference_dir, campaign / f"seed_{k}" / "direction_090") for k in (1, 2)]
-    lines = []
-    for k, run in enumerate(runs, start=1):
-        log = run / "evaluations.jsonl"
-        digest = hashlib.sha256(log.read_bytes()).hexdigest()
-        lines.append(f"{digest if k == 1 else '0' * 64}  seed_{k}/direction_090/evaluations.jsonl\n")
-        log.unlink()
-    script = [sys.executable, str(Path(__file__).resolve().parents[1] / "studies" / "reproduce.py")]
+    digest = hashlib.sha256((reference_dir / "evaluations.jsonl").read_bytes()).hexdigest()
+    for run in runs:
+        (run / "evaluations.jsonl").unlink()
+    names = [f"seed_{k}/direction_090/evaluations.jsonl" for k in (1, 2)]
+    (campaign / "logs.sha256").write_text(f"{digest}  {names[0]}\n{'0' * 64}  {names[1]}\n")
+    found = [reproduce.expected_log_digest(run) for run in runs]
+    assert found == [digest, "0" * 64]
+    assert reproduce.differing_files(reference_dir, runs[0], found[0], scenario) == []
+    assert reproduce.differing_files(reference_dir, runs[1], found[1], scenario) == ["evaluations.jsonl"]
+    assert reproduce.expected_log_digest(reference_dir) is None  # a committed log: compared byte for byte
     orphan = copy_run(runs[0], tmp_path / "orphan")
+    script = [sys.executable, str(Path(__file__).resolve().parents[1] / "studies" / "reproduce.py")]
     missing = subprocess.run([*script, "--runs", str(orphan)], capture_output=True, text=True)
     assert missing.returncode == 2 and "no evaluation log" in missing.stderr
     assert "Traceback" not in missing.stderr and len(missing.stderr.strip().splitlines()) == 1
-    (campaign / "logs.sha256").write_text("".join(lines))
-    study = subprocess.run(
-        [*script, "--runs", *map(str, runs), "--workers", "1"], capture_output=True, text=True
-    )
-    assert study.returncode == 1, study.stderr
-    assert "identical" in study.stdout and "differs: evaluations.jsonl" in study.stdout
-    assert "1 of 2 runs reproduce" in study.stdout
