@@ -26,7 +26,9 @@ README) are skipped: see SKIPPED.
 
 --runs evolves run folders again and compares their files and evaluation
 log; a log that is not committed is checked against its digest in a
-logs.sha256 above the run (the campaign folder's).
+logs.sha256 above the run (the campaign folder's). A run stored before a
+record field was added (LATER_RECORD_FIELDS) holds the same values
+without it: that is reported, not counted as changed.
 
 --rewrite writes the runs that changed in place (atomically), after a
 deliberate change of a default: the folder's tables must then be written
@@ -182,21 +184,49 @@ def expected_log_digest(run_dir: Path) -> str | None:
     return digest
 
 
-def differing_files(again: Path, run_dir: Path, digest: str | None, scenario) -> list[str]:
-    """The files of a run made again (`again`) that differ from the stored run's:
-    its log against the committed one, or against `digest` when it is not committed."""
+# Fields an evaluation record gained after some committed runs were made
+# (EvaluationRecord.to_json leaves them out when unset, so such a run's log
+# and best.json hold none of them).
+LATER_RECORD_FIELDS = ("d_swing_mm", "objective")
+
+
+def _without_later_fields(log: bytes) -> bytes:
+    """A log as a run made before LATER_RECORD_FIELDS would have written it."""
+    lines = []
+    for line in log.decode().splitlines():
+        item = json.loads(line)
+        for key in LATER_RECORD_FIELDS:
+            item["record"].pop(key, None)
+        lines.append(json.dumps(item, sort_keys=True) + "\n")
+    return "".join(lines).encode()
+
+
+def compare_run(again: Path, run_dir: Path, digest: str | None, scenario) -> tuple[list[str], list[str]]:
+    """The files of a run made again (`again`) against the stored run's: those
+    that differ, and those that hold the same values and fields added since
+    (a run stored before them). Its log is compared with the committed one,
+    or with `digest` when it is not committed."""
     from bsdrake.evaluation.record import LOG_FILE
 
-    differ = [
-        n for n in RUN_FILES if n != "config.yaml" and (again / n).read_bytes() != (run_dir / n).read_bytes()
-    ]
+    differ, newer = [], []
+    for name in RUN_FILES:
+        if name == "config.yaml":
+            continue
+        made, stored = (again / name).read_bytes(), (run_dir / name).read_bytes()
+        if made != stored:
+            later = name.endswith(".json") and agrees(json.loads(made), json.loads(stored))
+            (newer if later else differ).append(name)
     # The same scenario (a config.yaml written before a section was added reads it as its defaults).
     if scenario_to_dict(load_scenario(again / "config.yaml")) != scenario_to_dict(scenario):
         differ.append("config.yaml")
     made = _log_bytes(again)
-    if (made != _log_bytes(run_dir)) if digest is None else (hashlib.sha256(made).hexdigest() != digest):
-        differ.append(LOG_FILE)
-    return differ
+
+    def matches(log: bytes) -> bool:
+        return log == _log_bytes(run_dir) if digest is None else hashlib.sha256(log).hexdigest() == digest
+
+    if not matches(made):
+        (newer if matches(_without_later_fields(made)) else differ).append(LOG_FILE)
+    return differ, newer
 
 
 def reproduce_runs(run_dirs: list[Path], workers: int) -> int:
@@ -220,9 +250,14 @@ def reproduce_runs(run_dirs: list[Path], workers: int) -> int:
                 again.evolve(backend, progress=lambda line: None)
             finally:
                 backend.close()
-            differ = differing_files(again.dir, run_dir, digest, stored.scenario)
+            differ, newer = compare_run(again.dir, run_dir, digest, stored.scenario)
         changed += bool(differ)
-        verdict = f"differs: {', '.join(differ)}" if differ else f"identical ({len(RUN_FILES) + 1} files)"
+        if differ:
+            verdict = f"differs: {', '.join(differ)}"
+        elif newer:
+            verdict = f"the same values, and fields added since in {', '.join(newer)}"
+        else:
+            verdict = f"identical ({len(RUN_FILES) + 1} files)"
         print(f"{shown(run_dir.resolve())}: {verdict}", flush=True)
     print(f"\n{len(run_dirs) - changed} of {len(run_dirs)} runs reproduce", flush=True)
     return 1 if changed else 0

@@ -415,7 +415,9 @@ def test_reproduce_checks_a_log_that_is_not_committed_against_its_digest(referen
     is checked against the digest its campaign folder keeps (logs.sha256).
     The reference run stands for the run made again (no second evolution):
     a copy without its log and with the right digest agrees with it, one
-    with a wrong digest differs in the log alone, one with neither is one line."""
+    with a wrong digest differs in the log alone, one whose digest is of the
+    log without a field added since holds the same values, and one with
+    neither log nor digest is one line."""
     import hashlib
     import importlib.util
 
@@ -434,8 +436,18 @@ def test_reproduce_checks_a_log_that_is_not_committed_against_its_digest(referen
     (campaign / "logs.sha256").write_text(f"{digest}  {names[0]}\n{'0' * 64}  {names[1]}\n")
     found = [reproduce.expected_log_digest(run) for run in runs]
     assert found == [digest, "0" * 64]
-    assert reproduce.differing_files(reference_dir, runs[0], found[0], scenario) == []
-    assert reproduce.differing_files(reference_dir, runs[1], found[1], scenario) == ["evaluations.jsonl"]
+    assert reproduce.compare_run(reference_dir, runs[0], found[0], scenario) == ([], [])
+    assert reproduce.compare_run(reference_dir, runs[1], found[1], scenario) == (["evaluations.jsonl"], [])
+    # A run stored before a record field was added: the same values, not a difference.
+    lines = (reference_dir / "evaluations.jsonl").read_text().splitlines()
+    assert all("d_swing_mm" in json.loads(line)["record"] for line in lines)
+    older = [json.loads(line) for line in lines]
+    for item in older:
+        del item["record"]["d_swing_mm"]
+    older_text = "".join(json.dumps(item, sort_keys=True) + "\n" for item in older).encode()
+    older_digest = hashlib.sha256(older_text).hexdigest()
+    newer = reproduce.compare_run(reference_dir, runs[0], older_digest, scenario)
+    assert newer == ([], ["evaluations.jsonl"])
     assert reproduce.expected_log_digest(reference_dir) is None  # a committed log: compared byte for byte
     orphan = copy_run(runs[0], tmp_path / "orphan")
     script = [sys.executable, str(Path(__file__).resolve().parents[1] / "studies" / "reproduce.py")]
