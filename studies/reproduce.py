@@ -220,9 +220,10 @@ def compare_run(again: Path, run_dir: Path, digest: str | None, scenario) -> tup
     if scenario_to_dict(load_scenario(again / "config.yaml")) != scenario_to_dict(scenario):
         differ.append("config.yaml")
     made = _log_bytes(again)
+    stored_log = _log_bytes(run_dir) if digest is None else None  # read (and unpacked) once
 
     def matches(log: bytes) -> bool:
-        return log == _log_bytes(run_dir) if digest is None else hashlib.sha256(log).hexdigest() == digest
+        return log == stored_log if digest is None else hashlib.sha256(log).hexdigest() == digest
 
     if not matches(made):
         (newer if matches(_without_later_fields(made)) else differ).append(LOG_FILE)

@@ -29,13 +29,7 @@ from pathlib import Path
 import numpy as np
 
 from bsdrake.core.atomic import write_text_atomic
-from bsdrake.following.rules import (
-    MAP_MOVE_NOISE_MM,
-    TRIAL_ERROR_STD_MM,
-    TRIAL_LENGTH_SCALE_MM,
-    TRIAL_SHARED_STD_MM,
-    MoveGP,
-)
+from bsdrake.following.rules import MAP_MOVE_NOISE_MM, TRIAL, MoveGP
 
 HERE = Path(__file__).resolve().parent
 INTACT = HERE / "results" / "map"
@@ -99,7 +93,7 @@ def main(argv: list[str] | None = None) -> int:
         ll = sum(gp.log_likelihood(m, e) for m, e in everything)
         if ll > best_ll:
             best, best_ll = gp, ll
-    used = MoveGP(TRIAL_LENGTH_SCALE_MM, TRIAL_ERROR_STD_MM, MAP_MOVE_NOISE_MM, TRIAL_SHARED_STD_MM)
+    used = TRIAL.gp(MAP_MOVE_NOISE_MM)
     used_ll = sum(used.log_likelihood(m, e) for m, e in everything)
     lines = [
         "### The trial rule's GP, measured",

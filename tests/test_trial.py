@@ -17,7 +17,7 @@ import yaml
 from bsdrake.core.errors import ConfigError
 from bsdrake.core.scenario import load_scenario, scenario_to_dict
 from bsdrake.following.paths import path_from_data
-from bsdrake.following.rules import MoveGP, choose_trial, trial_exploring, trial_gp
+from bsdrake.following.rules import SAFE, TRIAL, MoveGP, choose_trial, trial_exploring
 from bsdrake.library.move_maps import MoveMap, library_move_maps
 from bsdrake.library.primitives import Primitive, library_yaml
 from bsdrake.mapping.archive import Cell
@@ -43,10 +43,10 @@ def test_the_shared_error_carries_one_play_to_every_cell():
     moves = ring(range(0, 360, 30))
     played = [(0, (moves[0, 0] - 6.0, moves[0, 1] + 0.0, 0.0))]  # 6 mm short
     local = MoveGP().posterior(moves, played)[0]
-    shared = trial_gp(1.0).posterior(moves, played)[0]
+    shared = TRIAL.gp(1.0).posterior(moves, played)[0]
     far = 6  # 180 deg away: 40 mm from the cell measured
     assert local[far] == pytest.approx(moves[far], abs=1e-6)
-    gp = trial_gp(1.0)
+    gp = TRIAL.gp(1.0)
     expected_share = gp.shared_std_mm**2 / (gp.prior_std_mm**2 + gp.noise_std_mm**2)
     assert shared[far, 0] - moves[far, 0] == pytest.approx(-6.0 * expected_share, rel=1e-6)
     # The cell measured learns the most, and its spread falls below every other's.
@@ -102,10 +102,10 @@ def test_after_a_miss_the_safe_rule_replays_a_move_it_has_measured():
         )
     ]
     args = (np.zeros(2), 0.0, line, 0.0, 1)
-    for safe in (False, True):
-        assert choose_trial(moves, turns, played, False, *args, safe=safe).index == 0
+    for settings in (TRIAL, SAFE):
+        assert choose_trial(moves, turns, played, False, *args, settings=settings).index == 0
     assert choose_trial(moves, turns, played, True, *args).index == 0
-    chosen = choose_trial(moves, turns, played, True, *args, safe=True)
+    chosen = choose_trial(moves, turns, played, True, *args, settings=SAFE)
     assert chosen.index == 1 and chosen.reason == "advance"
     # Its expected move is the one measured, not the map's.
     assert math.hypot(chosen.move[0] - played[0][1][0], chosen.move[1] - played[0][1][1]) < 0.1

@@ -27,7 +27,9 @@ from bsdrake.following.rules import (
     GOOD_ADVANCE_M,
     MAP_GOOD_ADVANCE_M,
     MAP_MOVE_NOISE_MM,
+    SAFE,
     STOP_REASONS,
+    TRIAL,
     Candidates,
     Decision,
     Memory,
@@ -350,7 +352,7 @@ class DirectionSelector(LeafSystem):
             noise_std_mm=math.hypot(MAP_MOVE_NOISE_MM, math.sqrt(2.0) * noise),
             swings_mm=self._map_swings[cells],
             cautious=in_use == 0,
-            safe=self._path.selection == "safe",
+            settings=SAFE if self._path.selection == "safe" else TRIAL,
         )
         if decision.index is not None:
             decision = dataclasses.replace(decision, index=int(cells[decision.index]))

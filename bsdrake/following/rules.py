@@ -749,10 +749,6 @@ TRIAL_SWING_WEIGHT = 0.25
 TRIAL_EXPLORING_LOOKAHEAD_M = 0.010
 
 
-def trial_gp(noise_std_mm: float) -> MoveGP:
-    return MoveGP(TRIAL_LENGTH_SCALE_MM, TRIAL_ERROR_STD_MM, noise_std_mm, TRIAL_SHARED_STD_MM)
-
-
 # The safe rule: trial and error that, after a move missed, prefers the
 # moves it has measured to the ones it has not. Its GP is the one measured
 # across the damages (trial/gp.md, "all together": a cell's first play on a
@@ -767,8 +763,24 @@ SAFE_SHARED_STD_MM = 1.0
 SAFE_KAPPA = 1.0
 
 
-def safe_gp(noise_std_mm: float) -> MoveGP:
-    return MoveGP(SAFE_LENGTH_SCALE_MM, SAFE_ERROR_STD_MM, noise_std_mm, SAFE_SHARED_STD_MM)
+@dataclasses.dataclass(frozen=True)
+class TrialSettings:
+    """What a trial-and-error rule expects of a cell and how it weighs its
+    doubt: its GP's kernel, and, while exploring, how many GP standard
+    deviations come off each cell's cost (`kappa`; negative: they are added,
+    a lower confidence bound)."""
+
+    length_scale_mm: float
+    error_std_mm: float
+    shared_std_mm: float
+    kappa: float
+
+    def gp(self, noise_std_mm: float) -> MoveGP:
+        return MoveGP(self.length_scale_mm, self.error_std_mm, noise_std_mm, self.shared_std_mm)
+
+
+TRIAL = TrialSettings(TRIAL_LENGTH_SCALE_MM, TRIAL_ERROR_STD_MM, TRIAL_SHARED_STD_MM, TRIAL_KAPPA)
+SAFE = TrialSettings(SAFE_LENGTH_SCALE_MM, SAFE_ERROR_STD_MM, SAFE_SHARED_STD_MM, -SAFE_KAPPA)
 
 
 def trial_exploring(last_error: tuple[float, float] | None, tolerances: tuple[float, float]) -> bool:
@@ -820,21 +832,19 @@ def choose_trial(
     noise_std_mm: float = MAP_MOVE_NOISE_MM,
     swings_mm: np.ndarray | None = None,
     cautious: bool = False,
-    safe: bool = False,
+    settings: TrialSettings = TRIAL,
 ) -> Decision:
     """The trial rule's choice among the cells of the map in use: `prior`
     their map moves (n, 3), `observed` the (cell, measured move) pairs
     since that map came into use; the map rule's choice with the trial
     GP's expected moves and, while `exploring`, its upper-confidence bonus;
     `cautious` (exploring with the intact map, no damage named yet), a
-    shorter aim besides (TRIAL_EXPLORING_LOOKAHEAD_M). `safe` (the safe
-    rule): the safe GP, and while exploring a charge of SAFE_KAPPA standard
-    deviations instead of the bonus. Where no step advances, the one that
-    lands nearest the point aimed at ("recover")."""
-    gp = safe_gp(noise_std_mm) if safe else trial_gp(noise_std_mm)
-    expected, std = gp.posterior(prior, observed)
-    kappa = -SAFE_KAPPA if safe else TRIAL_KAPPA
-    optimism = kappa * std if exploring else None
+    shorter aim besides (TRIAL_EXPLORING_LOOKAHEAD_M). `settings`: the
+    trial rule's (TRIAL), or the safe rule's (SAFE: its GP, and a charge of
+    SAFE_KAPPA standard deviations instead of the bonus). Where no step
+    advances, the one that lands nearest the point aimed at ("recover")."""
+    expected, std = settings.gp(noise_std_mm).posterior(prior, observed)
+    optimism = settings.kappa * std if exploring else None
     lookahead = TRIAL_EXPLORING_LOOKAHEAD_M if exploring and cautious else MAP_LOOKAHEAD_M
     decision = choose_map(
         expected, turns, xy, heading_rad, path, s_now, steps_taken,
