@@ -162,15 +162,6 @@ def committed_log_digest(run_dir: Path) -> str | None:
     return None
 
 
-def _log_bytes(folder: Path) -> bytes:
-    import gzip
-
-    from bsdrake.evaluation.record import LOG_FILE, log_file
-
-    path = log_file(folder / LOG_FILE)
-    return gzip.decompress(path.read_bytes()) if path.suffix == ".gz" else path.read_bytes()
-
-
 def expected_log_digest(run_dir: Path) -> str | None:
     """None when the run's log is committed (compared byte for byte), else
     its digest from LOG_DIGESTS; neither is a one-line error."""
@@ -206,7 +197,7 @@ def compare_run(again: Path, run_dir: Path, digest: str | None, scenario) -> tup
     that differ, and those that hold the same values and fields added since
     (a run stored before them). Its log is compared with the committed one,
     or with `digest` when it is not committed."""
-    from bsdrake.evaluation.record import LOG_FILE
+    from bsdrake.evaluation.record import LOG_FILE, log_bytes
 
     differ, newer = [], []
     for name in RUN_FILES:
@@ -219,8 +210,8 @@ def compare_run(again: Path, run_dir: Path, digest: str | None, scenario) -> tup
     # The same scenario (a config.yaml written before a section was added reads it as its defaults).
     if scenario_to_dict(load_scenario(again / "config.yaml")) != scenario_to_dict(scenario):
         differ.append("config.yaml")
-    made = _log_bytes(again)
-    stored_log = _log_bytes(run_dir) if digest is None else None  # read (and unpacked) once
+    made = log_bytes(again / LOG_FILE)
+    stored_log = log_bytes(run_dir / LOG_FILE) if digest is None else None  # read (and unpacked) once
 
     def matches(log: bytes) -> bool:
         return log == stored_log if digest is None else hashlib.sha256(log).hexdigest() == digest

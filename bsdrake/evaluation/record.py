@@ -44,14 +44,19 @@ def _open_log(path: Path):
     return gzip.open(path, "rt") if path.name.endswith(COMPRESSED_SUFFIX) else open(path)
 
 
+def log_bytes(path: Path) -> bytes:
+    """The bytes of the log that stands for `path`, as written (unpacked)."""
+    packed = log_file(path)
+    return gzip.decompress(packed.read_bytes()) if packed != Path(path) else packed.read_bytes()
+
+
 def _unpack(path: Path) -> None:
     """Make a compressed log plain again (atomically), so it can be appended to."""
     from bsdrake.core.atomic import write_bytes_atomic
 
     packed = log_file(path)
     if packed != path:
-        with gzip.open(packed, "rb") as f:
-            write_bytes_atomic(path, f.read())
+        write_bytes_atomic(path, log_bytes(path))
         packed.unlink()
 
 
